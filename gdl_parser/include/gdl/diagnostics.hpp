@@ -1,0 +1,61 @@
+// Diagnostics in a compiler's shape, and the parser's exception hierarchy.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace gdl {
+
+enum class Severity { Note, Warning, Error };
+
+struct Diagnostic {
+    Severity severity = Severity::Error;
+    std::string file;  // as opened; empty when there is no file (e.g. an option)
+    std::uint32_t line = 0;    // 1-based; 0 when the message is about the file as a whole
+    std::uint32_t column = 0;  // 1-based, in bytes
+    std::string message;
+    std::string source_line;   // the text of `line`, for the caret display
+};
+
+// `path:line:col: error: message`, then the source line and a caret under the
+// column (both omitted when unknown). No trailing newline.
+std::string format(const Diagnostic&);
+
+// Base of everything the gdl libraries throw on bad input or failed I/O.
+class Error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A diagnosed error in an input file. what() is the formatted diagnostic.
+class ParseError : public Error {
+public:
+    explicit ParseError(Diagnostic d) : Error(format(d)), diag_(std::move(d)) {}
+    const Diagnostic& diagnostic() const { return diag_; }
+    const std::string& file() const { return diag_.file; }
+    std::uint32_t line() const { return diag_.line; }
+    std::uint32_t column() const { return diag_.column; }
+    const std::string& message() const { return diag_.message; }
+
+private:
+    Diagnostic diag_;
+};
+
+// Collects the warnings (and notes) of a loading session; errors are thrown as
+// ParseError. When `on_report` is set, each diagnostic is also passed to it as
+// it is made (the command-line tools print them as they come).
+class Diagnostics {
+public:
+    std::function<void(const Diagnostic&)> on_report;
+    void report(Diagnostic d);
+    const std::vector<Diagnostic>& all() const { return list_; }
+    std::size_t warning_count() const;
+
+private:
+    std::vector<Diagnostic> list_;
+};
+
+}  // namespace gdl
