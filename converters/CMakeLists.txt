@@ -1,0 +1,30 @@
+# gdl_converters: the scene model to glTF 2.0, OBJ/MTL and (through assimp)
+# fbx, dae, stl, ply, 3mf, x3d. gdl2gltf is a thin program over it.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(assimp REQUIRED)
+
+if(NOT TARGET gdl_imageio)
+  # Until gdl_parser/CMakeLists.txt adds it itself.
+  add_subdirectory(${PROJECT_SOURCE_DIR}/gdl_parser/imageio ${CMAKE_CURRENT_BINARY_DIR}/imageio)
+endif()
+
+add_library(gdl_converters
+  src/assimp_writer.cpp
+  src/batch.cpp
+  src/convert.cpp
+  src/export_model.cpp
+  src/export_vertices.cpp
+  src/gltf_json.cpp
+  src/gltf_writer.cpp
+  src/obj_writer.cpp
+  src/output_file.cpp
+  src/texture_images.cpp
+  src/write_model.cpp)
+target_include_directories(gdl_converters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gdl_converters
+  PUBLIC gdl_parser Eigen3::Eigen
+  PRIVATE gdl_imageio nlohmann_json::nlohmann_json assimp::assimp Threads::Threads)
+
+add_executable(gdl2gltf tools/gdl2gltf.cpp)
+target_link_libraries(gdl2gltf PRIVATE gdl_converters CLI11::CLI11)

@@ -1,0 +1,61 @@
+// gdl2gltf as a library: NPSGDL2 models to glTF 2.0 (.glb, .gltf + .bin),
+// OBJ/MTL, and the formats assimp exports (fbx, dae, stl, ply, 3mf, x3d).
+#pragma once
+
+#include "gdl/diagnostics.hpp"
+#include "gdl/export_model.hpp"
+#include "gdl/scene.hpp"
+
+#include <string>
+#include <vector>
+
+namespace gdl {
+
+// A file could not be written. Nothing is left at the output path: every
+// writer writes temporaries beside it and renames them only on success.
+class OutputError : public Error {
+public:
+    using Error::Error;
+};
+
+// Documented in `gdl2gltf --help`.
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitUsage = 1,     // bad options or arguments
+    kExitInput = 2,     // an input could not be read or has an error (batch: any file)
+    kExitOutput = 3,    // an output could not be written
+    kExitInternal = 4,  // a bug: an unexpected exception
+};
+
+enum class OutputFormat { Glb, Gltf, Obj, Fbx, Collada, Stl, Ply, ThreeMf, X3d };
+
+// "glb", "gltf", "obj", "fbx", "dae", "stl", "ply", "3mf", "x3d" (any case).
+// Throws gdl::Error for any other name.
+OutputFormat format_from_name(const std::string& name);
+// The format of an output path, by its extension; throws gdl::Error if unknown.
+OutputFormat format_from_path(const std::string& path);
+const char* extension_of(OutputFormat);  // without the dot
+
+// Writes `model` to `path`. Textures go into a .glb, beside other formats as
+// `<stem>_<texture>.png`. Throws OutputError.
+void write_model(const ExportModel& model, const std::string& path, OutputFormat format);
+
+struct Settings {
+    std::vector<std::string> inputs;  // .gdl files, or directories (batch)
+    std::string output;               // a file, or a directory for batch mode
+    std::string format;               // empty: from the output's extension (batch: glb)
+    std::vector<std::string> include_dirs;
+    std::vector<std::string> libraries;  // loaded before each input
+    bool keep_order = false;
+    double scale = 1.0;
+    unsigned jobs = 0;  // batch workers; 0: one per core
+    bool werror = false;
+    bool quiet = false;     // no warnings, no progress, no summary
+    bool progress = true;   // a progress bar, when stderr is a terminal
+};
+
+// Runs a conversion as the command line asked for it; prints diagnostics to
+// stderr; returns an ExitCode. Throws only on a bug.
+int convert(const Settings& settings);
+
+}  // namespace gdl

@@ -1,0 +1,118 @@
+// The scene model flattened for writing: per node, one primitive per output
+// material (or per 1994 state run with keep_order), triangles and lines as
+// plain index lists over a compact vertex set, materials mapped to glTF's
+// metallic-roughness model, texture images decoded and encoded as PNG.
+// The glTF, OBJ and assimp writers all consume this; only export_model.cpp
+// looks at Scene's strips, groups and states.
+#pragma once
+
+#include "gdl/diagnostics.hpp"
+#include "gdl/image.hpp"
+#include "gdl/scene.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gdl {
+
+struct ExportOptions {
+    bool keep_order = false;  // one primitive per state run, as the 1994 loader grouped
+    double scale = 1.0;       // applied to positions, translations, bounds, lights
+    // Decodes the textures' images. Null: textures are dropped, with a warning.
+    const ImageReader* images = nullptr;
+};
+
+// A texture image as written: PNG bytes of the decoded image (resampled to a
+// power of two if it was not one, as IRIS GL's texdef2d did).
+struct ExportImage {
+    int texture = -1;  // Scene::textures index
+    std::string name;  // the texture's name, made safe for a file name
+    int width = 0, height = 0, components = 0;
+    bool translucent = false;  // has an alpha channel with a value below 255
+    std::vector<std::uint8_t> png;
+};
+
+enum class ShadingModel { Lit, Unlit };
+
+struct ExportMaterial {
+    std::string name;
+    int material = -1;   // Scene::materials index; -1: the GDL default material
+    int image = -1;      // ExportModel::images index when textured
+    TexEnvMode texenv = TexEnvMode::Modulate;
+    bool vertex_colors = false;  // per-vertex colours replace the diffuse colour
+    // glTF values, derived in export_model.cpp (see the roughness formula there).
+    Vec4f base_color{1, 1, 1, 1};
+    Vec3f emissive{0, 0, 0};
+    Vec3f specular{0, 0, 0};
+    Vec3f ambient{0.2f, 0.2f, 0.2f};
+    float shininess = 0;
+    float roughness = 1;
+    bool blend = false;
+    ShadingModel shading = ShadingModel::Lit;
+    // Sampler, from the texture's filters and wraps.
+    MinFilter min_filter = MinFilter::Bilinear;
+    MagFilter mag_filter = MagFilter::Bilinear;
+    Wrap wrap_s = Wrap::Repeat, wrap_t = Wrap::Repeat;
+};
+
+struct ExportPrimitive {
+    std::uint32_t material = 0;  // ExportModel::materials index
+    bool lines = false;          // index pairs; otherwise triangles
+    bool texcoords = false;      // writes TEXCOORD_0
+    bool colors = false;         // writes COLOR_0
+    bool normals = false;        // writes NORMAL (triangles whose node has normals)
+    std::vector<std::uint32_t> vertices;  // Node vertex indices, in output order
+    // Per output vertex: distance to push it along its normal so decal layers
+    // draw over their base. Empty when the primitive holds no decal layer.
+    std::vector<float> lift;
+    std::vector<std::uint32_t> indices;  // into `vertices`
+    Vec3f min{0, 0, 0}, max{0, 0, 0};   // of the written (scaled, lifted) positions
+};
+
+struct ExportLight {
+    int light = -1;  // Scene::lights index
+};
+
+struct ExportNode {
+    std::uint32_t node = 0;  // Scene::nodes index
+    std::string name;
+    Mat4d transform = Mat4d::Identity();  // Node::transform with its translation scaled
+    std::vector<ExportPrimitive> primitives;
+    std::vector<int> lights;  // Scene::lights indices bound in this node
+    std::vector<std::uint32_t> children;  // ExportModel::nodes indices
+    int parent = -1;                      // ExportModel::nodes index
+};
+
+struct ExportModel {
+    const Scene* scene = nullptr;
+    float scale = 1.f;
+    std::vector<ExportMaterial> materials;
+    std::vector<ExportImage> images;
+    std::vector<ExportNode> nodes;
+    std::vector<std::uint32_t> roots;  // ExportModel::nodes indices
+
+    std::size_t triangle_count() const;
+    // The node's transform composed with its ancestors' (for formats without
+    // a node hierarchy, such as OBJ).
+    Mat4d world_transform(const ExportNode& n) const;
+    std::size_t vertex_count() const;
+    // Written vertex data of output vertex i of `p` in node `n`.
+    Vec3f position(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;
+    Vec3f normal(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;
+    Vec2f uv(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;  // v = 1 - t
+    Vec2f st(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;  // as in GDL
+    Vec4f color(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;
+};
+
+// Flattens `scene`. Nodes with nothing to show (a library file's root, say)
+// are left out. Warns through `diagnostics` where glTF cannot say what GDL
+// said (spheremap texgen, DECAL over RGBA, BLEND). Throws gdl::Error if a
+// texture image cannot be decoded.
+ExportModel build_export_model(const Scene& scene, const ExportOptions& options,
+                               Diagnostics& diagnostics);
+
+// Phong shininess (0..128) to glTF roughness, see export_model.cpp.
+float roughness_from_shininess(float shininess);
+
+}  // namespace gdl

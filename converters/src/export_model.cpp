@@ -1,0 +1,353 @@
+// Flattening a Scene for the writers: materials, triangulation, grouping,
+// decal lifts. See export_model.hpp.
+#include "gdl/export_model.hpp"
+
+#include "texture_images.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace gdl {
+
+// Phong exponent n to glTF roughness r. A Phong lobe cos^n matches a
+// Beckmann/GGX lobe of width alpha = sqrt(2 / (n + 2)) (Walter et al. 2007),
+// and glTF's roughness is sqrt(alpha) (alpha = r^2), so
+//     r = (2 / (n + 2))^(1/4):  n = 0 -> 1 (matte), 27.9 -> 0.52, 128 -> 0.35.
+float roughness_from_shininess(float shininess) {
+    const double n = std::clamp(double(shininess), 0.0, 128.0);
+    return float(std::pow(2.0 / (n + 2.0), 0.25));
+}
+
+namespace {
+
+constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+
+struct MaterialKey {
+    int material, image;
+    TexEnvMode texenv;
+    bool vertex_colors, translucent_colors;
+    bool operator<(const MaterialKey& o) const {
+        return std::tie(material, image, texenv, vertex_colors, translucent_colors) <
+               std::tie(o.material, o.image, o.texenv, o.vertex_colors, o.translucent_colors);
+    }
+};
+
+// Everything but the name: GDL libraries define the same brass under
+// several names, and each `setcolor` makes a new anonymous material.
+std::string content_key(const ExportMaterial& m) {
+    std::string k;
+    auto put = [&k](const void* p, std::size_t n) { k.append(static_cast<const char*>(p), n); };
+    put(m.base_color.data(), sizeof(float) * 4);
+    put(m.emissive.data(), sizeof(float) * 3);
+    put(m.specular.data(), sizeof(float) * 3);
+    put(m.ambient.data(), sizeof(float) * 3);
+    put(&m.shininess, sizeof(float));
+    const int ints[] = {m.image, int(m.texenv), m.vertex_colors, m.blend, int(m.shading),
+                        int(m.min_filter), int(m.mag_filter), int(m.wrap_s), int(m.wrap_t)};
+    put(ints, sizeof ints);
+    return k;
+}
+
+std::string colour_name(const Vec3f& c) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "color_%.3g_%.3g_%.3g", c.x(), c.y(), c.z());
+    return buf;
+}
+
+class Flattener {
+public:
+    Flattener(const Scene& scene, const ExportOptions& options, Diagnostics& diagnostics)
+        : scene_(scene), options_(options), diagnostics_(diagnostics) {
+        model_.scene = &scene;
+        model_.scale = float(options.scale);
+        const Box box = scene.bounding_box();
+        // Decal layers are pushed along their normals by a step that a 24-bit
+        // depth buffer resolves when the whole model is in view, yet far below
+        // what the eye sees: 1/2000 of the model's diagonal per layer.
+        decal_step_ = box.empty() ? 0.f : float((box.max - box.min).norm() * 5e-4);
+    }
+
+    ExportModel run() {
+        for (std::uint32_t root : scene_.roots) {
+            const int n = flatten_node(root, -1);
+            if (n >= 0) model_.roots.push_back(std::uint32_t(n));
+        }
+        return std::move(model_);
+    }
+
+private:
+    void warn(const SourceLoc& loc, const std::string& message) {
+        Diagnostic d;
+        d.severity = Severity::Warning;
+        d.file = loc.file < scene_.files.size() ? scene_.files[loc.file] : std::string();
+        d.line = loc.line;
+        d.column = loc.column;
+        d.message = message;
+        diagnostics_.report(std::move(d));
+    }
+
+    int image_for(int texture, const SourceLoc& loc) {
+        auto it = image_of_texture_.find(texture);
+        if (it != image_of_texture_.end()) return it->second;
+        int index = -1;
+        if (options_.images) {
+            model_.images.push_back(make_export_image(scene_, texture, *options_.images));
+            index = int(model_.images.size() - 1);
+        } else {
+            warn(loc, "texture '" + scene_.textures[std::size_t(texture)].name +
+                          "' dropped: no image reader");
+        }
+        image_of_texture_[texture] = index;
+        return index;
+    }
+
+    std::uint32_t material_for(const Primitive& p, const Node& node) {
+        const State& state = scene_.states.at(p.state);
+        MaterialKey key{state.material, -1, TexEnvMode::Modulate, false, false};
+        if (state.textured()) {
+            key.image = image_for(state.texture, p.loc);
+            key.texenv = scene_.texenvs.at(std::size_t(state.texenv)).mode;
+        }
+        key.vertex_colors = p.has_colors && node.colors.size() == node.positions.size();
+        if (key.vertex_colors) {
+            for (std::uint32_t k = 0; k < p.index_count; ++k)
+                if (node.colors[node.indices[p.first_index + k]].w() < 1.f) {
+                    key.translucent_colors = true;
+                    break;
+                }
+        }
+        if (state.textured() && state.texgen.mode == TexGenMode::SphereMap &&
+            warned_spheremap_.insert(p.state).second)
+            warn(p.loc, "texgen spheremap depends on the view; exported for a viewer "
+                        "looking down -Z (an approximation)");
+        auto it = material_of_key_.find(key);
+        if (it != material_of_key_.end()) return it->second;
+        const std::uint32_t index = add_material(key, p.loc);
+        material_of_key_[key] = index;
+        return index;
+    }
+
+    std::uint32_t add_material(const MaterialKey& key, const SourceLoc& loc) {
+        static const Material kDefault{};
+        const Material& m =
+            key.material >= 0 ? scene_.materials.at(std::size_t(key.material)) : kDefault;
+        ExportMaterial e;
+        e.material = key.material;
+        e.name = key.material < 0 ? "default" : !m.name.empty() ? m.name : colour_name(m.diffuse);
+        e.image = key.image;
+        e.texenv = key.texenv;
+        e.vertex_colors = key.vertex_colors;
+        e.base_color << m.diffuse, m.alpha;
+        e.emissive = m.emission;
+        e.specular = m.specular;
+        e.ambient = m.ambient;
+        e.shininess = m.shininess;
+        e.roughness = roughness_from_shininess(m.shininess);
+        // IRIS GL's lmcolor: per-vertex colours stand in for the diffuse colour,
+        // and glTF multiplies COLOR_0 into the base colour, so the base is white.
+        if (key.vertex_colors) e.base_color = Vec4f(1, 1, 1, 1);
+        bool translucent_texture = false;
+        if (key.image >= 0) {
+            const ExportImage& img = model_.images[std::size_t(key.image)];
+            const Texture& t = scene_.textures.at(std::size_t(img.texture));
+            e.name += "+" + t.name;
+            e.min_filter = t.min_filter;
+            e.mag_filter = t.mag_filter;
+            e.wrap_s = t.wrap_s;
+            e.wrap_t = t.wrap_t;
+            const bool has_alpha = img.components == 2 || img.components == 4;
+            switch (key.texenv) {
+            case TexEnvMode::Modulate:  // glTF's own rule: texture times factor
+                translucent_texture = img.translucent;
+                break;
+            case TexEnvMode::Decal:
+                if (!has_alpha) {
+                    // DECAL of an RGB texture shows the texture, unlit.
+                    e.shading = ShadingModel::Unlit;
+                    e.base_color.head<3>().setOnes();
+                } else {
+                    e.base_color.head<3>().setOnes();
+                    warn(loc, "texture environment DECAL over a texture with alpha has "
+                              "no glTF equivalent; exported as the texture, lit");
+                }
+                break;
+            case TexEnvMode::Blend:
+                translucent_texture = img.translucent;
+                warn(loc, "texture environment BLEND has no glTF equivalent; exported "
+                          "as MODULATE");
+                break;
+            }
+        }
+        e.blend = e.base_color.w() < 1.f || key.translucent_colors || translucent_texture;
+
+        const std::string content = content_key(e);
+        auto same = material_of_content_.find(content);
+        if (same != material_of_content_.end()) return same->second;
+        model_.materials.push_back(std::move(e));
+        const auto index = std::uint32_t(model_.materials.size() - 1);
+        material_of_content_[content] = index;
+        return index;
+    }
+
+    // One output primitive under construction, with its vertex remapping.
+    struct Bucket {
+        ExportPrimitive prim;
+        std::uint32_t id = 0;
+    };
+
+    std::uint32_t output_vertex(Bucket& b, std::uint32_t v, float lift) {
+        if (owner_[v] == b.id && remap_[v] != kNone) {
+            const std::uint32_t out = remap_[v];
+            const float have = b.prim.lift.empty() ? 0.f : b.prim.lift[out];
+            if (have == lift) return out;
+            // Shared by base and layer: the layer gets its own lifted copy.
+        }
+        const auto out = std::uint32_t(b.prim.vertices.size());
+        b.prim.vertices.push_back(v);
+        if (lift != 0.f && b.prim.lift.empty()) b.prim.lift.assign(out, 0.f);
+        if (!b.prim.lift.empty()) b.prim.lift.push_back(lift);
+        if (owner_[v] != b.id || remap_[v] == kNone) {
+            owner_[v] = b.id;
+            remap_[v] = out;
+        }
+        return out;
+    }
+
+    void add_primitive(Bucket& b, const Node& node, const Primitive& p) {
+        const float lift = p.decal_set > 0 ? decal_step_ * float(p.decal_layer) : 0.f;
+        const std::uint32_t* idx = node.indices.data() + p.first_index;
+        const std::uint32_t n = p.index_count;
+        auto& out = b.prim.indices;
+        auto tri = [&](std::uint32_t a, std::uint32_t c, std::uint32_t d) {
+            // Repeated indices make zero-area triangles; viewers skip them and
+            // the validator counts them, so they are not written.
+            if (a == c || c == d || a == d) return;
+            out.push_back(output_vertex(b, a, lift));
+            out.push_back(output_vertex(b, c, lift));
+            out.push_back(output_vertex(b, d, lift));
+        };
+        auto seg = [&](std::uint32_t a, std::uint32_t c) {
+            if (a == c) return;
+            out.push_back(output_vertex(b, a, lift));
+            out.push_back(output_vertex(b, c, lift));
+        };
+        switch (p.topology) {
+        case Topology::TriangleStrip:
+            out.reserve(out.size() + 3 * std::size_t(n > 2 ? n - 2 : 0));
+            for (std::uint32_t i = 0; i + 2 < n; ++i) {
+                if (i % 2 == 0) tri(idx[i], idx[i + 1], idx[i + 2]);
+                else tri(idx[i + 1], idx[i], idx[i + 2]);  // GL flips odd ones back
+            }
+            break;
+        case Topology::Triangles:
+            out.reserve(out.size() + n);
+            for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(idx[i], idx[i + 1], idx[i + 2]);
+            break;
+        case Topology::LineStrip:
+        case Topology::LineLoop:
+            for (std::uint32_t i = 0; i + 1 < n; ++i) seg(idx[i], idx[i + 1]);
+            if (p.topology == Topology::LineLoop && n > 2) seg(idx[n - 1], idx[0]);
+            break;
+        }
+    }
+
+    std::vector<ExportPrimitive> flatten_primitives(const Node& node) {
+        owner_.assign(node.positions.size(), kNone);
+        remap_.assign(node.positions.size(), kNone);
+        std::vector<Bucket> buckets;
+        // Default: one bucket per (material, lines) in the node. keep_order: a
+        // new bucket for each state run, as the 1994 loader's geosets.
+        std::map<std::pair<std::uint32_t, bool>, std::size_t> open;
+        const auto groups = options_.keep_order ? node.faithful_groups() : node.merged_groups();
+        for (const Group& g : groups) {
+            if (options_.keep_order) open.clear();
+            for (std::uint32_t pi : g.primitives) {
+                const Primitive& p = node.primitives.at(pi);
+                const bool lines =
+                    p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
+                const std::uint32_t material = material_for(p, node);
+                auto [it, fresh] = open.try_emplace({material, lines}, buckets.size());
+                if (fresh) {
+                    Bucket b;
+                    b.id = next_bucket_id_++;
+                    b.prim.material = material;
+                    b.prim.lines = lines;
+                    const ExportMaterial& m = model_.materials[material];
+                    b.prim.texcoords = m.image >= 0;
+                    b.prim.colors = m.vertex_colors;
+                    b.prim.normals = !lines && node.normals.size() == node.positions.size();
+                    buckets.push_back(std::move(b));
+                }
+                add_primitive(buckets[it->second], node, p);
+            }
+        }
+        std::vector<ExportPrimitive> out;
+        for (Bucket& b : buckets)
+            if (!b.prim.indices.empty()) out.push_back(std::move(b.prim));
+        return out;
+    }
+
+    int flatten_node(std::uint32_t index, int parent) {
+        const Node& node = scene_.nodes.at(index);
+        ExportNode e;
+        e.node = index;
+        e.name = node.name;
+        e.parent = parent;
+        e.transform = node.transform;
+        e.transform.block<3, 1>(0, 3) *= options_.scale;  // S T S^-1 for a uniform S
+        e.primitives = flatten_primitives(node);
+        for (ExportPrimitive& p : e.primitives) compute_bounds(e, p);
+        e.lights = node.lights;
+        const auto self = std::uint32_t(model_.nodes.size());
+        model_.nodes.push_back(std::move(e));
+        for (std::uint32_t child : node.children) {
+            const int c = flatten_node(child, int(self));
+            if (c >= 0) model_.nodes[self].children.push_back(std::uint32_t(c));
+        }
+        ExportNode& done = model_.nodes[self];
+        if (done.primitives.empty() && done.lights.empty() && done.children.empty()) {
+            // Nothing to show (a file of definitions only): glTF calls it an
+            // empty node. It is the last node added, so it can simply go.
+            model_.nodes.pop_back();
+            return -1;
+        }
+        return int(self);
+    }
+
+    void compute_bounds(const ExportNode& n, ExportPrimitive& p) const {
+        Vec3f lo = Vec3f::Constant(std::numeric_limits<float>::max());
+        Vec3f hi = -lo;
+        for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+            const Vec3f v = model_.position(n, p, i);
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
+        p.min = lo;
+        p.max = hi;
+    }
+
+    const Scene& scene_;
+    const ExportOptions& options_;
+    Diagnostics& diagnostics_;
+    ExportModel model_;
+    float decal_step_ = 0.f;
+    std::map<int, int> image_of_texture_;
+    std::map<MaterialKey, std::uint32_t> material_of_key_;
+    std::map<std::string, std::uint32_t> material_of_content_;
+    std::set<std::uint32_t> warned_spheremap_;
+    std::vector<std::uint32_t> owner_, remap_;
+    std::uint32_t next_bucket_id_ = 0;
+};
+
+}  // namespace
+
+ExportModel build_export_model(const Scene& scene, const ExportOptions& options,
+                               Diagnostics& diagnostics) {
+    return Flattener(scene, options, diagnostics).run();
+}
+
+}  // namespace gdl

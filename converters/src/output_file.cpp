@@ -1,0 +1,73 @@
+#include "output_file.hpp"
+
+#include "gdl/convert.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
+
+namespace gdl {
+namespace {
+
+std::string reason() { return std::strerror(errno); }
+
+std::string temporary_name(const std::string& target) {
+    // Unique across threads and processes, in the target's directory so the
+    // rename stays on one file system and is atomic.
+    static std::atomic<unsigned> counter{0};
+    return target + ".tmp" + std::to_string(::getpid()) + "-" + std::to_string(++counter);
+}
+
+}  // namespace
+
+OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
+    temp_ = temporary_name(target_);
+    file_ = std::fopen(temp_.c_str(), "wb");
+    if (!file_) throw OutputError("cannot write '" + target_ + "': " + reason());
+    // Big writes go straight through; small ones batch in a 1 MiB buffer.
+    std::setvbuf(file_, nullptr, _IOFBF, std::size_t(1) << 20);
+}
+
+OutputFile::~OutputFile() {
+    if (file_) std::fclose(file_);
+    if (!committed_) std::remove(temp_.c_str());
+}
+
+void OutputFile::write(const void* data, std::size_t size) {
+    if (size == 0) return;
+    if (!file_ || std::fwrite(data, 1, size, file_) != size)
+        throw OutputError("cannot write '" + target_ + "': " + reason());
+}
+
+void OutputFile::close() {
+    if (!file_) return;
+    const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
+    const int saved = errno;
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (!ok || !closed) {
+        errno = ok ? errno : saved;
+        throw OutputError("cannot write '" + target_ + "': " + reason());
+    }
+}
+
+OutputFile& OutputSet::add(std::string target) {
+    files_.push_back(std::make_unique<OutputFile>(std::move(target)));
+    return *files_.back();
+}
+
+void OutputSet::commit() {
+    for (auto& f : files_) f->close();
+    for (std::size_t i = 0; i < files_.size(); ++i) {
+        OutputFile& f = *files_[i];
+        if (std::rename(f.temp_.c_str(), f.target_.c_str()) != 0) {
+            const std::string why = reason();
+            for (std::size_t j = 0; j < i; ++j) std::remove(files_[j]->target_.c_str());
+            throw OutputError("cannot write '" + f.target_ + "': " + why);
+        }
+        f.committed_ = true;
+    }
+}
+
+}  // namespace gdl

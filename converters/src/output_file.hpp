@@ -1,0 +1,45 @@
+// Output that appears whole or not at all: each file is written to a
+// temporary beside its target and renamed over it on commit.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gdl {
+
+class OutputFile {
+public:
+    // Opens a temporary beside `target`. Throws OutputError.
+    explicit OutputFile(std::string target);
+    ~OutputFile();  // removes the temporary unless committed
+    OutputFile(const OutputFile&) = delete;
+    OutputFile& operator=(const OutputFile&) = delete;
+
+    void write(const void* data, std::size_t size);  // throws OutputError
+    void write(const std::string& s) { write(s.data(), s.size()); }
+    void close();                                    // flushes; throws OutputError
+    const std::string& target() const { return target_; }
+    const std::string& temporary() const { return temp_; }
+
+private:
+    friend class OutputSet;
+    std::string target_, temp_;
+    std::FILE* file_ = nullptr;
+    bool committed_ = false;
+};
+
+// The files of one output (a .gltf, its .bin and images): renamed together.
+// If one rename fails, those already renamed are removed again.
+class OutputSet {
+public:
+    OutputFile& add(std::string target);
+    void commit();  // closes each file, then renames in order of add; throws OutputError
+
+private:
+    std::vector<std::unique_ptr<OutputFile>> files_;
+};
+
+}  // namespace gdl

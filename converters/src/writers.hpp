@@ -1,0 +1,19 @@
+// The individual writers behind gdl::write_model. Each writes through
+// OutputSet: all of its files appear, or none. Each throws OutputError.
+#pragma once
+
+#include "gdl/convert.hpp"
+
+namespace gdl {
+
+void write_gltf(const ExportModel& model, const std::string& path, bool binary);
+void write_obj(const ExportModel& model, const std::string& path);
+void write_with_assimp(const ExportModel& model, const std::string& path, OutputFormat format);
+
+// `<dir>/<stem>_<texture>.png` for an output at `path`: the name textures get
+// beside a .gltf, .obj or assimp output.
+std::string texture_path_beside(const std::string& path, const ExportImage& image);
+// The file-name part of a path.
+std::string base_name(const std::string& path);
+
+}  // namespace gdl

@@ -1,0 +1,62 @@
+// gdl2gltf: NPSGDL2 models to glTF 2.0, OBJ and the formats assimp exports.
+// Reads the options into gdl::Settings and calls gdl::convert.
+#include "gdl/convert.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    gdl::Settings s;
+    CLI::App app{
+        "gdl2gltf: converts NPSGDL2 models to glTF 2.0 (.glb, .gltf + .bin), OBJ/MTL, or\n"
+        "through assimp to fbx, dae, stl, ply, 3mf, x3d.\n\n"
+        "  gdl2gltf INPUT.gdl -o OUTPUT.(glb|gltf|obj|...) [-I DIR]... [--library FILE]...\n"
+        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n",
+        "gdl2gltf"};
+    app.add_option("inputs", s.inputs, "NPSGDL2 files, or directories to convert whole")
+        ->required();
+    app.add_option("-o,--output", s.output,
+                   "output file (format from its extension), or a directory (batch mode)")
+        ->required();
+    app.add_option("--format", s.format,
+                   "glb, gltf, obj, fbx, dae, stl, ply, 3mf or x3d (batch default: glb)");
+    app.add_option("-I,--include", s.include_dirs,
+                   "directory searched for loadunit files and texture images");
+    app.add_option("--library", s.libraries,
+                   "definition file (materials, textures) loaded before each input");
+    app.add_flag("--keep-order", s.keep_order,
+                 "keep the 1994 grouping: one primitive per state run (default: one per "
+                 "material)");
+    app.add_option("--scale", s.scale, "scale factor, e.g. 0.01 for centimetres to metres")
+        ->check(CLI::PositiveNumber);
+    app.add_option("-j,--jobs", s.jobs, "parallel conversions in batch mode (default: all cores)");
+    app.add_flag("--werror", s.werror, "treat warnings as errors (no output, exit 2)");
+    app.add_flag("-q,--quiet", s.quiet, "print errors only");
+    bool no_progress = false;
+    app.add_flag("--no-progress", no_progress, "no progress bar in batch mode");
+    app.footer(
+        "Exit codes:\n"
+        "  0  success (warnings do not change it unless --werror)\n"
+        "  1  usage error: bad options or arguments\n"
+        "  2  input error: a file could not be read or has an error; in batch mode,\n"
+        "     at least one file failed (the others are still converted)\n"
+        "  3  output error: a file could not be written\n"
+        "  4  internal error (a bug; please report it)\n"
+        "On any error no output file is left behind: files are written to temporaries\n"
+        "beside the output and renamed when complete.");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);  // prints help or the usage error
+        return rc == 0 ? gdl::kExitOk : gdl::kExitUsage;
+    }
+    s.progress = !no_progress;
+    try {
+        return gdl::convert(s);
+    } catch (const std::exception& e) {
+        std::cerr << "gdl2gltf: internal error: " << e.what() << "\n";
+        return gdl::kExitInternal;
+    }
+}

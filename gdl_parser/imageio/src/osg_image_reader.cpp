@@ -1,0 +1,124 @@
+// gdl::ImageReader over OpenSceneGraph's image plugins.
+#include "gdl/diagnostics.hpp"
+#include "gdl/imageio.hpp"
+
+#include <osg/Image>
+#include <osg/Notify>
+#include <osgDB/ReaderWriter>
+#include <osgDB/Registry>
+
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+namespace gdl {
+namespace {
+
+// OSG prints plugin chatter ("Warning: Could not find plugin...") straight
+// to the console; the tools report errors themselves, in one place.
+class SilentNotifyHandler : public osg::NotifyHandler {
+public:
+    void notify(osg::NotifySeverity, const char*) override {}
+};
+
+// The plugin that decodes a file is chosen by content: OSG would go by the
+// extension and fail with no reason on a misnamed file.
+const char* decoder_extension(const std::array<unsigned char, 8>& magic, std::size_t got) {
+    if (got >= 2 && magic[0] == 0x01 && magic[1] == 0xDA) return "rgb";  // SGI, big-endian 474
+    if (got >= 8 && std::memcmp(magic.data(), "\x89PNG\r\n\x1a\n", 8) == 0) return "png";
+    if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) return "jpeg";
+    return nullptr;
+}
+
+// Converts OSG's image (any of the 8- or 16-bit layouts its readers produce)
+// to gdl::Image's packed 8-bit rows. OSG keeps row 0 at the bottom, as IRIS GL
+// and gdl::Image do, so rows are copied in order.
+Image to_gdl_image(const osg::Image& src, const std::string& path) {
+    int components = 0;
+    bool bgr = false;
+    switch (src.getPixelFormat()) {
+    case GL_LUMINANCE: case GL_ALPHA: case GL_RED: components = 1; break;
+    case GL_LUMINANCE_ALPHA: case GL_RG: components = 2; break;
+    case GL_RGB: components = 3; break;
+    case GL_BGR: components = 3; bgr = true; break;
+    case GL_RGBA: components = 4; break;
+    case GL_BGRA: components = 4; bgr = true; break;
+    default:
+        throw Error("cannot read image '" + path + "': unsupported pixel layout");
+    }
+    const GLenum type = src.getDataType();
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT)
+        throw Error("cannot read image '" + path + "': unsupported sample type");
+    if (src.s() <= 0 || src.t() <= 0 || src.r() != 1)
+        throw Error("cannot read image '" + path + "': not a 2D image");
+
+    Image out;
+    out.width = src.s();
+    out.height = src.t();
+    out.components = components;
+    out.pixels.resize(std::size_t(out.width) * out.height * components);
+    std::uint8_t* dst = out.pixels.data();
+    for (int row = 0; row < out.height; ++row) {
+        const unsigned char* p = src.data(0, row);
+        const std::size_t n = std::size_t(out.width) * components;
+        if (type == GL_UNSIGNED_BYTE) {
+            std::memcpy(dst, p, n);
+        } else {
+            // 16-bit PNG or SGI: keep the high byte (native-endian shorts in OSG).
+            const auto* s = reinterpret_cast<const std::uint16_t*>(p);
+            for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint8_t(s[i] >> 8);
+        }
+        if (bgr)
+            for (std::size_t i = 0; i < n; i += components) std::swap(dst[i], dst[i + 2]);
+        dst += n;
+    }
+    return out;
+}
+
+class OsgImageReader : public ImageReader {
+public:
+    OsgImageReader() { osg::setNotifyHandler(new SilentNotifyHandler); }
+
+    Image read(const std::string& path) const override {
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw Error("cannot open image '" + path + "'");
+        std::array<unsigned char, 8> magic{};
+        in.read(reinterpret_cast<char*>(magic.data()), magic.size());
+        const auto got = static_cast<std::size_t>(in.gcount());
+        const char* ext = decoder_extension(magic, got);
+        if (!ext)
+            throw Error("cannot read image '" + path +
+                        "': not an SGI, PNG or JPEG image");
+        in.clear();
+        in.seekg(0);
+
+        std::lock_guard<std::mutex> lock(mutex_);
+        osgDB::ReaderWriter* rw =
+            osgDB::Registry::instance()->getReaderWriterForExtension(ext);
+        if (!rw)
+            throw Error("cannot read image '" + path + "': no OpenSceneGraph plugin for ." +
+                        ext);
+        osgDB::ReaderWriter::ReadResult result = rw->readImage(in);
+        if (!result.validImage()) {
+            std::string why = result.message();
+            throw Error("cannot read image '" + path + "': " +
+                        (why.empty() ? std::string("corrupt or truncated ") + ext + " data"
+                                     : why));
+        }
+        return to_gdl_image(*result.getImage(), path);
+    }
+
+private:
+    mutable std::mutex mutex_;
+};
+
+}  // namespace
+
+const ImageReader& osg_image_reader() {
+    static const OsgImageReader reader;
+    return reader;
+}
+
+}  // namespace gdl
