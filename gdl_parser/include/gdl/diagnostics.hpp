@@ -17,7 +17,8 @@ struct Diagnostic {
     std::uint32_t line = 0;    // 1-based; 0 when the message is about the file as a whole
     std::uint32_t column = 0;  // 1-based, in bytes
     std::string message;
-    std::string source_line;   // the text of `line`, for the caret display
+    std::string source_line;   // the text of `line` (a window of it when long)
+    std::uint32_t caret = 0;   // 1-based position of the column within source_line
 };
 
 // `path:line:col: error: message`, then the source line and a caret under the

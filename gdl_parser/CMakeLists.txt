@@ -1,0 +1,35 @@
+# gdl_parser: the NPSGDL2 grammar, its lowering into the scene model, the
+# canonical printer, and the gdlinfo / gdlfmt tools. Needs no OpenSceneGraph
+# and no display; image decoding is plugged in from gdl_imageio.
+add_library(gdl_parser
+  src/source.cpp
+  src/tokens.cpp
+  src/primitive_parser.cpp
+  src/grammar.cpp
+  src/parse.cpp
+  src/diagnostics.cpp
+  src/matrix_stack.cpp
+  src/polygon.cpp
+  src/lower.cpp
+  src/lower_primitive.cpp
+  src/lower_lights.cpp
+  src/session.cpp
+  src/scene.cpp
+  src/info.cpp
+)
+target_include_directories(gdl_parser
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+foreach(_sub imageio assembly)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)
+    add_subdirectory(${_sub})
+  endif()
+endforeach()
+
+add_executable(gdlinfo tools/gdlinfo.cpp)
+target_link_libraries(gdlinfo PRIVATE gdl_parser gdl_imageio CLI11::CLI11)

@@ -1,0 +1,117 @@
+// Lowering: executes the commands of one file (or one `loadunit`) against
+// the session's definitions and a fresh matrix stack, appending geometry to
+// one scene node. This is the only code that reads the AST.
+#pragma once
+
+#include "ast.hpp"
+#include "matrix_stack.hpp"
+#include "source.hpp"
+
+#include "gdl/scene.hpp"
+#include "gdl/session.hpp"
+
+#include <map>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+namespace gdl {
+
+// The current rendering state while reading: what a primitive takes.
+struct CurrentState {
+    int material = -1;
+    int texture = -1;
+    int texenv = -1;
+    TexGen texgen;
+};
+
+// What a loading session shares between all its files.
+struct Session::Impl {
+    LoadOptions options;
+    Scene scene;
+    Diagnostics diagnostics;
+    std::unordered_map<std::string, int> materials, textures, texenvs, lights, light_models;
+    std::map<std::tuple<float, float, float, float>, int> setcolor_materials;
+    std::map<std::vector<double>, std::uint32_t> state_ids;
+    std::vector<std::string> include_stack;  // canonical paths of the files being read
+    std::size_t total_bytes = 0;
+    std::uint32_t decal_sets = 0;
+
+    // Reads `path` into a new node (a root when `parent` < 0). `from` and
+    // `at` locate the `loadunit` that asked for it, for errors.
+    std::uint32_t load_file(const std::string& path, int parent, const detail::RowMat4& outer,
+                            const CurrentState& state, const detail::SourceText* from,
+                            std::size_t at);
+    std::uint32_t load_source(detail::SourceText& src, const std::string& base_dir, int parent,
+                              const detail::RowMat4& outer, const CurrentState& state);
+    std::uint32_t intern(const CurrentState& s);
+    // Finds a relative name beside `base_dir`, then in the include directories.
+    std::string resolve(const std::string& name, const std::string& base_dir,
+                        std::vector<std::string>* tried) const;
+};
+
+namespace detail {
+
+class Lowerer {
+public:
+    Lowerer(Session::Impl& session, SourceText& src, std::string base_dir, std::uint32_t node,
+            const RowMat4& outer, const CurrentState& state);
+    void operator()(ast::Command& cmd);
+    void finish();  // end-of-file checks
+
+private:
+    Session::Impl& s_;
+    SourceText& src_;
+    std::string base_dir_;
+    std::uint32_t node_;
+    MatrixStack stack_;
+    CurrentState state_;
+    std::vector<std::size_t> pushes_;  // offsets of the open pushmatrix commands
+    bool in_decal_ = false;
+    std::size_t decal_at_ = 0;
+    std::uint32_t decal_set_ = 0, decal_layer_ = 0;
+    std::size_t bounds_at_ = 0;
+
+    Node& node() { return s_.scene.nodes[node_]; }
+    [[noreturn]] void error(std::size_t offset, std::string message) const;
+    void warning(std::size_t offset, std::string message) const;
+    // The offset of the k-th token after the one at `offset` (k = 0: itself).
+    std::size_t token_offset(std::size_t offset, int k) const;
+    void check_range(const std::vector<double>& v, std::size_t offset, int first_token,
+                     double lo, double hi, const char* what) const;
+    int lookup(const std::unordered_map<std::string, int>& table, const ast::Name& name,
+               const char* kind) const;
+    template <typename Table>
+    void define(Table& table, std::unordered_map<std::string, int>& names, const ast::Name& name,
+                const char* kind, typename Table::value_type item);
+
+    void lower(ast::Primitive&);
+    void lower(const ast::PushMatrix&);
+    void lower(const ast::PopMatrix&);
+    void lower(const ast::LocalMatrix&) { stack_.reset_level(); }
+    void lower(const ast::Translate& t) { stack_.set_translate(t.x, t.y, t.z); }
+    void lower(const ast::Scale& t) { stack_.set_scale(t.x, t.y, t.z); }
+    void lower(const ast::Rotate& r) { stack_.set_rotate(r.angle, char(r.axis)); }
+    void lower(const ast::LoadMatrix&);
+    void lower(const ast::SetColor&);
+    void lower(const ast::DefMaterial&);
+    void lower(const ast::SetMaterial&);
+    void lower(const ast::DefTexture&);
+    void lower(const ast::SetTexture&);
+    void lower(const ast::DefTexEnv&);
+    void lower(const ast::SetTexEnv&);
+    void lower(const ast::TexGen&);
+    void lower(const ast::LoadUnit&);
+    void lower(const ast::Bounds&);
+    void lower(const ast::Origin&);
+    void lower(const ast::DefLight&);
+    void lower(const ast::SetLight&);
+    void lower(const ast::DefLModel&);
+    void lower(const ast::SetLModel&);
+    void lower(const ast::BeginDecal&);
+    void lower(const ast::EndDecal&);
+};
+
+}  // namespace detail
+}  // namespace gdl

@@ -1,0 +1,260 @@
+// Lowering of polygon, tmesh, qstrip, line and closedline
+// (../shared/NPSGDL2.md §5).
+#include "lower.hpp"
+#include "polygon.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace gdl::detail {
+
+namespace {
+
+struct VertexIn {
+    Eigen::Vector3d raw;   // as written (texgen linear reads this)
+    Eigen::Vector3d pos;   // transformed
+    Eigen::Vector3d normal{0, 0, 0};
+    Eigen::Vector2d tc{0, 0};
+    Eigen::Vector4d color{1, 1, 1, 1};
+};
+
+const char* kind_word(ast::PrimitiveKind k) {
+    static const char* words[] = {"polygon", "tmesh", "qstrip", "line", "closedline"};
+    return words[int(k)];
+}
+
+Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
+    double n = v.norm();
+    return n > 0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+}
+
+double diameter(const std::vector<VertexIn>& v, std::size_t first, std::size_t n) {
+    Box b;
+    for (std::size_t i = 0; i < n; ++i) b.extend(v[first + i].pos);
+    return (b.max - b.min).norm();
+}
+
+// Appends vertices and indices to a node, keeping its optional arrays
+// (texcoords, colors) either empty or as long as its positions.
+class NodeWriter {
+public:
+    NodeWriter(Node& n, bool tc, bool col) : n_(n), tc_(tc), col_(col) {
+        if (tc && n.texcoords.size() != n.positions.size())
+            n.texcoords.resize(n.positions.size(), Vec2f::Zero());
+        if (col && n.colors.size() != n.positions.size())
+            n.colors.resize(n.positions.size(), Vec4f::Ones());
+    }
+    std::uint32_t add(const VertexIn& v, const Eigen::Vector3d& normal) {
+        auto i = std::uint32_t(n_.positions.size());
+        n_.positions.push_back(v.pos.cast<float>());
+        n_.normals.push_back(normal.cast<float>());
+        if (!n_.texcoords.empty()) n_.texcoords.push_back(tc_ ? Vec2f(v.tc.cast<float>()) : Vec2f::Zero());
+        if (!n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
+        return i;
+    }
+    void reserve(std::size_t verts) {
+        n_.positions.reserve(n_.positions.size() + verts);
+        n_.normals.reserve(n_.normals.size() + verts);
+    }
+
+private:
+    Node& n_;
+    bool tc_, col_;
+};
+
+}  // namespace
+
+void Lowerer::lower(ast::Primitive& p) {
+    using K = ast::PrimitiveKind;
+    const std::uint32_t n = p.count.value;
+    const char* word = kind_word(p.kind);
+    auto too_few = [&](const char* need) {
+        error(p.count.offset(), std::string("a ") + word + " needs " + need + ", found " +
+                                    std::to_string(n));
+    };
+    switch (p.kind) {
+    case K::Polygon: if (n < 3) too_few("at least 3 vertices"); break;
+    case K::TMesh: if (n < 3) too_few("at least 3 vertices"); break;
+    case K::QStrip: if (n < 4 || n % 2) too_few("an even vertex count of at least 4"); break;
+    case K::Line: if (n < 2) too_few("at least 2 vertices"); break;
+    case K::ClosedLine: if (n < 3) too_few("at least 3 vertices"); break;
+    }
+
+    // Read and transform the vertices.
+    const RowMat4& m = stack_.current();
+    const Eigen::Matrix3d& nm = stack_.normal_matrix();
+    const TexGen& g = state_.texgen;
+    const bool gen = g.mode == TexGenMode::Linear || g.mode == TexGenMode::Contour;
+    std::vector<VertexIn> v(n);
+    const std::uint32_t stride = p.stride();
+    const bool given_normals = p.vertex_normals || p.normal;
+    Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
+    if (p.normal && !p.vertex_normals)
+        shared_normal = unit_or_zero((Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        VertexIn& o = v[i];
+        o.raw = {d[0], d[1], d[2]};
+        o.pos = transform_point(m, o.raw);
+        d += 3;
+        if (p.vertex_normals) {
+            o.normal = unit_or_zero((Eigen::RowVector3d(d[0], d[1], d[2]) * nm).transpose());
+            d += 3;
+        } else {
+            o.normal = shared_normal;
+        }
+        if (p.texcoords) {
+            o.tc = {d[0], d[1]};
+            d += 2;
+        }
+        if (p.colors) o.color = {d[0], d[1], d[2], d[3]};
+        if (gen) {
+            const Eigen::Vector3d& q = g.mode == TexGenMode::Linear ? o.raw : o.pos;
+            Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
+            o.tc = {g.s_plane.dot(h), g.t_plane.dot(h)};
+        }
+    }
+
+    Primitive out;
+    out.kind = static_cast<PrimitiveKind>(p.kind);
+    out.state = s_.intern(state_);
+    out.source_vertices = n;
+    out.has_texcoords = p.texcoords || gen;
+    out.has_colors = p.colors;
+    auto [line, col] = src_.line_column(p.offset());
+    out.loc = {src_.file_index, line, col};
+    if (in_decal_) {
+        out.decal_set = decal_set_;
+        out.decal_layer = decal_layer_++;
+    }
+    Node& nd = node();
+    NodeWriter w(nd, out.has_texcoords, out.has_colors);
+    out.first_index = std::uint32_t(nd.indices.size());
+    auto& idx = nd.indices;
+
+    switch (p.kind) {
+    case K::Polygon: {
+        std::vector<Eigen::Vector3d> pos(n);
+        for (std::uint32_t i = 0; i < n; ++i) pos[i] = v[i].pos;
+        const Eigen::Vector3d newell = newell_normal(pos.data(), n);
+        const double size = diameter(v, 0, n);
+        if (!(newell.norm() > 1e-12 * size * size) || size == 0)
+            error(p.offset(), "degenerate polygon: its area is zero");
+        const Eigen::Vector3d face = newell.normalized();
+        if (n > 3) {
+            double off = planarity_error(pos.data(), n, face);
+            if (off > 1e-4 * size)
+                warning(p.offset(), "polygon is not planar: a vertex lies " + std::to_string(off) +
+                                        " off its plane");
+        }
+        w.reserve(n);
+        const std::uint32_t base = std::uint32_t(nd.positions.size());
+        for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], given_normals ? v[i].normal : face);
+        std::vector<std::uint32_t> local;
+        out.topology = Topology::TriangleStrip;
+        if (!is_convex(pos.data(), n, face)) {
+            if (ear_clip(pos.data(), n, face, local)) out.topology = Topology::Triangles;
+            else warning(p.offset(), "polygon is self-intersecting; kept as the 1994 loader's strip");
+        }
+        if (out.topology == Topology::TriangleStrip) strip_order(n, local);
+        for (auto i : local) idx.push_back(base + i);
+        break;
+    }
+    case K::Line:
+    case K::ClosedLine: {
+        out.topology = p.kind == K::Line ? Topology::LineStrip : Topology::LineLoop;
+        w.reserve(n);
+        for (std::uint32_t i = 0; i < n; ++i) idx.push_back(w.add(v[i], v[i].normal));
+        break;
+    }
+    case K::QStrip:
+    case K::TMesh: {
+        // Triangles as IRIS GL draws them, each keeping the first one's
+        // winding: a new vertex makes a triangle with both registers, ordered
+        // so it crosses their shared edge opposite to the previous triangle.
+        std::vector<std::array<std::uint32_t, 3>> tris;
+        if (p.kind == K::QStrip) {
+            for (std::uint32_t i = 0; i + 3 < n; i += 2) {
+                tris.push_back({i, i + 1, i + 2});
+                tris.push_back({i + 2, i + 1, i + 3});
+            }
+        } else {
+            std::uint32_t older = 0, newer = 1;
+            std::array<std::uint32_t, 3> prev{};
+            std::size_t s = 0;
+            auto apply_swaps = [&](std::uint32_t before) {
+                while (s < p.swaps.size() && p.swaps[s] == before) {
+                    std::swap(older, newer);
+                    ++s;
+                }
+            };
+            apply_swaps(0);
+            apply_swaps(1);
+            for (std::uint32_t i = 2; i < n; ++i) {
+                apply_swaps(i);
+                std::array<std::uint32_t, 3> t;
+                if (i == 2) {
+                    t = {0, 1, 2};
+                } else {
+                    bool forward = false;  // does prev hold the edge older -> newer?
+                    for (int k = 0; k < 3; ++k)
+                        if (prev[std::size_t(k)] == older && prev[std::size_t((k + 1) % 3)] == newer)
+                            forward = true;
+                    t = forward ? std::array<std::uint32_t, 3>{newer, older, i}
+                                : std::array<std::uint32_t, 3>{older, newer, i};
+                }
+                tris.push_back(t);
+                prev = t;
+                older = newer;  // the new vertex replaces the older register
+                newer = i;
+            }
+        }
+        const bool plain_strip = p.swaps.empty() || p.kind == K::QStrip;
+        if (given_normals) {
+            w.reserve(n);
+            const std::uint32_t base = std::uint32_t(nd.positions.size());
+            for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], v[i].normal);
+            if (plain_strip) {
+                out.topology = Topology::TriangleStrip;
+                for (std::uint32_t i = 0; i < n; ++i) idx.push_back(base + i);
+            } else {
+                out.topology = Topology::Triangles;
+                for (auto& t : tris)
+                    for (auto i : t) idx.push_back(base + i);
+            }
+        } else {
+            // No normals given: flat facets by Newell's method, so vertices
+            // are not shared between facets (a quad's two triangles share one).
+            out.topology = Topology::Triangles;
+            Eigen::Vector3d last = Eigen::Vector3d::UnitZ();
+            const std::size_t facet = p.kind == K::QStrip ? 2 : 1;
+            for (std::size_t f = 0; f < tris.size(); f += facet) {
+                Eigen::Vector3d nrm;
+                if (facet == 2) {
+                    const std::uint32_t q = std::uint32_t(f);  // quad (q, q+1, q+3, q+2)
+                    Eigen::Vector3d quad[4] = {v[q].pos, v[q + 1].pos, v[q + 3].pos, v[q + 2].pos};
+                    nrm = newell_normal(quad, 4);
+                } else {
+                    const auto& t = tris[f];
+                    nrm = (v[t[1]].pos - v[t[0]].pos).cross(v[t[2]].pos - v[t[0]].pos);
+                }
+                if (nrm.norm() > 0) last = nrm.normalized();
+                if (facet == 2) {
+                    const std::uint32_t q = std::uint32_t(f);
+                    std::uint32_t a = w.add(v[q], last), b = w.add(v[q + 1], last),
+                                  c = w.add(v[q + 2], last), d = w.add(v[q + 3], last);
+                    idx.insert(idx.end(), {a, b, c, c, b, d});
+                } else {
+                    for (auto i : tris[f]) idx.push_back(w.add(v[i], last));
+                }
+            }
+        }
+        break;
+    }
+    }
+    out.index_count = std::uint32_t(idx.size() - out.first_index);
+    nd.primitives.push_back(out);
+}
+
+}  // namespace gdl::detail

@@ -1,0 +1,53 @@
+#include "gdl/scene.hpp"
+
+#include <unordered_map>
+
+namespace gdl {
+
+const char* to_string(PrimitiveKind k) {
+    switch (k) {
+    case PrimitiveKind::Polygon: return "polygon";
+    case PrimitiveKind::TMesh: return "tmesh";
+    case PrimitiveKind::QStrip: return "qstrip";
+    case PrimitiveKind::Line: return "line";
+    case PrimitiveKind::ClosedLine: return "closedline";
+    }
+    return "?";
+}
+
+std::uint32_t Primitive::triangle_count() const {
+    switch (topology) {
+    case Topology::TriangleStrip: return index_count >= 3 ? index_count - 2 : 0;
+    case Topology::Triangles: return index_count / 3;
+    default: return 0;
+    }
+}
+
+std::vector<Group> Node::faithful_groups() const {
+    std::vector<Group> out;
+    for (std::uint32_t i = 0; i < primitives.size(); ++i) {
+        if (out.empty() || out.back().state != primitives[i].state) out.push_back({primitives[i].state, {}});
+        out.back().primitives.push_back(i);
+    }
+    return out;
+}
+
+std::vector<Group> Node::merged_groups() const {
+    std::vector<Group> out;
+    std::unordered_map<std::uint32_t, std::size_t> slot;
+    for (std::uint32_t i = 0; i < primitives.size(); ++i) {
+        auto [it, fresh] = slot.emplace(primitives[i].state, out.size());
+        if (fresh) out.push_back({primitives[i].state, {}});
+        out[it->second].primitives.push_back(i);
+    }
+    return out;
+}
+
+Box Scene::bounding_box() const {
+    Box b;
+    for (const auto& n : nodes)
+        for (const auto& p : n.positions) b.extend(p.cast<double>());
+    return b;
+}
+
+}  // namespace gdl

@@ -1,0 +1,147 @@
+#include "lower.hpp"
+#include "parse.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <sys/stat.h>
+
+namespace fs = std::filesystem;
+
+namespace gdl {
+
+Session::Session(LoadOptions options) : impl_(new Impl) { impl_->options = std::move(options); }
+Session::~Session() { delete impl_; }
+Scene& Session::scene() { return impl_->scene; }
+const Scene& Session::scene() const { return impl_->scene; }
+Diagnostics& Session::diagnostics() { return impl_->diagnostics; }
+const LoadOptions& Session::options() const { return impl_->options; }
+
+std::uint32_t Session::load(const std::string& path) {
+    return impl_->load_file(path, -1, detail::RowMat4::Identity(), CurrentState{}, nullptr, 0);
+}
+
+std::uint32_t Session::load_text(std::string_view text, const std::string& name,
+                                 const std::string& base_dir) {
+    auto src = detail::SourceText::from_memory(text, name);
+    return impl_->load_source(src, base_dir, -1, detail::RowMat4::Identity(), CurrentState{});
+}
+
+namespace {
+bool is_regular_readable(const std::string& p) {
+    struct stat st {};
+    return ::stat(p.c_str(), &st) == 0 && !S_ISDIR(st.st_mode);
+}
+}  // namespace
+
+std::string Session::Impl::resolve(const std::string& name, const std::string& base_dir,
+                                   std::vector<std::string>* tried) const {
+    fs::path p(name);
+    std::vector<fs::path> candidates;
+    if (p.is_absolute()) candidates.push_back(p);
+    else {
+        candidates.push_back(fs::path(base_dir) / p);
+        for (const auto& d : options.include_dirs) candidates.push_back(fs::path(d) / p);
+    }
+    for (const auto& c : candidates) {
+        std::string s = c.lexically_normal().string();
+        if (is_regular_readable(s)) return s;
+        if (tried) tried->push_back(s);
+    }
+    return {};
+}
+
+std::uint32_t Session::Impl::intern(const CurrentState& s) {
+    const TexGen& g = s.texgen;
+    std::vector<double> key{double(s.material), double(s.texture), double(s.texenv),
+                            double(int(g.mode))};
+    if (g.mode == TexGenMode::Linear || g.mode == TexGenMode::Contour)
+        for (int i = 0; i < 4; ++i) key.insert(key.end(), {g.s_plane[i], g.t_plane[i]});
+    auto it = state_ids.find(key);
+    if (it != state_ids.end()) return it->second;
+    State st;
+    st.material = s.material;
+    st.texture = s.texture;
+    st.texenv = s.texenv;
+    st.texgen = g;
+    auto id = std::uint32_t(scene.states.size());
+    scene.states.push_back(st);
+    state_ids.emplace(std::move(key), id);
+    return id;
+}
+
+std::uint32_t Session::Impl::load_file(const std::string& path, int parent,
+                                       const detail::RowMat4& outer, const CurrentState& state,
+                                       const detail::SourceText* from, std::size_t at) {
+    auto fail = [&](const std::string& message) -> std::uint32_t {
+        if (from) throw ParseError(from->diagnostic(Severity::Error, at, message));
+        Diagnostic d;
+        d.file = path;
+        d.message = message;
+        throw ParseError(d);
+    };
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(fs::path(path), ec).string();
+    if (ec) canon = path;
+    if (std::find(include_stack.begin(), include_stack.end(), canon) != include_stack.end())
+        return fail("'" + path + "' includes itself" +
+                    (include_stack.size() > 1 ? " (through " + include_stack.back() + ")" : ""));
+    if (int(include_stack.size()) >= options.max_include_depth)
+        return fail("units nest deeper than " + std::to_string(options.max_include_depth) +
+                    " levels");
+    std::optional<detail::SourceText> src;
+    try {
+        src.emplace(detail::SourceText::open(path, options.max_file_bytes));
+    } catch (const Error& e) {
+        return fail(e.what());
+    }
+    if (total_bytes + src->size() > options.max_total_bytes)
+        return fail("the input exceeds the session's limit of " +
+                    std::to_string(options.max_total_bytes) + " bytes");
+    total_bytes += src->size();
+    include_stack.push_back(canon);
+    struct Pop {
+        std::vector<std::string>& s;
+        ~Pop() { s.pop_back(); }
+    } pop{include_stack};
+    std::string dir = fs::path(path).parent_path().string();
+    return load_source(*src, dir.empty() ? "." : dir, parent, outer, state);
+}
+
+std::uint32_t Session::Impl::load_source(detail::SourceText& src, const std::string& base_dir,
+                                         int parent, const detail::RowMat4& outer,
+                                         const CurrentState& state) {
+    src.file_index = std::uint32_t(scene.files.size());
+    scene.files.push_back(src.name());
+    auto index = std::uint32_t(scene.nodes.size());
+    Node node;
+    node.name = fs::path(src.name()).stem().string();
+    node.file = src.file_index;
+    node.parent = parent;
+    node.placement = outer.transpose();  // column-vector form
+    scene.nodes.push_back(std::move(node));
+    if (parent < 0) scene.roots.push_back(index);
+    else scene.nodes[std::size_t(parent)].children.push_back(index);
+
+    detail::Lowerer lowerer(*this, src, base_dir, index, outer, state);
+    detail::parse_commands(src, [&](ast::Command& c) { lowerer(c); });
+    lowerer.finish();
+    return index;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& libraries,
+                 LoadOptions options, Diagnostics* diagnostics) {
+    Session s(std::move(options));
+    if (diagnostics) s.diagnostics().on_report = diagnostics->on_report;
+    for (const auto& lib : libraries) s.load(lib);
+    s.load(path);
+    if (diagnostics)
+        for (const auto& d : s.diagnostics().all()) {
+            auto keep = diagnostics->on_report;
+            diagnostics->on_report = nullptr;
+            diagnostics->report(d);
+            diagnostics->on_report = keep;
+        }
+    return std::move(s.scene());
+}
+
+}  // namespace gdl

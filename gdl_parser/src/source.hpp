@@ -1,0 +1,67 @@
+// A source file held for parsing: memory-mapped when it is a regular file, so
+// the text costs page cache rather than heap, and pages behind the parser can
+// be given back (`release_before`) — memory follows the model, not the text.
+#pragma once
+
+#include "gdl/diagnostics.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace gdl::detail {
+
+class SourceText {
+public:
+    // Opens and maps `path`. Throws gdl::Error with the reason on failure
+    // (missing, a directory, unreadable, larger than `max_bytes`).
+    static SourceText open(const std::string& path, std::size_t max_bytes);
+    static SourceText from_memory(std::string_view text, std::string name);
+
+    SourceText(SourceText&&) noexcept;
+    SourceText& operator=(SourceText&&) = delete;
+    SourceText(const SourceText&) = delete;
+    ~SourceText();
+
+    const char* begin() const { return data_; }
+    const char* end() const { return data_ + size_; }
+    std::size_t size() const { return size_; }
+    const std::string& name() const { return name_; }
+    std::uint32_t file_index = 0;  // in Scene::files
+
+    // Tells the kernel the text before `p` will not be read again soon.
+    void release_before(const char* p);
+
+    // Line and column (1-based) of a byte offset. Fast when offsets come in
+    // increasing order, as the parser's do.
+    std::pair<std::uint32_t, std::uint32_t> line_column(std::size_t offset) const;
+    // The text of the line holding `offset` (or a window of a very long one)
+    // and the 1-based position of `offset` within it.
+    std::pair<std::string, std::uint32_t> line_excerpt(std::size_t offset) const;
+    Diagnostic diagnostic(Severity, std::size_t offset, std::string message) const;
+
+private:
+    SourceText() = default;
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+    std::size_t mapped_ = 0;  // bytes mapped; 0 when held in `owned_`
+    std::size_t released_ = 0;
+    std::string owned_;
+    std::string name_;
+    mutable std::size_t cursor_offset_ = 0;  // line_column's memo
+    mutable std::uint32_t cursor_line_ = 1;
+    mutable std::size_t cursor_line_start_ = 0;
+};
+
+// A syntax or semantic problem at a byte offset of the source being parsed;
+// the driver turns it into a ParseError with line, column and source line.
+struct SourceError {
+    std::size_t offset;
+    std::string message;
+};
+
+// How a token at `p` reads in a message: 'word', a number, or "end of file".
+std::string describe_token(const char* p, const char* end);
+
+}  // namespace gdl::detail

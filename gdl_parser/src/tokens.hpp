@@ -1,0 +1,209 @@
+// Token-level parsers of NPSGDL2 (../shared/NPSGDL2.md §1), written as X3
+// primitive parsers: the skipper (white space and both comment kinds),
+// case-insensitive keywords, numbers, counts, names and file names.
+// Numbers go through std::from_chars: it is exact and several times faster
+// than strtod, and the vertex lists are most of every file.
+#pragma once
+
+#include "ast.hpp"
+
+#include <boost/spirit/home/x3.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace gdl::parser {
+
+namespace x3 = boost::spirit::x3;
+using ast_count = ast::Count;
+using ast_name = ast::Name;
+using ast_filename = ast::FileName;
+
+// The source being parsed, reached from the context to turn iterators into
+// the byte offsets the AST keeps.
+struct GrammarSource {
+    const char* begin;
+    const char* end;
+};
+struct source_tag;
+
+// Thrown by the token parsers and the error handler; the driver turns it
+// into a diagnostic at that position.
+struct SyntaxError {
+    const char* at;
+    std::string message;
+};
+
+// True for the characters that may continue a name ([A-Za-z0-9_.-]).
+inline bool is_name_char(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '_' || c == '.' || c == '-';
+}
+inline bool is_space(char c) {
+    return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+// A token ends at white space, the end of the text, or a comment.
+inline bool at_token_end(const char* p, const char* end) {
+    return p == end || is_space(*p) ||
+           (*p == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*'));
+}
+
+struct skipper_parser : x3::parser<skipper_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const&, RCtx&, Attr&) const {
+        const char* p = skip(first, last);
+        bool moved = p != first;
+        first = p;
+        return moved;
+    }
+    // Skips white space and comments; throws SyntaxError on an unterminated /*.
+    static const char* skip(const char* p, const char* end);
+};
+
+template <typename Ctx>
+std::size_t offset_of(const char* p, Ctx const& ctx) {
+    return std::size_t(p - x3::get<source_tag>(ctx).begin);
+}
+
+// A keyword, matched case-insensitively and only as a whole word.
+struct keyword_parser : x3::parser<keyword_parser> {
+    using attribute_type = x3::unused_type;
+    static bool const has_attribute = false;
+    const char* word;  // lower case
+    constexpr explicit keyword_parser(const char* w) : word(w) {}
+    static bool match(const char*& p, const char* end, const char* word);
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr&) const {
+        x3::skip_over(first, last, ctx);
+        return match(first, last, word);
+    }
+};
+constexpr keyword_parser kw(const char* w) { return keyword_parser(w); }
+
+// One of a fixed set of enumerated words, as its lower-case spelling.
+struct word_choice_parser : x3::parser<word_choice_parser> {
+    using attribute_type = std::string;
+    static bool const has_attribute = true;
+    const char* words[4];  // lower case; unused slots null
+    const char* description;
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, ctx);
+        for (const char* w : words)
+            if (w && keyword_parser::match(first, last, w)) {
+                x3::traits::move_to(std::string(w), attr);
+                return true;
+            }
+        return false;
+    }
+};
+
+struct number_parser : x3::parser<number_parser> {
+    using attribute_type = double;
+    static bool const has_attribute = true;
+    // Reads a finite C floating-point literal ending at a token boundary.
+    // Returns false, consuming nothing, when the token is not a number;
+    // throws SyntaxError for NaN, infinity and out-of-range values.
+    static bool read(const char*& p, const char* end, double& out);
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, ctx);
+        double v;
+        if (!read(first, last, v)) return false;
+        x3::traits::move_to(v, attr);
+        return true;
+    }
+};
+
+// An unsigned decimal integer (a vertex count).
+struct count_parser : x3::parser<count_parser> {
+    using attribute_type = ast_count;
+    static bool const has_attribute = true;
+    static bool read(const char*& p, const char* end, std::uint32_t& out);
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, ctx);
+        const char* start = first;
+        ast::Count c;
+        if (!read(first, last, c.value)) return false;
+        c.id_first = int(offset_of(start, ctx));
+        c.id_last = int(offset_of(first, ctx));
+        x3::traits::move_to(std::move(c), attr);
+        return true;
+    }
+};
+
+// A name: [A-Za-z_][A-Za-z0-9_.-]*, case-sensitive.
+struct name_parser : x3::parser<name_parser> {
+    using attribute_type = ast_name;
+    static bool const has_attribute = true;
+    static bool read(const char*& p, const char* end);
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, ctx);
+        const char* start = first;
+        if (!read(first, last)) return false;
+        ast::Name n;
+        n.text.assign(start, first);
+        n.id_first = int(offset_of(start, ctx));
+        n.id_last = int(offset_of(first, ctx));
+        x3::traits::move_to(std::move(n), attr);
+        return true;
+    }
+};
+
+// A file name: "quoted" (no escapes, no line breaks) or a bare token.
+struct filename_parser : x3::parser<filename_parser> {
+    using attribute_type = ast_filename;
+    static bool const has_attribute = true;
+    template <typename It, typename Ctx, typename RCtx, typename Attr>
+    bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
+        x3::skip_over(first, last, ctx);
+        const char* start = first;
+        ast::FileName f;
+        if (!read(first, last, f.text, f.quoted)) return false;
+        f.id_first = int(offset_of(start, ctx));
+        f.id_last = int(offset_of(first, ctx));
+        x3::traits::move_to(std::move(f), attr);
+        return true;
+    }
+    static bool read(const char*& p, const char* end, std::string& text, bool& quoted);
+};
+
+constexpr number_parser number{};
+constexpr count_parser count{};
+constexpr name_parser name{};
+constexpr filename_parser filename{};
+
+}  // namespace gdl::parser
+
+namespace boost::spirit::x3 {
+// What an expectation failure says was expected (x3::what).
+#define GDL_TOKEN_INFO(Parser, text)                                              \
+    template <>                                                                   \
+    struct get_info<gdl::parser::Parser> {                                        \
+        using result_type = std::string;                                          \
+        std::string operator()(gdl::parser::Parser const&) const { return text; } \
+    };
+GDL_TOKEN_INFO(number_parser, "a number")
+GDL_TOKEN_INFO(count_parser, "a vertex count (an unsigned integer)")
+GDL_TOKEN_INFO(name_parser, "a name")
+GDL_TOKEN_INFO(filename_parser, "a file name")
+#undef GDL_TOKEN_INFO
+template <>
+struct get_info<gdl::parser::keyword_parser> {
+    using result_type = std::string;
+    std::string operator()(gdl::parser::keyword_parser const& p) const {
+        return std::string("'") + p.word + "'";
+    }
+};
+template <>
+struct get_info<gdl::parser::word_choice_parser> {
+    using result_type = std::string;
+    std::string operator()(gdl::parser::word_choice_parser const& p) const {
+        return p.description;
+    }
+};
+}  // namespace boost::spirit::x3

@@ -1,0 +1,68 @@
+// gdlinfo: what a user asks first about an NPSGDL2 model.
+#include "gdl/imageio.hpp"
+#include "gdl/info.hpp"
+#include "gdl/session.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace {
+
+struct Settings {
+    std::vector<std::string> inputs;
+    std::vector<std::string> libraries;
+    std::vector<std::string> include_dirs;
+    bool json = false;
+    bool werror = false;
+};
+
+int run(const Settings& s) {
+    gdl::LoadOptions opt;
+    opt.include_dirs = s.include_dirs;
+    opt.images = &gdl::osg_image_reader();
+    gdl::Session session(opt);
+    session.diagnostics().on_report = [](const gdl::Diagnostic& d) {
+        std::cerr << gdl::format(d) << "\n";
+    };
+    try {
+        for (const auto& lib : s.libraries) session.load(lib);
+        for (const auto& in : s.inputs) session.load(in);
+    } catch (const gdl::ParseError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    const auto info = gdl::summarize(session.scene());
+    const auto& diags = session.diagnostics().all();
+    std::cout << (s.json ? gdl::to_json(info, diags) : gdl::to_text(info, diags));
+    return s.werror && session.diagnostics().warning_count() ? 2 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Settings s;
+    CLI::App app{"gdlinfo: summarize NPSGDL2 model files (primitives, vertices, triangles,\n"
+                 "groups, materials, textures, bounds, warnings).\n\n"
+                 "Exit status: 0 success, 1 usage error, 2 the input has an error\n"
+                 "(or warnings, with --werror). Diagnostics go to standard error as\n"
+                 "path:line:column: error: message."};
+    app.add_option("files", s.inputs, "NPSGDL2 files, loaded in one session")->required();
+    app.add_option("-I,--include", s.include_dirs,
+                   "directory searched for loadunit files and texture images (repeatable)");
+    app.add_option("-l,--library", s.libraries,
+                   "definitions file (materials, textures) loaded first (repeatable)");
+    app.add_flag("--json", s.json, "print the report as JSON");
+    app.add_flag("--werror", s.werror, "treat warnings as errors (exit 2)");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 1;
+    }
+    try {
+        return run(s);
+    } catch (const std::exception& e) {
+        std::cerr << "gdlinfo: error: " << e.what() << "\n";
+        return 2;
+    }
+}
