@@ -95,7 +95,12 @@ private:
         if (it != image_of_texture_.end()) return it->second;
         int index = -1;
         if (options_.images) {
-            model_.images.push_back(make_export_image(scene_, texture, *options_.images));
+            ExportImage image = make_export_image(scene_, texture, *options_.images);
+            // Image files are named after textures; names that differ only in
+            // characters a file name cannot hold must not collide.
+            for (const ExportImage& other : model_.images)
+                if (other.name == image.name) image.name += "_" + std::to_string(texture);
+            model_.images.push_back(std::move(image));
             index = int(model_.images.size() - 1);
         } else {
             warn(loc, "texture '" + scene_.textures[std::size_t(texture)].name +

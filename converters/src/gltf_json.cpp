@@ -253,7 +253,9 @@ void GltfDocument::finish(std::size_t bin_length) {
     if (!lights_.empty()) extensions_.push_back("KHR_lights_punctual");
     if (!extensions_.empty()) root_["extensionsUsed"] = extensions_;
     if (!lights_.empty()) root_["extensions"] = {{"KHR_lights_punctual", {{"lights", lights_}}}};
-    json scene = {{"name", base_name(path_)}};
+    std::string name = base_name(path_);
+    name = name.substr(0, name.find_last_of('.'));
+    json scene = {{"name", name}};
     if (!model_.roots.empty()) scene["nodes"] = model_.roots;
     root_["scene"] = 0;
     root_["scenes"] = json::array({std::move(scene)});

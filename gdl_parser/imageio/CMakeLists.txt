@@ -7,6 +7,7 @@ find_package(PNG REQUIRED)
 
 add_library(gdl_imageio
   src/osg_image_reader.cpp
+  src/sgi_check.cpp
   src/png_encoder.cpp)
 target_include_directories(gdl_imageio
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)

@@ -1,15 +1,18 @@
 // gdl::ImageReader over OpenSceneGraph's image plugins.
 #include "gdl/diagnostics.hpp"
 #include "gdl/imageio.hpp"
+#include "sgi_check.hpp"
 
 #include <osg/Image>
 #include <osg/Notify>
 #include <osgDB/ReaderWriter>
 #include <osgDB/Registry>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <mutex>
 #include <sstream>
 
@@ -84,15 +87,22 @@ public:
     Image read(const std::string& path) const override {
         std::ifstream in(path, std::ios::binary);
         if (!in) throw Error("cannot open image '" + path + "'");
+        // Images are small next to meshes: reading them whole lets the SGI
+        // check see the file and OSG decode from memory.
+        std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+        if (in.bad()) throw Error("cannot read image '" + path + "'");
         std::array<unsigned char, 8> magic{};
-        in.read(reinterpret_cast<char*>(magic.data()), magic.size());
-        const auto got = static_cast<std::size_t>(in.gcount());
+        const std::size_t got = std::min(bytes.size(), magic.size());
+        std::copy(bytes.begin(), bytes.begin() + std::ptrdiff_t(got), magic.begin());
         const char* ext = decoder_extension(magic, got);
         if (!ext)
-            throw Error("cannot read image '" + path +
-                        "': not an SGI, PNG or JPEG image");
-        in.clear();
-        in.seekg(0);
+            throw Error("cannot read image '" + path + "': not an SGI, PNG or JPEG image");
+        if (std::strcmp(ext, "rgb") == 0) {
+            const std::string problem = sgi_problem(bytes);
+            if (!problem.empty()) throw Error("cannot read image '" + path + "': " + problem);
+        }
+        std::istringstream stream(std::string(bytes.begin(), bytes.end()), std::ios::binary);
 
         std::lock_guard<std::mutex> lock(mutex_);
         osgDB::ReaderWriter* rw =
@@ -100,7 +110,7 @@ public:
         if (!rw)
             throw Error("cannot read image '" + path + "': no OpenSceneGraph plugin for ." +
                         ext);
-        osgDB::ReaderWriter::ReadResult result = rw->readImage(in);
+        osgDB::ReaderWriter::ReadResult result = rw->readImage(stream);
         if (!result.validImage()) {
             std::string why = result.message();
             throw Error("cannot read image '" + path + "': " +
