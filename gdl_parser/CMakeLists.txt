@@ -16,6 +16,8 @@ add_library(gdl_parser
   src/session.cpp
   src/scene.cpp
   src/info.cpp
+  src/printer.cpp
+  src/scene_compare.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -33,3 +35,6 @@ endforeach()
 
 add_executable(gdlinfo tools/gdlinfo.cpp)
 target_link_libraries(gdlinfo PRIVATE gdl_parser gdl_imageio CLI11::CLI11)
+
+add_executable(gdlfmt tools/gdlfmt.cpp)
+target_link_libraries(gdlfmt PRIVATE gdl_parser CLI11::CLI11)
