@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -87,6 +88,18 @@ private:
         d.line = loc.line;
         d.column = loc.column;
         d.message = message;
+        // Warnings are rare: reading the line back gives them the same caret
+        // display as the parser's own.
+        if (!d.file.empty() && d.line > 0) {
+            std::ifstream in(d.file);
+            std::string text;
+            for (std::uint32_t i = 0; i < d.line && std::getline(in, text); ++i) {
+            }
+            if (in && text.size() <= 200) {
+                d.source_line = text;
+                d.caret = d.column;
+            }
+        }
         diagnostics_.report(std::move(d));
     }
 
@@ -213,8 +226,10 @@ private:
         }
         const auto out = std::uint32_t(b.prim.vertices.size());
         b.prim.vertices.push_back(v);
-        if (lift != 0.f && b.prim.lift.empty()) b.prim.lift.assign(out, 0.f);
-        if (!b.prim.lift.empty()) b.prim.lift.push_back(lift);
+        if (lift != 0.f || !b.prim.lift.empty()) {
+            b.prim.lift.resize(out, 0.f);  // the unlifted vertices before the first lifted one
+            b.prim.lift.push_back(lift);
+        }
         if (owner_[v] != b.id || remap_[v] == kNone) {
             owner_[v] = b.id;
             remap_[v] = out;
