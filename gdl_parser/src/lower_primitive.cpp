@@ -45,12 +45,14 @@ public:
         if (col && n.colors.size() != n.positions.size())
             n.colors.resize(n.positions.size(), Vec4f::Ones());
     }
+    // The node's first primitive starts the arrays itself: "empty" there
+    // does not mean "this node has none".
     std::uint32_t add(const VertexIn& v, const Eigen::Vector3d& normal) {
         auto i = std::uint32_t(n_.positions.size());
         n_.positions.push_back(v.pos.cast<float>());
         n_.normals.push_back(normal.cast<float>());
-        if (!n_.texcoords.empty()) n_.texcoords.push_back(tc_ ? Vec2f(v.tc.cast<float>()) : Vec2f::Zero());
-        if (!n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
+        if (tc_ || !n_.texcoords.empty()) n_.texcoords.push_back(tc_ ? Vec2f(v.tc.cast<float>()) : Vec2f::Zero());
+        if (col_ || !n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
         return i;
     }
     void reserve(std::size_t verts) {
