@@ -5,7 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 
 namespace gdl::detail {
 
@@ -26,7 +28,15 @@ const char* kind_word(ast::PrimitiveKind k) {
 
 Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
     double n = v.norm();
-    return n > 0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+    return n > 0 && std::isfinite(n) ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
+}
+
+// The scene model stores single precision. A value beyond it (as written, or
+// after the matrix stack or texgen) would reach the writers as infinity, and
+// glTF bounds as null: an error at its primitive instead.
+template <typename V>
+bool fits_float(const V& v) {
+    return (v.array().abs() <= double(FLT_MAX)).all();  // false for NaN too
 }
 
 double diameter(const std::vector<VertexIn>& v, std::size_t first, std::size_t n) {
@@ -115,6 +125,14 @@ void Lowerer::lower(ast::Primitive& p) {
             const Eigen::Vector3d& q = g.mode == TexGenMode::Linear ? o.raw : o.pos;
             Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
             o.tc = {g.s_plane.dot(h), g.t_plane.dot(h)};
+        }
+        if (!fits_float(o.pos) || !fits_float(o.tc) || !fits_float(o.color)) {
+            char where[96];
+            std::snprintf(where, sizeof where, "%g %g %g", o.pos.x(), o.pos.y(), o.pos.z());
+            error(p.offset(), "vertex " + std::to_string(i + 1) + " of the " + word + " (at " +
+                                  where + " after the matrix stack" +
+                                  (gen ? ", texgen" : "") +
+                                  ") has a value beyond single precision (about 3.4e38)");
         }
     }
 
