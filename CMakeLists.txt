@@ -17,8 +17,19 @@ option(GDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(GDL_SANITIZE)
+  # -fno-sanitize-recover: a UBSan finding fails the test (or stops the fuzzer)
+  # instead of scrolling past in the log.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(GDL_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GDL_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback from every library the fuzz targets reach; the targets
+  # themselves link -fsanitize=fuzzer (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Boost 1.74 REQUIRED)
@@ -41,10 +52,12 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
-if(GDL_BUILD_FUZZERS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
-  add_subdirectory(fuzz)
-endif()
 if(GDL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# libFuzzer targets (GDL_BUILD_FUZZERS), and in every test build the replay of
+# their seed and regression inputs through the same entry points.
+if((GDL_BUILD_FUZZERS OR GDL_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
 endif()
