@@ -162,17 +162,23 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
             children[c]->mParent = parent;
         }
     };
-    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-        std::vector<aiNode*> children;
-        for (std::uint32_t c : model.nodes[i].children) children.push_back(nodes[c]);
-        link(nodes[i], children);
-    }
-    std::vector<aiNode*> roots;
-    for (std::uint32_t r : model.roots) roots.push_back(nodes[r]);
-    if (roots.size() == 1) {
-        scene->mRootNode = roots[0];
+    // Several exporters (3MF, STL) only look at the root's meshes or its
+    // direct children, so the model always hangs under a root of its own.
+    scene->mRootNode = new aiNode("scene");
+    if (format == OutputFormat::ThreeMf) {
+        // 3MF writes the root's children only: every node becomes one, placed
+        // by its world transform.
+        for (std::size_t i = 0; i < model.nodes.size(); ++i)
+            nodes[i]->mTransformation = to_ai(model.world_transform(model.nodes[i]));
+        link(scene->mRootNode, nodes);
     } else {
-        scene->mRootNode = new aiNode("scene");
+        for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+            std::vector<aiNode*> children;
+            for (std::uint32_t c : model.nodes[i].children) children.push_back(nodes[c]);
+            link(nodes[i], children);
+        }
+        std::vector<aiNode*> roots;
+        for (std::uint32_t r : model.roots) roots.push_back(nodes[r]);
         link(scene->mRootNode, roots);
     }
     scene->mNumMeshes = unsigned(meshes.size());

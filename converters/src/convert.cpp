@@ -141,6 +141,10 @@ int convert(const Settings& settings) {
     }
     if (batch) return convert_batch(settings, format);
 
+    // As in batch mode, the output's directory is made if need be.
+    std::error_code ec;
+    const fs::path parent = fs::path(settings.output).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent, ec)) fs::create_directories(parent, ec);
     auto print = [](const std::string& message) { std::cerr << message << std::endl; };
     const FileReport r = convert_file(settings, settings.inputs[0], settings.output, format,
                                       true, print);

@@ -35,6 +35,14 @@ const char* decoder_extension(const std::array<unsigned char, 8>& magic, std::si
     return nullptr;
 }
 
+// A whole JPEG ends with the end-of-image marker (some writers pad after it).
+bool has_jpeg_end(const std::vector<std::uint8_t>& f) {
+    const std::size_t from = f.size() > 64 ? f.size() - 64 : 0;
+    for (std::size_t i = f.size(); i-- > from + 1;)
+        if (f[i - 1] == 0xFF && f[i] == 0xD9) return true;
+    return false;
+}
+
 // Converts OSG's image (any of the 8- or 16-bit layouts its readers produce)
 // to gdl::Image's packed 8-bit rows. OSG keeps row 0 at the bottom, as IRIS GL
 // and gdl::Image do, so rows are copied in order.
@@ -102,6 +110,9 @@ public:
             const std::string problem = sgi_problem(bytes);
             if (!problem.empty()) throw Error("cannot read image '" + path + "': " + problem);
         }
+        if (std::strcmp(ext, "jpeg") == 0 && !has_jpeg_end(bytes))
+            // libjpeg pads a truncated file with grey and calls it a warning.
+            throw Error("cannot read image '" + path + "': truncated JPEG data");
         std::istringstream stream(std::string(bytes.begin(), bytes.end()), std::ios::binary);
 
         std::lock_guard<std::mutex> lock(mutex_);

@@ -1,0 +1,26 @@
+# Tests of gdl_imageio and gdl_converters / gdl2gltf. The validator tests run
+# the Khronos glTF-Validator (tools/validator, installed by tools/setup-deps.sh)
+# through node and fail on any message it reports.
+find_package(assimp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(gdl_converter_test_support STATIC support.cpp)
+target_link_libraries(gdl_converter_test_support
+  PUBLIC gdl_converters gdl_imageio gdl_catch_main nlohmann_json::nlohmann_json)
+target_include_directories(gdl_converter_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(gdl_converter_test_support
+  PUBLIC GDL2GLTF_EXE="$<TARGET_FILE:gdl2gltf>")
+
+gdl_add_test(NAME converters_imageio SOURCES test_imageio.cpp
+  LIBS gdl_converter_test_support LABELS converters TIMEOUT 60)
+gdl_add_test(NAME converters_export_model SOURCES test_export_model.cpp
+  LIBS gdl_converter_test_support LABELS converters TIMEOUT 60)
+gdl_add_test(NAME converters_readback SOURCES test_readback.cpp
+  LIBS gdl_converter_test_support assimp::assimp LABELS converters TIMEOUT 120)
+gdl_add_test(NAME converters_validator SOURCES test_validator.cpp
+  LIBS gdl_converter_test_support LABELS converters validator TIMEOUT 900)
+gdl_add_test(NAME converters_cli SOURCES test_cli.cpp
+  LIBS gdl_converter_test_support LABELS converters cli TIMEOUT 300)
+# The CLI tests run the program itself.
+add_dependencies(converters_cli gdl2gltf)
+add_dependencies(converters_validator gdl2gltf)

@@ -1,0 +1,168 @@
+// The gdl2gltf program: exit codes, diagnostics, no partial output, options,
+// batch mode.
+#include "support.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace gdl::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+RunResult gdl2gltf(const std::string& args) { return run(quote(GDL2GLTF_EXE) + " " + args); }
+
+std::vector<std::string> listing(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        names.push_back(fs::relative(e.path(), dir).string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+    fs::create_directories(fs::path(path).parent_path());
+    std::ofstream(path) << text;
+}
+
+}  // namespace
+
+TEST_CASE("--help documents every exit code") {
+    const RunResult r = gdl2gltf("--help");
+    CHECK(r.exit_code == 0);
+    for (const char* line : {"0  success", "1  usage error", "2  input error", "3  output error"})
+        CHECK_THAT(r.output, Catch::Contains(line));
+}
+
+TEST_CASE("a syntax error prints the parser's diagnostic with its caret, exits 2, writes nothing") {
+    const std::string dir = scratch_dir("cli-syntax");
+    const RunResult r = gdl2gltf(data("bad_syntax.gdl") + " -o " + dir + "/out.glb");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("bad_syntax.gdl:4:3: error: expected a number"));
+    CHECK_THAT(r.output, Catch::Contains("\n    ^"));
+    CHECK(listing(dir).empty());  // no output, no temporary
+}
+
+TEST_CASE("bad images, missing units and missing inputs exit 2 with no output") {
+    const std::string dir = scratch_dir("cli-inputs");
+    struct Case {
+        const char* input;
+        const char* message;
+    };
+    for (const Case c : {Case{"bad_texture.gdl", "bad_texture.gdl:2:19: error:"},
+                         Case{"bad_truncated_texture.gdl", "truncated"},
+                         Case{"bad_missing_unit.gdl", "bad_missing_unit.gdl:3:10: error:"},
+                         Case{"no_such_file.gdl", "no_such_file.gdl"}}) {
+        for (const char* ext : {"glb", "gltf", "obj", "fbx"}) {
+            INFO(c.input << " to " << ext);
+            const RunResult r = gdl2gltf(data(c.input) + " -o " + dir + "/out." + ext);
+            CHECK(r.exit_code == 2);
+            CHECK_THAT(r.output, Catch::Contains(c.message));
+        }
+    }
+    CHECK(listing(dir).empty());
+}
+
+TEST_CASE("a failed conversion leaves an existing output untouched") {
+    const std::string dir = scratch_dir("cli-keep");
+    write_file(dir + "/out.glb", "previous");
+    CHECK(gdl2gltf(data("bad_syntax.gdl") + " -o " + dir + "/out.glb").exit_code == 2);
+    std::ifstream in(dir + "/out.glb");
+    std::string text;
+    std::getline(in, text);
+    CHECK(text == "previous");
+    CHECK(listing(dir) == std::vector<std::string>{"out.glb"});
+}
+
+TEST_CASE("an output that cannot be written exits 3 and leaves nothing behind") {
+    const std::string dir = scratch_dir("cli-output");
+    write_file(dir + "/a_file", "not a directory");
+    for (const char* ext : {"glb", "gltf", "obj", "dae"}) {
+        INFO(ext);
+        const RunResult r =
+            gdl2gltf(data("textures.gdl") + " -o " + dir + "/a_file/out." + ext);
+        CHECK(r.exit_code == 3);
+        CHECK_THAT(r.output, Catch::Contains("cannot write"));
+    }
+    CHECK(listing(dir) == std::vector<std::string>{"a_file"});
+}
+
+TEST_CASE("bad options are usage errors, exit 1") {
+    const std::string dir = scratch_dir("cli-usage");
+    CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/out.xyz").exit_code == 1);
+    CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/out").exit_code == 1);
+    CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/o.glb --scale -2").exit_code == 1);
+    CHECK(gdl2gltf(data("materials.gdl")).exit_code == 1);
+    CHECK(gdl2gltf("--no-such-option").exit_code == 1);
+    CHECK(listing(dir).empty());
+}
+
+TEST_CASE("warnings are printed and keep exit 0; --werror makes them exit 2 with no output") {
+    const std::string dir = scratch_dir("cli-werror");
+    const RunResult ok = gdl2gltf(data("texenv_blend.gdl") + " -o " + dir + "/ok.glb");
+    CHECK(ok.exit_code == 0);
+    CHECK_THAT(ok.output, Catch::Contains("texenv_blend.gdl:7:1: warning: texture environment BLEND"));
+    CHECK(fs::exists(dir + "/ok.glb"));
+    const RunResult strict =
+        gdl2gltf(data("texenv_blend.gdl") + " -o " + dir + "/strict.glb --werror");
+    CHECK(strict.exit_code == 2);
+    CHECK_FALSE(fs::exists(dir + "/strict.glb"));
+}
+
+TEST_CASE(".gltf output is the .gltf, a .bin named after it and its PNGs, nothing else") {
+    const std::string dir = scratch_dir("cli-gltf");
+    CHECK(gdl2gltf(data("texgen_spheremap.gdl") + " -o " + dir + "/sphere.gltf").exit_code == 0);
+    CHECK(listing(dir) ==
+          std::vector<std::string>{"sphere.bin", "sphere.gltf", "sphere_stripes.png"});
+}
+
+TEST_CASE("--library preloads definitions and -I finds units") {
+    const std::string dir = scratch_dir("cli-library");
+    write_file(dir + "/lib/materials.gdl",
+               "defmaterial paint diffuse 0.1 0.5 0.9 defend\n"
+               "defmaterial rubber diffuse 0.1 0.1 0.1 defend\n");
+    write_file(dir + "/model.gdl",
+               "setmaterial paint\npolygon 3 0 0 0 1 0 0 0 1 0\nloadunit \"wheel.gdl\"\n");
+    const std::string base = dir + "/model.gdl -o " + dir + "/out/model.glb";
+    CHECK(gdl2gltf(base).exit_code == 2);  // paint is not defined
+    const RunResult r =
+        gdl2gltf(base + " --library " + dir + "/lib/materials.gdl" + " -I " + data("units"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    GltfFile g(dir + "/out/model.glb");
+    bool paint = false;
+    for (const auto& m : g.json()["materials"]) paint = paint || m["name"] == "paint";
+    CHECK(paint);
+}
+
+TEST_CASE("batch mode mirrors the tree, continues past a bad file and exits 2 with a summary") {
+    const std::string dir = scratch_dir("cli-batch");
+    const std::string in = dir + "/in";
+    fs::create_directories(in);
+    for (const char* f : {"materials.gdl", "primitives.gdl", "decals.gdl"})
+        fs::copy_file(data(f), in + "/" + f);
+    write_file(in + "/sub/deeper/decals_copy.gdl", "setcolor 1 1 1 polygon 3 0 0 0 1 0 0 0 1 0\n");
+    write_file(in + "/sub/broken.gdl", "polygon 2 0 0 0 1 1 1\n");
+    write_file(in + "/definitions.gdl", "defmaterial m diffuse 1 1 1 defend\n");
+    const RunResult r = gdl2gltf(in + " -o " + dir + "/out/ --jobs 2");
+    INFO(r.output);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.output, Catch::Contains("broken.gdl:1:"));
+    CHECK_THAT(r.output, Catch::Contains("4 of 6 files converted"));
+    CHECK_THAT(r.output, Catch::Contains("1 without geometry skipped, 1 failed"));
+    CHECK(listing(dir + "/out") ==
+          std::vector<std::string>{"decals.glb", "materials.glb", "primitives.glb", "sub",
+                                   "sub/deeper", "sub/deeper/decals_copy.glb"});
+}
+
+TEST_CASE("batch mode takes --format, and a clean batch exits 0") {
+    const std::string dir = scratch_dir("cli-batch-obj");
+    const RunResult r = gdl2gltf(data("materials.gdl") + " " + data("decals.gdl") + " -o " +
+                                 dir + "/ --format obj -j 1");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(listing(dir) == std::vector<std::string>{"decals.mtl", "decals.obj", "materials.mtl",
+                                                   "materials.obj"});
+}

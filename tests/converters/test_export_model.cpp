@@ -1,0 +1,198 @@
+// The flattening of a Scene for the writers: grouping, triangulation,
+// material sharing, index sizes, scale, node transforms, warnings.
+#include "support.hpp"
+
+#include "gdl/imageio.hpp"
+#include "gdl/session.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace gdl::test;
+using nlohmann::json;
+
+namespace {
+
+struct Loaded {
+    gdl::Scene scene;
+    gdl::Diagnostics diagnostics;
+    gdl::ExportModel model;
+};
+
+// Loads GDL text through a real session and flattens it.
+std::unique_ptr<Loaded> flatten_text(const std::string& text, bool keep_order = false,
+                                     double scale = 1.0) {
+    auto out = std::make_unique<Loaded>();
+    gdl::LoadOptions load;
+    load.images = &gdl::osg_image_reader();
+    gdl::Session session(load);
+    session.load_text(text, "test.gdl", "tests/converters/data");
+    out->scene = session.scene();
+    gdl::ExportOptions o;
+    o.keep_order = keep_order;
+    o.scale = scale;
+    o.images = &gdl::osg_image_reader();
+    out->model = gdl::build_export_model(out->scene, o, out->diagnostics);
+    return out;
+}
+
+// A strip of `vertices` vertices with per-vertex normals, so that the
+// parser shares them between its triangles (face normals would split them).
+std::string tmesh_text(int vertices) {
+    std::ostringstream s;
+    s << "setcolor 1 1 1\ntmesh " << vertices << " vertexnormals\n";
+    for (int i = 0; i < vertices; ++i) s << (i / 2) << " " << (i % 2) << " 0  0 0 1\n";
+    return s.str();
+}
+
+int index_component_type(const gdl::ExportModel& model, const std::string& name) {
+    const std::string path = scratch_dir("export-index") + "/" + name + ".glb";
+    gdl::write_model(model, path, gdl::OutputFormat::Glb);
+    GltfFile g(path);
+    return g.json()["accessors"][std::size_t(g.primitives().at(0)["indices"])]["componentType"];
+}
+
+}  // namespace
+
+TEST_CASE("roughness from shininess is (2 / (n + 2))^(1/4)") {
+    CHECK(gdl::roughness_from_shininess(0) == Approx(1.0));
+    CHECK(gdl::roughness_from_shininess(128) == Approx(std::pow(2.0 / 130, 0.25)));
+    CHECK(gdl::roughness_from_shininess(30) == Approx(0.5));
+    // Shinier is smoother, all the way.
+    for (float n = 1; n <= 128; n += 1)
+        CHECK(gdl::roughness_from_shininess(n) < gdl::roughness_from_shininess(n - 1));
+}
+
+TEST_CASE("indices use the smallest type: byte to 255 vertices, short to 65535, int beyond") {
+    CHECK(index_component_type(flatten_text(tmesh_text(255))->model, "u8") == 5121);
+    CHECK(index_component_type(flatten_text(tmesh_text(256))->model, "u16a") == 5123);
+    CHECK(index_component_type(flatten_text(tmesh_text(65535))->model, "u16b") == 5123);
+    CHECK(index_component_type(flatten_text(tmesh_text(65536))->model, "u32") == 5125);
+}
+
+TEST_CASE("a tmesh of n vertices is n - 2 triangles over n vertices") {
+    const auto l = flatten_text(tmesh_text(1000));
+    CHECK(l->model.triangle_count() == 998);
+    CHECK(l->model.vertex_count() == 1000);
+}
+
+TEST_CASE("triangles with a repeated index are not written") {
+    gdl::Scene s;
+    s.files = {"built.gdl"};
+    s.states.push_back({});
+    gdl::Node n;
+    n.name = "built";
+    n.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}};
+    n.normals.assign(5, gdl::Vec3f(0, 0, 1));
+    n.indices = {0, 1, 2, 2, 3, 4};  // a strip joined by a repeated vertex
+    gdl::Primitive p;
+    p.kind = gdl::PrimitiveKind::TMesh;
+    p.topology = gdl::Topology::TriangleStrip;
+    p.index_count = 6;
+    n.primitives.push_back(p);
+    s.nodes.push_back(n);
+    s.roots.push_back(0);
+    gdl::Diagnostics d;
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    // Strip triangles (0 1 2) (2 1 2) (2 2 3) (3 2 4): two of them are degenerate.
+    CHECK(m.triangle_count() == 2);
+    const auto& idx = m.nodes.at(0).primitives.at(0).indices;
+    CHECK(idx == std::vector<std::uint32_t>{0, 1, 2, 3, 2, 4});
+}
+
+TEST_CASE("setcolor runs of one colour share one material; a new colour is another") {
+    const auto l = flatten_text(
+        "setcolor 1 0 0\npolygon 3 0 0 0 1 0 0 0 1 0\n"
+        "setcolor 0 1 0\npolygon 3 2 0 0 3 0 0 2 1 0\n"
+        "setcolor 1 0 0\npolygon 3 4 0 0 5 0 0 4 1 0\n");
+    CHECK(l->model.materials.size() == 2);
+    CHECK(l->model.nodes.at(0).primitives.size() == 2);
+    const auto faithful = flatten_text(
+        "setcolor 1 0 0\npolygon 3 0 0 0 1 0 0 0 1 0\n"
+        "setcolor 0 1 0\npolygon 3 2 0 0 3 0 0 2 1 0\n"
+        "setcolor 1 0 0\npolygon 3 4 0 0 5 0 0 4 1 0\n",
+        true);
+    CHECK(faithful->model.materials.size() == 2);
+    CHECK(faithful->model.nodes.at(0).primitives.size() == 3);
+}
+
+TEST_CASE("a file of definitions only exports no node") {
+    const auto l = flatten_text("defmaterial m diffuse 1 1 1 defend\n");
+    CHECK(l->model.roots.empty());
+    CHECK(l->model.nodes.empty());
+    // ... and still writes a valid, empty glTF.
+    const std::string path = scratch_dir("export-empty") + "/empty.glb";
+    gdl::write_model(l->model, path, gdl::OutputFormat::Glb);
+    const auto reports = validate({path});
+    INFO(reports.at(0).messages);
+    CHECK(reports.at(0).total() == 0);
+}
+
+TEST_CASE("scale multiplies positions and keeps normals unit") {
+    const auto l = flatten_text("setcolor 1 1 1\npolygon 3 0 0 0 100 0 0 0 200 0\n", false, 0.01);
+    const gdl::ExportNode& n = l->model.nodes.at(0);
+    const gdl::ExportPrimitive& p = n.primitives.at(0);
+    CHECK(p.max.x() == Approx(1.0f));
+    CHECK(p.max.y() == Approx(2.0f));
+    CHECK(l->model.normal(n, p, 0).norm() == Approx(1.0f));
+}
+
+TEST_CASE("spheremap texgen and the BLEND environment warn at their primitive") {
+    const auto sphere = flatten_text(
+        "deftexture t \"textures/stripes.rgb\" defend deftexenv e modulate defend\n"
+        "settexture t settexenv e texgen spheremap\n"
+        "polygon 3 0 0 0 1 0 0 0 1 0\npolygon 3 2 0 0 3 0 0 2 1 0\n");
+    REQUIRE(sphere->diagnostics.warning_count() == 1);  // once per state, not per primitive
+    CHECK(sphere->diagnostics.all()[0].line == 3);
+    CHECK_THAT(sphere->diagnostics.all()[0].message, Catch::Contains("spheremap"));
+    const auto blend = flatten_text(
+        "deftexture t \"textures/gray.bw\" defend deftexenv e blend defend\n"
+        "settexture t settexenv e\npolygon 3 0 0 0 1 0 0 0 1 0\n");
+    REQUIRE(blend->diagnostics.warning_count() == 1);
+    CHECK_THAT(blend->diagnostics.all()[0].message, Catch::Contains("BLEND"));
+}
+
+TEST_CASE("node transforms (set by assemblies) become glTF matrices and are baked into OBJ") {
+    gdl::Scene s;
+    s.files = {"arm.gdl"};
+    s.states.push_back({});
+    auto tri = [](const std::string& name) {
+        gdl::Node n;
+        n.name = name;
+        n.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        n.normals.assign(3, gdl::Vec3f(0, 0, 1));
+        n.indices = {0, 1, 2};
+        gdl::Primitive p;
+        p.topology = gdl::Topology::Triangles;
+        p.index_count = 3;
+        n.primitives.push_back(p);
+        return n;
+    };
+    s.nodes.push_back(tri("upper"));
+    s.nodes.push_back(tri("lower"));
+    s.nodes[1].transform(0, 3) = 10;  // translate x by 10
+    s.nodes[1].parent = 0;
+    s.nodes[0].children.push_back(1);
+    s.roots.push_back(0);
+    gdl::Diagnostics d;
+    gdl::ExportOptions o;
+    o.scale = 0.5;
+    const gdl::ExportModel m = gdl::build_export_model(s, o, d);
+    const std::string dir = scratch_dir("export-transform");
+    gdl::write_model(m, dir + "/arm.gltf", gdl::OutputFormat::Gltf);
+    gdl::write_model(m, dir + "/arm.obj", gdl::OutputFormat::Obj);
+    GltfFile g(dir + "/arm.gltf");
+    const auto& lower = g.json()["nodes"][1];
+    CHECK(lower["name"] == "lower");
+    CHECK(lower["matrix"][12] == 5.0);  // column-major translation, scaled with the model
+    CHECK_FALSE(g.json()["nodes"][0].contains("matrix"));  // identity is left out
+    std::ifstream obj(dir + "/arm.obj");
+    const std::string text((std::istreambuf_iterator<char>(obj)), std::istreambuf_iterator<char>());
+    CHECK(text.find("v 5.5 0 0") != std::string::npos);  // (1, 0, 0) * 0.5 + (5, 0, 0)
+    const auto reports = validate({dir + "/arm.gltf"});
+    INFO(reports.at(0).messages);
+    CHECK(reports.at(0).total() == 0);
+}
