@@ -17,6 +17,11 @@ const char* material_key_word(ast::MaterialKey k) {
     return words[int(k)];
 }
 Vec3f vec3f(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
+bool is_off(const std::string& name) {
+    const char* p = name.c_str();
+    return parser::keyword_parser::match(p, name.c_str() + name.size(), "off") &&
+           p == name.c_str() + name.size();
+}
 }  // namespace
 
 Lowerer::Lowerer(Session::Impl& session, SourceText& src, std::string base_dir,
@@ -201,7 +206,9 @@ void Lowerer::lower(const ast::DefTexture& c) {
 }
 
 void Lowerer::lower(const ast::SetTexture& c) {
-    if (c.name.text == "off" || c.name.text == "OFF") state_.texture = -1;
+    // `off` is an enumerated word, so case-insensitive like every keyword
+    // (NPSGDL2.md §1): `settexture Off` turns texturing off.
+    if (is_off(c.name.text)) state_.texture = -1;
     else state_.texture = lookup(s_.textures, c.name, "texture");
 }
 
@@ -220,7 +227,7 @@ void Lowerer::lower(const ast::DefTexEnv& c) {
 }
 
 void Lowerer::lower(const ast::SetTexEnv& c) {
-    if (c.name.text == "off" || c.name.text == "OFF") state_.texenv = -1;
+    if (is_off(c.name.text)) state_.texenv = -1;
     else state_.texenv = lookup(s_.texenvs, c.name, "texture environment");
 }
 
