@@ -84,7 +84,9 @@ std::uint32_t Session::Impl::load_file(const std::string& path, int parent,
     if (ec) canon = path;
     if (std::find(include_stack.begin(), include_stack.end(), canon) != include_stack.end())
         return fail("'" + path + "' includes itself" +
-                    (include_stack.size() > 1 ? " (through " + include_stack.back() + ")" : ""));
+                    // Name the includer as it was opened, like every other path in
+                    // a diagnostic (the stack holds canonical, absolute paths).
+                    (include_stack.size() > 1 && from ? " (through " + from->name() + ")" : ""));
     if (int(include_stack.size()) >= options.max_include_depth)
         return fail("units nest deeper than " + std::to_string(options.max_include_depth) +
                     " levels");
