@@ -1,0 +1,14 @@
+# Conformance tests of the parser against ../shared/NPSGDL2.md, one file per
+# section of the reference; golden inputs in tests/data.
+gdl_add_test(NAME parser_tests
+  SOURCES
+    lexical_test.cpp
+    matrix_stack_test.cpp
+    state_test.cpp
+    primitives_test.cpp
+    structure_test.cpp
+    grouping_test.cpp
+    diagnostics_test.cpp
+  LIBS gdl_parser
+  LABELS parser
+  TIMEOUT 120)
