@@ -257,14 +257,12 @@ private:
         };
         switch (p.topology) {
         case Topology::TriangleStrip:
-            out.reserve(out.size() + 3 * std::size_t(n > 2 ? n - 2 : 0));
             for (std::uint32_t i = 0; i + 2 < n; ++i) {
                 if (i % 2 == 0) tri(idx[i], idx[i + 1], idx[i + 2]);
                 else tri(idx[i + 1], idx[i], idx[i + 2]);  // GL flips odd ones back
             }
             break;
         case Topology::Triangles:
-            out.reserve(out.size() + n);
             for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(idx[i], idx[i + 1], idx[i + 2]);
             break;
         case Topology::LineStrip:

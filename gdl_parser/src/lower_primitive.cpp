@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -65,12 +66,20 @@ public:
         if (col_ || !n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
         return i;
     }
+    // Room for `verts` more, growing geometrically: reserving the exact size
+    // per primitive would copy the whole node on every primitive (quadratic).
     void reserve(std::size_t verts) {
-        n_.positions.reserve(n_.positions.size() + verts);
-        n_.normals.reserve(n_.normals.size() + verts);
+        grow(n_.positions, verts);
+        grow(n_.normals, verts);
     }
 
 private:
+    template <typename Vec>
+    static void grow(Vec& a, std::size_t more) {
+        const std::size_t need = a.size() + more;
+        if (need > a.capacity()) a.reserve(std::max(need, 2 * a.capacity()));
+    }
+
     Node& n_;
     bool tc_, col_;
 };

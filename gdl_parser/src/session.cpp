@@ -27,9 +27,14 @@ std::uint32_t Session::load_text(std::string_view text, const std::string& name,
 }
 
 namespace {
-bool is_regular_readable(const std::string& p) {
+// Only regular files are units and images: a name that leads to /dev/zero, a
+// FIFO or a terminal would otherwise be read until a limit (or forever).
+// Returns empty when `p` is one; otherwise why it is not.
+std::string not_a_file_reason(const std::string& p) {
     struct stat st {};
-    return ::stat(p.c_str(), &st) == 0 && !S_ISDIR(st.st_mode);
+    if (::stat(p.c_str(), &st) != 0) return "missing";
+    if (S_ISREG(st.st_mode)) return {};
+    return S_ISDIR(st.st_mode) ? "a directory" : "not a regular file";
 }
 }  // namespace
 
@@ -44,8 +49,9 @@ std::string Session::Impl::resolve(const std::string& name, const std::string& b
     }
     for (const auto& c : candidates) {
         std::string s = c.lexically_normal().string();
-        if (is_regular_readable(s)) return s;
-        if (tried) tried->push_back(s);
+        const std::string why = not_a_file_reason(s);
+        if (why.empty()) return s;
+        if (tried) tried->push_back(why == "missing" ? s : s + ": " + why);
     }
     return {};
 }
