@@ -22,6 +22,9 @@ add_library(gdl_parser
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# fast_float (header-only, Debian's libfast-float-dev) reads the numbers.
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+target_include_directories(gdl_parser SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers PRIVATE nlohmann_json::nlohmann_json)

@@ -107,7 +107,12 @@ void Lowerer::lower(ast::Primitive& p) {
     const Eigen::Matrix3d& nm = stack_.normal_matrix();
     const TexGen& g = state_.texgen;
     const bool gen = g.mode == TexGenMode::Linear || g.mode == TexGenMode::Contour;
-    std::vector<VertexIn> v(n);
+    // Scratch reused across primitives: a terrain of millions of small
+    // polygons would otherwise allocate and free three vectors for each.
+    thread_local std::vector<VertexIn> v;
+    thread_local std::vector<Eigen::Vector3d> pos;
+    thread_local std::vector<std::uint32_t> local;
+    v.assign(n, VertexIn{});
     const std::uint32_t stride = p.stride();
     const bool given_normals = p.vertex_normals || p.normal;
     Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
@@ -164,7 +169,7 @@ void Lowerer::lower(ast::Primitive& p) {
 
     switch (p.kind) {
     case K::Polygon: {
-        std::vector<Eigen::Vector3d> pos(n);
+        pos.resize(n);
         for (std::uint32_t i = 0; i < n; ++i) pos[i] = v[i].pos;
         const Eigen::Vector3d newell = newell_normal(pos.data(), n);
         const double size = diameter(v, 0, n);
@@ -180,9 +185,10 @@ void Lowerer::lower(ast::Primitive& p) {
         w.reserve(n);
         const std::uint32_t base = std::uint32_t(nd.positions.size());
         for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], given_normals ? v[i].normal : face);
-        std::vector<std::uint32_t> local;
+        local.clear();
         out.topology = Topology::TriangleStrip;
-        if (!is_convex(pos.data(), n, face)) {
+        // A non-degenerate triangle is convex.
+        if (n > 3 && !is_convex(pos.data(), n, face)) {
             if (ear_clip(pos.data(), n, face, local)) out.topology = Topology::Triangles;
             else warning(p.offset(), "polygon is self-intersecting; kept as the 1994 loader's strip");
         }

@@ -1,5 +1,7 @@
 #include "tokens.hpp"
 
+#include <fast_float/fast_float.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -74,16 +76,14 @@ bool number_parser::read(const char*& p, const char* end, double& out) {
     // from_chars takes no leading '+'; C literals may have one.
     const char* first = *b == '+' ? b + 1 : b;
     if (*first == '+' || (*b == '+' && *first == '-')) return false;
-    auto [q, ec] = std::from_chars(first, end, out, std::chars_format::general);
-    if (q == first) return false;
+    // fast_float (Debian's libfast-float-dev): correctly rounded like
+    // std::from_chars, several times faster on the long runs of vertex
+    // coordinates that dominate model files. Overflow reads as infinity and
+    // underflow as zero (as C's strtod does); infinity is an error below.
+    auto [q, ec] = fast_float::from_chars(first, end, out, fast_float::chars_format::general);
+    if (q == first || ec != std::errc()) return false;
     if (!at_token_end(q, end)) return false;  // e.g. "1.5x", "0x10"
-    if (ec == std::errc::result_out_of_range) {
-        // Underflow reads as zero (C does the same); overflow is an error.
-        std::string text(b, q);
-        double v = std::strtod(text.c_str(), nullptr);
-        if (std::isinf(v)) throw SyntaxError{b, "number out of range: " + text};
-        out = v;
-    }
+    if (std::isinf(out)) throw SyntaxError{b, "number out of range: " + std::string(b, q)};
     if (!std::isfinite(out)) throw SyntaxError{b, "number out of range"};
     p = q;
     return true;
