@@ -24,6 +24,7 @@ add_library(gdl_converters
 target_include_directories(gdl_converters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gdl_converters
   PUBLIC gdl_parser Eigen3::Eigen
+  PRIVATE gdl_assembly
   PRIVATE gdl_imageio nlohmann_json::nlohmann_json assimp::assimp Threads::Threads)
 
 add_executable(gdl2gltf tools/gdl2gltf.cpp)

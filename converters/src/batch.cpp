@@ -23,10 +23,10 @@ struct Job {
     FileReport report;
 };
 
-bool is_gdl(const fs::path& p) {
+bool is_model_input(const fs::path& p) {
     std::string ext = p.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext == ".gdl";
+    return ext == ".gdl" || ext == ".assembly";
 }
 
 // Input files and where each goes: a directory's tree is mirrored under the
@@ -55,7 +55,7 @@ std::vector<Job> plan_jobs(const Settings& s, OutputFormat format, std::vector<s
             std::vector<fs::path> found;
             for (auto it = fs::recursive_directory_iterator(in, ec);
                  !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-                if (it->is_regular_file(ec) && is_gdl(it->path())) found.push_back(it->path());
+                if (it->is_regular_file(ec) && is_model_input(it->path())) found.push_back(it->path());
             if (ec) errors.push_back(in + ": " + ec.message());
             std::sort(found.begin(), found.end());
             for (const fs::path& p : found) add(p, fs::relative(p, in, ec));
@@ -121,7 +121,7 @@ int convert_batch(const Settings& settings, OutputFormat format) {
     std::vector<Job> jobs = plan_jobs(settings, format, errors);
     for (const std::string& e : errors) std::cerr << "gdl2gltf: error: " << e << "\n";
     if (jobs.empty()) {
-        std::cerr << "gdl2gltf: error: no .gdl files to convert\n";
+        std::cerr << "gdl2gltf: error: no .gdl or .assembly files to convert\n";
         return kExitInput;
     }
 

@@ -1,9 +1,11 @@
 // gdl::convert: what the gdl2gltf command does with its settings.
 #include "conversion.hpp"
 
+#include "gdl/assembly.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/session.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -41,6 +43,24 @@ private:
 
 std::string tool_error(const std::string& message) { return "gdl2gltf: error: " + message; }
 
+bool is_assembly(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".assembly";
+}
+
+// An assembly (docs/assembly.md) converts in its rest posture, at its most
+// detailed level, into one scene whose node tree is its frame tree. It names
+// its own libraries; --library files are not loaded for it.
+Scene load_assembly_scene(const std::string& input, const LoadOptions& options,
+                          Diagnostics& diagnostics) {
+    const Assembly assembly = read_assembly(input);
+    AssemblySceneOptions scene_options;
+    scene_options.lod_level = 0;
+    scene_options.load = options;
+    return build_scene(assembly, rest_posture(assembly), scene_options, &diagnostics);
+}
+
 bool is_batch(const Settings& s) {
     if (s.inputs.size() > 1) return true;
     if (!s.output.empty() && s.output.back() == '/') return true;
@@ -74,7 +94,8 @@ FileReport convert_file(const Settings& settings, const std::string& input,
     ExportModel model;
     Scene scene;
     try {
-        scene = load_scene(input, settings.libraries, options, &diagnostics);
+        scene = is_assembly(input) ? load_assembly_scene(input, options, diagnostics)
+                                   : load_scene(input, settings.libraries, options, &diagnostics);
         if (fail_on_warnings()) return report;
         ExportOptions export_options;
         export_options.keep_order = settings.keep_order;

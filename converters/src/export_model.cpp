@@ -327,9 +327,12 @@ private:
             if (c >= 0) model_.nodes[self].children.push_back(std::uint32_t(c));
         }
         ExportNode& done = model_.nodes[self];
-        if (done.primitives.empty() && done.lights.empty() && done.children.empty()) {
+        if (done.primitives.empty() && done.lights.empty() && done.children.empty() &&
+            done.transform.isIdentity()) {
             // Nothing to show (a file of definitions only): glTF calls it an
-            // empty node. It is the last node added, so it can simply go.
+            // empty node. It is the last node added, so it can simply go. A
+            // placed node stays: it is an assembly's frame (a robot's ankle)
+            // that a user poses or attaches things to.
             model_.nodes.pop_back();
             return -1;
         }

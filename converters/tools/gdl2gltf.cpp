@@ -13,9 +13,13 @@ int main(int argc, char** argv) {
         "gdl2gltf: converts NPSGDL2 models to glTF 2.0 (.glb, .gltf + .bin), OBJ/MTL, or\n"
         "through assimp to fbx, dae, stl, ply, 3mf, x3d.\n\n"
         "  gdl2gltf INPUT.gdl -o OUTPUT.(glb|gltf|obj|...) [-I DIR]... [--library FILE]...\n"
-        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n",
+        "  gdl2gltf ROBOT.assembly -o OUTPUT.glb\n"
+        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n\n"
+        "An .assembly file (docs/assembly.md) converts in its rest posture into one\n"
+        "model whose node tree is its frame tree (a node per joint); it names its own\n"
+        "libraries. Batch mode converts every .gdl and .assembly file it finds.\n",
         "gdl2gltf"};
-    app.add_option("inputs", s.inputs, "NPSGDL2 files, or directories to convert whole")
+    app.add_option("inputs", s.inputs, "NPSGDL2 or .assembly files, or directories to convert whole")
         ->required();
     app.add_option("-o,--output", s.output,
                    "output file (format from its extension), or a directory (batch mode)")

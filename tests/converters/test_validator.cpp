@@ -79,6 +79,8 @@ TEST_CASE("gdl2gltf batch mode writes validator-clean glb for the whole models t
     std::vector<std::string> outputs;
     for (const auto& e : fs::recursive_directory_iterator(dir))
         if (e.path().extension() == ".glb") outputs.push_back(e.path().string());
-    REQUIRE(outputs.size() == all_models().size());
+    // Every model, and the robot's assembly (models/aquarobot/aquarobot.assembly).
+    REQUIRE(outputs.size() == all_models().size() + 1);
+    REQUIRE(fs::exists(dir + "/aquarobot/aquarobot.glb"));
     require_clean(outputs);
 }

@@ -1,0 +1,131 @@
+// gdl2gltf on an assembly (docs/assembly.md): the Aquarobot in its rest
+// posture becomes one glTF whose node tree is the assembly's frame tree, each
+// node placed relative to its parent, so that a user can pose the joints in
+// Blender or three.js.
+#include "support.hpp"
+
+#include "gdl/assembly.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+
+#include <map>
+
+using namespace gdl::test;
+
+namespace {
+
+const char* const kAssembly = "models/aquarobot/aquarobot.assembly";
+
+// A glTF node's local matrix (column vectors) from `matrix` or TRS.
+gdl::Mat4d local_matrix(const nlohmann::json& node) {
+    gdl::Mat4d m = gdl::Mat4d::Identity();
+    if (node.contains("matrix")) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m(r, c) = node["matrix"][c * 4 + r].get<double>();
+        return m;
+    }
+    Eigen::Affine3d a = Eigen::Affine3d::Identity();
+    if (node.contains("translation")) {
+        const auto& t = node["translation"];
+        a.translate(Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>()));
+    }
+    if (node.contains("rotation")) {
+        const auto& q = node["rotation"];  // x, y, z, w
+        a.rotate(Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
+                                    q[2].get<double>()));
+    }
+    if (node.contains("scale")) {
+        const auto& s = node["scale"];
+        a.scale(Eigen::Vector3d(s[0].get<double>(), s[1].get<double>(), s[2].get<double>()));
+    }
+    return a.matrix();
+}
+
+}  // namespace
+
+TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its frames",
+          "[assembly][validator][cli]") {
+    const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
+    const std::vector<gdl::Mat4d> world = gdl::world_transforms(assembly, gdl::rest_posture(assembly));
+
+    const std::string dir = scratch_dir("assembly");
+    const std::string out = dir + "/aquarobot.glb";
+    const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(out));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    for (const ValidatorReport& v : validate({out})) {
+        INFO(v.messages);
+        CHECK(v.total() == 0);
+    }
+
+    const nlohmann::json j = read_gltf_json(out);
+    const auto& nodes = j["nodes"];
+    std::map<std::string, int> by_name;
+    std::vector<int> parent(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        by_name[nodes[i].value("name", "")] = int(i);
+        for (const auto& c : nodes[i].value("children", nlohmann::json::array()))
+            parent[c.get<std::size_t>()] = int(i);
+    }
+
+    SECTION("every frame is a node, under its parent frame's node") {
+        for (const gdl::AssemblyFrame& f : assembly.frames) {
+            INFO("frame " << f.name);
+            REQUIRE(by_name.count(f.name) == 1);
+            const int n = by_name[f.name];
+            if (f.parent < 0) {
+                CHECK(parent[std::size_t(n)] == -1);
+            } else {
+                REQUIRE(parent[std::size_t(n)] >= 0);
+                CHECK(nodes[std::size_t(parent[std::size_t(n)])]["name"] ==
+                      assembly.frames[std::size_t(f.parent)].name);
+            }
+        }
+    }
+
+    SECTION("each frame's node sits where forward kinematics puts it (within 0.01 mm)") {
+        std::vector<gdl::Mat4d> node_world(nodes.size());
+        std::vector<bool> done(nodes.size(), false);
+        std::function<const gdl::Mat4d&(int)> world_of = [&](int n) -> const gdl::Mat4d& {
+            if (!done[std::size_t(n)]) {
+                const gdl::Mat4d local = local_matrix(nodes[std::size_t(n)]);
+                const int p = parent[std::size_t(n)];
+                node_world[std::size_t(n)] = p < 0 ? local : gdl::Mat4d(world_of(p) * local);
+                done[std::size_t(n)] = true;
+            }
+            return node_world[std::size_t(n)];
+        };
+        for (std::size_t f = 0; f < assembly.frames.size(); ++f) {
+            INFO("frame " << assembly.frames[f].name);
+            const gdl::Mat4d& got = world_of(by_name.at(assembly.frames[f].name));
+            CHECK((got - world[f]).cwiseAbs().maxCoeff() < 1e-3);  // cm
+        }
+    }
+
+    SECTION("six legs, six foot pads, the torso and the camera boom carry geometry") {
+        int pads = 0, torso = 0, boom = 0;
+        for (const auto& n : nodes) {
+            if (!n.contains("mesh")) continue;
+            const std::string name = n.value("name", "");
+            pads += name.find(":foot_pad") != std::string::npos;
+            torso += name.find(":torso") != std::string::npos;
+            boom += name.find("camera") != std::string::npos;
+        }
+        CHECK(pads == 6);
+        CHECK(torso == 1);
+        CHECK(boom >= 1);
+    }
+}
+
+TEST_CASE("batch mode converts an assembly beside the part models", "[assembly][cli]") {
+    const std::string dir = scratch_dir("assembly-batch");
+    const RunResult r = run(quote(GDL2GLTF_EXE) + " models/aquarobot -o " + quote(dir + "/") +
+                            " --no-progress --library models/aquarobot/materials.gdl" +
+                            " --library models/aquarobot/textures.gdl");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json j = read_gltf_json(dir + "/aquarobot.glb");
+    CHECK(j["nodes"].size() > 50);
+}
