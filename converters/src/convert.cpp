@@ -80,10 +80,19 @@ FileReport convert_file(const Settings& settings, const std::string& input,
     options.include_dirs = settings.include_dirs;
     options.images = &images;
     Diagnostics diagnostics;
+    DiagnosticPrinter printer(print, settings.max_warnings);
     diagnostics.on_report = [&](const Diagnostic& d) {
         if (d.severity == Severity::Warning) ++report.warnings;
-        if (!settings.quiet || d.severity == Severity::Error) print(gdl::format(d));
+        if (!settings.quiet || d.severity == Severity::Error) printer(d);
     };
+    struct Summary {  // "N more warnings not shown", however the conversion ends
+        const DiagnosticPrinter& printer;
+        const std::function<void(const std::string&)>& print;
+        std::string input;
+        ~Summary() {
+            if (printer.held_back()) print(printer.summary("gdl2gltf: " + input));
+        }
+    } summary{printer, print, input};
     auto fail_on_warnings = [&]() {
         if (!settings.werror || report.warnings == 0) return false;
         print(tool_error(input + ": warnings treated as errors (--werror); nothing written"));

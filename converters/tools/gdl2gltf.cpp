@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
     app.add_option("-j,--jobs", s.jobs, "parallel conversions in batch mode (default: all cores)");
     app.add_flag("--werror", s.werror, "treat warnings as errors (no output, exit 2)");
     app.add_flag("-q,--quiet", s.quiet, "print errors only");
+    app.add_option("--max-warnings", s.max_warnings,
+                   "print at most this many warnings per file (0: all; all are counted)")
+        ->capture_default_str();
     bool no_progress = false;
     app.add_flag("--no-progress", no_progress, "no progress bar in batch mode");
     app.footer(

@@ -41,14 +41,25 @@ std::string format(const Diagnostic& d) {
 }
 
 void Diagnostics::report(Diagnostic d) {
+    if (d.severity == Severity::Warning) ++warnings_;
     if (on_report) on_report(d);
-    list_.push_back(std::move(d));
+    if (list_.size() < kKept) list_.push_back(std::move(d));
+    else ++dropped_;
 }
 
-std::size_t Diagnostics::warning_count() const {
-    return std::size_t(std::count_if(list_.begin(), list_.end(), [](const Diagnostic& d) {
-        return d.severity == Severity::Warning;
-    }));
+void DiagnosticPrinter::operator()(const Diagnostic& d) {
+    if (limit_ == 0 || shown_ < limit_ || d.severity == Severity::Error) {
+        ++shown_;
+        print_(format(d));
+    } else {
+        ++held_back_;
+    }
+}
+
+std::string DiagnosticPrinter::summary(const std::string& tool) const {
+    if (held_back_ == 0) return {};
+    return tool + ": " + std::to_string(held_back_) + " more warning" + (held_back_ == 1 ? "" : "s") +
+           " not shown (--max-warnings 0 shows all)";
 }
 
 }  // namespace gdl

@@ -51,7 +51,7 @@ SceneInfo summarize(const Scene& scene) {
     return info;
 }
 
-std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings) {
+std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings, std::size_t not_listed) {
     std::ostringstream o;
     o << "files:       " << i.files.size() << "\n";
     o << "primitives:  " << i.primitive_total << " (polygon " << i.primitives[0] << ", tmesh "
@@ -81,11 +81,11 @@ std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings)
     std::size_t nw = std::size_t(std::count_if(warnings.begin(), warnings.end(), [](const Diagnostic& d) {
         return d.severity == Severity::Warning;
     }));
-    o << "warnings:    " << nw << "\n";
+    o << "warnings:    " << nw + not_listed << "\n";
     return o.str();
 }
 
-std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings) {
+std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings, std::size_t not_listed) {
     nlohmann::ordered_json j;
     j["files"] = i.files;
     nlohmann::ordered_json prims;
@@ -111,7 +111,8 @@ std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings)
         if (d.severity != Severity::Warning) continue;
         arr.push_back({{"file", d.file}, {"line", d.line}, {"column", d.column}, {"message", d.message}});
     }
-    j["warnings"] = arr;
+    j["warning_count"] = arr.size() + not_listed;
+    j["warnings"] = arr;  // the first Diagnostics::kKept
     return j.dump(2) + "\n";
 }
 

@@ -15,6 +15,7 @@ struct Settings {
     std::vector<std::string> include_dirs;
     bool json = false;
     bool werror = false;
+    std::size_t max_warnings = 20;
 };
 
 int run(const Settings& s) {
@@ -22,9 +23,9 @@ int run(const Settings& s) {
     opt.include_dirs = s.include_dirs;
     opt.images = &gdl::osg_image_reader();
     gdl::Session session(opt);
-    session.diagnostics().on_report = [](const gdl::Diagnostic& d) {
-        std::cerr << gdl::format(d) << "\n";
-    };
+    gdl::DiagnosticPrinter printer([](const std::string& line) { std::cerr << line << "\n"; },
+                                   s.max_warnings);
+    session.diagnostics().on_report = std::ref(printer);
     try {
         for (const auto& lib : s.libraries) session.load(lib);
         for (const auto& in : s.inputs) session.load(in);
@@ -32,9 +33,11 @@ int run(const Settings& s) {
         std::cerr << e.what() << "\n";
         return 2;
     }
+    if (!printer.summary("gdlinfo").empty()) std::cerr << printer.summary("gdlinfo") << "\n";
     const auto info = gdl::summarize(session.scene());
-    const auto& diags = session.diagnostics().all();
-    std::cout << (s.json ? gdl::to_json(info, diags) : gdl::to_text(info, diags));
+    const auto& diags = session.diagnostics();
+    std::cout << (s.json ? gdl::to_json(info, diags.all(), diags.dropped())
+                         : gdl::to_text(info, diags.all(), diags.dropped()));
     return s.werror && session.diagnostics().warning_count() ? 2 : 0;
 }
 
@@ -54,6 +57,9 @@ int main(int argc, char** argv) {
                    "definitions file (materials, textures) loaded first (repeatable)");
     app.add_flag("--json", s.json, "print the report as JSON");
     app.add_flag("--werror", s.werror, "treat warnings as errors (exit 2)");
+    app.add_option("--max-warnings", s.max_warnings,
+                   "print at most this many warnings (0: all; the count is always given)")
+        ->capture_default_str();
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

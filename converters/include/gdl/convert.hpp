@@ -50,6 +50,7 @@ struct Settings {
     double scale = 1.0;
     unsigned jobs = 0;  // batch workers; 0: one per core
     bool werror = false;
+    std::size_t max_warnings = 20;  // printed per input file; 0: all (all are counted)
     bool quiet = false;     // no warnings, no progress, no summary
     bool progress = true;   // a progress bar, when stderr is a terminal
 };

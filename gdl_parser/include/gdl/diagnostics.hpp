@@ -47,16 +47,37 @@ private:
 
 // Collects the warnings (and notes) of a loading session; errors are thrown as
 // ParseError. When `on_report` is set, each diagnostic is also passed to it as
-// it is made (the command-line tools print them as they come).
+// it is made (the command-line tools print them as they come). A file can
+// make millions of warnings (a terrain of non-planar polygons): the first
+// `kKept` are kept in all(), the rest only counted.
 class Diagnostics {
 public:
+    static constexpr std::size_t kKept = 10000;
     std::function<void(const Diagnostic&)> on_report;
     void report(Diagnostic d);
     const std::vector<Diagnostic>& all() const { return list_; }
-    std::size_t warning_count() const;
+    std::size_t warning_count() const { return warnings_; }  // every one, kept or not
+    std::size_t dropped() const { return dropped_; }        // reported but not in all()
 
 private:
     std::vector<Diagnostic> list_;
+    std::size_t warnings_ = 0, dropped_ = 0;
+};
+
+// Prints diagnostics as they come, up to a limit, then counts the rest; the
+// command-line tools use it so that a flood of warnings stays readable.
+class DiagnosticPrinter {
+public:
+    DiagnosticPrinter(std::function<void(const std::string&)> print, std::size_t limit)
+        : print_(std::move(print)), limit_(limit) {}
+    void operator()(const Diagnostic& d);
+    // "N more warnings not shown", or empty when none were held back.
+    std::string summary(const std::string& tool) const;
+    std::size_t held_back() const { return held_back_; }
+
+private:
+    std::function<void(const std::string&)> print_;
+    std::size_t limit_, shown_ = 0, held_back_ = 0;
 };
 
 }  // namespace gdl

@@ -30,7 +30,11 @@ struct SceneInfo {
 };
 
 SceneInfo summarize(const Scene& scene);
-std::string to_text(const SceneInfo& info, const std::vector<Diagnostic>& warnings);
-std::string to_json(const SceneInfo& info, const std::vector<Diagnostic>& warnings);
+// `warnings` as kept by Diagnostics::all(); `not_listed`: warnings reported
+// but not kept (Diagnostics::dropped()), counted in the total.
+std::string to_text(const SceneInfo& info, const std::vector<Diagnostic>& warnings,
+                    std::size_t not_listed = 0);
+std::string to_json(const SceneInfo& info, const std::vector<Diagnostic>& warnings,
+                    std::size_t not_listed = 0);
 
 }  // namespace gdl
