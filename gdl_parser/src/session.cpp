@@ -23,6 +23,15 @@ std::uint32_t Session::load(const std::string& path) {
 std::uint32_t Session::load_text(std::string_view text, const std::string& name,
                                  const std::string& base_dir) {
     auto src = detail::SourceText::from_memory(text, name);
+    // The text stands for the file of its name: it is a level of nesting, and
+    // a unit that loads that file again closes a cycle, as on disk.
+    std::error_code ec;
+    std::string canon = fs::weakly_canonical(fs::path(name), ec).string();
+    impl_->include_stack.push_back(ec ? name : canon);
+    struct Pop {
+        std::vector<std::string>& s;
+        ~Pop() { s.pop_back(); }
+    } pop{impl_->include_stack};
     return impl_->load_source(src, base_dir, -1, detail::RowMat4::Identity(), CurrentState{});
 }
 

@@ -127,13 +127,7 @@ TEST_CASE("every .gdl file in the repository survives parse -> print -> parse", 
         if (original->error) {
             INFO("original error: " << *original->error);
             REQUIRE(again.error);
-            if (original->error->find("includes itself") != std::string::npos) {
-                // Text in memory is not the file of its name, so the cycle
-                // closes one unit later: the same error, told from there.
-                CHECK(again.error->find("includes itself") != std::string::npos);
-            } else {
-                CHECK(*again.error == *original->error);
-            }
+            CHECK(*again.error == *original->error);
             ++same_error;
             continue;
         }
