@@ -10,6 +10,7 @@
 #include "gdl/scene.hpp"
 #include "gdl/session.hpp"
 
+#include <optional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -34,6 +35,9 @@ struct Session::Impl {
     std::unordered_map<std::string, int> materials, textures, texenvs, lights, light_models;
     std::map<std::tuple<float, float, float, float>, int> setcolor_materials;
     std::map<std::vector<double>, std::uint32_t> state_ids;
+    // The state interned last and its id: consecutive primitives mostly share
+    // one, and the lookup above allocates its key.
+    std::optional<std::pair<CurrentState, std::uint32_t>> last_state;
     std::vector<std::string> include_stack;  // canonical paths of the files being read
     std::size_t total_bytes = 0;
     std::uint32_t decal_sets = 0;
@@ -46,6 +50,7 @@ struct Session::Impl {
     std::uint32_t load_source(detail::SourceText& src, const std::string& base_dir, int parent,
                               const detail::RowMat4& outer, const CurrentState& state);
     std::uint32_t intern(const CurrentState& s);
+    std::uint32_t intern_new(const CurrentState& s);
     // Finds a relative name beside `base_dir`, then in the include directories.
     std::string resolve(const std::string& name, const std::string& base_dir,
                         std::vector<std::string>* tried) const;

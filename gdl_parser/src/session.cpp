@@ -65,7 +65,24 @@ std::string Session::Impl::resolve(const std::string& name, const std::string& b
     return {};
 }
 
+namespace {
+bool same_state(const CurrentState& a, const CurrentState& b) {
+    if (a.material != b.material || a.texture != b.texture || a.texenv != b.texenv ||
+        a.texgen.mode != b.texgen.mode)
+        return false;
+    const bool planes = a.texgen.mode == TexGenMode::Linear || a.texgen.mode == TexGenMode::Contour;
+    return !planes || (a.texgen.s_plane == b.texgen.s_plane && a.texgen.t_plane == b.texgen.t_plane);
+}
+}  // namespace
+
 std::uint32_t Session::Impl::intern(const CurrentState& s) {
+    if (last_state && same_state(last_state->first, s)) return last_state->second;
+    const std::uint32_t id = intern_new(s);
+    last_state.emplace(s, id);
+    return id;
+}
+
+std::uint32_t Session::Impl::intern_new(const CurrentState& s) {
     const TexGen& g = s.texgen;
     std::vector<double> key{double(s.material), double(s.texture), double(s.texenv),
                             double(int(g.mode))};
