@@ -27,9 +27,11 @@ int main(int argc, char** argv) {
     app.add_option("--format", s.format,
                    "glb, gltf, obj, fbx, dae, stl, ply, 3mf or x3d (batch default: glb)");
     app.add_option("-I,--include", s.include_dirs,
-                   "directory searched for loadunit files and texture images");
+                   "directory searched for loadunit files and texture images")
+        ->allow_extra_args(false);
     app.add_option("--library", s.libraries,
-                   "definition file (materials, textures) loaded before each input");
+                   "definition file (materials, textures) loaded before each input")
+        ->allow_extra_args(false);
     app.add_flag("--keep-order", s.keep_order,
                  "keep the 1994 grouping: one primitive per state run (default: one per "
                  "material)");

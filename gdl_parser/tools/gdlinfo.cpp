@@ -52,9 +52,11 @@ int main(int argc, char** argv) {
                  "path:line:column: error: message."};
     app.add_option("files", s.inputs, "NPSGDL2 files, loaded in one session")->required();
     app.add_option("-I,--include", s.include_dirs,
-                   "directory searched for loadunit files and texture images (repeatable)");
+                   "directory searched for loadunit files and texture images (repeatable)")
+        ->allow_extra_args(false);
     app.add_option("-l,--library", s.libraries,
-                   "definitions file (materials, textures) loaded first (repeatable)");
+                   "definitions file (materials, textures) loaded first (repeatable)")
+        ->allow_extra_args(false);
     app.add_flag("--json", s.json, "print the report as JSON");
     app.add_flag("--werror", s.werror, "treat warnings as errors (exit 2)");
     app.add_option("--max-warnings", s.max_warnings,

@@ -137,6 +137,19 @@ TEST_CASE("--library preloads definitions and -I finds units") {
     CHECK(paint);
 }
 
+TEST_CASE("repeated --library and -I take one value each, so inputs may follow them") {
+    const std::string dir = scratch_dir("cli-library-order");
+    write_file(dir + "/lib/materials.gdl", "defmaterial paint diffuse 0.1 0.5 0.9 defend\n");
+    write_file(dir + "/lib/more.gdl", "defmaterial rubber diffuse 0.1 0.1 0.1 defend\n");
+    write_file(dir + "/model.gdl", "setmaterial paint\npolygon 3 0 0 0 1 0 0 0 1 0\n");
+    const RunResult r = gdl2gltf("--library " + dir + "/lib/materials.gdl --library " + dir +
+                                 "/lib/more.gdl -I " + dir + " -I " + dir + "/lib " + dir +
+                                 "/model.gdl -o " + dir + "/out/model.glb");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);
+    CHECK(fs::exists(dir + "/out/model.glb"));
+}
+
 TEST_CASE("batch mode mirrors the tree, continues past a bad file and exits 2 with a summary") {
     const std::string dir = scratch_dir("cli-batch");
     const std::string in = dir + "/in";
