@@ -173,7 +173,12 @@ void Lowerer::lower(const ast::DefTexture& c) {
             t.height = img.height;
             t.components = img.components;
         } catch (const std::exception& e) {
-            error(c.file.offset(), "cannot read texture image '" + c.file.text + "': " + e.what());
+            // The reader's message names the file again ("cannot read image
+            // 'PATH': why"); keep only the why.
+            std::string why = e.what();
+            const std::string again = "cannot read image '" + t.path + "': ";
+            if (why.compare(0, again.size(), again) == 0) why.erase(0, again.size());
+            error(c.file.offset(), "cannot read texture image '" + c.file.text + "': " + why);
         }
     } else if (std::FILE* f = std::fopen(t.path.c_str(), "rb")) {
         std::fclose(f);

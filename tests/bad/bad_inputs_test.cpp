@@ -1,0 +1,404 @@
+// The bad-input corpus (issue 5) and the converter's output safety.
+//
+// tests/bad/expected.txt pins the first diagnostic of every .gdl file in
+// tests/bad/: file, line, column and message. Each is checked through the
+// library (gdl::Session, with the real image reader, as the tools load) and
+// through gdlinfo; a representative subset also through gdl2gltf, which must
+// exit 2 and write nothing. Files a repository cannot hold are made at test
+// time: an unreadable file (chmod 000) and a missing one. The programs run in
+// tests/bad/, so the diagnostics name the files as the manifest does.
+#include "gdl/imageio.hpp"
+#include "gdl/session.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCorpus = std::string(GDL_SOURCE_DIR) + "/tests/bad";
+
+// One line of expected.txt.
+struct Expected {
+    std::string input;    // the file given to load, relative to tests/bad
+    bool ok = false;      // loads without errors or warnings
+    std::string text;     // the diagnostic's first line, as printed
+    std::string file;     // the diagnostic's file
+    std::uint32_t line = 0, column = 0;
+    std::string message;
+};
+
+std::map<std::string, Expected> manifest() {
+    std::ifstream in(kCorpus + "/expected.txt");
+    REQUIRE(in);
+    static const std::regex with_position(R"(^(\S+):(\d+):(\d+): error: (.+)$)");
+    static const std::regex whole_file(R"(^(\S+): error: (.+)$)");
+    std::map<std::string, Expected> out;
+    for (std::string l; std::getline(in, l);) {
+        if (l.empty() || l[0] == '#') continue;
+        Expected e;
+        const auto arrow = l.find(" -> ");
+        std::string diag = l;
+        if (arrow != std::string::npos) {
+            e.input = l.substr(0, arrow);
+            diag = l.substr(arrow + 4);
+        }
+        std::smatch m;
+        if (arrow == std::string::npos && l.size() > 4 && l.compare(l.size() - 4, 4, ": ok") == 0) {
+            e.input = l.substr(0, l.size() - 4);
+            e.ok = true;
+        } else if (std::regex_match(diag, m, with_position)) {
+            e.file = m[1];
+            e.line = std::uint32_t(std::stoul(m[2]));
+            e.column = std::uint32_t(std::stoul(m[3]));
+            e.message = m[4];
+        } else if (std::regex_match(diag, m, whole_file)) {
+            e.file = m[1];
+            e.message = m[2];
+        } else {
+            FAIL("expected.txt: cannot read the line '" << l << "'");
+        }
+        if (e.input.empty()) e.input = e.file;
+        e.text = diag;
+        INFO("expected.txt names " << e.input << " twice");
+        CHECK(out.count(e.input) == 0);
+        out[e.input] = e;
+    }
+    return out;
+}
+
+// The .gdl entries of tests/bad itself (files and the directory that is an
+// input), not the units and images they use.
+std::set<std::string> corpus_files() {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(kCorpus))
+        if (e.path().extension() == ".gdl") names.insert(e.path().filename().string());
+    return names;
+}
+
+// Changes the working directory for one scope.
+class InDirectory {
+public:
+    explicit InDirectory(const std::string& dir) : saved_(fs::current_path()) {
+        fs::current_path(dir);
+    }
+    ~InDirectory() { fs::current_path(saved_); }
+
+private:
+    fs::path saved_;
+};
+
+struct Outcome {
+    bool threw = false;
+    gdl::Diagnostic diag;
+    std::string what;  // first line of what()
+    std::size_t warnings = 0;
+};
+
+std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+// Loads `path` as gdlinfo does: one session, the real image reader.
+Outcome load(const std::string& path, gdl::LoadOptions options = {}) {
+    options.images = &gdl::osg_image_reader();
+    gdl::Session session(options);
+    Outcome o;
+    try {
+        session.load(path);
+    } catch (const gdl::ParseError& e) {
+        o.threw = true;
+        o.diag = e.diagnostic();
+        o.what = first_line(e.what());
+    }
+    o.warnings = session.diagnostics().all().size();
+    return o;
+}
+
+void check_against(const Outcome& got, const Expected& want) {
+    if (want.ok) {
+        CHECK_FALSE(got.threw);
+        CHECK(got.what.empty());
+        CHECK(got.warnings == 0);
+        return;
+    }
+    REQUIRE(got.threw);
+    CHECK(got.diag.severity == gdl::Severity::Error);
+    CHECK(got.diag.file == want.file);
+    CHECK(got.diag.line == want.line);
+    CHECK(got.diag.column == want.column);
+    CHECK(got.diag.message == want.message);
+    CHECK(got.what == want.text);
+}
+
+// ---- programs ---------------------------------------------------------------
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+struct Run {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+// Runs `command` (a shell command line) in `dir`.
+Run run_in(const std::string& dir, const std::string& command) {
+    Run r;
+    const std::string line = "cd " + quote(dir) + " && " + command + " 2>&1";
+    std::FILE* p = ::popen(line.c_str(), "r");
+    REQUIRE(p);
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+    const int status = ::pclose(p);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+std::string gdlinfo(const std::string& args) { return quote(GDLINFO_EXE) + " " + args; }
+std::string gdl2gltf(const std::string& args) { return quote(GDL2GLTF_EXE) + " " + args; }
+
+// A fresh, empty directory under the build tree.
+std::string scratch_dir(const std::string& name) {
+    const fs::path dir = fs::path(GDL_BINARY_DIR) / "test-scratch" / "bad" / name;
+    std::error_code ec;
+    if (fs::exists(dir)) {  // a failed run may leave directories without permissions
+        for (auto it = fs::recursive_directory_iterator(dir, ec);
+             !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+        fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);
+    }
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir.string();
+}
+
+std::vector<std::string> listing(const std::string& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        names.push_back(e.path().lexically_relative(dir).string());  // links not followed
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+void write_file(const std::string& path, const std::string& text) {
+    fs::create_directories(fs::path(path).parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+const char* const kGood = "setcolor 1 0 0\npolygon 3 0 0 0 1 0 0 0 1 0\n";
+
+// Root reads and writes any file whatever its permissions, so checks of
+// "permission denied" run the program as nobody (setpriv) when the tests run
+// as root, and are skipped if that is not possible. Returns the prefix for
+// the command line, or nullopt to skip.
+bool unprivileged_prefix(std::string& prefix, const std::string& dir) {
+    if (::geteuid() != 0) {
+        prefix.clear();
+        return true;
+    }
+    prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+    // nobody must be able to run the programs and reach `dir`.
+    const Run probe = run_in(dir, prefix + gdlinfo("--help") + " >/dev/null && " + prefix +
+                                      "test -x " + quote(dir));
+    if (probe.exit_code != 0) {
+        WARN("running as root without a usable setpriv: permission checks skipped ("
+             << probe.output << ")");
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("the corpus has the files the issue asks for, each with a line in expected.txt",
+          "[bad]") {
+    const auto want = manifest();
+    const auto files = corpus_files();
+    CHECK(files.size() >= 40);
+    for (const std::string& f : files) {
+        INFO(f << " has no line in tests/bad/expected.txt");
+        CHECK(want.count(f) == 1);
+    }
+    for (const auto& [name, e] : want) {
+        INFO("expected.txt names " << name << ", which is not in tests/bad");
+        CHECK(files.count(name) == 1);
+    }
+    // The kinds of input issue 5 lists (the unreadable and the missing file
+    // are made by the tests below).
+    for (const char* name :
+         {"truncated_in_vertices.gdl", "truncated_in_definition.gdl", "truncated_mid_keyword.gdl",
+          "truncated_mid_number.gdl", "binary_garbage.gdl", "zero_bytes.gdl", "a_directory.gdl",
+          "missing_unit.gdl", "texture_not_an_image.gdl", "huge_count.gdl",
+          "non_utf8_name.gdl", "non_utf8_in_number.gdl", "long_line.gdl"}) {
+        INFO(name);
+        CHECK(files.count(name) == 1);
+    }
+    CHECK(fs::is_directory(kCorpus + "/a_directory.gdl"));
+    CHECK(fs::file_size(kCorpus + "/zero_bytes.gdl") == 0);
+    CHECK(fs::file_size(kCorpus + "/long_line.gdl") > 100000);
+    CHECK(read_file(kCorpus + "/long_line.gdl").find('\n') == fs::file_size(kCorpus + "/long_line.gdl") - 1);
+}
+
+TEST_CASE("every corpus file gives its expected diagnostic through the library", "[bad]") {
+    const auto want = manifest();
+    InDirectory here(kCorpus);
+    for (const auto& [name, e] : want) {
+        DYNAMIC_SECTION(name) { check_against(load(name), e); }
+    }
+}
+
+TEST_CASE("every corpus file gives its expected diagnostic through gdlinfo, exit 2", "[bad][cli]") {
+    for (const auto& [name, e] : manifest()) {
+        DYNAMIC_SECTION(name) {
+            const Run r = run_in(kCorpus, gdlinfo(quote(name)));
+            INFO(r.output);
+            if (e.ok) {
+                CHECK(r.exit_code == 0);
+                CHECK_THAT(r.output, Catch::Contains("files:       1"));
+            } else {
+                CHECK(r.exit_code == 2);
+                CHECK(first_line(r.output) == e.text);
+            }
+        }
+    }
+}
+
+TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[bad][cli]") {
+    const auto want = manifest();
+    const std::string out = scratch_dir("gdl2gltf-corpus");
+    for (const char* name :
+         {"binary_garbage.gdl", "utf16.gdl", "nul_byte.gdl", "non_utf8_name.gdl",
+          "truncated_in_vertices.gdl", "truncated_in_definition.gdl", "unterminated_comment.gdl",
+          "huge_count.gdl", "count_beyond_32_bits.gdl", "long_line.gdl", "missing_unit.gdl",
+          "include_cycle_a.gdl", "include_too_deep.gdl", "unit_with_error.gdl", "unit_is_device.gdl",
+          "texture_not_an_image.gdl", "texture_truncated_sgi.gdl", "texture_is_device.gdl",
+          "degenerate_polygon.gdl", "vertex_beyond_float.gdl"}) {
+        REQUIRE(want.count(name) == 1);
+        for (const char* ext : {"glb", "gltf", "obj"}) {
+            DYNAMIC_SECTION(name << " to ." << ext) {
+                const Run r =
+                    run_in(kCorpus, gdl2gltf(quote(name) + " -o " + quote(out + "/out." + ext)));
+                INFO(r.output);
+                CHECK(r.exit_code == 2);
+                CHECK(first_line(r.output) == want.at(name).text);
+                CHECK(listing(out).empty());  // no output, no temporary
+            }
+        }
+    }
+}
+
+TEST_CASE("gdl2gltf on a zero-byte file writes an empty scene; on a directory finds nothing",
+          "[bad][cli]") {
+    const std::string out = scratch_dir("gdl2gltf-empty");
+    const Run empty = run_in(kCorpus, gdl2gltf("zero_bytes.gdl -o " + quote(out + "/empty.glb")));
+    INFO(empty.output);
+    CHECK(empty.exit_code == 0);
+    CHECK_THAT(empty.output, Catch::Contains("no geometry"));
+    CHECK(listing(out) == std::vector<std::string>{"empty.glb"});
+    // A directory given as input is batch mode: it holds no .gdl file.
+    const Run dir = run_in(kCorpus, gdl2gltf("a_directory.gdl -o " + quote(out + "/dir/")));
+    INFO(dir.output);
+    CHECK(dir.exit_code == 2);
+    CHECK_THAT(dir.output, Catch::Contains("no .gdl or .assembly files to convert"));
+    CHECK_FALSE(fs::exists(out + "/dir/a_directory.glb"));
+}
+
+TEST_CASE("a missing input and a missing unit name the file", "[bad]") {
+    const std::string dir = scratch_dir("missing");
+    write_file(dir + "/includer.gdl", "\nloadunit \"absent.gdl\"\n");
+    InDirectory here(dir);
+    const Outcome missing = load("absent.gdl");
+    REQUIRE(missing.threw);
+    CHECK(missing.diag.file == "absent.gdl");
+    CHECK(missing.diag.line == 0);
+    CHECK(missing.what == "absent.gdl: error: cannot open 'absent.gdl': No such file or directory");
+    const Outcome unit = load("includer.gdl");
+    REQUIRE(unit.threw);
+    CHECK(unit.what == "includer.gdl:2:10: error: cannot find unit 'absent.gdl' (looked for absent.gdl)");
+}
+
+TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no output",
+          "[bad][cli]") {
+    const std::string dir = scratch_dir("unreadable");
+    write_file(dir + "/unreadable.gdl", kGood);
+    write_file(dir + "/includer.gdl", "setcolor 1 1 1\nloadunit \"unreadable.gdl\"\n");
+    fs::permissions(dir + "/unreadable.gdl", fs::perms::none);
+    fs::create_directories(dir + "/out");
+    fs::permissions(dir + "/out", fs::perms::all);  // nobody may write here
+
+    const std::string denied =
+        "unreadable.gdl: error: cannot open 'unreadable.gdl': Permission denied";
+    const std::string unit_denied =
+        "includer.gdl:2:10: error: cannot open 'unreadable.gdl': Permission denied";
+    if (::geteuid() != 0) {  // root reads every file: the library check needs a user
+        InDirectory here(dir);
+        const Outcome o = load("unreadable.gdl");
+        REQUIRE(o.threw);
+        CHECK(o.what == denied);
+        CHECK(load("includer.gdl").what == unit_denied);
+    }
+    std::string as;
+    if (!unprivileged_prefix(as, dir)) return;
+    struct Case {
+        std::string command, first_line;
+    };
+    for (const Case& c : {Case{as + gdlinfo("unreadable.gdl"), denied},
+                          Case{as + gdlinfo("includer.gdl"), unit_denied},
+                          Case{as + gdl2gltf("unreadable.gdl -o out/a.glb"), denied},
+                          Case{as + gdl2gltf("includer.gdl -o out/b.glb"), unit_denied}}) {
+        INFO(c.command);
+        const Run r = run_in(dir, c.command);
+        INFO(r.output);
+        CHECK(r.exit_code == 2);
+        CHECK(first_line(r.output) == c.first_line);
+    }
+    CHECK(listing(dir + "/out").empty());
+}
+
+TEST_CASE("limits: include depth, one file's size and a session's total input, with clear messages",
+          "[bad]") {
+    InDirectory here(kCorpus);
+    gdl::LoadOptions shallow;
+    shallow.max_include_depth = 3;
+    const Outcome deep = load("include_too_deep.gdl", shallow);
+    REQUIRE(deep.threw);
+    CHECK(deep.what == "units/deep/02.gdl:2:10: error: units nest deeper than 3 levels");
+
+    gdl::LoadOptions small_file;
+    small_file.max_file_bytes = 1000;
+    const Outcome big = load("long_line.gdl", small_file);
+    REQUIRE(big.threw);
+    CHECK(big.what == "long_line.gdl: error: cannot read 'long_line.gdl': " +
+                          std::to_string(fs::file_size("long_line.gdl")) +
+                          " bytes is more than the limit of 1000");
+
+    gdl::LoadOptions small_total;
+    small_total.max_total_bytes = 200;  // the chain's units are 40 bytes or so each
+    const Outcome total = load("include_too_deep.gdl", small_total);
+    REQUIRE(total.threw);
+    CHECK(total.diag.file.rfind("units/deep/", 0) == 0);
+    CHECK(total.diag.message == "the input exceeds the session's limit of 200 bytes");
+    CHECK(total.diag.line == 2);
+    CHECK(total.diag.column == 10);
+}
