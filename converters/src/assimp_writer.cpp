@@ -189,6 +189,10 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
 
     // assimp writes the file itself, so it writes our temporary.
     OutputFile& out = outputs.add(path);
+    // assimp opens the file itself and ignores failed writes: a device
+    // (/dev/full) would look written. Only regular files, then.
+    if (out.direct())
+        throw OutputError("cannot write '" + path + "': not a regular file (assimp writes only to files)");
     out.close();
     Assimp::Exporter exporter;
     if (exporter.Export(scene.get(), id, out.temporary()) != AI_SUCCESS)

@@ -100,6 +100,20 @@ FileReport convert_file(const Settings& settings, const std::string& input,
         return true;
     };
 
+    // Never write over a file being read: an output named like the input or
+    // a library (or a link to one) would destroy it.
+    std::vector<std::string> reads = settings.libraries;
+    reads.push_back(input);
+    for (const std::string& r : reads) {
+        std::error_code ec;
+        if (fs::equivalent(r, output, ec)) {
+            print(tool_error("cannot write '" + output + "': it is the input file '" + r +
+                             "'; nothing written"));
+            report.outcome = Outcome::OutputFailed;
+            return report;
+        }
+    }
+
     ExportModel model;
     Scene scene;
     try {
@@ -174,7 +188,13 @@ int convert(const Settings& settings) {
     // As in batch mode, the output's directory is made if need be.
     std::error_code ec;
     const fs::path parent = fs::path(settings.output).parent_path();
-    if (!parent.empty() && !fs::is_directory(parent, ec)) fs::create_directories(parent, ec);
+    if (!parent.empty() && !fs::is_directory(parent, ec) && !fs::create_directories(parent, ec) &&
+        ec) {
+        std::cerr << tool_error("cannot write '" + settings.output + "': cannot create directory '" +
+                                parent.string() + "': " + ec.message())
+                  << "\n";
+        return kExitOutput;
+    }
     auto print = [](const std::string& message) { std::cerr << message << std::endl; };
     const FileReport r = convert_file(settings, settings.inputs[0], settings.output, format,
                                       true, print);

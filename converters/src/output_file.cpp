@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace gdl {
@@ -22,7 +23,12 @@ std::string temporary_name(const std::string& target) {
 }  // namespace
 
 OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
-    temp_ = temporary_name(target_);
+    // A device or FIFO (/dev/full, /dev/stdout) is written in place: renaming
+    // a temporary over it would replace the device node with a regular file
+    // (and never report a full disk).
+    struct stat st {};
+    direct_ = ::stat(target_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+    temp_ = direct_ ? target_ : temporary_name(target_);
     file_ = std::fopen(temp_.c_str(), "wb");
     if (!file_) throw OutputError("cannot write '" + target_ + "': " + reason());
     // Big writes go straight through; small ones batch in a 1 MiB buffer.
@@ -31,7 +37,7 @@ OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
 
 OutputFile::~OutputFile() {
     if (file_) std::fclose(file_);
-    if (!committed_) std::remove(temp_.c_str());
+    if (!committed_ && !direct_) std::remove(temp_.c_str());
 }
 
 void OutputFile::write(const void* data, std::size_t size) {
@@ -61,9 +67,14 @@ void OutputSet::commit() {
     for (auto& f : files_) f->close();
     for (std::size_t i = 0; i < files_.size(); ++i) {
         OutputFile& f = *files_[i];
+        if (f.direct_) {
+            f.committed_ = true;
+            continue;
+        }
         if (std::rename(f.temp_.c_str(), f.target_.c_str()) != 0) {
             const std::string why = reason();
-            for (std::size_t j = 0; j < i; ++j) std::remove(files_[j]->target_.c_str());
+            for (std::size_t j = 0; j < i; ++j)
+                if (!files_[j]->direct_) std::remove(files_[j]->target_.c_str());
             throw OutputError("cannot write '" + f.target_ + "': " + why);
         }
         f.committed_ = true;

@@ -1,5 +1,6 @@
 // Output that appears whole or not at all: each file is written to a
-// temporary beside its target and renamed over it on commit.
+// temporary beside its target and renamed over it on commit. A target that
+// is a device or FIFO (/dev/full, /dev/stdout) is written in place.
 #pragma once
 
 #include <cstdint>
@@ -23,12 +24,14 @@ public:
     void close();                                    // flushes; throws OutputError
     const std::string& target() const { return target_; }
     const std::string& temporary() const { return temp_; }
+    bool direct() const { return direct_; }  // a device or FIFO, written in place
 
 private:
     friend class OutputSet;
     std::string target_, temp_;
     std::FILE* file_ = nullptr;
     bool committed_ = false;
+    bool direct_ = false;  // the target is a device or FIFO: written in place
 };
 
 // The files of one output (a .gltf, its .bin and images): renamed together.

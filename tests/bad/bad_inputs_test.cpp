@@ -402,3 +402,160 @@ TEST_CASE("limits: include depth, one file's size and a session's total input, w
     CHECK(total.diag.line == 2);
     CHECK(total.diag.column == 10);
 }
+
+// ---- output safety -------------------------------------------------------------
+
+TEST_CASE("an unwritable output directory: exit 3, a clear error, nothing left behind",
+          "[bad][output][cli]") {
+    const std::string dir = scratch_dir("unwritable");
+    write_file(dir + "/in.gdl", kGood);
+    fs::create_directories(dir + "/locked");
+    std::string as;
+    if (::geteuid() != 0) fs::permissions(dir + "/locked", fs::perms(0555));
+    // As root, nobody cannot write to root's 0755 directory.
+    if (!unprivileged_prefix(as, dir)) return;
+    struct Case {
+        const char* output;
+        const char* message;  // a .gltf's .bin and an .obj's .mtl are opened first
+    };
+    for (const Case& c :
+         {Case{"locked/out.glb", "gdl2gltf: error: cannot write 'locked/out.glb': Permission denied"},
+          Case{"locked/out.gltf", "gdl2gltf: error: cannot write 'locked/out.bin': Permission denied"},
+          Case{"locked/out.obj", "gdl2gltf: error: cannot write 'locked/out.mtl': Permission denied"},
+          Case{"locked/out.stl", "gdl2gltf: error: cannot write 'locked/out.stl': Permission denied"},
+          Case{"locked/sub/out.glb",
+               "gdl2gltf: error: cannot write 'locked/sub/out.glb': cannot create directory "
+               "'locked/sub': Permission denied"}}) {
+        INFO(c.output);
+        const Run r = run_in(dir, as + gdl2gltf("in.gdl -o " + std::string(c.output)));
+        INFO(r.output);
+        CHECK(r.exit_code == 3);
+        CHECK(first_line(r.output) == c.message);
+    }
+    fs::permissions(dir + "/locked", fs::perms::owner_all, fs::perm_options::add);
+    CHECK(listing(dir + "/locked").empty());
+    CHECK(read_file(dir + "/in.gdl") == kGood);
+}
+
+TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the device untouched",
+          "[bad][output][cli]") {
+    const std::string dir = scratch_dir("full");
+    write_file(dir + "/in.gdl", kGood);
+    // First through a link in the scratch directory: a converter that renamed
+    // a temporary over its target would replace the link here, not /dev/full.
+    fs::create_symlink("/dev/full", dir + "/full.glb");
+    const Run link = run_in(dir, gdl2gltf("in.gdl -o full.glb"));
+    INFO(link.output);
+    CHECK(link.exit_code == 3);
+    CHECK_THAT(link.output, Catch::Contains("cannot write 'full.glb': No space left on device"));
+    REQUIRE(fs::is_symlink(dir + "/full.glb"));
+    REQUIRE(listing(dir) == (std::vector<std::string>{"full.glb", "in.gdl"}));
+
+    struct stat before {};
+    REQUIRE(::stat("/dev/full", &before) == 0);
+    REQUIRE(S_ISCHR(before.st_mode));
+    for (const char* format : {"glb", "gltf", "obj", "fbx", "stl"}) {
+        INFO(format);
+        const Run r = run_in(dir, gdl2gltf("in.gdl -o /dev/full --format " + std::string(format)));
+        INFO(r.output);
+        CHECK(r.exit_code == 3);
+        // glTF and OBJ are written to the device and fail on it; assimp's
+        // formats refuse anything but a regular file (assimp ignores failed
+        // writes).
+        // (The .gltf's .bin and the .obj's .mtl go beside it, to /dev: as a
+        // user that fails first, with EACCES.)
+        CHECK_THAT(r.output, Catch::Contains("gdl2gltf: error: cannot write '/dev/full"));
+        if (std::string(format) == "glb")
+            CHECK_THAT(r.output, Catch::Contains("cannot write '/dev/full': No space left on device"));
+        struct stat after {};
+        REQUIRE(::stat("/dev/full", &after) == 0);
+        CHECK(S_ISCHR(after.st_mode));
+        CHECK(after.st_rdev == before.st_rdev);
+    }
+    for (const char* leftover : {"/dev/full.bin", "/dev/full.mtl", "/dev/full.glb"})
+        CHECK_FALSE(fs::exists(leftover));
+    CHECK(read_file(dir + "/in.gdl") == kGood);
+}
+
+TEST_CASE("an output that is the input: a clear error, no output, the input untouched",
+          "[bad][output][cli]") {
+    const std::string dir = scratch_dir("same");
+    write_file(dir + "/in.gdl", kGood);
+    write_file(dir + "/lib.gdl", "defmaterial m diffuse 1 1 1 defend\n");
+    write_file(dir + "/model.obj", kGood);  // a GDL2 file with another extension
+    fs::create_symlink("in.gdl", dir + "/link.glb");
+    struct Case {
+        std::string args;
+        int exit_code;
+        std::string message;
+    };
+    for (const Case& c : {
+             Case{"in.gdl -o in.gdl --format glb", 3,
+                  "gdl2gltf: error: cannot write 'in.gdl': it is the input file 'in.gdl'; nothing written"},
+             Case{"in.gdl -o ./in.gdl --format obj", 3, "it is the input file 'in.gdl'"},
+             Case{"model.obj -o model.obj", 3, "it is the input file 'model.obj'"},
+             Case{"in.gdl -o link.glb", 3,
+                  "cannot write 'link.glb': it is the input file 'in.gdl'"},
+             Case{"in.gdl --library lib.gdl -o lib.gdl --format gltf", 3,
+                  "cannot write 'lib.gdl': it is the input file 'lib.gdl'"},
+             // Without --format, .gdl is no output format at all.
+             Case{"in.gdl -o in.gdl", 1, "unknown output format 'gdl'"},
+         }) {
+        INFO(c.args);
+        const Run r = run_in(dir, gdl2gltf(c.args));
+        INFO(r.output);
+        CHECK(r.exit_code == c.exit_code);
+        CHECK_THAT(r.output, Catch::Contains(c.message));
+    }
+    CHECK(read_file(dir + "/in.gdl") == kGood);
+    CHECK(read_file(dir + "/model.obj") == kGood);
+    CHECK(read_file(dir + "/lib.gdl") == "defmaterial m diffuse 1 1 1 defend\n");
+    CHECK(fs::is_symlink(dir + "/link.glb"));
+    CHECK(listing(dir) ==
+          (std::vector<std::string>{"in.gdl", "lib.gdl", "link.glb", "model.obj"}));
+}
+
+TEST_CASE("batch mode converts past bad corpus files and its summary names each one",
+          "[bad][output][cli]") {
+    const auto want = manifest();
+    const std::string dir = scratch_dir("batch");
+    const std::string in = dir + "/in";
+    write_file(in + "/a_good.gdl", kGood);
+    write_file(in + "/sub/z_good.gdl", kGood);
+    for (const char* bad : {"binary_garbage.gdl", "huge_count.gdl", "truncated_in_vertices.gdl",
+                            "utf16.gdl"})
+        fs::copy_file(kCorpus + "/" + bad, in + "/" + bad);
+    for (const char* jobs : {"1", "2"}) {
+        DYNAMIC_SECTION("--jobs " << jobs) {
+            const std::string out = dir + "/out" + jobs;
+            const Run r = run_in(dir, gdl2gltf("in -o " + quote(out) + "/ --jobs " + jobs));
+            INFO(r.output);
+            CHECK(r.exit_code == 2);
+            CHECK_THAT(r.output, Catch::Contains("2 of 6 files converted"));
+            CHECK_THAT(r.output, Catch::Contains(", 4 failed,"));
+            for (const char* bad : {"binary_garbage.gdl", "huge_count.gdl",
+                                    "truncated_in_vertices.gdl", "utf16.gdl"}) {
+                CHECK_THAT(r.output, Catch::Contains("  failed: in/" + std::string(bad) + "\n"));
+                CHECK_THAT("\n" + r.output, Catch::Contains("\nin/" + want.at(bad).text + "\n"));
+            }
+            CHECK(listing(out) ==
+                  (std::vector<std::string>{"a_good.glb", "sub", "sub/z_good.glb"}));
+        }
+    }
+}
+
+TEST_CASE("batch mode: one output that cannot be written does not stop the others, exit 3",
+          "[bad][output][cli]") {
+    const std::string dir = scratch_dir("batch-output");
+    for (const char* f : {"a.gdl", "b.gdl", "c.gdl"}) write_file(dir + "/in/" + f, kGood);
+    fs::create_directories(dir + "/out/b.glb");  // a directory where b's output goes
+    const Run r = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
+    INFO(r.output);
+    CHECK(r.exit_code == 3);
+    CHECK_THAT(r.output, Catch::Contains("cannot write 'out/b.glb'"));
+    CHECK_THAT(r.output, Catch::Contains("2 of 3 files converted"));
+    CHECK_THAT(r.output, Catch::Contains("  failed: in/b.gdl\n"));
+    CHECK(listing(dir + "/out") == (std::vector<std::string>{"a.glb", "b.glb", "c.glb"}));
+    CHECK(fs::is_directory(dir + "/out/b.glb"));
+    CHECK(fs::is_empty(dir + "/out/b.glb"));
+}
