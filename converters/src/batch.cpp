@@ -141,7 +141,14 @@ int convert_batch(const Settings& settings, OutputFormat format) {
                         fs::path(job.output).parent_path().string() + "': " + ec.message());
                 job.report.outcome = Outcome::OutputFailed;
             } else {
-                job.report = convert_file(settings, job.input, job.output, format, false, collect);
+                // A bug met in one file must not end the batch (an exception
+                // leaving a worker thread terminates the program): that file fails.
+                try {
+                    job.report = convert_file(settings, job.input, job.output, format, false, collect);
+                } catch (const std::exception& e) {
+                    collect("gdl2gltf: internal error: " + job.input + ": " + e.what());
+                    job.report.outcome = Outcome::InputFailed;
+                }
             }
             if (!messages.empty()) progress.message(messages.substr(0, messages.size() - 1));
             progress.done(job.input);

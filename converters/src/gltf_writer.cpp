@@ -51,7 +51,9 @@ public:
     void write() {
         GltfDocument doc(model_, path_, binary_);
         plan(doc);
-        const std::string text = doc.root().dump();
+        // Names come from file names, which are bytes; glTF's JSON is UTF-8.
+        const std::string text =
+            doc.root().dump(-1, ' ', false, GltfDocument::json::error_handler_t::replace);
         OutputSet outputs;
         if (binary_) {
             OutputFile& out = outputs.add(path_);

@@ -113,7 +113,8 @@ std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings,
     }
     j["warning_count"] = arr.size() + not_listed;
     j["warnings"] = arr;  // the first Diagnostics::kKept
-    return j.dump(2) + "\n";
+    // File names are bytes (old archives hold Latin-1 names); JSON is UTF-8.
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace gdl

@@ -2,6 +2,7 @@
 
 #include "tokens.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gdl::detail {
@@ -22,12 +23,38 @@ bool is_off(const std::string& name) {
     return parser::keyword_parser::match(p, name.c_str() + name.size(), "off") &&
            p == name.c_str() + name.size();
 }
+// A file name in a message: control bytes (a NUL would end what()) as \xNN.
+std::string shown(const std::string& name) {
+    std::string out;
+    for (unsigned char c : name) {
+        if (c >= 0x20) {
+            out += char(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        }
+    }
+    return out;
+}
 }  // namespace
 
 Lowerer::Lowerer(Session::Impl& session, SourceText& src, std::string base_dir,
                  std::uint32_t node, const RowMat4& outer, const CurrentState& state)
     : s_(session), src_(src), base_dir_(std::move(base_dir)), node_(node), state_(state) {
     stack_.set_outer(outer);
+    // Room for the vertices a file of this size likely holds (a vertex takes
+    // 16 bytes of text or more), so that a large model's arrays do not grow
+    // by doubling: every doubling copies them and touches new pages. Untouched
+    // capacity is address space only, not memory in use.
+    const std::size_t verts = std::min<std::size_t>(src.size() / 16, std::size_t(1) << 26);
+    if (verts > 4096) {
+        Node& n = s_.scene.nodes[node_];
+        n.positions.reserve(verts);
+        n.normals.reserve(verts);
+        n.indices.reserve(verts);
+        n.primitives.reserve(verts / 3);
+    }
 }
 
 void Lowerer::operator()(ast::Command& cmd) {
@@ -163,8 +190,8 @@ void Lowerer::lower(const ast::DefTexture& c) {
     if (t.path.empty()) {
         std::string where;
         for (const auto& d : tried) where += (where.empty() ? "" : ", ") + d;
-        error(c.file.offset(), "cannot find texture image '" + c.file.text + "' (looked for " +
-                                   where + ")");
+        error(c.file.offset(), "cannot find texture image '" + shown(c.file.text) +
+                                   "' (looked for " + where + ")");
     }
     if (s_.options.images) {
         try {
@@ -257,7 +284,8 @@ void Lowerer::lower(const ast::LoadUnit& c) {
     if (path.empty()) {
         std::string where;
         for (const auto& d : tried) where += (where.empty() ? "" : ", ") + d;
-        error(c.file.offset(), "cannot find unit '" + c.file.text + "' (looked for " + where + ")");
+        error(c.file.offset(),
+              "cannot find unit '" + shown(c.file.text) + "' (looked for " + where + ")");
     }
     s_.load_file(path, int(node_), stack_.current(), state_, &src_, c.file.offset());
 }

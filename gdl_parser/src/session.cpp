@@ -49,6 +49,11 @@ std::string not_a_file_reason(const std::string& p) {
 
 std::string Session::Impl::resolve(const std::string& name, const std::string& base_dir,
                                    std::vector<std::string>* tried) const {
+    // No file has a NUL in its name; the system would see only what precedes it.
+    if (name.find('\0') != std::string::npos) {
+        if (tried) tried->push_back("no file: a file name cannot hold a NUL byte");
+        return {};
+    }
     fs::path p(name);
     std::vector<fs::path> candidates;
     if (p.is_absolute()) candidates.push_back(p);

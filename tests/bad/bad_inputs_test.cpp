@@ -559,3 +559,29 @@ TEST_CASE("batch mode: one output that cannot be written does not stop the other
     CHECK(fs::is_directory(dir + "/out/b.glb"));
     CHECK(fs::is_empty(dir + "/out/b.glb"));
 }
+
+TEST_CASE("a file name that is not UTF-8 (Latin-1): gdlinfo --json and glTF carry U+FFFD, "
+          "a batch goes on",
+          "[bad][output][cli]") {
+    // Old archives hold Latin-1 names; JSON and glTF are UTF-8. Such a name
+    // once threw out of the JSON writer: gdlinfo --json failed and a batch
+    // ended at the file (fuzz_parse found it through a NUL in a file name).
+    const std::string dir = scratch_dir("latin1");
+    write_file(dir + "/in/caf\xe9.unit", "polygon 3 0 0 0 1 0 0 0 1 0\n");
+    write_file(dir + "/in/a.gdl", "loadunit \"caf\xe9.unit\"\n");
+    write_file(dir + "/in/b.gdl", kGood);
+    const Run info = run_in(dir, gdlinfo("--json in/a.gdl"));
+    INFO(info.output);
+    CHECK(info.exit_code == 0);
+    CHECK_THAT(info.output, Catch::Contains("\"in/caf\xef\xbf\xbd.unit\""));
+    for (const char* out : {"one.glb", "one.gltf"}) {
+        const Run one = run_in(dir, gdl2gltf("in/a.gdl -o " + std::string(out)));
+        INFO(one.output);
+        CHECK(one.exit_code == 0);
+    }
+    CHECK_THAT(read_file(dir + "/one.gltf"), Catch::Contains("\"caf\xef\xbf\xbd\""));
+    const Run batch = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
+    INFO(batch.output);
+    CHECK(batch.exit_code == 0);
+    CHECK(listing(dir + "/out") == (std::vector<std::string>{"a.glb", "b.glb"}));
+}

@@ -50,3 +50,7 @@ for i in range(1, 33):
     if i < 32:
         body += f'loadunit "{i + 1:02d}.gdl"\n'.encode()
     write(os.path.join("units", "deep", f"{i:02d}.gdl"), body)
+
+# A file name with a NUL byte in it: no file can have it (the system would
+# see only "units/broken.gdl"), so the unit is not found.
+write("nul_in_file_name.gdl", b'loadunit "units/broken.gdl\x00.gdl"\n')
