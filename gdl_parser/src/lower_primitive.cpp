@@ -262,6 +262,7 @@ void Lowerer::lower(ast::Primitive& p) {
             // No normals given: flat facets by Newell's method, so vertices
             // are not shared between facets (a quad's two triangles share one).
             out.topology = Topology::Triangles;
+            w.reserve(p.kind == K::QStrip ? 2 * tris.size() : 3 * tris.size());
             Eigen::Vector3d last = Eigen::Vector3d::UnitZ();
             const std::size_t facet = p.kind == K::QStrip ? 2 : 1;
             for (std::size_t f = 0; f < tris.size(); f += facet) {
