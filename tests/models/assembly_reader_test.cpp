@@ -114,3 +114,24 @@ TEST_CASE("an assembly error carries the source line for the caret display") {
         CHECK(std::string(e.what()).find("t.assembly:3:7: error: unknown frame 'nowhere'") == 0);
     }
 }
+
+TEST_CASE("a statement cut short is an error at the end of its line, never a crash") {
+    // Each of these once read past the end of the line (a segfault in gdl2gltf).
+    CHECK(error_of(kHead + "scs\n") == "3:4: expected a frame name at the end of the line");
+    CHECK(error_of(kHead + "part\n") == "3:5: expected a part name at the end of the line");
+    CHECK(error_of(kHead + "attach\n") == "3:7: expected a frame name at the end of the line");
+    CHECK(error_of(kHead + "lod\n") == "3:4: expected a lod name at the end of the line");
+    CHECK(error_of(kHead + "instance\n") == "3:9: expected an instance name at the end of the line");
+    CHECK(error_of(kHead + "scs a\n") ==
+          "3:6: expected the parent frame's name at the end of the line");
+    CHECK(error_of(kHead + "joint j\n") ==
+          "3:8: expected the parent frame's name at the end of the line");
+    CHECK(error_of(kHead + "free f\n") ==
+          "3:7: expected the parent frame's name at the end of the line");
+    CHECK(error_of(kHead + "instance i\n") ==
+          "3:11: expected a template name at the end of the line");
+    CHECK(error_of(kHead + "joint j world limits 1\n") ==
+          "3:23: expected the upper limit in degrees at the end of the line");
+    CHECK(error_of(kHead + "scs a world rotate\n") ==
+          "3:19: expected an axis x, y or z at the end of the line");
+}

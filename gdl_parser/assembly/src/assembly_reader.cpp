@@ -162,7 +162,11 @@ private:
         const Expansion* x;
 
         bool done() const { return i >= l.size(); }
-        const Token& peek() const { return l[i]; }
+        // The next token; at the end of the line, an error naming `what`.
+        const Token& peek(const char* what = "more") const {
+            if (done()) missing(what);
+            return l[i];
+        }
         [[noreturn]] void missing(const std::string& what) const {
             const Token& last = l.back();
             r->fail_at(last.line, last.column + std::uint32_t(last.text.size()) + (last.quoted ? 2 : 0),
@@ -262,7 +266,7 @@ private:
             Token t = c.take("a library file name");
             out_.libraries.push_back(resolve_path(t));
         } else if (kw == "part") {
-            Token nt = c.peek();
+            Token nt = c.peek("a part name");
             AssemblyPart p;
             p.name = c.name("a part name");
             if (out_.find_part(p.name) >= 0 || out_.find_lod(p.name) >= 0)
@@ -284,7 +288,7 @@ private:
         } else if (kw == "scs" || kw == "joint" || kw == "free") {
             frame(c, l, x);
         } else if (kw == "attach") {
-            Token ft = c.peek();
+            Token ft = c.peek("a frame name");
             int f = referenced_frame(ft, c.name("a frame name"), x);
             if (c.done()) c.missing("a part or lod name");
             while (!c.done()) {
@@ -304,7 +308,7 @@ private:
 
     void lod(Cursor& c, const Line& l) {
         AssemblyLod d;
-        Token nt = c.peek();
+        Token nt = c.peek("a lod name");
         d.name = c.name("a lod name");
         if (out_.find_part(d.name) >= 0 || out_.find_lod(d.name) >= 0)
             fail(nt, "'" + d.name + "' is already defined");
@@ -336,11 +340,11 @@ private:
         const std::string& kw = l[0].text;
         AssemblyFrame f;
         f.kind = kw == "scs" ? FrameKind::Static : kw == "joint" ? FrameKind::Joint : FrameKind::Free;
-        Token nt = c.peek();
+        Token nt = c.peek("a frame name");
         f.name = declared_name(c.name("a frame name"), x);
         if (out_.find_frame(f.name) >= 0) fail(nt, "frame '" + f.name + "' is already defined");
         f.loc = {nt.line, nt.column};
-        Token pt = c.peek();
+        Token pt = c.peek("the parent frame's name");
         f.parent = referenced_frame(pt, c.name("the parent frame's name"), x);
         if (f.kind == FrameKind::Joint) {
             std::set<std::string> seen;
@@ -353,7 +357,7 @@ private:
                 else if (k == "limits") {
                     f.has_limits = true;
                     f.min = c.number("the lower limit in degrees");
-                    Token mt = c.peek();
+                    Token mt = c.peek("the upper limit in degrees");
                     f.max = c.number("the upper limit in degrees");
                     if (f.max < f.min) fail(mt, "the upper limit is below the lower one");
                 } else fail(kt, "expected 'offset', 'limits' or 'rest', found '" + k + "'");
@@ -374,7 +378,7 @@ private:
             return translation(Vec3d(tx, ty, tz));
         }
         if (s == "rotate") {
-            Token at = c.peek();
+            Token at = c.peek("an axis x, y or z");
             std::string a = c.name("an axis x, y or z");
             int axis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
             if (axis < 0) fail(at, "expected an axis x, y or z, found '" + a + "'");
@@ -384,10 +388,10 @@ private:
     }
 
     void instance(Cursor& c, const Line& l) {
-        Token nt = c.peek();
+        Token nt = c.peek("an instance name");
         std::string name = c.name("an instance name");
         if (!instances_.insert(name).second) fail(nt, "instance '" + name + "' is already defined");
-        Token tt = c.peek();
+        Token tt = c.peek("a template name");
         std::string tn = c.name("a template name");
         auto it = templates_.find(tn);
         if (it == templates_.end()) fail(tt, "unknown template '" + tn + "'");
