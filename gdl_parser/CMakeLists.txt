@@ -27,7 +27,8 @@ find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 target_include_directories(gdl_parser SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 foreach(_sub imageio assembly)

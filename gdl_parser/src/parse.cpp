@@ -2,6 +2,13 @@
 
 #include "grammar.hpp"
 
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
 namespace gdl::detail {
 
 namespace {
@@ -47,42 +54,169 @@ std::string no_command_message(const char* at, const char* end, const SourceText
 
 }  // namespace
 
-void parse_commands(SourceText& src, const std::function<void(ast::Command&)>& on_command) {
-    namespace x3 = boost::spirit::x3;
-    const parser::GrammarSource gs{src.begin(), src.end()};
-    auto const grammar = x3::with<parser::source_tag>(gs)[parser::command_rule()];
-    const char* p = src.begin();
-    const char* const end = src.end();
+namespace {
+
+namespace x3 = boost::spirit::x3;
+
+// Reads commands one at a time; the state a syntax error's hint needs (the
+// last primitive's header) is kept between them.
+class CommandReader {
+public:
+    explicit CommandReader(const SourceText& src)
+        : src_(src), gs_{src.begin(), src.end()}, p_(src.begin()) {}
+
+    // The next command into `cmd`, with where it starts; false at the end.
+    // Throws parser::SyntaxError; `pending_hint()` then says whether the
+    // message still needs no_command_message (which reads line numbers, so
+    // the thread that owns the source's line cache must make it).
+    bool next(ast::Command& cmd, const char*& start) {
+        auto const grammar = x3::with<parser::source_tag>(gs_)[parser::command_rule()];
+        const char* const end = src_.end();
+        p_ = parser::skipper_parser::skip(p_, end);
+        if (p_ == end) return false;
+        start = p_;
+        if (!x3::phrase_parse(p_, end, grammar, parser::skipper_parser{}, cmd,
+                              x3::skip_flag::dont_post_skip)) {
+            no_command_at_ = start;
+            throw parser::SyntaxError{start, {}};
+        }
+        if (auto* prim = std::get_if<ast::Primitive>(&cmd)) {
+            have_primitive_ = true;
+            last_primitive_.kind = prim->kind;
+            last_primitive_.count = prim->count;
+            last_primitive_.id_first = prim->id_first;
+        } else {
+            have_primitive_ = false;
+        }
+        return true;
+    }
+
+    // The diagnostic for a SyntaxError that next() threw.
+    ParseError error(const parser::SyntaxError& e) const {
+        std::string message = e.message;
+        if (e.message.empty() && e.at == no_command_at_)
+            message = no_command_message(e.at, src_.end(), src_,
+                                         have_primitive_ ? &last_primitive_ : nullptr);
+        return ParseError(
+            src_.diagnostic(Severity::Error, std::size_t(e.at - src_.begin()), message));
+    }
+
+private:
+    const SourceText& src_;
+    const parser::GrammarSource gs_;
+    const char* p_;
+    const char* no_command_at_ = nullptr;
+    bool have_primitive_ = false;
+    ast::Primitive last_primitive_;
+};
+
+void parse_sequential(SourceText& src, const std::function<void(ast::Command&)>& on_command) {
+    CommandReader reader(src);
     ast::Command cmd;
-    // The last primitive's header, for the hint when numbers overflow it.
-    bool have_primitive = false;
-    ast::Primitive last_primitive;
+    const char* start = nullptr;
     try {
-        for (;;) {
-            p = parser::skipper_parser::skip(p, end);
-            if (p == end) break;
-            const char* start = p;
-            if (!x3::phrase_parse(p, end, grammar, parser::skipper_parser{}, cmd,
-                                  x3::skip_flag::dont_post_skip)) {
-                throw parser::SyntaxError{
-                    start, no_command_message(start, end, src,
-                                              have_primitive ? &last_primitive : nullptr)};
-            }
-            if (auto* prim = std::get_if<ast::Primitive>(&cmd)) {
-                have_primitive = true;
-                last_primitive.kind = prim->kind;
-                last_primitive.count = prim->count;
-                last_primitive.id_first = prim->id_first;
-            } else {
-                have_primitive = false;
-            }
+        while (reader.next(cmd, start)) {
             on_command(cmd);
             src.release_before(start);
         }
     } catch (const parser::SyntaxError& e) {
-        throw ParseError(src.diagnostic(Severity::Error, std::size_t(e.at - src.begin()),
-                                        e.message));
+        throw reader.error(e);
     }
+}
+
+// Large files: one thread reads commands (the grammar, the numbers) while the
+// calling thread lowers them, in batches through a bounded queue. Commands
+// reach `on_command` in file order and errors come in the order the file
+// gives them: a syntax error is raised only after everything before it is
+// lowered; an error in lowering stops the reader.
+void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& on_command) {
+    struct Batch {
+        std::vector<ast::Command> commands;
+        const char* last_start = nullptr;
+    };
+    constexpr std::size_t kBatch = 1024, kQueued = 8;
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<Batch> queue;
+    bool finished = false, cancelled = false;
+    std::optional<parser::SyntaxError> syntax_error;
+    std::exception_ptr failure;
+    CommandReader reader(src);
+
+    std::thread producer([&] {
+        Batch batch;
+        auto hand_over = [&]() {
+            std::unique_lock<std::mutex> lock(mutex);
+            changed.wait(lock, [&] { return queue.size() < kQueued || cancelled; });
+            if (cancelled) return false;
+            queue.push_back(std::move(batch));
+            batch = Batch{};
+            changed.notify_all();
+            return true;
+        };
+        try {
+            batch.commands.reserve(kBatch);
+            ast::Command cmd;
+            const char* start = nullptr;
+            while (reader.next(cmd, start)) {
+                batch.commands.push_back(std::move(cmd));
+                batch.last_start = start;
+                if (batch.commands.size() == kBatch && !hand_over()) return;
+            }
+        } catch (const parser::SyntaxError& e) {
+            std::lock_guard<std::mutex> lock(mutex);
+            syntax_error = e;
+        } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            failure = std::current_exception();
+        }
+        if (!batch.commands.empty()) hand_over();
+        std::lock_guard<std::mutex> lock(mutex);
+        finished = true;
+        changed.notify_all();
+    });
+    struct Join {  // however the consumer leaves, the reader stops first
+        std::thread& t;
+        std::mutex& m;
+        std::condition_variable& c;
+        bool& cancelled;
+        ~Join() {
+            {
+                std::lock_guard<std::mutex> lock(m);
+                cancelled = true;
+            }
+            c.notify_all();
+            t.join();
+        }
+    } join{producer, mutex, changed, cancelled};
+
+    for (;;) {
+        Batch batch;
+        {
+            std::unique_lock<std::mutex> lock(mutex);
+            changed.wait(lock, [&] { return !queue.empty() || finished; });
+            if (queue.empty()) break;
+            batch = std::move(queue.front());
+            queue.pop_front();
+            changed.notify_all();
+        }
+        for (ast::Command& c : batch.commands) on_command(c);
+        src.release_before(batch.last_start);
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    if (failure) std::rethrow_exception(failure);
+    if (syntax_error) throw reader.error(*syntax_error);
+}
+
+}  // namespace
+
+void parse_commands(SourceText& src, const std::function<void(ast::Command&)>& on_command) {
+    // Below this size a thread costs more than it saves.
+    constexpr std::size_t kPipelineBytes = std::size_t(4) << 20;
+    if (src.size() >= kPipelineBytes && std::thread::hardware_concurrency() > 1)
+        parse_pipelined(src, on_command);
+    else
+        parse_sequential(src, on_command);
 }
 
 }  // namespace gdl::detail
