@@ -9,6 +9,7 @@ gdl_add_test(NAME parser_tests
     structure_test.cpp
     grouping_test.cpp
     diagnostics_test.cpp
+    large_file_test.cpp
   LIBS gdl_parser
   LABELS parser
   TIMEOUT 120)
