@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the thesis' test terrain into models/terrain/ (docs/terrain.md).
+"""Writes the thesis' test terrain into models/terrain/ (docs/models.md).
 
     python3 tools/modelgen/make_terrain.py [REPO_ROOT]
 
@@ -87,9 +87,15 @@ def block(g, outline, height, top_texgen, side_texgens):
             g.polygon(quad, normal=out)
 
 
+def frustum_slopes(base, top, h):
+    """The gradients in degrees of a frustum's west, south, east and north sides."""
+    runs = (top[0] - base[0], top[1] - base[1], base[2] - top[2], base[3] - top[3])
+    return [math.degrees(math.atan2(h, r)) for r in runs]
+
+
 def frustum(g, base, top, h):
     """A truncated pyramid: base and top rectangles (x0, z0, x1, z1), the
-    top at height h; four sloped sides of different gradients."""
+    top at height h; four sloped sides (frustum_slopes gives their gradients)."""
     bx0, bz0, bx1, bz1 = base
     tx0, tz0, tx1, tz1 = top
     b = [(bx0, 0, bz0), (bx1, 0, bz0), (bx1, 0, bz1), (bx0, 0, bz1)]
@@ -137,8 +143,10 @@ def test_floor():
     g.comment("East: rolling hills, 0 at the cell's edges, up to 17 cm.")
     hills = lambda x, z: 17 * (math.sin(2 * math.pi * (x - 300) / CELL) * math.sin(2 * math.pi * (z + 300) / CELL)) ** 2
     heightfield(g, 300, -300, CELL, 30, hills)
-    g.comment("North-west: long, low swells (face normals only).")
-    swells = lambda x, z: 6 * (1 - math.cos(2 * math.pi * (x + 900) / CELL)) * (0.5 + 0.5 * math.sin(math.pi * (z - 300) / CELL))
+    g.comment("North-west: one low swell up to 12 cm (face normals only), 0 and level\n"
+              "along all four edges of the cell, so it meets the flat cells beside it\n"
+              "without a gap or a crease.")
+    swells = lambda x, z: 6 * (1 - math.cos(2 * math.pi * (x + 900) / CELL)) * math.sin(math.pi * (z - 300) / CELL) ** 2
     heightfield(g, -900, 300, CELL, 24, swells, normals=False)
 
     g.comment("West: step changes in height: a 8 cm sill, an L-shaped 15 cm terrace\n"
@@ -151,19 +159,32 @@ def test_floor():
     block(g, terrace, 15, SAND_TEXGEN, sides)
     block(g, [(-880, -100), (-790, -100), (-790, 100), (-880, 100)], 12, SAND_TEXGEN, sides)
 
-    g.comment("South-east: a ramp up to a 10 cm shelf that ends in a step down.")
+    g.comment("South-east: a ramp up to a 10 cm shelf that ends in a step down; the\n"
+              "ramp's two triangular sides are upright like the risers.")
     g.raw("setmaterial sand")
     g.raw("settexture sand")
     g.raw(SAND_TEXGEN)
     flat(g, 300, -900, 900, -300)
     ramp = [(420, 0, -700), (620, 10, -700), (620, 10, -500), (420, 0, -500)]
     g.polygon(facing(ramp, (0, 1, 0)))
+    g.raw(sides[1])
+    for z, out in ((-700, (0, 0, -1)), (-500, (0, 0, 1))):
+        g.polygon(facing([(420, 0, z), (620, 0, z), (620, 10, z)], out), normal=out)
     block(g, [(620, -700), (760, -700), (760, -500), (620, -500)], 10, SAND_TEXGEN, sides)
 
-    g.comment("North: multiple slopes: two truncated pyramids whose four sides each\n"
-              "have their own gradient (5 to 24 degrees).")
-    frustum(g, (-260, 340, -20, 860), (-200, 440, -170, 660), 18)
-    frustum(g, (40, 380, 260, 820), (80, 500, 200, 760), 12)
+    pyramids = [((-260, 340, -20, 860), (-200, 440, -170, 660), 18),
+                ((40, 380, 260, 820), (80, 500, 200, 760), 12)]
+    slopes = [frustum_slopes(*p) for p in pyramids]
+    deg = lambda a: num(round(a, 1))
+    g.comment("North: multiple slopes: two truncated pyramids, sides from %s to %s\n"
+              "degrees (west, south, east, north: %s on the %d cm one,\n"
+              "%s on the %d cm one); sand on the ground's texgen plane."
+              % (deg(min(map(min, slopes))), deg(max(map(max, slopes))),
+                 ", ".join(map(deg, slopes[0])), pyramids[0][2],
+                 ", ".join(map(deg, slopes[1])), pyramids[1][2]))
+    g.raw(SAND_TEXGEN)
+    for p in pyramids:
+        frustum(g, *p)
 
     g.comment("South: rocks smaller than 20 cm (the foot's segments may miss them)\n"
               "and larger (always detected), as instances of one unit.")
@@ -213,7 +234,7 @@ def pond():
 def pond_water():
     g = Gdl()
     g.comment("Water: material `water` and this node's name mark it for the walking\n"
-              "simulation (docs/terrain.md). Its outline is the pond's shore at the\n"
+              "simulation (docs/models.md). Its outline is the pond's shore at the\n"
               "floor level (the union of two ellipses: a concave polygon); where the\n"
               "bottom is above the water, the mud hides it.")
     g.raw("setmaterial water")

@@ -1,6 +1,5 @@
 """A unit rock for the terrain: a lumpy, flat-bottomed icosphere of radius
 about 1, instanced (scaled, turned, placed) by test_floor.gdl."""
-import math
 import random
 
 from gdlwrite import Gdl, norm
@@ -46,12 +45,32 @@ def rock_unit():
     g.raw("settexture rock")
     g.raw("settexenv modulate_env")
     g.raw("texgen linear 0.5 0 0.2 0.5   0 0.5 0.3 0.5")
-    for a, b, c in faces:
-        if all(lumpy[i][1] <= -0.3 for i in (a, b, c)):
-            continue  # under the floor: never seen
+    kept = [f for f in faces if any(lumpy[i][1] > -0.3 for i in f)]
+    for a, b, c in kept:  # the faces flattened into y = -0.3 make way for the base
         g.polygon([lumpy[a], lumpy[b], lumpy[c]])
-    g.comment("The flat base, one convex polygon (it is hidden under the floor).")
-    rim = sorted({i for f in faces for i in f if lumpy[i][1] <= -0.3},
-                 key=lambda i: -math.atan2(lumpy[i][2], lumpy[i][0]))
+    rim = base_outline(kept)
+    g.comment("The flat base: the outline of the flattened faces, one %s\n"
+              "%d-gon (hidden under the floor); with it the rock is closed."
+              % ("convex" if convex([lumpy[i] for i in rim]) else "concave", len(rim)))
     g.polygon([lumpy[i] for i in rim], normal=(0, -1, 0))
     return g
+
+
+def convex(pts):
+    """Whether the polygon pts (in a plane y = const) turns the same way at every vertex."""
+    turns = [(b[0] - a[0]) * (c[2] - b[2]) - (b[2] - a[2]) * (c[0] - b[0])
+             for a, b, c in zip(pts[-1:] + pts[:-1], pts, pts[1:] + pts[:1])]
+    return all(t > 0 for t in turns) or all(t < 0 for t in turns)
+
+
+def base_outline(kept):
+    """The one loop of edges that only one kept face uses, in the order that
+    turns the base's front away from the kept faces (down): each edge a -> b
+    of a face is b -> a in the base."""
+    edges = {(f[k], f[(k + 1) % 3]) for f in kept for k in range(3)}
+    after = {b: a for a, b in edges if (b, a) not in edges}
+    loop = [next(iter(sorted(after)))]
+    while after[loop[-1]] != loop[0]:
+        loop.append(after[loop[-1]])
+    assert len(loop) == len(after), "the base is not one loop"
+    return loop
