@@ -50,7 +50,10 @@ double diameter(const std::vector<VertexIn>& v, std::size_t first, std::size_t n
 // (texcoords, colors) either empty or as long as its positions.
 class NodeWriter {
 public:
-    NodeWriter(Node& n, bool tc, bool col) : n_(n), tc_(tc), col_(col) {
+    // `sphere`: texgen spheremap, whose coordinates come from each vertex's
+    // final normal (known only when the vertex is added).
+    NodeWriter(Node& n, bool tc, bool col, bool sphere = false)
+        : n_(n), tc_(tc || sphere), col_(col), sphere_(sphere) {
         if (tc && n.texcoords.size() != n.positions.size())
             n.texcoords.resize(n.positions.size(), Vec2f::Zero());
         if (col && n.colors.size() != n.positions.size())
@@ -62,7 +65,10 @@ public:
         auto i = std::uint32_t(n_.positions.size());
         n_.positions.push_back(v.pos.cast<float>());
         n_.normals.push_back(normal.cast<float>());
-        if (tc_ || !n_.texcoords.empty()) n_.texcoords.push_back(tc_ ? Vec2f(v.tc.cast<float>()) : Vec2f::Zero());
+        if (tc_ || !n_.texcoords.empty())
+            n_.texcoords.push_back(sphere_ ? sphere_map(normal)
+                                   : tc_   ? Vec2f(v.tc.cast<float>())
+                                           : Vec2f::Zero());
         if (col_ || !n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
         return i;
     }
@@ -80,8 +86,16 @@ private:
         if (need > a.capacity()) a.reserve(std::max(need, 2 * a.capacity()));
     }
 
+    // IRIS GL's sphere map for a viewer at infinity looking down -Z, the
+    // model's own axes taken as the eye's: the reflection of the view ray
+    // about unit normal n gives s = nx / 2 + 1/2, t = ny / 2 + 1/2. A viewer
+    // that draws the state's texgen (OpenGL's GL_SPHERE_MAP) does it exactly.
+    static Vec2f sphere_map(const Eigen::Vector3d& n) {
+        return Vec2f(float(0.5 + 0.5 * n.x()), float(0.5 + 0.5 * n.y()));
+    }
+
     Node& n_;
-    bool tc_, col_;
+    bool tc_, col_, sphere_;
 };
 
 }  // namespace
@@ -154,7 +168,8 @@ void Lowerer::lower(ast::Primitive& p) {
     out.kind = static_cast<PrimitiveKind>(p.kind);
     out.state = s_.intern(state_);
     out.source_vertices = n;
-    out.has_texcoords = p.texcoords || gen;
+    const bool sphere = g.mode == TexGenMode::SphereMap;
+    out.has_texcoords = p.texcoords || gen || sphere;
     out.has_colors = p.colors;
     auto [line, col] = src_.line_column(p.offset());
     out.loc = {src_.file_index, line, col};
@@ -163,7 +178,7 @@ void Lowerer::lower(ast::Primitive& p) {
         out.decal_layer = decal_layer_++;
     }
     Node& nd = node();
-    NodeWriter w(nd, out.has_texcoords, out.has_colors);
+    NodeWriter w(nd, out.has_texcoords, out.has_colors, sphere);
     out.first_index = std::uint32_t(nd.indices.size());
     auto& idx = nd.indices;
 

@@ -324,6 +324,29 @@ TEST_CASE("generated texture coordinates replace those given per vertex", "[stat
     CHECK(l.prim(1).has_texcoords);
 }
 
+TEST_CASE("texgen spheremap gives texcoords from the normal, replacing those given",
+          "[state][texgen]") {
+    // A triangle facing +Z (normal 0 0 1) maps to the sphere map's centre; a
+    // face turned to +X by given vertex normals maps to its right edge.
+    auto l = load("texgen spheremap\n" + kTri +
+                  "polygon 3 vertexnormals texcoords\n"
+                  "  0 0 0  1 0 0  7 7   1 0 0  1 0 0  7 7   0 1 0  0.6 0.8 0  7 7\n");
+    const gdl::Node& n = l.node();
+    REQUIRE(n.texcoords.size() == n.positions.size());
+    for (std::uint32_t k = 0; k < 3; ++k) {
+        const gdl::Vec2f tc = n.texcoords[n.indices[l.prim(0).first_index + k]];
+        CHECK(tc.x() == Approx(0.5));
+        CHECK(tc.y() == Approx(0.5));
+    }
+    CHECK(l.prim(1).has_texcoords);
+    const gdl::Vec2f a = n.texcoords[n.indices[l.prim(1).first_index]];
+    CHECK(a.x() == Approx(1.0));
+    CHECK(a.y() == Approx(0.5));
+    const gdl::Vec2f c = n.texcoords[n.indices[l.prim(1).first_index + 2]];
+    CHECK(c.x() == Approx(0.8));
+    CHECK(c.y() == Approx(0.9));
+}
+
 TEST_CASE("texgen spheremap takes no numbers and is kept in the state", "[state][texgen]") {
     auto l = load("texgen spheremap\n" + kTri + "texgen off\n" + kTri);
     CHECK(l.state_of(l.prim(0)).texgen.mode == gdl::TexGenMode::SphereMap);

@@ -67,6 +67,10 @@ struct TexEnv {
     SourceLoc defined_at;
 };
 
+// Linear and Contour are evaluated into the vertices' texcoords exactly.
+// SphereMap depends on the view: the texcoords hold it for a viewer at
+// infinity looking down -Z (s = nx/2 + 1/2, t = ny/2 + 1/2 of the vertex's
+// final normal); a renderer may regenerate it from the state instead.
 enum class TexGenMode { Off, Linear, Contour, SphereMap };
 
 struct TexGen {
