@@ -6,6 +6,7 @@
 
 #include <assimp/Exporter.hpp>
 #include <assimp/material.h>
+#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <map>
@@ -65,7 +66,18 @@ aiMaterial* to_ai(const ExportMaterial& m, const std::string& texture_file) {
     return mat;
 }
 
-aiMesh* to_ai(const ExportModel& model, const ExportNode& n, const ExportPrimitive& p) {
+// assimp 5.2's binary PLY writer declares vertex colours as bytes but writes
+// floats (its own reader then rejects the file): PLY gets no vertex colours.
+bool writes_vertex_colors(OutputFormat f) { return f != OutputFormat::Ply; }
+
+// Formats whose assimp writers ignore node transforms (STL, PLY and 3MF write
+// meshes as they stand): the transforms are baked into the vertices first.
+bool bakes_transforms(OutputFormat f) {
+    return f == OutputFormat::Stl || f == OutputFormat::Ply || f == OutputFormat::ThreeMf;
+}
+
+aiMesh* to_ai(const ExportModel& model, const ExportNode& n, const ExportPrimitive& p,
+              bool colors) {
     auto* mesh = new aiMesh;
     mesh->mName = aiString(n.name);
     mesh->mMaterialIndex = p.material;
@@ -78,7 +90,8 @@ aiMesh* to_ai(const ExportModel& model, const ExportNode& n, const ExportPrimiti
         mesh->mTextureCoords[0] = new aiVector3D[count];
         mesh->mNumUVComponents[0] = 2;
     }
-    if (p.colors) mesh->mColors[0] = new aiColor4D[count];
+    colors = colors && p.colors;
+    if (colors) mesh->mColors[0] = new aiColor4D[count];
     for (unsigned i = 0; i < count; ++i) {
         const Vec3f v = model.position(n, p, i);
         mesh->mVertices[i] = aiVector3D(v.x(), v.y(), v.z());
@@ -90,7 +103,7 @@ aiMesh* to_ai(const ExportModel& model, const ExportNode& n, const ExportPrimiti
             const Vec2f t = model.st(n, p, i);  // assimp's v is bottom-up, like GL's t
             mesh->mTextureCoords[0][i] = aiVector3D(t.x(), t.y(), 0);
         }
-        if (p.colors) {
+        if (colors) {
             const Vec4f c = model.color(n, p, i);
             mesh->mColors[0][i] = aiColor4D(c.x(), c.y(), c.z(), c.w());
         }
@@ -144,7 +157,7 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
         for (const ExportPrimitive& p : n.primitives) {
             if (p.lines && triangles_only(format)) continue;
             mine.push_back(unsigned(meshes.size()));
-            meshes.push_back(to_ai(model, n, p));
+            meshes.push_back(to_ai(model, n, p, writes_vertex_colors(format)));
         }
         if (!mine.empty()) {
             node->mNumMeshes = unsigned(mine.size());
@@ -195,7 +208,8 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
         throw OutputError("cannot write '" + path + "': not a regular file (assimp writes only to files)");
     out.close();
     Assimp::Exporter exporter;
-    if (exporter.Export(scene.get(), id, out.temporary()) != AI_SUCCESS)
+    const unsigned steps = bakes_transforms(format) ? unsigned(aiProcess_PreTransformVertices) : 0u;
+    if (exporter.Export(scene.get(), id, out.temporary(), steps) != AI_SUCCESS)
         throw OutputError("cannot write '" + path + "': assimp: " + exporter.GetErrorString());
     outputs.commit();
 }

@@ -25,5 +25,5 @@ gdl_add_test(NAME converters_cli SOURCES test_cli.cpp
 add_dependencies(converters_cli gdl2gltf)
 add_dependencies(converters_validator gdl2gltf)
 gdl_add_test(NAME converters_assembly SOURCES test_assembly.cpp
-  LIBS gdl_converter_test_support gdl_assembly LABELS converters assembly validator TIMEOUT 300)
+  LIBS gdl_converter_test_support gdl_assembly assimp::assimp LABELS converters assembly validator TIMEOUT 300)
 add_dependencies(converters_assembly gdl2gltf)

@@ -8,8 +8,14 @@
 
 #include <catch2/catch.hpp>
 
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <functional>
 #include <map>
 
 using namespace gdl::test;
@@ -128,4 +134,41 @@ TEST_CASE("batch mode converts an assembly beside the part models", "[assembly][
     REQUIRE(r.exit_code == 0);
     const nlohmann::json j = read_gltf_json(dir + "/aquarobot.glb");
     CHECK(j["nodes"].size() > 50);
+}
+
+namespace {
+// The bounding box of a file's triangles as assimp reads it, node transforms
+// applied (lines are left out: the triangle-only formats drop the tether).
+std::pair<aiVector3D, aiVector3D> assimp_bounds(const std::string& path) {
+    Assimp::Importer importer;
+    const aiScene* s = importer.ReadFile(path, aiProcess_PreTransformVertices);
+    REQUIRE(s != nullptr);
+    aiVector3D lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
+    for (unsigned m = 0; m < s->mNumMeshes; ++m)
+        for (unsigned v = 0; !(s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_LINE) && v < s->mMeshes[m]->mNumVertices; ++v) {
+            const aiVector3D& p = s->mMeshes[m]->mVertices[v];
+            lo = aiVector3D(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
+            hi = aiVector3D(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));
+        }
+    return {lo, hi};
+}
+}  // namespace
+
+TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY, 3MF)",
+          "[assembly][assimp]") {
+    const std::string dir = scratch_dir("assembly-flat");
+    const std::string glb = dir + "/robot.glb";
+    REQUIRE(run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb)).exit_code == 0);
+    const auto want = assimp_bounds(glb);
+    CHECK(want.second.y - want.first.y > 150);  // a standing robot, in centimetres
+    for (const char* ext : {".stl", ".ply", ".3mf"}) {
+        INFO(ext);
+        const std::string out = dir + "/robot" + ext;
+        const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(out));
+        INFO(r.output);
+        REQUIRE(r.exit_code == 0);
+        const auto got = assimp_bounds(out);
+        CHECK((got.first - want.first).Length() < 0.01f);
+        CHECK((got.second - want.second).Length() < 0.01f);
+    }
 }
