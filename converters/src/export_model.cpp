@@ -17,7 +17,7 @@ namespace gdl {
 // Phong exponent n to glTF roughness r. A Phong lobe cos^n matches a
 // Beckmann/GGX lobe of width alpha = sqrt(2 / (n + 2)) (Walter et al. 2007),
 // and glTF's roughness is sqrt(alpha) (alpha = r^2), so
-//     r = (2 / (n + 2))^(1/4):  n = 0 -> 1 (matte), 27.9 -> 0.52, 128 -> 0.35.
+//     r = (2 / (n + 2))^(1/4):  n = 0 -> 1 (matte), 27.9 -> 0.51, 128 -> 0.35.
 float roughness_from_shininess(float shininess) {
     const double n = std::clamp(double(shininess), 0.0, 128.0);
     return float(std::pow(2.0 / (n + 2.0), 0.25));

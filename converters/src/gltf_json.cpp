@@ -182,7 +182,8 @@ void GltfDocument::add_light_nodes(std::uint32_t n, json& node) {
             json light = {{"name", l.name}, {"color", vec(l.color.cwiseMin(1.f).cwiseMax(0.f).eval().data(), 3)},
                           {"intensity", 1.0}};
             const bool directional = l.position.w() == 0;
-            const bool spot = !directional && l.spot_direction && l.spot_spread < 180.f;
+            // Without spotdirection a cone points down -Z, GL's default.
+            const bool spot = !directional && l.spot_spread < 180.f;
             light["type"] = directional ? "directional" : spot ? "spot" : "point";
             if (spot) {
                 // GL's spread is the cone's half angle, as glTF's outer angle;
@@ -190,6 +191,10 @@ void GltfDocument::add_light_nodes(std::uint32_t n, json& node) {
                 const double outer = std::clamp(double(l.spot_spread), 0.5, 90.0) * kPi / 180;
                 light["spot"] = {{"innerConeAngle", 0.0}, {"outerConeAngle", outer}};
             }
+            // What KHR_lights_punctual cannot say: GL's spot exponent.
+            if (!directional && (l.spot_exponent != 0.f || l.spot_spread < 180.f))
+                light["extras"] = {{"gdl", {{"spot_exponent", short_float(l.spot_exponent)},
+                                            {"spot_spread", short_float(l.spot_spread)}}}};
             lights_.push_back(std::move(light));
             found = light_index_.emplace(li, lights_.size() - 1).first;
         }
@@ -233,7 +238,9 @@ json GltfDocument::node_json(std::uint32_t n) {
     if (src.light_model >= 0) {
         const LightModel& lm = model_.scene->light_models.at(std::size_t(src.light_model));
         gdl["light_model"] = {{"name", lm.name}, {"ambient", vec(lm.ambient.data(), 3)},
-                              {"local_viewer", lm.local_viewer}, {"two_side", lm.two_side}};
+                              {"local_viewer", lm.local_viewer}, {"two_side", lm.two_side},
+                              {"attenuation", {short_float(lm.attenuation_constant),
+                                               short_float(lm.attenuation_linear)}}};
     }
     node["extras"] = {{"gdl", std::move(gdl)}};
     return node;
