@@ -94,6 +94,18 @@ struct TexGen : Tagged {
 };
 
 enum class PrimitiveKind { Polygon, TMesh, QStrip, Line, ClosedLine };
+
+// The keyword of a primitive kind, as written in a file.
+inline const char* kind_word(PrimitiveKind k) {
+    switch (k) {
+    case PrimitiveKind::Polygon: return "polygon";
+    case PrimitiveKind::TMesh: return "tmesh";
+    case PrimitiveKind::QStrip: return "qstrip";
+    case PrimitiveKind::Line: return "line";
+    case PrimitiveKind::ClosedLine: return "closedline";
+    }
+    return "primitive";
+}
 struct Primitive : Tagged {
     PrimitiveKind kind = PrimitiveKind::Polygon;
     Count count;

@@ -22,10 +22,6 @@ struct VertexIn {
     Eigen::Vector4d color{1, 1, 1, 1};
 };
 
-const char* kind_word(ast::PrimitiveKind k) {
-    static const char* words[] = {"polygon", "tmesh", "qstrip", "line", "closedline"};
-    return words[int(k)];
-}
 
 Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
     double n = v.norm();
@@ -103,7 +99,7 @@ private:
 void Lowerer::lower(ast::Primitive& p) {
     using K = ast::PrimitiveKind;
     const std::uint32_t n = p.count.value;
-    const char* word = kind_word(p.kind);
+    const char* word = ast::kind_word(p.kind);
     auto too_few = [&](const char* need) {
         error(p.count.offset(), std::string("a ") + word + " needs " + need + ", found " +
                                     std::to_string(n));

@@ -13,17 +13,6 @@ namespace gdl::detail {
 
 namespace {
 
-const char* kind_name(ast::PrimitiveKind k) {
-    switch (k) {
-    case ast::PrimitiveKind::Polygon: return "polygon";
-    case ast::PrimitiveKind::TMesh: return "tmesh";
-    case ast::PrimitiveKind::QStrip: return "qstrip";
-    case ast::PrimitiveKind::Line: return "line";
-    case ast::PrimitiveKind::ClosedLine: return "closedline";
-    }
-    return "primitive";
-}
-
 // What to say when no command starts at `at`.
 std::string no_command_message(const char* at, const char* end, const SourceText& src,
                                const ast::Primitive* last_primitive) {
@@ -41,7 +30,7 @@ std::string no_command_message(const char* at, const char* end, const SourceText
         if (last_primitive) {
             auto [line, col] = src.line_column(last_primitive->offset());
             (void)col;
-            msg += "; the " + std::string(kind_name(last_primitive->kind)) + " at line " +
+            msg += "; the " + std::string(ast::kind_word(last_primitive->kind)) + " at line " +
                    std::to_string(line) + " has more numbers than its count of " +
                    std::to_string(last_primitive->count.value) + " vertices";
         }

@@ -8,17 +8,6 @@ namespace gdl::parser {
 
 namespace {
 
-const char* kind_word(ast::PrimitiveKind k) {
-    switch (k) {
-    case ast::PrimitiveKind::Polygon: return "polygon";
-    case ast::PrimitiveKind::TMesh: return "tmesh";
-    case ast::PrimitiveKind::QStrip: return "qstrip";
-    case ast::PrimitiveKind::Line: return "line";
-    case ast::PrimitiveKind::ClosedLine: return "closedline";
-    }
-    return "?";
-}
-
 [[noreturn]] void expected(const char* at, const char* end, const std::string& what) {
     throw SyntaxError{at, "expected " + what + ", found " + detail::describe_token(at, end)};
 }
@@ -35,7 +24,7 @@ void read_numbers(const char*& p, const char* end, double* out, int n, const cha
 bool primitive_parser::read_kind(const char*& p, const char* end, ast::PrimitiveKind& kind) {
     using K = ast::PrimitiveKind;
     for (K k : {K::Polygon, K::TMesh, K::QStrip, K::Line, K::ClosedLine})
-        if (keyword_parser::match(p, end, kind_word(k))) {
+        if (keyword_parser::match(p, end, ast::kind_word(k))) {
             kind = k;
             return true;
         }
@@ -44,7 +33,7 @@ bool primitive_parser::read_kind(const char*& p, const char* end, ast::Primitive
 
 void primitive_parser::read_body(const char*& p, const char* end, const GrammarSource& src,
                                  ast::Primitive& prim) {
-    const char* word = kind_word(prim.kind);
+    const char* word = ast::kind_word(prim.kind);
     p = skipper_parser::skip(p, end);
     const char* count_at = p;
     if (!count_parser::read(p, end, prim.count.value))

@@ -13,7 +13,9 @@ namespace gdl::parser {
 const char* skipper_parser::skip(const char* p, const char* end) {
     for (;;) {
         while (p < end && is_space(*p)) ++p;
-        if (p + 1 >= end || *p != '/') return p;
+        // end - p, not p + 1: an empty file's text may be (nullptr, nullptr),
+        // and nullptr + 1 is undefined (UBSan).
+        if (end - p < 2 || *p != '/') return p;
         if (p[1] == '/') {
             const void* nl = std::memchr(p, '\n', std::size_t(end - p));
             p = nl ? static_cast<const char*>(nl) + 1 : end;
