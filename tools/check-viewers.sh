@@ -1,0 +1,220 @@
+#!/usr/bin/env bash
+# Opens the converter's output in three real viewers and checks what they see.
+#
+#   tools/check-viewers.sh [--out DIR] [--skip-blender] [--skip-three] [--skip-f3d] [--no-install]
+#
+# 1. Converts the bundled models with build/converters/gdl2gltf (not rebuilt
+#    here): the Aquarobot assembly to .glb, the test floor to .gltf (+ .bin +
+#    PNGs) and to .obj (+ .mtl + PNGs). What each file holds (nodes, meshes,
+#    triangles, materials, images, node tree) is read from the file itself by
+#    tools/viewer-checks/expected_counts.py; for the test floor the triangle
+#    count must also equal what build/gdl_parser/gdlinfo counts in the source.
+# 2. Blender (headless) imports each file: tools/viewer-checks/blender_import.py.
+# 3. three.js's GLTFLoader, in Node, loads each glTF file:
+#    tools/viewer-checks/three_load.mjs (three pinned in package.json/-lock).
+# 4. f3d renders each file to a PNG under Xvfb; the PNG must exist, f3d must
+#    print no ERROR, and the image must not be nearly uniform
+#    (tools/viewer-checks/png_stats.py). For glTF, f3d's polygon and line
+#    counts (from --verbose) must match the file too.
+# Exits non-zero if any step fails; prints a table of the counts at the end.
+# Outputs (models, screenshots, logs) stay in DIR (default out/viewers/).
+#
+# This is an optional check, not part of tools/test.sh or CI. It needs Debian
+# packages that tools/setup-deps.sh does not install on purpose: blender and
+# python3-numpy (Blender and its libraries are a large download, hundreds of
+# MB); it installs them with apt-get when absent, unless --no-install. three
+# comes from the npm registry (npm ci in tools/viewer-checks). It keeps to
+# about one CPU core: one thing at a time, niced, Mesa's llvmpipe and Blender
+# limited to one thread.
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+checks="$here/tools/viewer-checks"
+build="${GDL_BUILD_DIR:-$here/build}"
+out="$here/out/viewers"
+do_blender=1 do_three=1 do_f3d=1 install=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --skip-blender) do_blender=0; shift ;;
+    --skip-three) do_three=0; shift ;;
+    --skip-f3d) do_f3d=0; shift ;;
+    --no-install) install=0; shift ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
+    *) echo "check-viewers: unknown option $1" >&2; exit 1 ;;
+  esac
+done
+export LP_NUM_THREADS=1 OMP_NUM_THREADS=1   # llvmpipe, and anything OpenMP
+NICE="nice -n 10"
+failures=()
+fail() { echo "check-viewers: FAIL: $*"; failures+=("$*"); }
+
+# --- tools -----------------------------------------------------------------
+need=()
+have_pkg() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+if [ $do_blender = 1 ]; then
+  for p in blender python3-numpy; do have_pkg "$p" || need+=("$p"); done
+fi
+if [ $do_f3d = 1 ]; then
+  for p in f3d xvfb xauth libgl1-mesa-dri; do have_pkg "$p" || need+=("$p"); done
+fi
+if [ ${#need[@]} -gt 0 ]; then
+  if [ $install = 0 ]; then
+    echo "check-viewers: missing Debian packages: ${need[*]} (run without --no-install, or skip that viewer)" >&2
+    exit 1
+  fi
+  case " ${need[*]} " in *" blender "*)
+    echo "check-viewers: installing Blender for this optional check: a large download (Blender and its libraries, hundreds of MB); tools/setup-deps.sh does not install it" ;;
+  esac
+  SUDO=""; [ "$(id -u)" = 0 ] || SUDO=sudo
+  echo "check-viewers: apt-get install ${need[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}"
+fi
+if [ $do_three = 1 ] && [ ! -f "$checks/node_modules/three/package.json" ]; then
+  if [ $install = 0 ]; then echo "check-viewers: three is not installed in $checks (npm ci)" >&2; exit 1; fi
+  echo "check-viewers: npm ci in tools/viewer-checks (three, pinned)"
+  (cd "$checks" && npm ci --no-audit --no-fund --loglevel=error)
+fi
+for t in "$build/converters/gdl2gltf" "$build/gdl_parser/gdlinfo"; do
+  [ -x "$t" ] || { echo "check-viewers: $t is not built (cmake --build build)" >&2; exit 1; }
+done
+
+# --- 1. convert --------------------------------------------------------------
+rm -rf "$out"; mkdir -p "$out"
+cd "$here"
+libs=(--library models/aquarobot/materials.gdl --library models/aquarobot/textures.gdl)
+echo "== converting into $out"
+$NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly -o "$out/aquarobot.glb"
+$NICE "$build/converters/gdl2gltf" "${libs[@]}" models/terrain/test_floor.gdl -o "$out/test_floor.gltf"
+$NICE "$build/converters/gdl2gltf" "${libs[@]}" models/terrain/test_floor.gdl -o "$out/test_floor.obj"
+floor_tris="$($NICE "$build/gdl_parser/gdlinfo" --json "${libs[@]}" models/terrain/test_floor.gdl \
+  | python3 -c 'import json,sys; print(json.load(sys.stdin)["triangles"])')"
+echo "gdlinfo: test_floor.gdl has $floor_tris triangles"
+files=(aquarobot.glb test_floor.gltf test_floor.obj)
+for f in "${files[@]}"; do
+  extra=(); [ "$f" = aquarobot.glb ] || extra=(--triangles "$floor_tris")
+  if ! python3 "$checks/expected_counts.py" "$out/$f" "${extra[@]}" > "$out/$f.expected.json"; then
+    fail "$f: the converter's file disagrees with gdlinfo"
+  fi
+done
+
+# --- 2. Blender --------------------------------------------------------------
+blender_version=""
+if [ $do_blender = 1 ]; then
+  blender_version="$(blender --version 2>/dev/null | sed -n 1p)"
+  echo "== $blender_version"
+  for f in "${files[@]}"; do
+    echo "-- blender: $f"
+    rc=0
+    $NICE blender -b --factory-startup -t 1 --python-exit-code 3 \
+      --python "$checks/blender_import.py" -- "$out/$f" "$out/$f.expected.json" \
+      > "$out/$f.blender.log" 2>&1 || rc=$?
+    grep -E '^(blender:|Error)' "$out/$f.blender.log" || true
+    grep '^RESULT ' "$out/$f.blender.log" | sed 's/^RESULT //' > "$out/$f.blender.json" || true
+    [ $rc = 0 ] || fail "$f: Blender (exit $rc, log $out/$f.blender.log)"
+  done
+fi
+
+# --- 3. three.js -------------------------------------------------------------
+three_version=""
+if [ $do_three = 1 ]; then
+  three_version="$(node -p "require('$checks/node_modules/three/package.json').version")"
+  echo "== three.js $three_version (GLTFLoader in Node $(node --version))"
+  for f in "${files[@]}"; do
+    case "$f" in *.obj) continue ;; esac
+    echo "-- three: $f"
+    rc=0
+    $NICE node "$checks/three_load.mjs" "$out/$f" "$out/$f.expected.json" > "$out/$f.three.log" 2>&1 || rc=$?
+    grep -v '^RESULT ' "$out/$f.three.log" || true
+    grep '^RESULT ' "$out/$f.three.log" | sed 's/^RESULT //' > "$out/$f.three.json" || true
+    [ $rc = 0 ] || fail "$f: three.js (exit $rc)"
+  done
+fi
+
+# --- 4. f3d ------------------------------------------------------------------
+f3d_version=""
+if [ $do_f3d = 1 ]; then
+  f3d_version="$(f3d --version 2>/dev/null | sed -n 1p)"
+  echo "== $f3d_version"
+  for f in "${files[@]}"; do
+    shot="$out/${f%.*}_${f##*.}.png"
+    echo "-- f3d: $f -> $shot"
+    rc=0
+    # 35 degrees above the horizon: the floor is flat in y = 0 and f3d's default
+    # camera, level along -Z, would see it edge on.
+    $NICE xvfb-run -a -s "-screen 0 960x540x24" f3d --verbose --camera-elevation-angle=35 \
+      --output="$shot" --resolution=960,540 "$out/$f" > "$out/$f.f3d.log" 2>&1 || rc=$?
+    polys="$(awk '/Number of polygons:/{p+=$4; n++} END{print n ? p : ""}' "$out/$f.f3d.log")"
+    lines="$(awk '/Number of lines:/{p+=$4; n++} END{print n ? p : ""}' "$out/$f.f3d.log")"
+    stats=""
+    if [ $rc != 0 ]; then
+      fail "$f: f3d exited $rc (log $out/$f.f3d.log)"
+    elif grep -q 'ERROR' "$out/$f.f3d.log"; then
+      grep -A1 'ERROR' "$out/$f.f3d.log" | sed 's/\x1b\[[0-9;]*m//g'
+      fail "$f: f3d reported errors (log $out/$f.f3d.log)"
+    elif [ ! -s "$shot" ]; then
+      fail "$f: f3d wrote no screenshot"
+    elif ! stats="$($NICE python3 "$checks/png_stats.py" "$shot")"; then
+      echo "$stats"; fail "$f: the f3d screenshot is nearly uniform"
+    fi
+    echo "f3d: polygons=${polys:--} lines=${lines:--} $stats"
+    python3 - "$out/$f.f3d.json" "${polys:-}" "${lines:-}" "$stats" <<'EOF'
+import json, sys
+path, polys, lines, stats = sys.argv[1:]
+d = {"polygons": int(polys) if polys else None, "lines": int(lines) if lines else None}
+d.update(dict(kv.split("=") for kv in stats.split()))
+json.dump(d, open(path, "w"))
+EOF
+    if [ -n "$polys" ]; then
+      want="$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["triangles"], d["lines"])' "$out/$f.expected.json")"
+      [ "$polys $lines" = "$want" ] || fail "$f: f3d has $polys polygons and $lines lines, the file $want"
+    fi
+  done
+fi
+
+# --- summary -------------------------------------------------------------------
+echo
+echo "== counts (file: what the converter wrote; then what each viewer built)"
+python3 - "$out" "${files[@]}" <<'EOF'
+import json, os, sys
+out, files = sys.argv[1], sys.argv[2:]
+def load(f, kind):
+    p = os.path.join(out, f"{f}.{kind}.json")
+    try:
+        return json.load(open(p)) if os.path.getsize(p) else None
+    except OSError:
+        return None
+print("| file | viewer | objects/nodes | meshes | triangles | lines | materials | images |")
+print("|---|---|---|---|---|---|---|---|")
+for f in files:
+    e = load(f, "expected")
+    if e is None:
+        continue
+    if e["kind"] == "gltf":
+        print(f"| {f} | converter (file) | {e['nodes']} nodes | {e['meshes']} ({e['primitives']} primitives) "
+              f"| {e['triangles']} | {e['lines']} | {e['materials']} | {e['images']} |")
+    else:
+        print(f"| {f} | converter (file) | {e['objects']} objects | - | {e['triangles']} | {e['lines']} "
+              f"| {e['materials']} | {e['images']} |")
+    b = load(f, "blender")
+    if b:
+        print(f"| | Blender | {b['objects']} objects | {b['meshes']} | {b['triangles']} | {b['loose_edges']} loose edges "
+              f"| {b['materials']} | {b['images']} |")
+    t = load(f, "three")
+    if t:
+        print(f"| | three.js | {t['nodes']} nodes | {t['meshes']} meshes + {t['line_objects']} line objects "
+              f"| {t['triangles']} | {t['lines']} | {t['materials']} | {t['textures']} textures ({t['images_decoded']} decoded) |")
+    s = load(f, "f3d")
+    if s:
+        tri = s["polygons"] if s["polygons"] is not None else "-"
+        lin = s["lines"] if s["lines"] is not None else "-"
+        shot = f"screenshot: {s.get('colours', '?')} colours, {float(s.get('coverage', 0)):.1%} covered"
+        print(f"| | f3d | {shot} | - | {tri} | {lin} | - | - |")
+EOF
+echo
+if [ ${#failures[@]} -gt 0 ]; then
+  echo "check-viewers: ${#failures[@]} failed:"
+  printf '  %s\n' "${failures[@]}"
+  exit 1
+fi
+echo "check-viewers: all passed (${blender_version:-Blender skipped}; three ${three_version:-skipped}; ${f3d_version:-f3d skipped})"
