@@ -6,6 +6,8 @@
 #include "gdl/session.hpp"
 
 #include <cctype>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -196,10 +198,18 @@ int convert(const Settings& settings) {
         return kExitOutput;
     }
     auto print = [](const std::string& message) { std::cerr << message << std::endl; };
+    const auto start = std::chrono::steady_clock::now();
     const FileReport r = convert_file(settings, settings.inputs[0], settings.output, format,
                                       true, print);
     switch (r.outcome) {
     case Outcome::Converted:
+        if (!settings.quiet) {
+            const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+            char line[64];
+            std::snprintf(line, sizeof line, " triangles) in %.2f s", took.count());
+            print("gdl2gltf: wrote " + settings.output + " (" + std::to_string(r.triangles) + line);
+        }
+        return kExitOk;
     case Outcome::NoGeometry: return kExitOk;
     case Outcome::InputFailed: return kExitInput;
     case Outcome::OutputFailed: return kExitOutput;
