@@ -30,7 +30,7 @@ find "$here/fuzz/regressions/${target#fuzz_}" -type f ! -name .gitkeep -exec cp 
 # Models and test inputs, by content hash so the same file is not copied twice.
 for dir in "$here/models" "$here/tests"; do
   [ -d "$dir" ] || continue
-  find "$dir" -type f -regextype posix-extended -iregex "$pattern" -size -1M -print0 |
+  find "$dir" -type f -regextype posix-extended -iregex "$pattern" -size -1048576c -print0 |
     while IFS= read -r -d '' f; do
       h=$(sha1sum "$f" | cut -c1-40)
       [ -e "$corpus/$h" ] || cp "$f" "$corpus/$h"
