@@ -127,6 +127,10 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Batch> queue;
+    // Lowered batches go back to the reader to be freed there: its thread
+    // allocated their vertex arrays, and glibc frees them fastest (and
+    // without taking the reader's arena lock) in the thread that made them.
+    std::vector<Batch> returned;
     bool finished = false, cancelled = false;
     std::optional<parser::SyntaxError> syntax_error;
     std::exception_ptr failure;
@@ -134,13 +138,19 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
 
     std::thread producer([&] {
         Batch batch;
+        std::vector<Batch> to_free;
         auto hand_over = [&]() {
-            std::unique_lock<std::mutex> lock(mutex);
-            changed.wait(lock, [&] { return queue.size() < kQueued || cancelled; });
-            if (cancelled) return false;
-            queue.push_back(std::move(batch));
+            {
+                std::unique_lock<std::mutex> lock(mutex);
+                changed.wait(lock, [&] { return queue.size() < kQueued || cancelled; });
+                if (cancelled) return false;
+                queue.push_back(std::move(batch));
+                to_free.swap(returned);
+                changed.notify_all();
+            }
+            to_free.clear();
             batch = Batch{};
-            changed.notify_all();
+            batch.commands.reserve(kBatch);
             return true;
         };
         try {
@@ -191,6 +201,8 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
         }
         for (ast::Command& c : batch.commands) on_command(c);
         src.release_before(batch.last_start);
+        std::lock_guard<std::mutex> lock(mutex);
+        returned.push_back(std::move(batch));
     }
     std::lock_guard<std::mutex> lock(mutex);
     if (failure) std::rethrow_exception(failure);
