@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace gdl {
@@ -65,11 +66,18 @@ public:
         : scene_(scene), options_(options), diagnostics_(diagnostics) {
         model_.scene = &scene;
         model_.scale = float(options.scale);
-        const Box box = scene.bounding_box();
-        // Decal layers are pushed along their normals by a step that a 24-bit
-        // depth buffer resolves when the whole model is in view, yet far below
-        // what the eye sees: 1/2000 of the model's diagonal per layer.
-        decal_step_ = box.empty() ? 0.f : float((box.max - box.min).norm() * 5e-4);
+    }
+
+    // Decal layers are pushed along their normals by a step that a 24-bit
+    // depth buffer resolves when the whole model is in view, yet far below
+    // what the eye sees: 1/2000 of the model's diagonal per layer. Measured
+    // at the first decal (a model without decals never needs its box).
+    float decal_step() {
+        if (!decal_step_) {
+            const Box box = scene_.bounding_box();
+            decal_step_ = box.empty() ? 0.f : float((box.max - box.min).norm() * 5e-4);
+        }
+        return *decal_step_;
     }
 
     ExportModel run() {
@@ -238,7 +246,7 @@ private:
     }
 
     void add_primitive(Bucket& b, const Node& node, const Primitive& p) {
-        const float lift = p.decal_set > 0 ? decal_step_ * float(p.decal_layer) : 0.f;
+        const float lift = p.decal_set > 0 ? decal_step() * float(p.decal_layer) : 0.f;
         const std::uint32_t* idx = node.indices.data() + p.first_index;
         const std::uint32_t n = p.index_count;
         auto& out = b.prim.indices;
@@ -355,7 +363,7 @@ private:
     const ExportOptions& options_;
     Diagnostics& diagnostics_;
     ExportModel model_;
-    float decal_step_ = 0.f;
+    std::optional<float> decal_step_;
     std::map<int, int> image_of_texture_;
     std::map<MaterialKey, std::uint32_t> material_of_key_;
     std::map<std::string, std::uint32_t> material_of_content_;

@@ -35,10 +35,15 @@ std::vector<Group> Node::faithful_groups() const {
 std::vector<Group> Node::merged_groups() const {
     std::vector<Group> out;
     std::unordered_map<std::uint32_t, std::size_t> slot;
+    std::size_t last = 0;  // the group of the previous primitive: runs share one
     for (std::uint32_t i = 0; i < primitives.size(); ++i) {
-        auto [it, fresh] = slot.emplace(primitives[i].state, out.size());
-        if (fresh) out.push_back({primitives[i].state, {}});
-        out[it->second].primitives.push_back(i);
+        const std::uint32_t state = primitives[i].state;
+        if (out.empty() || out[last].state != state) {
+            auto [it, fresh] = slot.emplace(state, out.size());
+            if (fresh) out.push_back({state, {}});
+            last = it->second;
+        }
+        out[last].primitives.push_back(i);
     }
     return out;
 }
