@@ -293,6 +293,7 @@ TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[
           "huge_count.gdl", "count_beyond_32_bits.gdl", "long_line.gdl", "missing_unit.gdl",
           "include_cycle_a.gdl", "include_too_deep.gdl", "unit_with_error.gdl", "unit_is_device.gdl",
           "texture_not_an_image.gdl", "texture_truncated_sgi.gdl", "texture_is_device.gdl",
+          "texture_huge_jpeg.gdl", "texture_huge_png.gdl",
           "degenerate_polygon.gdl", "vertex_beyond_float.gdl"}) {
         REQUIRE(want.count(name) == 1);
         for (const char* ext : {"glb", "gltf", "obj"}) {

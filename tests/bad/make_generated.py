@@ -54,3 +54,29 @@ for i in range(1, 33):
 # A file name with a NUL byte in it: no file can have it (the system would
 # see only "units/broken.gdl"), so the unit is not found.
 write("nul_in_file_name.gdl", b'loadunit "units/broken.gdl\x00.gdl"\n')
+
+# Images whose headers ask for more pixels than a texture may have (16384 per
+# side, 8192 x 8192 in all); the plugins would allocate it all before decoding.
+# (images/huge.jpg, 26640 x 32784, is the fuzz_image input that found it:
+# fuzz/regressions/image/jpeg-size-int-overflow.jpg.)
+import struct
+import zlib
+
+
+def png_chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+
+write(os.path.join("images", "huge.png"),
+      b"\x89PNG\r\n\x1a\n" + png_chunk(b"IHDR", struct.pack(">IIBBBBB", 100000, 100000, 8, 2, 0, 0, 0))
+      + png_chunk(b"IDAT", zlib.compress(b"\x00\x00\x00\x00")) + png_chunk(b"IEND", b""))
+# An SGI image, run-length encoded, one row of 20000 grey pixels (runs of 127).
+runs = b""
+left = 20000
+while left:
+    n = min(127, left)
+    runs += bytes([n, 0x80])
+    left -= n
+runs += b"\x00"
+header = struct.pack(">hBBHHHH", 474, 1, 1, 1, 20000, 1, 1).ljust(512, b"\x00")
+write(os.path.join("images", "wide.rgb"), header + struct.pack(">II", 520, len(runs)) + runs)

@@ -43,6 +43,55 @@ bool has_jpeg_end(const std::vector<std::uint8_t>& f) {
     return false;
 }
 
+// Pixels an image may declare. The plugins allocate what the header says
+// before decoding (OSG's JPEG reader in an int that overflows), so a header
+// of a few bytes could ask for gigabytes; texture images are far smaller.
+constexpr std::uint32_t kMaxSide = 16384;
+constexpr std::uint64_t kMaxPixels = std::uint64_t(1) << 26;  // 8192 x 8192
+
+std::uint32_t be16(const std::uint8_t* p) { return std::uint32_t(p[0]) << 8 | p[1]; }
+std::uint32_t be32(const std::uint8_t* p) { return be16(p) << 16 | be16(p + 2); }
+
+// The size a JPEG's frame header (SOFn) declares, found as libjpeg finds it:
+// junk before a marker and fill bytes are skipped. False if there is none
+// (libjpeg then fails on its own).
+bool jpeg_size(const std::vector<std::uint8_t>& f, std::uint32_t& w, std::uint32_t& h) {
+    const std::size_t n = f.size();
+    for (std::size_t i = 2;;) {
+        while (i < n && f[i] != 0xFF) ++i;
+        while (i < n && f[i] == 0xFF) ++i;
+        if (i >= n) return false;
+        const std::uint8_t m = f[i++];
+        if (m == 0x00 || m == 0x01 || (m >= 0xD0 && m <= 0xD8)) continue;  // no length
+        if (m == 0xD9 || m == 0xDA) return false;  // end of image, or a scan before any frame
+        if (i + 2 > n) return false;
+        if (m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC) {
+            if (i + 7 > n) return false;  // length, precision, height, width
+            h = be16(&f[i + 3]);
+            w = be16(&f[i + 5]);
+            return true;
+        }
+        i += be16(&f[i]);
+    }
+}
+
+// Why an image is too large to decode, or empty.
+std::string size_problem(const char* ext, const std::vector<std::uint8_t>& f) {
+    std::uint32_t w = 0, h = 0;
+    if (std::strcmp(ext, "rgb") == 0 && f.size() >= 10) {
+        w = be16(&f[6]);
+        h = be16(&f[8]);
+    } else if (std::strcmp(ext, "png") == 0 && f.size() >= 24 && std::memcmp(&f[12], "IHDR", 4) == 0) {
+        w = be32(&f[16]);
+        h = be32(&f[20]);
+    } else if (std::strcmp(ext, "jpeg") == 0 && !jpeg_size(f, w, h)) {
+        return {};
+    }
+    if (w <= kMaxSide && h <= kMaxSide && std::uint64_t(w) * h <= kMaxPixels) return {};
+    return std::to_string(w) + " x " + std::to_string(h) + " pixels, more than the limit of " +
+           std::to_string(kMaxSide) + " per side and " + std::to_string(kMaxPixels) + " in all";
+}
+
 // Converts OSG's image (any of the 8- or 16-bit layouts its readers produce)
 // to gdl::Image's packed 8-bit rows. OSG keeps row 0 at the bottom, as IRIS GL
 // and gdl::Image do, so rows are copied in order.
@@ -110,6 +159,8 @@ public:
             const std::string problem = sgi_problem(bytes);
             if (!problem.empty()) throw Error("cannot read image '" + path + "': " + problem);
         }
+        const std::string too_large = size_problem(ext, bytes);
+        if (!too_large.empty()) throw Error("cannot read image '" + path + "': " + too_large);
         if (std::strcmp(ext, "jpeg") == 0 && !has_jpeg_end(bytes))
             // libjpeg pads a truncated file with grey and calls it a warning.
             throw Error("cannot read image '" + path + "': truncated JPEG data");
