@@ -38,7 +38,7 @@ foreach(_sub imageio assembly)
 endforeach()
 
 add_executable(gdlinfo tools/gdlinfo.cpp)
-target_link_libraries(gdlinfo PRIVATE gdl_parser gdl_imageio CLI11::CLI11)
+target_link_libraries(gdlinfo PRIVATE gdl_parser gdl_imageio gdl_assembly CLI11::CLI11)
 
 add_executable(gdlfmt tools/gdlfmt.cpp)
 target_link_libraries(gdlfmt PRIVATE gdl_parser CLI11::CLI11)

@@ -16,10 +16,15 @@ for lib in models/aquarobot/materials.gdl models/aquarobot/textures.gdl; do
   [ -f "$lib" ] && libs+=(--library "$lib")
 done
 mapfile -t models < <(find models -name '*.gdl' ! -name materials.gdl ! -name textures.gdl | sort)
+mapfile -t assemblies < <(find models -name '*.assembly' | sort)
 echo "== gdlinfo on ${#models[@]} models"
 for m in "${models[@]}"; do
   echo "-- $m"
   "$build/gdl_parser/gdlinfo" "${libs[@]}" "$m"
+done
+for a in "${assemblies[@]}"; do
+  echo "-- $a (assembled, rest posture)"
+  "$build/gdl_parser/gdlinfo" "$a"
 done
 if [ -x "$build/converters/gdl2gltf" ]; then
   echo "== gdl2gltf: models/ -> out/"

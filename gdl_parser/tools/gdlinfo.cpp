@@ -1,10 +1,12 @@
 // gdlinfo: what a user asks first about an NPSGDL2 model.
+#include "gdl/assembly.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/info.hpp"
 #include "gdl/session.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <cctype>
 #include <iostream>
 
 namespace {
@@ -18,7 +20,51 @@ struct Settings {
     std::size_t max_warnings = 20;
 };
 
+bool is_assembly(const std::string& path) {
+    const auto dot = path.rfind('.');
+    if (dot == std::string::npos) return false;
+    std::string ext = path.substr(dot);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".assembly";
+}
+
+// An assembly (docs/assembly.md) is summarized as gdl2gltf converts it: in
+// its rest posture, at its most detailed level, with its own libraries.
+int run_assembly(const Settings& s) {
+    gdl::LoadOptions opt;
+    opt.include_dirs = s.include_dirs;
+    opt.images = &gdl::osg_image_reader();
+    gdl::Diagnostics diagnostics;
+    gdl::DiagnosticPrinter printer([](const std::string& line) { std::cerr << line << "\n"; },
+                                   s.max_warnings);
+    diagnostics.on_report = std::ref(printer);
+    gdl::Scene scene;
+    try {
+        const gdl::Assembly a = gdl::read_assembly(s.inputs[0]);
+        gdl::AssemblySceneOptions options;
+        options.load = opt;
+        scene = gdl::build_scene(a, gdl::rest_posture(a), options, &diagnostics);
+    } catch (const gdl::ParseError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    }
+    if (!printer.summary("gdlinfo").empty()) std::cerr << printer.summary("gdlinfo") << "\n";
+    const auto info = gdl::summarize(scene);
+    std::cout << (s.json ? gdl::to_json(info, diagnostics.all(), diagnostics.dropped())
+                         : gdl::to_text(info, diagnostics.all(), diagnostics.dropped()));
+    return s.werror && diagnostics.warning_count() ? 2 : 0;
+}
+
 int run(const Settings& s) {
+    for (const auto& in : s.inputs)
+        if (is_assembly(in)) {
+            if (s.inputs.size() > 1 || !s.libraries.empty()) {
+                std::cerr << "gdlinfo: error: an .assembly file is summarized on its own "
+                             "(it names its own libraries)\n";
+                return 1;
+            }
+            return run_assembly(s);
+        }
     gdl::LoadOptions opt;
     opt.include_dirs = s.include_dirs;
     opt.images = &gdl::osg_image_reader();
@@ -50,7 +96,9 @@ int main(int argc, char** argv) {
                  "Exit status: 0 success, 1 usage error, 2 the input has an error\n"
                  "(or warnings, with --werror). Diagnostics go to standard error as\n"
                  "path:line:column: error: message."};
-    app.add_option("files", s.inputs, "NPSGDL2 files, loaded in one session")->required();
+    app.add_option("files", s.inputs,
+                   "NPSGDL2 files, loaded in one session; or one .assembly file (its rest posture)")
+        ->required();
     app.add_option("-I,--include", s.include_dirs,
                    "directory searched for loadunit files and texture images (repeatable)")
         ->allow_extra_args(false);

@@ -26,4 +26,5 @@ add_dependencies(converters_cli gdl2gltf)
 add_dependencies(converters_validator gdl2gltf)
 gdl_add_test(NAME converters_assembly SOURCES test_assembly.cpp
   LIBS gdl_converter_test_support gdl_assembly assimp::assimp LABELS converters assembly validator TIMEOUT 300)
-add_dependencies(converters_assembly gdl2gltf)
+add_dependencies(converters_assembly gdl2gltf gdlinfo)
+target_compile_definitions(converters_assembly PRIVATE GDLINFO_EXE="$<TARGET_FILE:gdlinfo>")

@@ -172,3 +172,20 @@ TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY,
         CHECK((got.second - want.second).Length() < 0.01f);
     }
 }
+
+TEST_CASE("gdlinfo summarizes an assembly as gdl2gltf converts it", "[assembly][cli]") {
+    const std::string dir = scratch_dir("assembly-info");
+    const std::string glb = dir + "/robot.glb";
+    REQUIRE(run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb)).exit_code == 0);
+    const RunResult r = run(quote(GDLINFO_EXE) + " --json " + kAssembly);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+    CHECK(j["triangles"].get<int>() == GltfFile(glb).triangle_count());
+    CHECK(j["warning_count"].get<int>() == 0);
+    // The box of the assembled robot (placed by its joints), pads on the ground.
+    CHECK(j["bounds"]["min"][1].get<double>() == Approx(0).margin(1e-3));
+    CHECK(j["bounds"]["max"][1].get<double>() > 150);
+    // An assembly names its own libraries: it stands alone.
+    CHECK(run(quote(GDLINFO_EXE) + " " + kAssembly + " models/terrain/pond.gdl").exit_code == 1);
+}

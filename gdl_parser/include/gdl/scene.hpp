@@ -199,7 +199,9 @@ struct Scene {
     std::vector<Node> nodes;            // nodes[roots[i]] are top-level files
     std::vector<std::uint32_t> roots;
 
-    Box bounding_box() const;  // of every vertex of every node
+    // Of every vertex of every node reachable from the roots, placed by the
+    // nodes' transforms.
+    Box bounding_box() const;
 };
 
 }  // namespace gdl
