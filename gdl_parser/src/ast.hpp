@@ -95,17 +95,14 @@ struct TexGen : Tagged {
 
 enum class PrimitiveKind { Polygon, TMesh, QStrip, Line, ClosedLine };
 
+}  // namespace gdl::ast
+namespace gdl {
+enum class PrimitiveKind;                 // gdl/scene.hpp: the same kinds, in the same order
+const char* to_string(PrimitiveKind);     // their keywords
+}  // namespace gdl
+namespace gdl::ast {
 // The keyword of a primitive kind, as written in a file.
-inline const char* kind_word(PrimitiveKind k) {
-    switch (k) {
-    case PrimitiveKind::Polygon: return "polygon";
-    case PrimitiveKind::TMesh: return "tmesh";
-    case PrimitiveKind::QStrip: return "qstrip";
-    case PrimitiveKind::Line: return "line";
-    case PrimitiveKind::ClosedLine: return "closedline";
-    }
-    return "primitive";
-}
+inline const char* kind_word(PrimitiveKind k) { return to_string(static_cast<gdl::PrimitiveKind>(k)); }
 struct Primitive : Tagged {
     PrimitiveKind kind = PrimitiveKind::Polygon;
     Count count;
