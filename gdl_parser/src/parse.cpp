@@ -123,7 +123,9 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
         std::vector<ast::Command> commands;
         const char* last_start = nullptr;
     };
-    constexpr std::size_t kBatch = 1024, kQueued = 8;
+    // A batch ends after kBatch commands or kBatchBytes of text, whichever
+    // comes first (a tmesh strip of thousands of vertices is one command).
+    constexpr std::size_t kBatch = 1024, kBatchBytes = std::size_t(256) << 10, kQueued = 8;
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Batch> queue;
@@ -157,10 +159,15 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
             batch.commands.reserve(kBatch);
             ast::Command cmd;
             const char* start = nullptr;
+            const char* batch_start = nullptr;
             while (reader.next(cmd, start)) {
+                if (batch.commands.empty()) batch_start = start;
                 batch.commands.push_back(std::move(cmd));
                 batch.last_start = start;
-                if (batch.commands.size() == kBatch && !hand_over()) return;
+                if ((batch.commands.size() == kBatch ||
+                     std::size_t(start - batch_start) >= kBatchBytes) &&
+                    !hand_over())
+                    return;
             }
         } catch (const parser::SyntaxError& e) {
             std::lock_guard<std::mutex> lock(mutex);
