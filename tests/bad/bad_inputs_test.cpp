@@ -178,7 +178,8 @@ std::string scratch_dir(const std::string& name) {
     if (fs::exists(dir)) {  // a failed run may leave directories without permissions
         for (auto it = fs::recursive_directory_iterator(dir, ec);
              !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-            fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
+            if (!it->is_symlink(ec))  // not through a link: full.glb -> /dev/full
+                fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
         fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);
     }
     fs::remove_all(dir);
