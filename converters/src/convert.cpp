@@ -45,12 +45,6 @@ private:
 
 std::string tool_error(const std::string& message) { return "gdl2gltf: error: " + message; }
 
-bool is_assembly(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".assembly";
-}
-
 // An assembly (docs/assembly.md) converts in its rest posture, at its most
 // detailed level, into one scene whose node tree is its frame tree. It names
 // its own libraries; --library files are not loaded for it.
@@ -119,7 +113,7 @@ FileReport convert_file(const Settings& settings, const std::string& input,
     ExportModel model;
     Scene scene;
     try {
-        scene = is_assembly(input) ? load_assembly_scene(input, options, diagnostics)
+        scene = is_assembly_path(input) ? load_assembly_scene(input, options, diagnostics)
                                    : load_scene(input, settings.libraries, options, &diagnostics);
         if (fail_on_warnings()) return report;
         ExportOptions export_options;

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cctype>
+#include <algorithm>
 #include <iostream>
 
 namespace {
@@ -20,71 +20,45 @@ struct Settings {
     std::size_t max_warnings = 20;
 };
 
-bool is_assembly(const std::string& path) {
-    const auto dot = path.rfind('.');
-    if (dot == std::string::npos) return false;
-    std::string ext = path.substr(dot);
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext == ".assembly";
-}
-
-// An assembly (docs/assembly.md) is summarized as gdl2gltf converts it: in
-// its rest posture, at its most detailed level, with its own libraries.
-int run_assembly(const Settings& s) {
-    gdl::LoadOptions opt;
-    opt.include_dirs = s.include_dirs;
-    opt.images = &gdl::osg_image_reader();
-    gdl::Diagnostics diagnostics;
-    gdl::DiagnosticPrinter printer([](const std::string& line) { std::cerr << line << "\n"; },
-                                   s.max_warnings);
-    diagnostics.on_report = std::ref(printer);
-    gdl::Scene scene;
-    try {
-        const gdl::Assembly a = gdl::read_assembly(s.inputs[0]);
-        gdl::AssemblySceneOptions options;
-        options.load = opt;
-        scene = gdl::build_scene(a, gdl::rest_posture(a), options, &diagnostics);
-    } catch (const gdl::ParseError& e) {
-        std::cerr << e.what() << "\n";
-        return 2;
-    }
-    if (!printer.summary("gdlinfo").empty()) std::cerr << printer.summary("gdlinfo") << "\n";
-    const auto info = gdl::summarize(scene);
-    std::cout << (s.json ? gdl::to_json(info, diagnostics.all(), diagnostics.dropped())
-                         : gdl::to_text(info, diagnostics.all(), diagnostics.dropped()));
-    return s.werror && diagnostics.warning_count() ? 2 : 0;
-}
-
+// Loads the inputs (after the libraries) in one session, or one assembly as
+// gdl2gltf converts it (docs/assembly.md: its rest posture, its most detailed
+// level, its own libraries), and reports on the scene.
 int run(const Settings& s) {
-    for (const auto& in : s.inputs)
-        if (is_assembly(in)) {
-            if (s.inputs.size() > 1 || !s.libraries.empty()) {
-                std::cerr << "gdlinfo: error: an .assembly file is summarized on its own "
-                             "(it names its own libraries)\n";
-                return 1;
-            }
-            return run_assembly(s);
-        }
+    const bool assembly = std::any_of(s.inputs.begin(), s.inputs.end(), gdl::is_assembly_path);
+    if (assembly && (s.inputs.size() > 1 || !s.libraries.empty())) {
+        std::cerr << "gdlinfo: error: an .assembly file is summarized on its own "
+                     "(it names its own libraries)\n";
+        return 1;
+    }
     gdl::LoadOptions opt;
     opt.include_dirs = s.include_dirs;
     opt.images = &gdl::osg_image_reader();
-    gdl::Session session(opt);
     gdl::DiagnosticPrinter printer([](const std::string& line) { std::cerr << line << "\n"; },
                                    s.max_warnings);
-    session.diagnostics().on_report = std::ref(printer);
+    gdl::Session session(opt);
+    gdl::Diagnostics assembly_diagnostics;
+    gdl::Diagnostics& diags = assembly ? assembly_diagnostics : session.diagnostics();
+    diags.on_report = std::ref(printer);
+    gdl::Scene assembled;
     try {
-        for (const auto& lib : s.libraries) session.load(lib);
-        for (const auto& in : s.inputs) session.load(in);
+        if (assembly) {
+            const gdl::Assembly a = gdl::read_assembly(s.inputs[0]);
+            gdl::AssemblySceneOptions options;
+            options.load = opt;
+            assembled = gdl::build_scene(a, gdl::rest_posture(a), options, &diags);
+        } else {
+            for (const auto& lib : s.libraries) session.load(lib);
+            for (const auto& in : s.inputs) session.load(in);
+        }
     } catch (const gdl::ParseError& e) {
         std::cerr << e.what() << "\n";
         return 2;
     }
     if (!printer.summary("gdlinfo").empty()) std::cerr << printer.summary("gdlinfo") << "\n";
-    const auto info = gdl::summarize(session.scene());
-    const auto& diags = session.diagnostics();
+    const auto info = gdl::summarize(assembly ? assembled : session.scene());
     std::cout << (s.json ? gdl::to_json(info, diags.all(), diags.dropped())
                          : gdl::to_text(info, diags.all(), diags.dropped()));
-    return s.werror && session.diagnostics().warning_count() ? 2 : 0;
+    return s.werror && diags.warning_count() ? 2 : 0;
 }
 
 }  // namespace

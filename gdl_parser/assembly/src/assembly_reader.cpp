@@ -414,6 +414,15 @@ Assembly parse_assembly(std::string_view text, const std::string& name, const st
     return Reader(text, name, base_dir).run();
 }
 
+bool is_assembly_path(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.rfind('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return false;
+    std::string ext = path.substr(dot);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".assembly";
+}
+
 Assembly read_assembly(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot open assembly file '" + path + "'");

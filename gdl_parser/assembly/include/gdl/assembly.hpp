@@ -81,6 +81,8 @@ struct Assembly {
 // it: bad syntax, an unknown or duplicate name, a missing part file, a lod
 // whose ranges do not ascend. gdl::Error when the file cannot be opened.
 Assembly read_assembly(const std::string& path);
+// Whether `path` names an assembly file: its extension is .assembly, in any case.
+bool is_assembly_path(const std::string& path);
 // The same for text held in memory, named `name` in diagnostics; relative
 // file names resolve against `base_dir`.
 Assembly parse_assembly(std::string_view text, const std::string& name,
