@@ -132,6 +132,21 @@ private:
     }
 
     std::uint32_t material_for(const Primitive& p, const Node& node) {
+        // Without vertex colours the material depends on the state alone: a
+        // model of millions of polygons asks for one state again and again.
+        const bool by_state = !p.has_colors;
+        if (by_state && p.state < material_of_state_.size() &&
+            material_of_state_[p.state] != kNone)
+            return material_of_state_[p.state];
+        const std::uint32_t m = material_for_key(p, node);
+        if (by_state) {
+            if (material_of_state_.size() <= p.state) material_of_state_.resize(p.state + 1, kNone);
+            material_of_state_[p.state] = m;
+        }
+        return m;
+    }
+
+    std::uint32_t material_for_key(const Primitive& p, const Node& node) {
         const State& state = scene_.states.at(p.state);
         MaterialKey key{state.material, -1, TexEnvMode::Modulate, false, false};
         if (state.textured()) {
@@ -226,6 +241,19 @@ private:
     };
 
     std::uint32_t output_vertex(Bucket& b, std::uint32_t v, float lift) {
+        if (private_vertices_) {
+            // Only this primitive uses v, so it is in this bucket, with this lift.
+            std::uint32_t& slot = local_[v - local_base_];
+            if (slot == kNone) {
+                slot = std::uint32_t(b.prim.vertices.size());
+                b.prim.vertices.push_back(v);
+                if (lift != 0.f || !b.prim.lift.empty()) {
+                    b.prim.lift.resize(slot, 0.f);
+                    b.prim.lift.push_back(lift);
+                }
+            }
+            return slot;
+        }
         if (owner_[v] == b.id && remap_[v] != kNone) {
             const std::uint32_t out = remap_[v];
             const float have = b.prim.lift.empty() ? 0.f : b.prim.lift[out];
@@ -249,6 +277,11 @@ private:
         const float lift = p.decal_set > 0 ? decal_step() * float(p.decal_layer) : 0.f;
         const std::uint32_t* idx = node.indices.data() + p.first_index;
         const std::uint32_t n = p.index_count;
+        if (private_vertices_ && n > 0) {
+            const auto [lo, hi] = std::minmax_element(idx, idx + n);
+            local_base_ = *lo;
+            local_.assign(std::size_t(*hi - *lo) + 1, kNone);
+        }
         auto& out = b.prim.indices;
         auto tri = [&](std::uint32_t a, std::uint32_t c, std::uint32_t d) {
             // Repeated indices make zero-area triangles; viewers skip them and
@@ -281,22 +314,52 @@ private:
         }
     }
 
+    // Whether each primitive's vertices are its own: the ranges of vertices
+    // that the primitives (in node order) use are disjoint and ascending. The
+    // parser's lowering always makes such nodes; a vertex can then only
+    // recur within its primitive, and the remapping needs no node-sized
+    // tables.
+    static bool has_private_vertices(const Node& node) {
+        std::uint64_t next = 0;  // the lowest vertex the next primitive may use
+        for (const Primitive& p : node.primitives) {
+            if (p.index_count == 0) continue;
+            const std::uint32_t* idx = node.indices.data() + p.first_index;
+            const auto [lo, hi] = std::minmax_element(idx, idx + p.index_count);
+            if (*lo < next) return false;
+            next = std::uint64_t(*hi) + 1;
+        }
+        return true;
+    }
+
     std::vector<ExportPrimitive> flatten_primitives(const Node& node) {
-        owner_.assign(node.positions.size(), kNone);
-        remap_.assign(node.positions.size(), kNone);
+        private_vertices_ = has_private_vertices(node);
+        if (!private_vertices_) {
+            owner_.assign(node.positions.size(), kNone);
+            remap_.assign(node.positions.size(), kNone);
+        }
         std::vector<Bucket> buckets;
         // Default: one bucket per (material, lines) in the node. keep_order: a
         // new bucket for each state run, as the 1994 loader's geosets.
         std::map<std::pair<std::uint32_t, bool>, std::size_t> open;
         const auto groups = options_.keep_order ? node.faithful_groups() : node.merged_groups();
+        std::pair<std::uint32_t, bool> last_key{0, false};
+        std::size_t last_bucket = 0;  // == buckets.size(): none yet
         for (const Group& g : groups) {
-            if (options_.keep_order) open.clear();
+            if (options_.keep_order) {
+                open.clear();
+                last_bucket = buckets.size();
+            }
             for (std::uint32_t pi : g.primitives) {
                 const Primitive& p = node.primitives.at(pi);
                 const bool lines =
                     p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
                 const std::uint32_t material = material_for(p, node);
-                auto [it, fresh] = open.try_emplace({material, lines}, buckets.size());
+                const std::pair<std::uint32_t, bool> key{material, lines};
+                if (last_bucket != buckets.size() && key == last_key) {
+                    add_primitive(buckets[last_bucket], node, p);  // as the one before
+                    continue;
+                }
+                auto [it, fresh] = open.try_emplace(key, buckets.size());
                 if (fresh) {
                     Bucket b;
                     b.id = next_bucket_id_++;
@@ -308,6 +371,8 @@ private:
                     b.prim.normals = !lines && node.normals.size() == node.positions.size();
                     buckets.push_back(std::move(b));
                 }
+                last_key = key;
+                last_bucket = it->second;
                 add_primitive(buckets[it->second], node, p);
             }
         }
@@ -350,10 +415,16 @@ private:
     void compute_bounds(const ExportNode& n, ExportPrimitive& p) const {
         Vec3f lo = Vec3f::Constant(std::numeric_limits<float>::max());
         Vec3f hi = -lo;
-        for (std::size_t i = 0; i < p.vertices.size(); ++i) {
-            const Vec3f v = model_.position(n, p, i);
-            lo = lo.cwiseMin(v);
-            hi = hi.cwiseMax(v);
+        constexpr std::size_t kChunk = 16384;
+        std::vector<float> xyz(3 * std::min(kChunk, p.vertices.size()));
+        for (std::size_t start = 0; start < p.vertices.size(); start += kChunk) {
+            const std::size_t m = std::min(p.vertices.size() - start, kChunk);
+            model_.positions(n, p, start, m, xyz.data());
+            for (std::size_t i = 0; i < m; ++i) {
+                const Vec3f v(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+                lo = lo.cwiseMin(v);
+                hi = hi.cwiseMax(v);
+            }
         }
         p.min = lo;
         p.max = hi;
@@ -368,7 +439,11 @@ private:
     std::map<MaterialKey, std::uint32_t> material_of_key_;
     std::map<std::string, std::uint32_t> material_of_content_;
     std::set<std::uint32_t> warned_spheremap_;
-    std::vector<std::uint32_t> owner_, remap_;
+    std::vector<std::uint32_t> material_of_state_;  // kNone: not asked yet
+    bool private_vertices_ = false;
+    std::vector<std::uint32_t> owner_, remap_;       // without private vertices
+    std::vector<std::uint32_t> local_;               // with: the primitive's own
+    std::uint32_t local_base_ = 0;
     std::uint32_t next_bucket_id_ = 0;
 };
 

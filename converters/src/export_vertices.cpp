@@ -1,10 +1,64 @@
 // The vertex values every writer writes, computed in one place so that glTF,
-// OBJ and assimp output agree to the bit.
+// OBJ and assimp output agree to the bit: the per-vertex accessors and the
+// packed ones below share these helpers.
 #include "gdl/export_model.hpp"
 
 #include <algorithm>
 
 namespace gdl {
+namespace {
+
+// The validator requires unit normals; a zero one (degenerate input) gets
+// an arbitrary but valid direction rather than NaNs.
+inline Vec3f unit_normal(const Vec3f& v) {
+    const float len = v.norm();
+    return len > 1e-20f ? Vec3f(v / len) : Vec3f(0, 0, 1);
+}
+
+// What one vertex of a primitive reads from its scene node.
+struct VertexSource {
+    const Node& node;
+    const ExportPrimitive& p;
+    float scale;
+    bool has_normals, has_texcoords, has_colors;
+
+    VertexSource(const Scene& scene, const ExportNode& n, const ExportPrimitive& prim, float s)
+        : node(scene.nodes[n.node]), p(prim), scale(s),
+          has_normals(node.normals.size() == node.positions.size()),
+          has_texcoords(node.texcoords.size() == node.positions.size()),
+          has_colors(node.colors.size() == node.positions.size()) {}
+
+    Vec3f normal(std::size_t i) const {
+        return has_normals ? unit_normal(node.normals[p.vertices[i]]) : Vec3f(0, 0, 1);
+    }
+    Vec3f position(std::size_t i) const {
+        Vec3f v = node.positions[p.vertices[i]];
+        if (!p.lift.empty() && p.lift[i] != 0.f) v += normal(i) * p.lift[i];
+        return v * scale;
+    }
+    Vec2f st(std::size_t i) const {
+        return has_texcoords ? node.texcoords[p.vertices[i]] : Vec2f(0, 0);
+    }
+    // IRIS GL's t = 0 is the image's bottom row; glTF's v = 0 is its top row.
+    Vec2f uv(std::size_t i) const {
+        const Vec2f t = st(i);
+        return Vec2f(t.x(), 1.f - t.y());
+    }
+    Vec4f color(std::size_t i) const {
+        return has_colors ? Vec4f(node.colors[p.vertices[i]].cwiseMax(0.f).cwiseMin(1.f))
+                          : Vec4f(1, 1, 1, 1);
+    }
+};
+
+template <int N, typename Get>
+void pack(std::size_t first, std::size_t count, float* out, Get get) {
+    for (std::size_t i = first; i < first + count; ++i, out += N) {
+        const auto v = get(i);
+        for (int k = 0; k < N; ++k) out[k] = v[k];
+    }
+}
+
+}  // namespace
 
 std::size_t ExportModel::triangle_count() const {
     std::size_t n = 0;
@@ -29,39 +83,48 @@ Mat4d ExportModel::world_transform(const ExportNode& n) const {
 }
 
 Vec3f ExportModel::normal(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {
-    const Node& node = scene->nodes[n.node];
-    if (node.normals.size() != node.positions.size()) return Vec3f(0, 0, 1);
-    const Vec3f v = node.normals[p.vertices[i]];
-    const float len = v.norm();
-    // The validator requires unit normals; a zero one (degenerate input) gets
-    // an arbitrary but valid direction rather than NaNs.
-    return len > 1e-20f ? Vec3f(v / len) : Vec3f(0, 0, 1);
+    return VertexSource(*scene, n, p, scale).normal(i);
 }
 
 Vec3f ExportModel::position(const ExportNode& n, const ExportPrimitive& p,
                             std::size_t i) const {
-    const Node& node = scene->nodes[n.node];
-    Vec3f v = node.positions[p.vertices[i]];
-    if (!p.lift.empty() && p.lift[i] != 0.f) v += normal(n, p, i) * p.lift[i];
-    return v * scale;
+    return VertexSource(*scene, n, p, scale).position(i);
 }
 
 Vec2f ExportModel::st(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {
-    const Node& node = scene->nodes[n.node];
-    if (node.texcoords.size() != node.positions.size()) return Vec2f(0, 0);
-    return node.texcoords[p.vertices[i]];
+    return VertexSource(*scene, n, p, scale).st(i);
 }
 
 Vec2f ExportModel::uv(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {
-    // IRIS GL's t = 0 is the image's bottom row; glTF's v = 0 is its top row.
-    const Vec2f t = st(n, p, i);
-    return Vec2f(t.x(), 1.f - t.y());
+    return VertexSource(*scene, n, p, scale).uv(i);
 }
 
 Vec4f ExportModel::color(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {
-    const Node& node = scene->nodes[n.node];
-    if (node.colors.size() != node.positions.size()) return Vec4f(1, 1, 1, 1);
-    return node.colors[p.vertices[i]].cwiseMax(0.f).cwiseMin(1.f);
+    return VertexSource(*scene, n, p, scale).color(i);
+}
+
+void ExportModel::positions(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                            std::size_t count, float* out) const {
+    const VertexSource src(*scene, n, p, scale);
+    pack<3>(first, count, out, [&](std::size_t i) { return src.position(i); });
+}
+
+void ExportModel::normals(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                          std::size_t count, float* out) const {
+    const VertexSource src(*scene, n, p, scale);
+    pack<3>(first, count, out, [&](std::size_t i) { return src.normal(i); });
+}
+
+void ExportModel::uvs(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                      std::size_t count, float* out) const {
+    const VertexSource src(*scene, n, p, scale);
+    pack<2>(first, count, out, [&](std::size_t i) { return src.uv(i); });
+}
+
+void ExportModel::colors(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                         std::size_t count, float* out) const {
+    const VertexSource src(*scene, n, p, scale);
+    pack<4>(first, count, out, [&](std::size_t i) { return src.color(i); });
 }
 
 }  // namespace gdl

@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
+#include <exception>
+#include <thread>
 
 namespace gdl {
 namespace {
@@ -59,7 +62,7 @@ public:
             OutputFile& out = outputs.add(path_);
             write_glb(out, text);
         } else {
-            if (bin_length_ > 0) write_bin(outputs.add(doc.bin_path()));
+            if (bin_length_ > 0) write_bin(outputs.add(doc.bin_path()), 0);
             for (std::size_t i = 0; i < doc.used_images().size(); ++i) {
                 const ExportImage& img = model_.images[doc.used_images()[i]];
                 outputs.add(doc.image_path(i)).write(img.png.data(), img.png.size());
@@ -139,93 +142,139 @@ private:
         if (bin_length_ > 0) {
             const std::uint32_t chunk[] = {std::uint32_t(bin_length_), 0x004E4942u};
             out.write(chunk, sizeof chunk);
-            write_bin(out);
+            write_bin(out, sizeof header + text.size() + sizeof chunk);
         }
     }
 
-    // Writes the BIN data through a fixed staging buffer: no per-vertex
-    // allocation and no copy of the whole mesh.
-    void write_bin(OutputFile& out) {
-        std::size_t written = 0;
+    // A piece of the BIN data: elements [first, first + count) of a block.
+    struct Piece {
+        const Block* block;
+        std::size_t first, count;
+    };
+
+    std::size_t element_size(const Block& b) const {
+        switch (b.what) {
+        case Attribute::Position:
+        case Attribute::Normal: return 12;
+        case Attribute::TexCoord: return 8;
+        case Attribute::Color: return 16;
+        case Attribute::Indices:
+            if (b.image >= 0) return 1;
+            return component_size(index_type(primitive(b).vertices.size()));
+        }
+        return 1;
+    }
+
+    const ExportPrimitive& primitive(const Block& b) const {
+        return model_.nodes[b.node].primitives[b.primitive];
+    }
+
+    // The BIN data, from `base` in the file, after the bytes written so far.
+    // Each block is cut into pieces that fill a staging buffer (no per-vertex
+    // allocation, no copy of the whole mesh). A large output is filled and
+    // written on two threads, each piece at its own offset: the layout is
+    // planned, so no piece waits for another.
+    void write_bin(OutputFile& out, std::uint64_t base) {
+        constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
+        std::vector<Piece> pieces;
         for (const Block& b : blocks_) {
+            const std::size_t size = element_size(b);
+            const std::size_t count = b.length / size;
+            const std::size_t step = b.image >= 0 ? count : std::max<std::size_t>(1, kPieceBytes / size);
+            for (std::size_t first = 0; first < count; first += step)
+                pieces.push_back({&b, first, std::min(step, count - first)});
+        }
+        const bool parallel = !out.direct() && bin_length_ >= 4 * kPieceBytes &&
+                              std::thread::hardware_concurrency() > 1;
+        if (!parallel) {
+            Staging staging;
+            std::size_t written = 0;
+            for (const Piece& piece : pieces) {
+                const std::size_t at = piece.block->offset + piece.first * element_size(*piece.block);
+                static const char zeros[4] = {0, 0, 0, 0};
+                out.write(zeros, at - written);  // alignment padding
+                const auto [data, size] = bytes_of(piece, staging);
+                out.write(data, size);
+                written = at + size;
+            }
             static const char zeros[4] = {0, 0, 0, 0};
-            out.write(zeros, b.offset - written);  // alignment padding
-            written = b.offset;
-            if (b.image >= 0) {
-                const auto& png = model_.images[std::size_t(b.image)].png;
-                out.write(png.data(), png.size());
-            } else {
-                write_attribute(out, b);
-            }
-            written += b.length;
+            out.write(zeros, bin_length_ - written);
+            return;
         }
-        static const char zeros[4] = {0, 0, 0, 0};
-        out.write(zeros, bin_length_ - written);
+        // Padding is never written: the file is made its full size first,
+        // and what is not written reads as zeros.
+        out.begin_random_access(base + bin_length_);
+        std::atomic<std::size_t> next{0};
+        std::atomic<bool> failed{false};
+        auto work = [&] {
+            Staging staging;
+            for (std::size_t i; !failed && (i = next++) < pieces.size();) {
+                const Piece& piece = pieces[i];
+                const auto [data, size] = bytes_of(piece, staging);
+                out.write_at(base + piece.block->offset + piece.first * element_size(*piece.block),
+                             data, size);
+            }
+        };
+        std::exception_ptr helper_failure;
+        std::thread helper([&] {
+            try {
+                work();
+            } catch (...) {
+                failed = true;
+                helper_failure = std::current_exception();
+            }
+        });
+        try {
+            work();
+        } catch (...) {
+            failed = true;
+            helper.join();
+            throw;
+        }
+        helper.join();
+        if (helper_failure) std::rethrow_exception(helper_failure);
     }
 
-    void write_attribute(OutputFile& out, const Block& b) {
+    struct Staging {
+        std::vector<float> floats;
+        std::vector<std::uint16_t> shorts;
+        std::vector<std::uint8_t> bytes;
+    };
+
+    // The bytes of a piece: in `staging`, or straight from the model.
+    std::pair<const void*, std::size_t> bytes_of(const Piece& piece, Staging& staging) const {
+        const Block& b = *piece.block;
+        if (b.image >= 0) {
+            const auto& png = model_.images[std::size_t(b.image)].png;
+            return {png.data(), png.size()};
+        }
         const ExportNode& n = model_.nodes[b.node];
-        const ExportPrimitive& p = n.primitives[b.primitive];
-        const std::size_t count = p.vertices.size();
+        const ExportPrimitive& p = primitive(b);
+        const std::size_t first = piece.first, m = piece.count;
         if (b.what == Attribute::Indices) {
-            write_indices(out, p);
-            return;
-        }
-        constexpr std::size_t kChunk = 16384;
-        floats_.resize(kChunk * 4);
-        float* const staging = floats_.data();
-        for (std::size_t start = 0; start < count; start += kChunk) {
-            const std::size_t end = std::min(count, start + kChunk);
-            float* f = staging;
-            for (std::size_t i = start; i < end; ++i) {
-                switch (b.what) {
-                case Attribute::Position: {
-                    const Vec3f v = model_.position(n, p, i);
-                    *f++ = v.x(); *f++ = v.y(); *f++ = v.z();
-                    break;
-                }
-                case Attribute::Normal: {
-                    const Vec3f v = model_.normal(n, p, i);
-                    *f++ = v.x(); *f++ = v.y(); *f++ = v.z();
-                    break;
-                }
-                case Attribute::TexCoord: {
-                    const Vec2f v = model_.uv(n, p, i);
-                    *f++ = v.x(); *f++ = v.y();
-                    break;
-                }
-                case Attribute::Color: {
-                    const Vec4f v = model_.color(n, p, i);
-                    *f++ = v.x(); *f++ = v.y(); *f++ = v.z(); *f++ = v.w();
-                    break;
-                }
-                case Attribute::Indices: break;
-                }
+            const std::uint32_t* idx = p.indices.data() + first;
+            switch (index_type(p.vertices.size())) {
+            case kUInt: return {idx, m * 4};
+            case kUShort:
+                staging.shorts.resize(m);
+                for (std::size_t i = 0; i < m; ++i) staging.shorts[i] = std::uint16_t(idx[i]);
+                return {staging.shorts.data(), m * 2};
+            default:
+                staging.bytes.resize(m);
+                for (std::size_t i = 0; i < m; ++i) staging.bytes[i] = std::uint8_t(idx[i]);
+                return {staging.bytes.data(), m};
             }
-            out.write(staging, std::size_t(f - staging) * sizeof(float));
         }
-    }
-
-    void write_indices(OutputFile& out, const ExportPrimitive& p) {
-        const int type = index_type(p.vertices.size());
-        if (type == kUInt) {
-            out.write(p.indices.data(), p.indices.size() * 4);
-            return;
+        staging.floats.resize(m * element_size(b) / sizeof(float));
+        float* f = staging.floats.data();
+        switch (b.what) {
+        case Attribute::Position: model_.positions(n, p, first, m, f); break;
+        case Attribute::Normal: model_.normals(n, p, first, m, f); break;
+        case Attribute::TexCoord: model_.uvs(n, p, first, m, f); break;
+        case Attribute::Color: model_.colors(n, p, first, m, f); break;
+        case Attribute::Indices: break;
         }
-        constexpr std::size_t kChunk = 32768;
-        shorts_.resize(kChunk);
-        bytes_.resize(kChunk);
-        std::uint16_t* const staging16 = shorts_.data();
-        std::uint8_t* const staging8 = bytes_.data();
-        for (std::size_t start = 0; start < p.indices.size(); start += kChunk) {
-            const std::size_t end = std::min(p.indices.size(), start + kChunk);
-            for (std::size_t i = start; i < end; ++i) {
-                if (type == kUShort) staging16[i - start] = std::uint16_t(p.indices[i]);
-                else staging8[i - start] = std::uint8_t(p.indices[i]);
-            }
-            if (type == kUShort) out.write(staging16, (end - start) * 2);
-            else out.write(staging8, end - start);
-        }
+        return {f, staging.floats.size() * sizeof(float)};
     }
 
     const ExportModel& model_;
@@ -233,10 +282,6 @@ private:
     bool binary_;
     std::vector<Block> blocks_;
     std::size_t bin_length_ = 0;
-    // Staging buffers, allocated once per file.
-    std::vector<float> floats_;
-    std::vector<std::uint16_t> shorts_;
-    std::vector<std::uint8_t> bytes_;
 };
 
 }  // namespace

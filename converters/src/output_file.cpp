@@ -46,6 +46,26 @@ void OutputFile::write(const void* data, std::size_t size) {
         throw OutputError("cannot write '" + target_ + "': " + reason());
 }
 
+void OutputFile::begin_random_access(std::uint64_t size) {
+    if (!file_ || direct_ || std::fflush(file_) != 0 ||
+        ::ftruncate(::fileno(file_), off_t(size)) != 0)
+        throw OutputError("cannot write '" + target_ + "': " + reason());
+}
+
+void OutputFile::write_at(std::uint64_t offset, const void* data, std::size_t size) {
+    const char* p = static_cast<const char*>(data);
+    const int fd = ::fileno(file_);
+    while (size > 0) {
+        const ssize_t n = ::pwrite(fd, p, size, off_t(offset));
+        if (n < 0 && errno == EINTR) continue;
+        if (n == 0) errno = EIO;
+        if (n <= 0) throw OutputError("cannot write '" + target_ + "': " + reason());
+        p += n;
+        offset += std::uint64_t(n);
+        size -= std::size_t(n);
+    }
+}
+
 void OutputFile::close() {
     if (!file_) return;
     const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);

@@ -22,6 +22,13 @@ public:
     void write(const void* data, std::size_t size);  // throws OutputError
     void write(const std::string& s) { write(s.data(), s.size()); }
     void close();                                    // flushes; throws OutputError
+    // Random access, for a writer that fills parts of the file on several
+    // threads: flushes what write() buffered and makes the file `size` bytes
+    // long (what is never written reads as zeros). Not for direct outputs:
+    // a device or FIFO cannot seek.
+    void begin_random_access(std::uint64_t size);
+    // Writes at `offset`; safe from several threads at once. Throws OutputError.
+    void write_at(std::uint64_t offset, const void* data, std::size_t size);
     const std::string& target() const { return target_; }
     const std::string& temporary() const { return temp_; }
     bool direct() const { return direct_; }  // a device or FIFO, written in place

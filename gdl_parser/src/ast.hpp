@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <boost/container/small_vector.hpp>
 #include <boost/optional.hpp>
 #include <optional>
 #include <string>
@@ -104,13 +105,20 @@ namespace gdl::ast {
 // The keyword of a primitive kind, as written in a file.
 inline const char* kind_word(PrimitiveKind k) { return to_string(static_cast<gdl::PrimitiveKind>(k)); }
 struct Primitive : Tagged {
+    // User-provided, so that value-initialization (X3 makes each attribute
+    // as `Primitive()`) runs the member initializers only, without first
+    // zeroing the in-place vertex storage: it is read into anyway.
+    Primitive() {}
     PrimitiveKind kind = PrimitiveKind::Polygon;
     Count count;
     std::optional<Vec3> normal;
     bool vertex_normals = false;
     bool texcoords = false;
     bool colors = false;
-    std::vector<double> data;         // count * stride numbers, vertex by vertex
+    // count * stride numbers, vertex by vertex. Held in place up to a quad
+    // with normals (or a triangle with normals and texcoords): a model of
+    // millions of small polygons then reads without an allocation for each.
+    boost::container::small_vector<double, 24> data;
     std::vector<std::uint32_t> swaps;  // tmesh: a swap stood before vertex i
     std::uint32_t stride() const {
         return 3 + (vertex_normals ? 3 : 0) + (texcoords ? 2 : 0) + (colors ? 4 : 0);

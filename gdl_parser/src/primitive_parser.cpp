@@ -75,7 +75,7 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
         throw SyntaxError{count_at, "vertex count " + std::to_string(n) + " needs " +
                                         std::to_string(numbers) + " numbers, more than the " +
                                         std::to_string(end - p) + " bytes left in the file hold"};
-    prim.data.resize(std::size_t(numbers));
+    prim.data.resize(std::size_t(numbers), boost::container::default_init);  // all read below
 
     const bool tmesh = prim.kind == ast::PrimitiveKind::TMesh;
     double* out = prim.data.data();

@@ -1,7 +1,8 @@
 // Token-level parsers of NPSGDL2 (../shared/NPSGDL2.md §1), written as X3
 // primitive parsers: the skipper (white space and both comment kinds),
 // case-insensitive keywords, numbers, counts, names and file names.
-// Numbers go through std::from_chars: it is exact and several times faster
+// Numbers: plain decimals by an exact fast path, the rest through fast_float
+// (correctly rounded like std::from_chars); both are several times faster
 // than strtod, and the vertex lists are most of every file.
 #pragma once
 

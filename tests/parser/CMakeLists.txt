@@ -10,6 +10,10 @@ gdl_add_test(NAME parser_tests
     grouping_test.cpp
     diagnostics_test.cpp
     large_file_test.cpp
+    number_test.cpp
   LIBS gdl_parser
   LABELS parser
   TIMEOUT 120)
+# number_test.cpp checks the token reader itself (gdl_parser/src/tokens.hpp).
+target_include_directories(parser_tests PRIVATE ${PROJECT_SOURCE_DIR}/gdl_parser/src)
+target_include_directories(parser_tests SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR})

@@ -103,6 +103,16 @@ struct ExportModel {
     Vec2f uv(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;  // v = 1 - t
     Vec2f st(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;  // as in GDL
     Vec4f color(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const;
+    // The same values for output vertices [first, first + count), packed
+    // into `out` (3, 3, 2 and 4 floats a vertex): what binary writers stream.
+    void positions(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                   std::size_t count, float* out) const;
+    void normals(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                 std::size_t count, float* out) const;
+    void uvs(const ExportNode& n, const ExportPrimitive& p, std::size_t first, std::size_t count,
+             float* out) const;
+    void colors(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                std::size_t count, float* out) const;
 };
 
 // Flattens `scene`. Nodes with nothing to show (a library file's root, say)

@@ -1,0 +1,87 @@
+// White-box check of the number reader (gdl_parser/src/tokens.cpp): the fast
+// path for plain decimals must give exactly the double that the general path
+// (fast_float, correctly rounded) gives, and leave every other token to it.
+#include "tokens.hpp"
+
+#include <catch2/catch.hpp>
+#include <fast_float/fast_float.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <string>
+
+namespace {
+
+// What number_parser::read gives for `text` followed by a blank: the value
+// and how many bytes it consumed, or nothing for "not a number".
+struct Read {
+    bool ok = false;
+    double value = 0;
+    std::size_t used = 0;
+};
+
+Read ours(const std::string& text) {
+    const std::string t = text + " ";
+    const char* p = t.data();
+    Read r;
+    r.ok = gdl::parser::number_parser::read(p, t.data() + t.size(), r.value);
+    r.used = std::size_t(p - t.data());
+    return r;
+}
+
+Read reference(const std::string& text) {
+    const char* first = text.data();
+    if (*first == '+') ++first;
+    Read r;
+    auto [q, ec] = fast_float::from_chars(first, text.data() + text.size(), r.value);
+    r.ok = ec == std::errc() && q == text.data() + text.size();
+    r.used = text.size();
+    return r;
+}
+
+std::uint64_t bits(double d) {
+    std::uint64_t b;
+    std::memcpy(&b, &d, sizeof b);
+    return b;
+}
+
+void check_same(const std::string& text) {
+    INFO("number: " << text);
+    const Read a = ours(text), b = reference(text);
+    REQUIRE(a.ok == b.ok);
+    if (!a.ok) return;
+    CHECK(a.used == b.used);
+    CHECK(bits(a.value) == bits(b.value));
+}
+
+}  // namespace
+
+TEST_CASE("plain decimals read to the correctly rounded double", "[lexical][numbers]") {
+    for (const char* t :
+         {"0", "-0", "+0", "0.0", "-0.0", "1", "-1", "+7", "5.", ".5", "-.5", "+.25", "0.1",
+          "0.2", "0.3", "-4990.00", "7.15", "123456789012345", "999999999999999",
+          "0.000000000000001", "1.00000000000001", "0.1000000000000001", "9007199254740993",
+          "1234567890123456789", "0.1234567890123456789", "00000000000000000001.5",
+          "3.141592653589793238462643383279", "1e5", "2.5E+2", "-0.25e1", "1e-400"})
+        check_same(t);
+
+    // Random decimals of every length around the fast path's 15-digit limit.
+    std::mt19937_64 rng(20261213);
+    for (int i = 0; i < 200000; ++i) {
+        const int int_digits = int(rng() % 12), frac_digits = int(rng() % 12);
+        std::string t = rng() % 2 ? "-" : "";
+        for (int k = 0; k < int_digits; ++k) t += char('0' + rng() % 10);
+        if (frac_digits > 0 || int_digits == 0) {
+            t += '.';
+            for (int k = 0; k < std::max(frac_digits, 1); ++k) t += char('0' + rng() % 10);
+        }
+        check_same(t);
+    }
+}
+
+TEST_CASE("the fast path leaves malformed tokens to the general reader", "[lexical][numbers]") {
+    for (const char* t : {"", ".", "-", "+", "-.", "+-1", "++1", "--1", "1.5x", "2e", "1..5",
+                          "1.2.3", "0x10", "1,5"})
+        CHECK_FALSE(ours(t).ok);
+}
