@@ -479,6 +479,41 @@ TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the devic
     CHECK(read_file(dir + "/in.gdl") == kGood);
 }
 
+TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothing left behind",
+          "[bad][output][cli]") {
+    // 150,000 triangles: a 10.8 MB .glb, whose BIN is written in pieces on
+    // two threads, onto a 2 MiB tmpfs mounted in a private mount namespace
+    // (it vanishes with the namespace; no clean-up, no root needed where
+    // user namespaces are allowed).
+    const std::string dir = scratch_dir("fills");
+    std::string text;
+    for (int i = 0; i < 150000; ++i) {
+        const std::string x = std::to_string(i % 1000), z = std::to_string(i / 1000);
+        text += "polygon 3 " + x + " 0 " + z + "  " + x + " 0 " + z + ".5  " + x + ".5 0 " + z +
+                "\n";
+    }
+    write_file(dir + "/big.gdl", text);
+    fs::create_directories(dir + "/small");
+    const Run probe = run_in(dir, "unshare -rm sh -c 'mount -t tmpfs -o size=2m tmpfs small' || "
+                                  "unshare -m sh -c 'mount -t tmpfs -o size=2m tmpfs small'");
+    if (probe.exit_code != 0) {
+        WARN("skipped: cannot mount a small tmpfs in a mount namespace here: " << probe.output);
+        return;
+    }
+    const std::string script = "mount -t tmpfs -o size=2m tmpfs small && " +
+                               gdl2gltf("big.gdl -o small/out.glb") +
+                               "; echo \"exit=$?\"; echo \"left=$(ls -A small)\"";
+    Run r = run_in(dir, "unshare -rm sh -c " + quote(script));
+    if (r.output.find("exit=") == std::string::npos)
+        r = run_in(dir, "unshare -m sh -c " + quote(script));
+    INFO(r.output);
+    CHECK_THAT(r.output, Catch::Contains("gdl2gltf: error: cannot write 'small/out.glb': No "
+                                         "space left on device"));
+    CHECK_THAT(r.output, Catch::Contains("exit=3"));
+    CHECK_THAT(r.output, Catch::Contains("left=\n") || Catch::EndsWith("left="));
+    CHECK(listing(dir + "/small").empty());  // the mount never showed outside
+}
+
 TEST_CASE("an output that is the input: a clear error, no output, the input untouched",
           "[bad][output][cli]") {
     const std::string dir = scratch_dir("same");
