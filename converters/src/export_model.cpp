@@ -240,18 +240,21 @@ private:
         std::uint32_t id = 0;
     };
 
+    static std::uint32_t append_vertex(Bucket& b, std::uint32_t v, float lift) {
+        const auto out = std::uint32_t(b.prim.vertices.size());
+        b.prim.vertices.push_back(v);
+        if (lift != 0.f || !b.prim.lift.empty()) {
+            b.prim.lift.resize(out, 0.f);  // the unlifted vertices before the first lifted one
+            b.prim.lift.push_back(lift);
+        }
+        return out;
+    }
+
     std::uint32_t output_vertex(Bucket& b, std::uint32_t v, float lift) {
         if (private_vertices_) {
             // Only this primitive uses v, so it is in this bucket, with this lift.
             std::uint32_t& slot = local_[v - local_base_];
-            if (slot == kNone) {
-                slot = std::uint32_t(b.prim.vertices.size());
-                b.prim.vertices.push_back(v);
-                if (lift != 0.f || !b.prim.lift.empty()) {
-                    b.prim.lift.resize(slot, 0.f);
-                    b.prim.lift.push_back(lift);
-                }
-            }
+            if (slot == kNone) slot = append_vertex(b, v, lift);
             return slot;
         }
         if (owner_[v] == b.id && remap_[v] != kNone) {
@@ -260,12 +263,7 @@ private:
             if (have == lift) return out;
             // Shared by base and layer: the layer gets its own lifted copy.
         }
-        const auto out = std::uint32_t(b.prim.vertices.size());
-        b.prim.vertices.push_back(v);
-        if (lift != 0.f || !b.prim.lift.empty()) {
-            b.prim.lift.resize(out, 0.f);  // the unlifted vertices before the first lifted one
-            b.prim.lift.push_back(lift);
-        }
+        const std::uint32_t out = append_vertex(b, v, lift);
         if (owner_[v] != b.id || remap_[v] == kNone) {
             owner_[v] = b.id;
             remap_[v] = out;
@@ -277,6 +275,16 @@ private:
         const float lift = p.decal_set > 0 ? decal_step() * float(p.decal_layer) : 0.f;
         const std::uint32_t* idx = node.indices.data() + p.first_index;
         const std::uint32_t n = p.index_count;
+        const bool lines = p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
+        if (private_vertices_ && n == 3 && !lines) {
+            // A lone triangle (most polygons): its three vertices, in order.
+            if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) return;
+            const std::uint32_t first = append_vertex(b, idx[0], lift);
+            append_vertex(b, idx[1], lift);
+            append_vertex(b, idx[2], lift);
+            b.prim.indices.insert(b.prim.indices.end(), {first, first + 1, first + 2});
+            return;
+        }
         if (private_vertices_ && n > 0) {
             const auto [lo, hi] = std::minmax_element(idx, idx + n);
             local_base_ = *lo;

@@ -54,10 +54,15 @@ private:
 };
 
 inline Eigen::Vector3d transform_point(const RowMat4& m, const Eigen::Vector3d& p) {
-    Eigen::RowVector4d h(p.x(), p.y(), p.z(), 1.0);
-    Eigen::RowVector4d r = h * m;
-    if (r.w() != 1.0 && r.w() != 0.0) return r.head<3>().transpose() / r.w();
-    return r.head<3>().transpose();
+    // The row vector (x y z 1) times m, written out: building the homogeneous
+    // vector in memory and reading it back as one stalls the CPU's
+    // store-to-load forwarding, once for every vertex of a model.
+    const double x = p.x(), y = p.y(), z = p.z();
+    auto column = [&](int j) { return x * m(0, j) + y * m(1, j) + z * m(2, j) + m(3, j); };
+    const Eigen::Vector3d r(column(0), column(1), column(2));
+    const double w = column(3);
+    if (w != 1.0 && w != 0.0) return r / w;
+    return r;
 }
 
 }  // namespace gdl::detail

@@ -10,11 +10,9 @@
 
 namespace gdl::parser {
 
-const char* skipper_parser::skip(const char* p, const char* end) {
+const char* skipper_parser::skip_comments(const char* p, const char* end) {
     for (;;) {
         while (p < end && is_space(*p)) ++p;
-        // end - p, not p + 1: an empty file's text may be (nullptr, nullptr),
-        // and nullptr + 1 is undefined (UBSan).
         if (end - p < 2 || *p != '/') return p;
         if (p[1] == '/') {
             const void* nl = std::memchr(p, '\n', std::size_t(end - p));
@@ -60,49 +58,9 @@ bool equals_nocase(const char* b, const char* e, const char* word) {
 }
 }  // namespace
 
-namespace {
-
-// The plain decimals that make up nearly all of a model's text ("-4990.00",
-// "7.15", "1"): an optional sign, digits, optionally '.' and digits, then the
-// token's end. With at most 15 significant digits the digits form an integer
-// m < 2^53 and the value is m / 10^k for k <= 22 fraction digits: both are
-// exact doubles, so the one division is correctly rounded (Clinger's fast
-// path), the same double fast_float gives. Anything else (an exponent, more
-// digits, a malformed token) returns false and takes the general path.
-bool read_plain_decimal(const char* p, const char* end, double& out, const char*& stop) {
-    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-    const bool negative = *p == '-';
-    if (negative || *p == '+') ++p;
-    std::uint64_t m = 0;
-    int digits = 0, fraction = 0;
-    const char* q = p;
-    for (; q < end && unsigned(*q - '0') < 10; ++q, ++digits) m = m * 10 + unsigned(*q - '0');
-    if (q < end && *q == '.') {
-        ++q;
-        const char* f = q;
-        for (; q < end && unsigned(*q - '0') < 10; ++q) m = m * 10 + unsigned(*q - '0');
-        fraction = int(q - f);
-        digits += fraction;
-    }
-    // Up to 15 digits, leading zeros included, keeps m below 10^15 < 2^53.
-    if (digits == 0 || digits > 15 || fraction > 22 || !at_token_end(q, end)) return false;
-    const double v = double(m) / kPow10[fraction];
-    out = negative ? -v : v;
-    stop = q;
-    return true;
-}
-
-}  // namespace
-
-bool number_parser::read(const char*& p, const char* end, double& out) {
+bool number_parser::read_general(const char*& p, const char* end, double& out) {
     const char* b = p;
     if (b == end) return false;
-    if (const char* q = nullptr; read_plain_decimal(b, end, out, q)) {
-        p = q;
-        return true;
-    }
     const char* digits = b;
     if (*digits == '+' || *digits == '-') ++digits;
     if (digits == end) return false;

@@ -41,7 +41,7 @@ inline bool is_name_char(char c) {
            c == '_' || c == '.' || c == '-';
 }
 inline bool is_space(char c) {
-    return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+    return c == ' ' || unsigned(c - '\t') <= unsigned('\r' - '\t');  // \t \n \v \f \r
 }
 // A token ends at white space, the end of the text, or a comment.
 inline bool at_token_end(const char* p, const char* end) {
@@ -60,7 +60,15 @@ struct skipper_parser : x3::parser<skipper_parser> {
         return moved;
     }
     // Skips white space and comments; throws SyntaxError on an unterminated /*.
-    static const char* skip(const char* p, const char* end);
+    // Inline for the blanks between a model's numbers; comments go out of line.
+    static const char* skip(const char* p, const char* end) {
+        while (p < end && is_space(*p)) ++p;
+        // end - p, not p + 1: an empty file's text may be (nullptr, nullptr),
+        // and nullptr + 1 is undefined (UBSan).
+        if (end - p < 2 || *p != '/' || (p[1] != '/' && p[1] != '*')) return p;
+        return skip_comments(p, end);
+    }
+    static const char* skip_comments(const char* p, const char* end);
 };
 
 template <typename Ctx>
@@ -107,7 +115,44 @@ struct number_parser : x3::parser<number_parser> {
     // Reads a finite C floating-point literal ending at a token boundary.
     // Returns false, consuming nothing, when the token is not a number;
     // throws SyntaxError for NaN, infinity and out-of-range values.
-    static bool read(const char*& p, const char* end, double& out);
+    static bool read(const char*& p, const char* end, double& out) {
+        return read_plain(p, end, out) || read_general(p, end, out);
+    }
+    // The plain decimals that make up nearly all of a model's text
+    // ("-4990.00", "7.15", "1"): an optional sign, digits, optionally '.'
+    // and digits, then the token's end. With at most 15 significant digits
+    // the digits form an integer m < 2^53 and the value is m / 10^k for k <=
+    // 22 fraction digits: both are exact doubles, so the one division is
+    // correctly rounded (Clinger's fast path), the same double fast_float
+    // gives. Anything else (an exponent, more digits, a malformed token)
+    // returns false, consuming nothing.
+    static bool read_plain(const char*& p, const char* end, double& out) {
+        static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        const char* q = p;
+        if (q == end) return false;
+        const bool negative = *q == '-';
+        if (negative || *q == '+') ++q;
+        std::uint64_t m = 0;
+        const char* first = q;
+        for (; q < end && unsigned(*q - '0') < 10; ++q) m = m * 10 + unsigned(*q - '0');
+        std::ptrdiff_t digits = q - first, fraction = 0;
+        if (q < end && *q == '.') {
+            const char* f = ++q;
+            for (; q < end && unsigned(*q - '0') < 10; ++q) m = m * 10 + unsigned(*q - '0');
+            fraction = q - f;
+            digits += fraction;
+        }
+        // Up to 15 digits, leading zeros included, keeps m below 10^15 < 2^53.
+        if (digits == 0 || digits > 15 || !at_token_end(q, end)) return false;
+        const double v = double(m) / kPow10[fraction];
+        out = negative ? -v : v;
+        p = q;
+        return true;
+    }
+    // Every other literal (exponents, long mantissas), through fast_float.
+    static bool read_general(const char*& p, const char* end, double& out);
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, ctx);
