@@ -21,8 +21,10 @@ struct Read {
     std::size_t used = 0;
 };
 
-Read ours(const std::string& text) {
-    const std::string t = text + " ";
+// `room` blanks after the token: a number at the end of a text and one
+// with more text after it.
+Read ours(const std::string& text, std::size_t room = 1) {
+    const std::string t = text + std::string(room, ' ');
     const char* p = t.data();
     Read r;
     r.ok = gdl::parser::number_parser::read(p, t.data() + t.size(), r.value);
@@ -48,11 +50,15 @@ std::uint64_t bits(double d) {
 
 void check_same(const std::string& text) {
     INFO("number: " << text);
-    const Read a = ours(text), b = reference(text);
-    REQUIRE(a.ok == b.ok);
-    if (!a.ok) return;
-    CHECK(a.used == b.used);
-    CHECK(bits(a.value) == bits(b.value));
+    const Read b = reference(text);
+    for (std::size_t room : {1, 32}) {
+        INFO("blanks after it: " << room);
+        const Read a = ours(text, room);
+        REQUIRE(a.ok == b.ok);
+        if (!a.ok) continue;
+        CHECK(a.used == b.used);
+        CHECK(bits(a.value) == bits(b.value));
+    }
 }
 
 }  // namespace
@@ -63,7 +69,9 @@ TEST_CASE("plain decimals read to the correctly rounded double", "[lexical][numb
           "0.2", "0.3", "-4990.00", "7.15", "123456789012345", "999999999999999",
           "0.000000000000001", "1.00000000000001", "0.1000000000000001", "9007199254740993",
           "1234567890123456789", "0.1234567890123456789", "00000000000000000001.5",
-          "3.141592653589793238462643383279", "1e5", "2.5E+2", "-0.25e1", "1e-400"})
+          "3.141592653589793238462643383279", "1e5", "2.5E+2", "-0.25e1", "1e-400",
+          "12345678", "1234567.1234567", "1234567.12345678", "0.12345678", "-7.1234567",
+          "99999999.5", "+1234567.7654321"})
         check_same(t);
 
     // Random decimals of every length around the fast path's 15-digit limit.
@@ -83,5 +91,5 @@ TEST_CASE("plain decimals read to the correctly rounded double", "[lexical][numb
 TEST_CASE("the fast path leaves malformed tokens to the general reader", "[lexical][numbers]") {
     for (const char* t : {"", ".", "-", "+", "-.", "+-1", "++1", "--1", "1.5x", "2e", "1..5",
                           "1.2.3", "0x10", "1,5"})
-        CHECK_FALSE(ours(t).ok);
+        for (std::size_t room : {1, 32}) CHECK_FALSE(ours(t, room).ok);
 }
