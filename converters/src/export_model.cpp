@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 namespace gdl {
 
@@ -238,6 +239,7 @@ private:
     struct Bucket {
         ExportPrimitive prim;
         std::uint32_t id = 0;
+        bool all_flat = true;  // every primitive added is Primitive::flat
     };
 
     static std::uint32_t append_vertex(Bucket& b, std::uint32_t v, float lift) {
@@ -272,6 +274,7 @@ private:
     }
 
     void add_primitive(Bucket& b, const Node& node, const Primitive& p) {
+        b.all_flat = b.all_flat && p.flat;
         const float lift = p.decal_set > 0 ? decal_step() * float(p.decal_layer) : 0.f;
         const std::uint32_t* idx = node.indices.data() + p.first_index;
         const std::uint32_t n = p.index_count;
@@ -322,71 +325,126 @@ private:
         }
     }
 
-    // Whether each primitive's vertices are its own: the ranges of vertices
-    // that the primitives (in node order) use are disjoint and ascending. The
-    // parser's lowering always makes such nodes; a vertex can then only
-    // recur within its primitive, and the remapping needs no node-sized
-    // tables.
-    static bool has_private_vertices(const Node& node) {
-        std::uint64_t next = 0;  // the lowest vertex the next primitive may use
-        for (const Primitive& p : node.primitives) {
-            if (p.index_count == 0) continue;
-            const std::uint32_t* idx = node.indices.data() + p.first_index;
-            const auto [lo, hi] = std::minmax_element(idx, idx + p.index_count);
-            if (*lo < next) return false;
-            next = std::uint64_t(*hi) + 1;
+    // A run of consecutive primitives of one state, with what it adds to
+    // its bucket at most.
+    struct Run {
+        std::uint32_t state = 0, first = 0, count = 0;
+        std::size_t vertices = 0, indices = 0;
+    };
+
+    static std::size_t output_indices(const Primitive& p) {
+        const std::size_t n = p.index_count;
+        switch (p.topology) {
+        case Topology::TriangleStrip: return n >= 3 ? 3 * (n - 2) : 0;
+        case Topology::Triangles: return n / 3 * 3;
+        case Topology::LineStrip: return n >= 2 ? 2 * (n - 1) : 0;
+        case Topology::LineLoop: return 2 * n;
         }
-        return true;
+        return 0;
+    }
+
+    // The node's state runs, in node order, in one pass that also tells
+    // whether each primitive's vertices are its own: whether the ranges of
+    // vertices the primitives use are disjoint and ascending. The parser's
+    // lowering always makes such nodes; a vertex can then only recur within
+    // its primitive, and the remapping needs no node-sized tables.
+    static std::vector<Run> state_runs(const Node& node, bool& private_vertices) {
+        std::vector<Run> runs;
+        std::uint64_t next = 0;  // the lowest vertex the next primitive may use
+        private_vertices = true;
+        for (std::uint32_t i = 0; i < node.primitives.size(); ++i) {
+            const Primitive& p = node.primitives[i];
+            if (runs.empty() || runs.back().state != p.state) runs.push_back({p.state, i, 0, 0, 0});
+            Run& r = runs.back();
+            ++r.count;
+            r.vertices += p.index_count;
+            r.indices += output_indices(p);
+            if (private_vertices && p.index_count > 0) {
+                const std::uint32_t* idx = node.indices.data() + p.first_index;
+                const auto [lo, hi] = std::minmax_element(idx, idx + p.index_count);
+                if (*lo < next) private_vertices = false;
+                next = std::uint64_t(*hi) + 1;
+            }
+        }
+        return runs;
+    }
+
+    // Room for `more`, growing geometrically (an exact reserve per run would
+    // copy a bucket of many runs again and again).
+    template <typename T>
+    static void grow(std::vector<T>& v, std::size_t more) {
+        const std::size_t need = v.size() + more;
+        if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
     }
 
     std::vector<ExportPrimitive> flatten_primitives(const Node& node) {
-        private_vertices_ = has_private_vertices(node);
+        const std::vector<Run> runs = state_runs(node, private_vertices_);
         if (!private_vertices_) {
             owner_.assign(node.positions.size(), kNone);
             remap_.assign(node.positions.size(), kNone);
         }
+        // Default: the runs of each state together, states in order of first
+        // appearance (Node::merged_groups), one bucket per (material, lines)
+        // in the node. keep_order: each run alone and a new bucket for each,
+        // as the 1994 loader's geosets (Node::faithful_groups).
+        std::vector<std::vector<std::size_t>> groups;
+        if (options_.keep_order) {
+            for (std::size_t r = 0; r < runs.size(); ++r) groups.push_back({r});
+        } else {
+            std::unordered_map<std::uint32_t, std::size_t> slot;
+            for (std::size_t r = 0; r < runs.size(); ++r) {
+                auto [it, fresh] = slot.emplace(runs[r].state, groups.size());
+                if (fresh) groups.emplace_back();
+                groups[it->second].push_back(r);
+            }
+        }
         std::vector<Bucket> buckets;
-        // Default: one bucket per (material, lines) in the node. keep_order: a
-        // new bucket for each state run, as the 1994 loader's geosets.
         std::map<std::pair<std::uint32_t, bool>, std::size_t> open;
-        const auto groups = options_.keep_order ? node.faithful_groups() : node.merged_groups();
         std::pair<std::uint32_t, bool> last_key{0, false};
         std::size_t last_bucket = 0;  // == buckets.size(): none yet
-        for (const Group& g : groups) {
+        for (const auto& group : groups) {
             if (options_.keep_order) {
                 open.clear();
                 last_bucket = buckets.size();
             }
-            for (std::uint32_t pi : g.primitives) {
-                const Primitive& p = node.primitives.at(pi);
-                const bool lines =
-                    p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
-                const std::uint32_t material = material_for(p, node);
-                const std::pair<std::uint32_t, bool> key{material, lines};
-                if (last_bucket != buckets.size() && key == last_key) {
-                    add_primitive(buckets[last_bucket], node, p);  // as the one before
-                    continue;
+            for (std::size_t r : group) {
+                const Run& run = runs[r];
+                for (std::uint32_t pi = run.first; pi < run.first + run.count; ++pi) {
+                    const Primitive& p = node.primitives[pi];
+                    const bool lines =
+                        p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
+                    const std::uint32_t material = material_for(p, node);
+                    const std::pair<std::uint32_t, bool> key{material, lines};
+                    if (last_bucket == buckets.size() || key != last_key) {
+                        auto [it, fresh] = open.try_emplace(key, buckets.size());
+                        if (fresh) {
+                            Bucket b;
+                            b.id = next_bucket_id_++;
+                            b.prim.material = material;
+                            b.prim.lines = lines;
+                            const ExportMaterial& m = model_.materials[material];
+                            b.prim.texcoords = m.image >= 0;
+                            b.prim.colors = m.vertex_colors;
+                            b.prim.normals = !lines && node.normals.size() == node.positions.size();
+                            buckets.push_back(std::move(b));
+                        }
+                        last_key = key;
+                        last_bucket = it->second;
+                    }
+                    Bucket& b = buckets[last_bucket];
+                    if (pi == run.first) {  // the run most likely goes here whole
+                        grow(b.prim.vertices, run.vertices);
+                        grow(b.prim.indices, run.indices);
+                    }
+                    add_primitive(b, node, p);
                 }
-                auto [it, fresh] = open.try_emplace(key, buckets.size());
-                if (fresh) {
-                    Bucket b;
-                    b.id = next_bucket_id_++;
-                    b.prim.material = material;
-                    b.prim.lines = lines;
-                    const ExportMaterial& m = model_.materials[material];
-                    b.prim.texcoords = m.image >= 0;
-                    b.prim.colors = m.vertex_colors;
-                    b.prim.normals = !lines && node.normals.size() == node.positions.size();
-                    buckets.push_back(std::move(b));
-                }
-                last_key = key;
-                last_bucket = it->second;
-                add_primitive(buckets[it->second], node, p);
             }
         }
         std::vector<ExportPrimitive> out;
-        for (Bucket& b : buckets)
+        for (Bucket& b : buckets) {
+            b.prim.flat_normals = b.prim.normals && b.all_flat;
             if (!b.prim.indices.empty()) out.push_back(std::move(b.prim));
+        }
         return out;
     }
 

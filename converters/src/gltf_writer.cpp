@@ -91,7 +91,9 @@ private:
                 json attributes = json::object();
                 std::size_t v = add_block(doc, Attribute::Position, n, k, count * 12, kArrayBuffer);
                 attributes["POSITION"] = doc.add_accessor(v, kFloat, count, "VEC3", &p.min, &p.max);
-                if (p.normals) {
+                // Flat facets leave NORMAL out: glTF's readers must then
+                // compute flat normals, which are exactly the facets' own.
+                if (p.normals && !p.flat_normals) {
                     v = add_block(doc, Attribute::Normal, n, k, count * 12, kArrayBuffer);
                     attributes["NORMAL"] = doc.add_accessor(v, kFloat, count, "VEC3");
                 }

@@ -187,12 +187,15 @@ void Lowerer::lower(ast::Primitive& p) {
         if (!(newell.norm() > 1e-12 * size * size) || size == 0)
             error(p.offset(), "degenerate polygon: its area is zero");
         const Eigen::Vector3d face = newell.normalized();
+        bool planar = true;
         if (n > 3) {
             double off = planarity_error(pos.data(), n, face);
-            if (off > 1e-4 * size)
+            planar = off <= 1e-4 * size;
+            if (!planar)
                 warning(p.offset(), "polygon is not planar: a vertex lies " + std::to_string(off) +
                                         " off its plane");
         }
+        out.flat = !given_normals && planar;
         w.reserve(n);
         const std::uint32_t base = std::uint32_t(nd.positions.size());
         for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], given_normals ? v[i].normal : face);
@@ -273,6 +276,7 @@ void Lowerer::lower(ast::Primitive& p) {
             // No normals given: flat facets by Newell's method, so vertices
             // are not shared between facets (a quad's two triangles share one).
             out.topology = Topology::Triangles;
+            out.flat = p.kind == K::TMesh;  // a qstrip's quad need not be planar
             w.reserve(p.kind == K::QStrip ? 2 * tris.size() : 3 * tris.size());
             Eigen::Vector3d last = Eigen::Vector3d::UnitZ();
             const std::size_t facet = p.kind == K::QStrip ? 2 : 1;

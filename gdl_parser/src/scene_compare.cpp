@@ -41,7 +41,7 @@ bool same(const Primitive& a, const Primitive& b) {
     return a.kind == b.kind && a.topology == b.topology && a.state == b.state &&
            a.first_index == b.first_index && a.index_count == b.index_count &&
            a.source_vertices == b.source_vertices && a.has_texcoords == b.has_texcoords &&
-           a.has_colors == b.has_colors && a.decal_set == b.decal_set &&
+           a.has_colors == b.has_colors && a.flat == b.flat && a.decal_set == b.decal_set &&
            a.decal_layer == b.decal_layer;
 }
 

@@ -4,6 +4,7 @@
 
 #include "gdl/imageio.hpp"
 
+#include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 using namespace gdl::test;
@@ -247,6 +249,63 @@ TEST_CASE("every primitive kind gives the triangles and lines its source defines
     CHECK(l_area == Approx(4.0));
     CHECK(segments == 2 + 4);  // line of 3 vertices, closed line of 4
     CHECK(coloured);
+}
+
+TEST_CASE("flat facets leave NORMAL out; their triangles face as the source's normals") {
+    const std::string dir = scratch_dir("readback-normals");
+    convert_to(data("normals.gdl"), dir + "/n.glb");
+    convert_to(data("normals.gdl"), dir + "/n.obj");
+    GltfFile g(dir + "/n.glb");
+    struct Case {
+        bool normal_kept;
+        Eigen::Vector3d facing;  // the source's unit facet normal; zero: one per triangle
+    };
+    // By base colour, as normals.gdl numbers its cases.
+    const std::map<std::array<double, 3>, Case> cases{
+        {{1, 0, 0}, {false, Eigen::Vector3d(-0.5, -0.25, 1).normalized()}},
+        {{0, 1, 0}, {false, Eigen::Vector3d(-1, 0, 1).normalized()}},
+        {{0, 0, 1}, {true, Eigen::Vector3d::Zero()}},
+        {{1, 1, 0}, {true, Eigen::Vector3d::Zero()}},
+        {{1, 0, 1}, {true, Eigen::Vector3d::Zero()}},  // not planar
+        {{0, 1, 1}, {true, Eigen::Vector3d::Zero()}},  // qstrip
+        {{0.5, 0.5, 0.5}, {false, Eigen::Vector3d::Zero()}},
+        {{0.25, 0.25, 0.25}, {true, Eigen::Vector3d::Zero()}},  // flat and given, one material
+    };
+    std::size_t seen = 0;
+    for (const auto& p : g.primitives()) {
+        const json& c = g.json()["materials"][std::size_t(p["material"])]["pbrMetallicRoughness"]
+                                 ["baseColorFactor"];
+        const std::array<double, 3> rgb{double(c[0]), double(c[1]), double(c[2])};
+        INFO("case of colour " << rgb[0] << " " << rgb[1] << " " << rgb[2]);
+        REQUIRE(cases.count(rgb) == 1);
+        ++seen;
+        const Case& want = cases.at(rgb);
+        CHECK(p["attributes"].contains("NORMAL") == want.normal_kept);
+        if (want.normal_kept) continue;
+        // What a glTF reader computes: each triangle's own normal, from its
+        // counter-clockwise winding.
+        const auto pos = g.floats(p["attributes"]["POSITION"]);
+        const auto idx = g.indices(p["indices"]);
+        REQUIRE_FALSE(idx.empty());
+        for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
+            auto at = [&](std::size_t k) {
+                return Eigen::Vector3d(pos[3 * idx[k]], pos[3 * idx[k] + 1], pos[3 * idx[k] + 2]);
+            };
+            const Eigen::Vector3d n = (at(t + 1) - at(t)).cross(at(t + 2) - at(t)).normalized();
+            if (want.facing.isZero()) CHECK(n.z() > 0);  // the tmesh keeps its first winding
+            else CHECK((n - want.facing).norm() < 1e-6);
+        }
+    }
+    CHECK(seen == cases.size());
+    // OBJ has no such rule: every vertex keeps its normal there.
+    std::ifstream obj(dir + "/n.obj");
+    std::size_t v = 0, vn = 0;
+    for (std::string line; std::getline(obj, line);) {
+        v += line.rfind("v ", 0) == 0;
+        vn += line.rfind("vn ", 0) == 0;
+    }
+    CHECK(v > 0);
+    CHECK(vn == v);
 }
 
 TEST_CASE("state runs merge by material by default and stay apart with keep_order") {

@@ -14,7 +14,7 @@ namespace {
 
 const char* const kFeatureFiles[] = {"materials.gdl", "textures.gdl", "texgen_spheremap.gdl",
                                      "texenv_blend.gdl", "primitives.gdl", "structure.gdl",
-                                     "decals.gdl", "state_runs.gdl"};
+                                     "decals.gdl", "state_runs.gdl", "normals.gdl"};
 
 void require_clean(const std::vector<std::string>& outputs) {
     for (const ValidatorReport& r : validate(outputs)) {

@@ -61,7 +61,10 @@ struct ExportPrimitive {
     bool lines = false;          // index pairs; otherwise triangles
     bool texcoords = false;      // writes TEXCOORD_0
     bool colors = false;         // writes COLOR_0
-    bool normals = false;        // writes NORMAL (triangles whose node has normals)
+    bool normals = false;        // has normals (triangles whose node has normals)
+    // Every triangle's normals are its own facet normal (Primitive::flat):
+    // glTF leaves NORMAL out, and a viewer computes exactly these.
+    bool flat_normals = false;
     std::vector<std::uint32_t> vertices;  // Node vertex indices, in output order
     // Per output vertex: distance to push it along its normal so decal layers
     // draw over their base. Empty when the primitive holds no decal layer.
