@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstring>
 #include <exception>
+#include <system_error>
 #include <thread>
 
 namespace gdl {
@@ -218,22 +219,27 @@ private:
             }
         };
         std::exception_ptr helper_failure;
-        std::thread helper([&] {
-            try {
-                work();
-            } catch (...) {
-                failed = true;
-                helper_failure = std::current_exception();
-            }
-        });
+        std::thread helper;
+        try {
+            helper = std::thread([&] {
+                try {
+                    work();
+                } catch (...) {
+                    failed = true;
+                    helper_failure = std::current_exception();
+                }
+            });
+        } catch (const std::system_error&) {
+            // No thread to be had (a process or memory limit): this one does all.
+        }
         try {
             work();
         } catch (...) {
             failed = true;
-            helper.join();
+            if (helper.joinable()) helper.join();
             throw;
         }
-        helper.join();
+        if (helper.joinable()) helper.join();
         if (helper_failure) std::rethrow_exception(helper_failure);
     }
 
