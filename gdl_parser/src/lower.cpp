@@ -291,8 +291,14 @@ void Lowerer::lower(const ast::LoadUnit& c) {
 }
 
 void Lowerer::lower(const ast::Bounds& c) {
-    if (c.x0 > c.x1 || c.y0 > c.y1 || c.z0 > c.z1)
-        error(c.offset(), "bounds: each minimum must not exceed its maximum");
+    const double lo[] = {c.x0, c.y0, c.z0}, hi[] = {c.x1, c.y1, c.z1};
+    for (int a = 0; a < 3; ++a)
+        if (lo[a] > hi[a]) {
+            const std::string axis(1, "xyz"[a]);
+            error(token_offset(c.offset(), 1 + a),  // at the minimum
+                  "bounds: the " + axis + " minimum " + number_text(lo[a]) +
+                      " exceeds the " + axis + " maximum " + number_text(hi[a]));
+        }
     Box box;
     for (int i = 0; i < 8; ++i)
         box.extend(transform_point(stack_.current(), {i & 1 ? c.x1 : c.x0, i & 2 ? c.y1 : c.y0,

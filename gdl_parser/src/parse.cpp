@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <thread>
 
 namespace gdl::detail {
@@ -16,6 +17,9 @@ namespace {
 // What to say when no command starts at `at`.
 std::string no_command_message(const char* at, const char* end, const SourceText& src,
                                const ast::Primitive* last_primitive) {
+    if (at == src.begin() && end - at >= 3 && std::string_view(at, 3) == "\xEF\xBB\xBF")
+        return "the file starts with a UTF-8 byte order mark (bytes EF BB BF); NPSGDL2 is "
+               "plain ASCII text: remove the mark";
     const char* q = at;
     double ignored;
     bool is_number = false;

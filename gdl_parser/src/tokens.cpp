@@ -94,7 +94,12 @@ bool count_parser::read(const char*& p, const char* end, std::uint32_t& out) {
     std::uint64_t v = 0;
     while (q < end && *q >= '0' && *q <= '9') {
         v = v * 10 + std::uint64_t(*q - '0');
-        if (v > 0xffffffffu) throw SyntaxError{p, "vertex count too large"};
+        if (v > 0xffffffffu) {
+            const char* e = q;
+            while (e < end && *e >= '0' && *e <= '9') ++e;
+            throw SyntaxError{p, "vertex count " + std::string(p, e) +
+                                     " is too large (at most 4294967295)"};
+        }
         ++q;
     }
     if (q == p || !at_token_end(q, end)) return false;
