@@ -57,6 +57,14 @@ SourceText SourceText::open(const std::string& path, std::size_t max_bytes) {
             throw Error("cannot read '" + path + "': more than the limit of " +
                         std::to_string(max_bytes) + " bytes");
         s.owned_.append(buf, std::size_t(n));
+        // A stream whose first token cannot begin a command (/dev/zero,
+        // random bytes) is an error right there: what was read holds it, and
+        // reading on to the limit would only fill memory.
+        const auto first = s.owned_.find_first_not_of(" \t\n\r\f\v");
+        if (first != std::string::npos) {
+            const unsigned char c = static_cast<unsigned char>(s.owned_[first]);
+            if (!std::isalpha(c) && c != '/') break;
+        }
     }
     s.data_ = s.owned_.data();
     s.size_ = s.owned_.size();

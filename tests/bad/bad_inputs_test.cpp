@@ -378,6 +378,22 @@ TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no
     CHECK(listing(dir + "/out").empty());
 }
 
+TEST_CASE("an endless stream of bytes no command starts with (/dev/zero) fails at once",
+          "[bad][cli]") {
+    // Not read on to the 2 GiB limit: the first token is already the error.
+    const std::string dir = scratch_dir("endless");
+    for (const std::string& cmd :
+         {gdlinfo("/dev/zero"), gdl2gltf("/dev/zero -o out.glb"),
+          "cat /dev/zero | " + gdlinfo("/dev/stdin")}) {
+        INFO(cmd);
+        const Run r = run_in(dir, "timeout 20 " + cmd);
+        INFO(r.output);
+        CHECK(r.exit_code == 2);
+        CHECK_THAT(first_line(r.output), Catch::Contains(":1:1: error: expected a command, found '"));
+    }
+    CHECK(listing(dir).empty());
+}
+
 TEST_CASE("limits: include depth, one file's size and a session's total input, with clear messages",
           "[bad]") {
     InDirectory here(kCorpus);
