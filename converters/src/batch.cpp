@@ -3,6 +3,8 @@
 // cannot spoil another.
 #include "conversion.hpp"
 
+#include "gdl/assembly.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -24,9 +26,10 @@ struct Job {
 };
 
 bool is_model_input(const fs::path& p) {
+    if (is_assembly_path(p.string())) return true;
     std::string ext = p.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext == ".gdl" || ext == ".assembly";
+    return ext == ".gdl";
 }
 
 // Input files and where each goes: a directory's tree is mirrored under the
