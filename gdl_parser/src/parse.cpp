@@ -159,14 +159,20 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
             batch.commands.reserve(kBatch);
             return true;
         };
+        bool reading = false;  // the batch's last command is being read
         try {
             batch.commands.reserve(kBatch);
-            ast::Command cmd;
             const char* start = nullptr;
             const char* batch_start = nullptr;
-            while (reader.next(cmd, start)) {
-                if (batch.commands.empty()) batch_start = start;
-                batch.commands.push_back(std::move(cmd));
+            for (;;) {
+                // Read straight into the batch: a command is a few hundred
+                // bytes, and millions of them are read. A command the reader
+                // fails on is taken out again (below, and in the handlers).
+                batch.commands.emplace_back();
+                reading = true;
+                if (!reader.next(batch.commands.back(), start)) break;
+                reading = false;
+                if (batch.commands.size() == 1) batch_start = start;
                 batch.last_start = start;
                 if ((batch.commands.size() == kBatch ||
                      std::size_t(start - batch_start) >= kBatchBytes) &&
@@ -180,6 +186,7 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
             std::lock_guard<std::mutex> lock(mutex);
             failure = std::current_exception();
         }
+        if (reading) batch.commands.pop_back();
         if (!batch.commands.empty()) hand_over();
         std::lock_guard<std::mutex> lock(mutex);
         finished = true;
