@@ -238,7 +238,19 @@ void Lowerer::lower(ast::Primitive& p) {
                     ++s;
                 }
             };
-            apply_swaps(0);
+            // A swap before the first vertex exchanges two empty registers
+            // (and one after the last precedes no vertex): IRIS GL draws the
+            // same mesh without it.
+            const auto leading = std::size_t(
+                std::upper_bound(p.swaps.begin(), p.swaps.end(), 0u) - p.swaps.begin());
+            const auto trailing = std::size_t(
+                p.swaps.end() - std::lower_bound(p.swaps.begin(), p.swaps.end(), n));
+            if (leading > 0)
+                warning(p.offset(), "'swap' before the first vertex of a tmesh has no effect "
+                                    "(it exchanges two empty registers)");
+            if (trailing > 0)
+                warning(p.offset(), "'swap' after the last vertex of a tmesh has no effect");
+            s = leading;
             apply_swaps(1);
             for (std::uint32_t i = 2; i < n; ++i) {
                 apply_swaps(i);

@@ -264,6 +264,25 @@ TEST_CASE("tmesh swap exchanges the registers: a fan about one vertex", "[primit
     for (const Tri& t : triangles(l.node(), l.prim(0))) CHECK(area_vector(l.node(), t).z() > 0);
 }
 
+TEST_CASE("a swap before the first or after the last tmesh vertex: no effect, a warning",
+          "[primitive][tmesh]") {
+    const std::vector<V3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}};
+    const auto plain = load("tmesh 5\n" + vertices(pts));
+    for (const std::string& text : {"tmesh 5\nswap " + vertices(pts),
+                                    "tmesh 5\n" + vertices(pts) + " swap\n",
+                                    "tmesh 5 swap swap\n" + vertices(pts) + " swap swap\n"}) {
+        INFO(text);
+        auto l = load(text);
+        CHECK(triangles(l.node(), l.prim(0)) == triangles(plain.node(), plain.prim(0)));
+        const auto& w = l.warnings();
+        REQUIRE_FALSE(w.empty());
+        CHECK(w[0].line == 1);
+        CHECK(w[0].column == 1);
+        CHECK_THAT(w[0].message, Catch::Matchers::Contains("has no effect"));
+    }
+    CHECK(plain.warnings().empty());
+}
+
 TEST_CASE("tmesh swap follows IRIS GL register semantics", "[primitive][tmesh]") {
     // v0 v1 v2 swap v3 v4: after v2 the registers hold (v1 older, v2 newer); the
     // swap makes v2 the older, so v3 replaces v2 and v4 pairs with v1 and v3.
