@@ -98,20 +98,29 @@ for f in "${files[@]}"; do
   fi
 done
 
+# run_viewer TOOL FILE SHOWN COMMAND...: runs COMMAND (niced) on one converted
+# file with its output in $out/FILE.TOOL.log, shows the log's lines that match
+# the grep -E pattern SHOWN (its RESULT line aside), keeps that RESULT line's
+# JSON as $out/FILE.TOOL.json, and fails on a non-zero exit.
+run_viewer() {
+  local tool="$1" f="$2" shown="$3" rc=0
+  shift 3
+  echo "-- $tool: $f"
+  $NICE "$@" > "$out/$f.$tool.log" 2>&1 || rc=$?
+  grep -v '^RESULT ' "$out/$f.$tool.log" | grep -E "$shown" || true
+  grep '^RESULT ' "$out/$f.$tool.log" | sed 's/^RESULT //' > "$out/$f.$tool.json" || true
+  [ $rc = 0 ] || fail "$f: $tool (exit $rc, log $out/$f.$tool.log)"
+}
+
 # --- 2. Blender --------------------------------------------------------------
 blender_version=""
 if [ $do_blender = 1 ]; then
   blender_version="$(blender --version 2>/dev/null | sed -n 1p)"
   echo "== $blender_version"
   for f in "${files[@]}"; do
-    echo "-- blender: $f"
-    rc=0
-    $NICE blender -b --factory-startup -t 1 --python-exit-code 3 \
-      --python "$checks/blender_import.py" -- "$out/$f" "$out/$f.expected.json" \
-      > "$out/$f.blender.log" 2>&1 || rc=$?
-    grep -E '^(blender:|Error)' "$out/$f.blender.log" || true
-    grep '^RESULT ' "$out/$f.blender.log" | sed 's/^RESULT //' > "$out/$f.blender.json" || true
-    [ $rc = 0 ] || fail "$f: Blender (exit $rc, log $out/$f.blender.log)"
+    run_viewer blender "$f" '^(blender:|Error)' \
+      blender -b --factory-startup -t 1 --python-exit-code 3 \
+      --python "$checks/blender_import.py" -- "$out/$f" "$out/$f.expected.json"
   done
 fi
 
@@ -122,12 +131,7 @@ if [ $do_three = 1 ]; then
   echo "== three.js $three_version (GLTFLoader in Node $(node --version))"
   for f in "${files[@]}"; do
     case "$f" in *.obj) continue ;; esac
-    echo "-- three: $f"
-    rc=0
-    $NICE node "$checks/three_load.mjs" "$out/$f" "$out/$f.expected.json" > "$out/$f.three.log" 2>&1 || rc=$?
-    grep -v '^RESULT ' "$out/$f.three.log" || true
-    grep '^RESULT ' "$out/$f.three.log" | sed 's/^RESULT //' > "$out/$f.three.json" || true
-    [ $rc = 0 ] || fail "$f: three.js (exit $rc)"
+    run_viewer three "$f" '^' node "$checks/three_load.mjs" "$out/$f" "$out/$f.expected.json"
   done
 fi
 
