@@ -190,17 +190,16 @@ private:
         const bool parallel = !out.direct() && bin_length_ >= 4 * kPieceBytes &&
                               std::thread::hardware_concurrency() > 1;
         if (!parallel) {
+            static const char zeros[4] = {0, 0, 0, 0};  // alignment padding
             Staging staging;
             std::size_t written = 0;
             for (const Piece& piece : pieces) {
                 const std::size_t at = piece.block->offset + piece.first * element_size(*piece.block);
-                static const char zeros[4] = {0, 0, 0, 0};
-                out.write(zeros, at - written);  // alignment padding
+                out.write(zeros, at - written);
                 const auto [data, size] = bytes_of(piece, staging);
                 out.write(data, size);
                 written = at + size;
             }
-            static const char zeros[4] = {0, 0, 0, 0};
             out.write(zeros, bin_length_ - written);
             return;
         }

@@ -46,6 +46,8 @@ SourceText SourceText::open(const std::string& path, std::size_t max_bytes) {
     }
     // A pipe or a device: read it whole, within the limit.
     char buf[65536];
+    std::size_t blanks = 0;  // how far the text is known to be blanks only
+    bool first_token_seen = false;
     for (;;) {
         ssize_t n = ::read(f.fd, buf, sizeof buf);
         if (n < 0) {
@@ -59,11 +61,17 @@ SourceText SourceText::open(const std::string& path, std::size_t max_bytes) {
         s.owned_.append(buf, std::size_t(n));
         // A stream whose first token cannot begin a command (/dev/zero,
         // random bytes) is an error right there: what was read holds it, and
-        // reading on to the limit would only fill memory.
-        const auto first = s.owned_.find_first_not_of(" \t\n\r\f\v");
-        if (first != std::string::npos) {
-            const unsigned char c = static_cast<unsigned char>(s.owned_[first]);
-            if (!std::isalpha(c) && c != '/') break;
+        // reading on to the limit would only fill memory. Looked at once,
+        // each byte only until the first token.
+        if (!first_token_seen) {
+            const auto first = s.owned_.find_first_not_of(" \t\n\r\f\v", blanks);
+            if (first == std::string::npos) {
+                blanks = s.owned_.size();
+            } else {
+                first_token_seen = true;
+                const unsigned char c = static_cast<unsigned char>(s.owned_[first]);
+                if (!std::isalpha(c) && c != '/') break;
+            }
         }
     }
     s.data_ = s.owned_.data();

@@ -122,14 +122,13 @@ struct number_parser : x3::parser<number_parser> {
     // ("-4990.00", "7.15", "1"): an optional sign, digits, optionally '.'
     // and digits, then the token's end. With at most 15 significant digits
     // the digits form an integer m < 2^53 and the value is m / 10^k for k <=
-    // 22 fraction digits: both are exact doubles, so the one division is
+    // 15 fraction digits: both are exact doubles, so the one division is
     // correctly rounded (Clinger's fast path), the same double fast_float
     // gives. Anything else (an exponent, more digits, a malformed token)
     // returns false, consuming nothing.
     static bool read_plain(const char*& p, const char* end, double& out) {
-        static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                            1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                            1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+        static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6, 1e7,
+                                            1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
         const char* q = p;
         if (q == end) return false;
         const bool negative = *q == '-';
