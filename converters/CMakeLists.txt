@@ -13,12 +13,12 @@ add_library(gdl_converters
   src/assimp_writer.cpp
   src/batch.cpp
   src/convert.cpp
+  src/convert_file.cpp
   src/export_model.cpp
   src/export_vertices.cpp
   src/gltf_json.cpp
   src/gltf_writer.cpp
   src/obj_writer.cpp
-  src/output_file.cpp
   src/texture_images.cpp
   src/write_model.cpp)
 target_include_directories(gdl_converters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -18,6 +18,9 @@ add_library(gdl_parser
   src/info.cpp
   src/printer.cpp
   src/scene_compare.cpp
+  src/exit_code.cpp
+  src/output_file.cpp
+  src/caching_image_reader.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -31,14 +34,14 @@ target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-foreach(_sub imageio assembly)
+foreach(_sub imageio assembly commands)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)
     add_subdirectory(${_sub})
   endif()
 endforeach()
 
 add_executable(gdlinfo tools/gdlinfo.cpp)
-target_link_libraries(gdlinfo PRIVATE gdl_parser gdl_imageio gdl_assembly CLI11::CLI11)
+target_link_libraries(gdlinfo PRIVATE gdl_commands gdl_imageio CLI11::CLI11)
 
 add_executable(gdlfmt tools/gdlfmt.cpp)
-target_link_libraries(gdlfmt PRIVATE gdl_parser CLI11::CLI11)
+target_link_libraries(gdlfmt PRIVATE gdl_commands CLI11::CLI11)

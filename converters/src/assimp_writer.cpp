@@ -1,7 +1,7 @@
 // Other formats through assimp's exporter: the export model is turned into an
 // aiScene (one aiMesh per primitive, one aiNode per GDL file or unit) and
 // handed to Assimp::Exporter, which writes to a temporary we then rename.
-#include "output_file.hpp"
+#include "gdl/output_file.hpp"
 #include "writers.hpp"
 
 #include <assimp/Exporter.hpp>
@@ -127,14 +127,7 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
     if (!id) throw OutputError("cannot write '" + path + "': not an assimp format");
 
     OutputSet outputs;
-    std::map<int, std::string> image_file;
-    for (const ExportMaterial& m : model.materials)
-        if (m.image >= 0 && !image_file.count(m.image)) {
-            const ExportImage& img = model.images[std::size_t(m.image)];
-            const std::string p = texture_path_beside(path, img);
-            outputs.add(p).write(img.png.data(), img.png.size());
-            image_file[m.image] = base_name(p);
-        }
+    std::map<int, std::string> image_file = add_images_beside(outputs, model, path);
 
     auto scene = std::make_unique<aiScene>();
     // assimp wants at least one material even for a scene without meshes.

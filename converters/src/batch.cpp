@@ -1,7 +1,8 @@
 // Batch mode: whole directory trees, converted in parallel. Each file gets
 // its own loading session (with the libraries loaded first), so one bad file
 // cannot spoil another.
-#include "conversion.hpp"
+#include "batch.hpp"
+#include "convert_file.hpp"
 
 #include "gdl/assembly.hpp"
 
@@ -118,14 +119,14 @@ private:
 
 }  // namespace
 
-int convert_batch(const Settings& settings, OutputFormat format) {
+ExitCode convert_batch(const Settings& settings, OutputFormat format) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<std::string> errors;
     std::vector<Job> jobs = plan_jobs(settings, format, errors);
     for (const std::string& e : errors) std::cerr << "gdl2gltf: error: " << e << "\n";
     if (jobs.empty()) {
         std::cerr << "gdl2gltf: error: no .gdl or .assembly files to convert\n";
-        return kExitInput;
+        return ExitCode::BadInput;
     }
 
     unsigned workers = settings.jobs ? settings.jobs : std::thread::hardware_concurrency();
@@ -186,9 +187,9 @@ int convert_batch(const Settings& settings, OutputFormat format) {
             if (j.report.outcome == Outcome::InputFailed || j.report.outcome == Outcome::OutputFailed)
                 std::cerr << "  failed: " << j.input << "\n";
     }
-    if (input_failed > 0 || !errors.empty()) return kExitInput;
-    if (output_failed > 0) return kExitOutput;
-    return kExitOk;
+    if (input_failed > 0 || !errors.empty()) return ExitCode::BadInput;
+    if (output_failed > 0) return ExitCode::OutputFailed;
+    return ExitCode::Ok;
 }
 
 }  // namespace gdl

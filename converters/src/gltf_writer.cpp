@@ -4,7 +4,7 @@
 // so the binary data streams straight from the export model to the file
 // without a second in-memory copy of the meshes.
 #include "gltf_json.hpp"
-#include "output_file.hpp"
+#include "gdl/output_file.hpp"
 #include "writers.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,7 +1,7 @@
 // Wavefront OBJ + MTL writer. OBJ has no node hierarchy, so node transforms
 // are baked; its texture coordinates are bottom-up like IRIS GL's, so (s, t)
 // are written as they are.
-#include "output_file.hpp"
+#include "gdl/output_file.hpp"
 #include "writers.hpp"
 
 #include <Eigen/Geometry>
@@ -95,14 +95,7 @@ void write_obj(const ExportModel& model, const std::string& path) {
     mtl_path += ".mtl";
 
     // Images first (beside the OBJ), then the MTL, then the OBJ naming it.
-    std::map<int, std::string> image_file;
-    for (const ExportMaterial& m : model.materials)
-        if (m.image >= 0 && !image_file.count(m.image)) {
-            const ExportImage& img = model.images[std::size_t(m.image)];
-            const std::string p = texture_path_beside(path, img);
-            outputs.add(p).write(img.png.data(), img.png.size());
-            image_file[m.image] = base_name(p);
-        }
+    std::map<int, std::string> image_file = add_images_beside(outputs, model, path);
     OutputFile& mtl_file = outputs.add(mtl_path);
     OutputFile& obj_file = outputs.add(path);
     TextSink mtl(mtl_file), obj(obj_file);

@@ -61,6 +61,19 @@ std::string texture_path_beside(const std::string& path, const ExportImage& imag
     return dir + stem + "_" + image.name + ".png";
 }
 
+std::map<int, std::string> add_images_beside(OutputSet& outputs, const ExportModel& model,
+                                             const std::string& path) {
+    std::map<int, std::string> image_file;
+    for (const ExportMaterial& m : model.materials)
+        if (m.image >= 0 && !image_file.count(m.image)) {
+            const ExportImage& img = model.images[std::size_t(m.image)];
+            const std::string p = texture_path_beside(path, img);
+            outputs.add(p).write(img.png.data(), img.png.size());
+            image_file[m.image] = base_name(p);
+        }
+    return image_file;
+}
+
 void write_model(const ExportModel& model, const std::string& path, OutputFormat format) {
     switch (format) {
     case OutputFormat::Glb: write_gltf(model, path, true); break;

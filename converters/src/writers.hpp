@@ -4,6 +4,9 @@
 
 #include "gdl/convert.hpp"
 
+#include <map>
+#include <string>
+
 namespace gdl {
 
 void write_gltf(const ExportModel& model, const std::string& path, bool binary);
@@ -15,5 +18,10 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
 std::string texture_path_beside(const std::string& path, const ExportImage& image);
 // The file-name part of a path.
 std::string base_name(const std::string& path);
+// Adds to `outputs` the PNG of each image a material uses, once, at
+// texture_path_beside(path): the textures of an .obj or assimp output.
+// Returns each one's file name by ExportModel::images index.
+std::map<int, std::string> add_images_beside(OutputSet& outputs, const ExportModel& model,
+                                             const std::string& path);
 
 }  // namespace gdl

@@ -1,11 +1,7 @@
 // gdl2gltf: NPSGDL2 models to glTF 2.0, OBJ and the formats assimp exports.
 // Reads the options into gdl::Settings and calls gdl::convert.
+#include "gdl/command_line.hpp"
 #include "gdl/convert.hpp"
-
-#include <CLI/CLI.hpp>
-
-#include <exception>
-#include <iostream>
 
 int main(int argc, char** argv) {
     gdl::Settings s;
@@ -26,9 +22,7 @@ int main(int argc, char** argv) {
         ->required();
     app.add_option("--format", s.format,
                    "glb, gltf, obj, fbx, dae, stl, ply, 3mf or x3d (batch default: glb)");
-    app.add_option("-I,--include", s.include_dirs,
-                   "directory searched for loadunit files and texture images")
-        ->allow_extra_args(false);
+    gdl::add_include_option(app, s.include_dirs);
     app.add_option("--library", s.libraries,
                    "definition file (materials, textures) loaded before each input")
         ->allow_extra_args(false);
@@ -55,17 +49,8 @@ int main(int argc, char** argv) {
         "  4  internal error (a bug; please report it)\n"
         "On any error no output file is left behind: files are written to temporaries\n"
         "beside the output and renamed when complete.");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);  // prints help or the usage error
-        return rc == 0 ? gdl::kExitOk : gdl::kExitUsage;
-    }
-    s.progress = !no_progress;
-    try {
+    return gdl::run_tool("gdl2gltf", app, argc, argv, [&] {
+        s.progress = !no_progress;
         return gdl::convert(s);
-    } catch (const std::exception& e) {
-        std::cerr << "gdl2gltf: internal error: " << e.what() << "\n";
-        return gdl::kExitInternal;
-    }
+    });
 }

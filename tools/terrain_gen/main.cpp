@@ -1,8 +1,9 @@
 // gdl_terrain_gen: writes a large synthetic terrain as NPSGDL2 and/or OBJ.
-// Exit codes: 0 success, 1 usage error, 3 an output could not be written.
+// Reads the options into gdl::TerrainSettings and calls gdl::write_terrain.
 #include "terrain_writer.hpp"
 
-#include <CLI/CLI.hpp>
+#include "gdl/command_line.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -12,7 +13,8 @@ int main(int argc, char** argv) {
     std::string mesh = "tmesh";
     CLI::App app{"gdl_terrain_gen: a synthetic heightfield terrain as NPSGDL2 (polygons or tmesh\n"
                  "strips) and as OBJ with the same vertices and diagonals, for the benchmarks.\n"
-                 "Exit codes: 0 success, 1 usage error, 3 an output could not be written."};
+                 "Exit codes: 0 success, 1 usage error, 3 an output could not be written,\n"
+                 "4 internal error."};
     app.add_option("-o,--gdl", s.gdl_path, "NPSGDL2 output file");
     app.add_option("--obj", s.obj_path, "OBJ output file");
     app.add_option("-t,--triangles", triangles, "about this many triangles (overrides --cells)");
@@ -24,22 +26,16 @@ int main(int argc, char** argv) {
     app.add_option("--seed", s.seed, "seed of the waves' phases");
     app.add_option("--material", s.material, "material to set (defined in materials.gdl)");
     app.add_option("--texture", s.texture, "texture to set with a 1 m texgen (from textures.gdl)");
-    try {
-        app.parse(argc, argv);
+    app.callback([&] {
         if (s.gdl_path.empty() && s.obj_path.empty()) throw CLI::ValidationError("give --gdl and/or --obj");
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 1;
-    }
-    if (triangles) s.cells = std::uint32_t(std::max(1.0, std::round(std::sqrt(triangles / 2.0))));
-    s.mesh = mesh == "polygons" ? gdl::TerrainMesh::Polygons : gdl::TerrainMesh::TMesh;
-    try {
-        gdl::TerrainReport r = gdl::write_terrain(s);
+    });
+    return gdl::run_tool("gdl_terrain_gen", app, argc, argv, [&] {
+        if (triangles) s.cells = std::uint32_t(std::max(1.0, std::round(std::sqrt(triangles / 2.0))));
+        s.mesh = mesh == "polygons" ? gdl::TerrainMesh::Polygons : gdl::TerrainMesh::TMesh;
+        const gdl::TerrainReport r = gdl::write_terrain(s);
         std::printf("%llu triangles, %llu vertices; gdl %llu bytes, obj %llu bytes\n",
                     (unsigned long long)r.triangles, (unsigned long long)r.vertices,
                     (unsigned long long)r.gdl_bytes, (unsigned long long)r.obj_bytes);
-        return 0;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "gdl_terrain_gen: %s\n", e.what());
-        return 3;
-    }
+        return gdl::ExitCode::Ok;
+    });
 }

@@ -3,6 +3,9 @@
 // seconds and its memory stays small whatever its size.
 #include "terrain_writer.hpp"
 
+#include "gdl/exit_code.hpp"
+#include "gdl/output_file.hpp"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -15,19 +18,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// A buffer over a gdl::OutputFile: the file appears at its path on commit()
+// only, whole.
 class TextFile {
 public:
-    explicit TextFile(const std::string& path) : path_(path), tmp_(path + ".tmp") {
-        f_ = std::fopen(tmp_.c_str(), "wb");
-        if (!f_) throw TerrainOutputError("cannot write '" + tmp_ + "'");
-        buf_.resize(1 << 20);
-    }
-    ~TextFile() {
-        if (f_) {  // not committed: an error left it half-written
-            std::fclose(f_);
-            std::remove(tmp_.c_str());
-        }
-    }
+    explicit TextFile(const std::string& path) : file_(out_.add(path)) { buf_.resize(1 << 20); }
     void put(const char* s) {
         while (*s) put_char(*s++);
     }
@@ -48,23 +43,18 @@ public:
     }
     std::uint64_t commit() {
         flush();
-        bool ok = std::fclose(f_) == 0;
-        f_ = nullptr;
-        if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-            std::remove(tmp_.c_str());
-            throw TerrainOutputError("cannot write '" + path_ + "'");
-        }
+        out_.commit();
         return bytes_;
     }
 
 private:
     void flush() {
-        if (n_ && std::fwrite(buf_.data(), 1, n_, f_) != n_) throw TerrainOutputError("cannot write '" + tmp_ + "'");
+        file_.write(buf_.data(), n_);
         bytes_ += n_;
         n_ = 0;
     }
-    std::string path_, tmp_;
-    std::FILE* f_ = nullptr;
+    OutputSet out_;
+    OutputFile& file_;
     std::vector<char> buf_;
     std::size_t n_ = 0;
     std::uint64_t bytes_ = 0;
@@ -218,7 +208,7 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
 }  // namespace
 
 TerrainReport write_terrain(const TerrainSettings& s) {
-    if (s.cells == 0 || s.size <= 0) throw std::invalid_argument("cells and size must be positive");
+    if (s.cells == 0 || s.size <= 0) throw UsageError("cells and size must be positive");
     Heightfield hf(s);
     TerrainReport r;
     r.triangles = std::uint64_t(2) * s.cells * s.cells;

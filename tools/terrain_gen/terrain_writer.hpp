@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 
 namespace gdl {
@@ -30,13 +29,9 @@ struct TerrainReport {
     std::uint64_t gdl_bytes = 0, obj_bytes = 0;
 };
 
-// Thrown when an output cannot be written; nothing is left at its path.
-class TerrainOutputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-// Writes the requested files (each through a temporary renamed into place).
+// Writes the requested files (each through a gdl::OutputFile: a temporary
+// renamed into place). Throws gdl::OutputError when one cannot be written
+// (nothing is left at its path), gdl::UsageError for no cells or no size.
 TerrainReport write_terrain(const TerrainSettings&);
 
 }  // namespace gdl

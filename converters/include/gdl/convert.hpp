@@ -3,29 +3,15 @@
 #pragma once
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/exit_code.hpp"
 #include "gdl/export_model.hpp"
+#include "gdl/output_file.hpp"  // OutputError: every writer's failure
 #include "gdl/scene.hpp"
 
 #include <string>
 #include <vector>
 
 namespace gdl {
-
-// A file could not be written. Nothing is left at the output path: every
-// writer writes temporaries beside it and renames them only on success.
-class OutputError : public Error {
-public:
-    using Error::Error;
-};
-
-// Documented in `gdl2gltf --help`.
-enum ExitCode : int {
-    kExitOk = 0,
-    kExitUsage = 1,     // bad options or arguments
-    kExitInput = 2,     // an input could not be read or has an error (batch: any file)
-    kExitOutput = 3,    // an output could not be written
-    kExitInternal = 4,  // a bug: an unexpected exception
-};
 
 enum class OutputFormat { Glb, Gltf, Obj, Fbx, Collada, Stl, Ply, ThreeMf, X3d };
 
@@ -56,7 +42,8 @@ struct Settings {
 };
 
 // Runs a conversion as the command line asked for it; prints diagnostics to
-// stderr; returns an ExitCode. Throws only on a bug.
-int convert(const Settings& settings);
+// stderr. Batch mode: BadInput if any input failed, else OutputFailed if any
+// output did. Throws only on a bug (gdl::run_tool makes that Internal).
+ExitCode convert(const Settings& settings);
 
 }  // namespace gdl

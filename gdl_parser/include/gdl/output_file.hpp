@@ -1,7 +1,16 @@
-// Output that appears whole or not at all: each file is written to a
-// temporary beside its target and renamed over it on commit. A target that
+// Output that appears whole or not at all, for every program that writes
+// files (converters, gdlfmt -i, screenshots, simulation logs): each file is
+// written to a temporary `<target>.tmp<pid>-<n>` beside its target and
+// renamed over it on commit; a file never committed is removed. A target that
 // is a device or FIFO (/dev/full, /dev/stdout) is written in place.
+//
+//     gdl::OutputSet out;
+//     out.add("robot.gltf").write(json);
+//     out.add("robot.bin").write(bin.data(), bin.size());
+//     out.commit();  // both appear, or (on any throw before or in it) neither
 #pragma once
+
+#include "gdl/diagnostics.hpp"
 
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +20,16 @@
 
 namespace gdl {
 
+// A file could not be written (opened, written, flushed or renamed). Its
+// message names the target and the system's reason. gdl::run_tool maps it to
+// ExitCode::OutputFailed.
+class OutputError : public Error {
+public:
+    using Error::Error;
+};
+
+// One file of output. On its own (without an OutputSet) it is never renamed
+// into place: use an OutputSet of one to commit it.
 class OutputFile {
 public:
     // Opens a temporary beside `target`. Throws OutputError.
@@ -42,13 +61,18 @@ private:
 };
 
 // The files of one output (a .gltf, its .bin and images): renamed together.
-// If one rename fails, those already renamed are removed again.
+// If one rename fails, those already renamed are removed again; an OutputSet
+// destroyed without commit() removes every temporary.
 class OutputSet {
 public:
     OutputFile& add(std::string target);
-    void commit();  // closes each file, then renames in order of add; throws OutputError
+    // Closes each file, then renames them in order of add. Throws
+    // OutputError; then none of the temporaries is left, and the targets
+    // renamed before the failure are removed again.
+    void commit();
 
 private:
+    void remove_temporaries() noexcept;
     std::vector<std::unique_ptr<OutputFile>> files_;
 };
 

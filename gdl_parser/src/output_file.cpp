@@ -1,6 +1,4 @@
-#include "output_file.hpp"
-
-#include "gdl/convert.hpp"
+#include "gdl/output_file.hpp"
 
 #include <atomic>
 #include <cerrno>
@@ -84,7 +82,12 @@ OutputFile& OutputSet::add(std::string target) {
 }
 
 void OutputSet::commit() {
-    for (auto& f : files_) f->close();
+    try {
+        for (auto& f : files_) f->close();
+    } catch (const OutputError&) {
+        remove_temporaries();
+        throw;
+    }
     for (std::size_t i = 0; i < files_.size(); ++i) {
         OutputFile& f = *files_[i];
         if (f.direct_) {
@@ -95,10 +98,19 @@ void OutputSet::commit() {
             const std::string why = reason();
             for (std::size_t j = 0; j < i; ++j)
                 if (!files_[j]->direct_) std::remove(files_[j]->target_.c_str());
+            remove_temporaries();
             throw OutputError("cannot write '" + f.target_ + "': " + why);
         }
         f.committed_ = true;
     }
+}
+
+// A failed commit leaves nothing behind at once, not only when the set is
+// destroyed: a caller that reports the error and goes on (a batch) must not
+// leave temporaries lying about meanwhile.
+void OutputSet::remove_temporaries() noexcept {
+    for (auto& f : files_)
+        if (!f->committed_ && !f->direct_) std::remove(f->temp_.c_str());
 }
 
 }  // namespace gdl

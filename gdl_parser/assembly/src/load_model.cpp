@@ -1,0 +1,43 @@
+#include "gdl/load_model.hpp"
+
+#include "gdl/assembly.hpp"
+#include "gdl/exit_code.hpp"
+
+#include <algorithm>
+
+namespace gdl {
+namespace {
+
+Scene load_assembly(const std::string& path, const LoadOptions& options,
+                    Diagnostics& diagnostics) {
+    const Assembly assembly = read_assembly(path);
+    AssemblySceneOptions scene_options;
+    scene_options.lod_level = 0;
+    scene_options.load = options;
+    return build_scene(assembly, rest_posture(assembly), scene_options, &diagnostics);
+}
+
+}  // namespace
+
+Scene load_models(const std::vector<std::string>& paths, const LoadOptions& options,
+                  Diagnostics& diagnostics, const std::vector<std::string>& libraries) {
+    if (paths.size() == 1 && is_assembly_path(paths[0]))
+        return load_assembly(paths[0], options, diagnostics);
+    if (std::any_of(paths.begin(), paths.end(), is_assembly_path))
+        throw UsageError("an .assembly file is loaded on its own (it is a whole scene)");
+    Session session(options);
+    // Each diagnostic passes through `diagnostics` as it is made, so that
+    // its counts (warnings, those beyond Diagnostics::kKept) are the
+    // session's own.
+    session.diagnostics().on_report = [&diagnostics](const Diagnostic& d) { diagnostics.report(d); };
+    for (const std::string& library : libraries) session.load(library);
+    for (const std::string& path : paths) session.load(path);
+    return std::move(session.scene());
+}
+
+Scene load_model(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics,
+                 const std::vector<std::string>& libraries) {
+    return load_models({path}, options, diagnostics, libraries);
+}
+
+}  // namespace gdl
