@@ -9,6 +9,7 @@
 // tests/bad/, so the diagnostics name the files as the manifest does.
 #include "gdl/imageio.hpp"
 #include "gdl/session.hpp"
+#include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -25,6 +26,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+using namespace gdl::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -108,8 +110,6 @@ struct Outcome {
     std::size_t warnings = 0;
 };
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-
 // Loads `path` as gdlinfo does: one session, the real image reader.
 Outcome load(const std::string& path, gdl::LoadOptions options = {}) {
     options.images = &gdl::osg_image_reader();
@@ -144,68 +144,8 @@ void check_against(const Outcome& got, const Expected& want) {
 
 // ---- programs ---------------------------------------------------------------
 
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-struct Run {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
-
-// Runs `command` (a shell command line) in `dir`.
-Run run_in(const std::string& dir, const std::string& command) {
-    Run r;
-    const std::string line = "cd " + quote(dir) + " && " + command + " 2>&1";
-    std::FILE* p = ::popen(line.c_str(), "r");
-    REQUIRE(p);
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-    const int status = ::pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
 std::string gdlinfo(const std::string& args) { return quote(GDLINFO_EXE) + " " + args; }
 std::string gdl2gltf(const std::string& args) { return quote(GDL2GLTF_EXE) + " " + args; }
-
-// A fresh, empty directory under the build tree.
-std::string scratch_dir(const std::string& name) {
-    const fs::path dir = fs::path(GDL_BINARY_DIR) / "test-scratch" / "bad" / name;
-    std::error_code ec;
-    if (fs::exists(dir)) {  // a failed run may leave directories without permissions
-        for (auto it = fs::recursive_directory_iterator(dir, ec);
-             !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-            if (!it->is_symlink(ec))  // not through a link: full.glb -> /dev/full
-                fs::permissions(it->path(), fs::perms::owner_all, fs::perm_options::add, ec);
-        fs::permissions(dir, fs::perms::owner_all, fs::perm_options::add, ec);
-    }
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir.string();
-}
-
-std::vector<std::string> listing(const std::string& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        names.push_back(e.path().lexically_relative(dir).string());  // links not followed
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-void write_file(const std::string& path, const std::string& text) {
-    fs::create_directories(fs::path(path).parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string read_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 const char* const kGood = "setcolor 1 0 0\npolygon 3 0 0 0 1 0 0 0 1 0\n";
 
@@ -220,7 +160,7 @@ bool unprivileged_prefix(std::string& prefix, const std::string& dir) {
     }
     prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
     // nobody must be able to run the programs and reach `dir`.
-    const Run probe = run_in(dir, prefix + gdlinfo("--help") + " >/dev/null && " + prefix +
+    const RunResult probe = run_in(dir, prefix + gdlinfo("--help") + " >/dev/null && " + prefix +
                                       "test -x " + quote(dir));
     if (probe.exit_code != 0) {
         WARN("running as root without a usable setpriv: permission checks skipped ("
@@ -272,7 +212,7 @@ TEST_CASE("every corpus file gives its expected diagnostic through the library",
 TEST_CASE("every corpus file gives its expected diagnostic through gdlinfo, exit 2", "[bad][cli]") {
     for (const auto& [name, e] : manifest()) {
         DYNAMIC_SECTION(name) {
-            const Run r = run_in(kCorpus, gdlinfo(quote(name)));
+            const RunResult r = run_in(kCorpus, gdlinfo(quote(name)));
             INFO(r.output);
             if (e.ok) {
                 CHECK(r.exit_code == 0);
@@ -287,7 +227,7 @@ TEST_CASE("every corpus file gives its expected diagnostic through gdlinfo, exit
 
 TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[bad][cli]") {
     const auto want = manifest();
-    const std::string out = scratch_dir("gdl2gltf-corpus");
+    const std::string out = scratch_dir("bad/gdl2gltf-corpus");
     for (const char* name :
          {"binary_garbage.gdl", "utf16.gdl", "nul_byte.gdl", "non_utf8_name.gdl",
           "truncated_in_vertices.gdl", "truncated_in_definition.gdl", "unterminated_comment.gdl",
@@ -299,7 +239,7 @@ TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[
         REQUIRE(want.count(name) == 1);
         for (const char* ext : {"glb", "gltf", "obj"}) {
             DYNAMIC_SECTION(name << " to ." << ext) {
-                const Run r =
+                const RunResult r =
                     run_in(kCorpus, gdl2gltf(quote(name) + " -o " + quote(out + "/out." + ext)));
                 INFO(r.output);
                 CHECK(r.exit_code == 2);
@@ -312,14 +252,14 @@ TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[
 
 TEST_CASE("gdl2gltf on a zero-byte file writes an empty scene; on a directory finds nothing",
           "[bad][cli]") {
-    const std::string out = scratch_dir("gdl2gltf-empty");
-    const Run empty = run_in(kCorpus, gdl2gltf("zero_bytes.gdl -o " + quote(out + "/empty.glb")));
+    const std::string out = scratch_dir("bad/gdl2gltf-empty");
+    const RunResult empty = run_in(kCorpus, gdl2gltf("zero_bytes.gdl -o " + quote(out + "/empty.glb")));
     INFO(empty.output);
     CHECK(empty.exit_code == 0);
     CHECK_THAT(empty.output, Catch::Contains("no geometry"));
     CHECK(listing(out) == std::vector<std::string>{"empty.glb"});
     // A directory given as input is batch mode: it holds no .gdl file.
-    const Run dir = run_in(kCorpus, gdl2gltf("a_directory.gdl -o " + quote(out + "/dir/")));
+    const RunResult dir = run_in(kCorpus, gdl2gltf("a_directory.gdl -o " + quote(out + "/dir/")));
     INFO(dir.output);
     CHECK(dir.exit_code == 2);
     CHECK_THAT(dir.output, Catch::Contains("no .gdl or .assembly files to convert"));
@@ -327,7 +267,7 @@ TEST_CASE("gdl2gltf on a zero-byte file writes an empty scene; on a directory fi
 }
 
 TEST_CASE("a missing input and a missing unit name the file", "[bad]") {
-    const std::string dir = scratch_dir("missing");
+    const std::string dir = scratch_dir("bad/missing");
     write_file(dir + "/includer.gdl", "\nloadunit \"absent.gdl\"\n");
     InDirectory here(dir);
     const Outcome missing = load("absent.gdl");
@@ -342,7 +282,7 @@ TEST_CASE("a missing input and a missing unit name the file", "[bad]") {
 
 TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no output",
           "[bad][cli]") {
-    const std::string dir = scratch_dir("unreadable");
+    const std::string dir = scratch_dir("bad/unreadable");
     write_file(dir + "/unreadable.gdl", kGood);
     write_file(dir + "/includer.gdl", "setcolor 1 1 1\nloadunit \"unreadable.gdl\"\n");
     fs::permissions(dir + "/unreadable.gdl", fs::perms::none);
@@ -370,7 +310,7 @@ TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no
                           Case{as + gdl2gltf("unreadable.gdl -o out/a.glb"), denied},
                           Case{as + gdl2gltf("includer.gdl -o out/b.glb"), unit_denied}}) {
         INFO(c.command);
-        const Run r = run_in(dir, c.command);
+        const RunResult r = run_in(dir, c.command);
         INFO(r.output);
         CHECK(r.exit_code == 2);
         CHECK(first_line(r.output) == c.first_line);
@@ -381,12 +321,12 @@ TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no
 TEST_CASE("an endless stream of bytes no command starts with (/dev/zero) fails at once",
           "[bad][cli]") {
     // Not read on to the 2 GiB limit: the first token is already the error.
-    const std::string dir = scratch_dir("endless");
+    const std::string dir = scratch_dir("bad/endless");
     for (const std::string& cmd :
          {gdlinfo("/dev/zero"), gdl2gltf("/dev/zero -o out.glb"),
           "cat /dev/zero | " + gdlinfo("/dev/stdin")}) {
         INFO(cmd);
-        const Run r = run_in(dir, "timeout 20 " + cmd);
+        const RunResult r = run_in(dir, "timeout 20 " + cmd);
         INFO(r.output);
         CHECK(r.exit_code == 2);
         CHECK_THAT(first_line(r.output), Catch::Contains(":1:1: error: expected a command, found '"));
@@ -425,7 +365,7 @@ TEST_CASE("limits: include depth, one file's size and a session's total input, w
 
 TEST_CASE("an unwritable output directory: exit 3, a clear error, nothing left behind",
           "[bad][output][cli]") {
-    const std::string dir = scratch_dir("unwritable");
+    const std::string dir = scratch_dir("bad/unwritable");
     write_file(dir + "/in.gdl", kGood);
     fs::create_directories(dir + "/locked");
     std::string as;
@@ -445,7 +385,7 @@ TEST_CASE("an unwritable output directory: exit 3, a clear error, nothing left b
                "gdl2gltf: error: cannot write 'locked/sub/out.glb': cannot create directory "
                "'locked/sub': Permission denied"}}) {
         INFO(c.output);
-        const Run r = run_in(dir, as + gdl2gltf("in.gdl -o " + std::string(c.output)));
+        const RunResult r = run_in(dir, as + gdl2gltf("in.gdl -o " + std::string(c.output)));
         INFO(r.output);
         CHECK(r.exit_code == 3);
         CHECK(first_line(r.output) == c.message);
@@ -457,12 +397,12 @@ TEST_CASE("an unwritable output directory: exit 3, a clear error, nothing left b
 
 TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the device untouched",
           "[bad][output][cli]") {
-    const std::string dir = scratch_dir("full");
+    const std::string dir = scratch_dir("bad/full");
     write_file(dir + "/in.gdl", kGood);
     // First through a link in the scratch directory: a converter that renamed
     // a temporary over its target would replace the link here, not /dev/full.
     fs::create_symlink("/dev/full", dir + "/full.glb");
-    const Run link = run_in(dir, gdl2gltf("in.gdl -o full.glb"));
+    const RunResult link = run_in(dir, gdl2gltf("in.gdl -o full.glb"));
     INFO(link.output);
     CHECK(link.exit_code == 3);
     CHECK_THAT(link.output, Catch::Contains("cannot write 'full.glb': No space left on device"));
@@ -474,7 +414,7 @@ TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the devic
     REQUIRE(S_ISCHR(before.st_mode));
     for (const char* format : {"glb", "gltf", "obj", "fbx", "stl"}) {
         INFO(format);
-        const Run r = run_in(dir, gdl2gltf("in.gdl -o /dev/full --format " + std::string(format)));
+        const RunResult r = run_in(dir, gdl2gltf("in.gdl -o /dev/full --format " + std::string(format)));
         INFO(r.output);
         CHECK(r.exit_code == 3);
         // glTF and OBJ are written to the device and fail on it; assimp's
@@ -501,7 +441,7 @@ TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothi
     // two threads, onto a 2 MiB tmpfs mounted in a private mount namespace
     // (it vanishes with the namespace; no clean-up, no root needed where
     // user namespaces are allowed).
-    const std::string dir = scratch_dir("fills");
+    const std::string dir = scratch_dir("bad/fills");
     std::string text;
     for (int i = 0; i < 150000; ++i) {
         const std::string x = std::to_string(i % 1000), z = std::to_string(i / 1000);
@@ -510,7 +450,7 @@ TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothi
     }
     write_file(dir + "/big.gdl", text);
     fs::create_directories(dir + "/small");
-    const Run probe = run_in(dir, "unshare -rm sh -c 'mount -t tmpfs -o size=2m tmpfs small' || "
+    const RunResult probe = run_in(dir, "unshare -rm sh -c 'mount -t tmpfs -o size=2m tmpfs small' || "
                                   "unshare -m sh -c 'mount -t tmpfs -o size=2m tmpfs small'");
     if (probe.exit_code != 0) {
         WARN("skipped: cannot mount a small tmpfs in a mount namespace here: " << probe.output);
@@ -519,7 +459,7 @@ TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothi
     const std::string script = "mount -t tmpfs -o size=2m tmpfs small && " +
                                gdl2gltf("big.gdl -o small/out.glb") +
                                "; echo \"exit=$?\"; echo \"left=$(ls -A small)\"";
-    Run r = run_in(dir, "unshare -rm sh -c " + quote(script));
+    RunResult r = run_in(dir, "unshare -rm sh -c " + quote(script));
     if (r.output.find("exit=") == std::string::npos)
         r = run_in(dir, "unshare -m sh -c " + quote(script));
     INFO(r.output);
@@ -532,7 +472,7 @@ TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothi
 
 TEST_CASE("an output that is the input: a clear error, no output, the input untouched",
           "[bad][output][cli]") {
-    const std::string dir = scratch_dir("same");
+    const std::string dir = scratch_dir("bad/same");
     write_file(dir + "/in.gdl", kGood);
     write_file(dir + "/lib.gdl", "defmaterial m diffuse 1 1 1 defend\n");
     write_file(dir + "/model.obj", kGood);  // a GDL2 file with another extension
@@ -555,7 +495,7 @@ TEST_CASE("an output that is the input: a clear error, no output, the input unto
              Case{"in.gdl -o in.gdl", 1, "unknown output format 'gdl'"},
          }) {
         INFO(c.args);
-        const Run r = run_in(dir, gdl2gltf(c.args));
+        const RunResult r = run_in(dir, gdl2gltf(c.args));
         INFO(r.output);
         CHECK(r.exit_code == c.exit_code);
         CHECK_THAT(r.output, Catch::Contains(c.message));
@@ -571,7 +511,7 @@ TEST_CASE("an output that is the input: a clear error, no output, the input unto
 TEST_CASE("batch mode converts past bad corpus files and its summary names each one",
           "[bad][output][cli]") {
     const auto want = manifest();
-    const std::string dir = scratch_dir("batch");
+    const std::string dir = scratch_dir("bad/batch");
     const std::string in = dir + "/in";
     write_file(in + "/a_good.gdl", kGood);
     write_file(in + "/sub/z_good.gdl", kGood);
@@ -581,7 +521,7 @@ TEST_CASE("batch mode converts past bad corpus files and its summary names each 
     for (const char* jobs : {"1", "2"}) {
         DYNAMIC_SECTION("--jobs " << jobs) {
             const std::string out = dir + "/out" + jobs;
-            const Run r = run_in(dir, gdl2gltf("in -o " + quote(out) + "/ --jobs " + jobs));
+            const RunResult r = run_in(dir, gdl2gltf("in -o " + quote(out) + "/ --jobs " + jobs));
             INFO(r.output);
             CHECK(r.exit_code == 2);
             CHECK_THAT(r.output, Catch::Contains("2 of 6 files converted"));
@@ -599,10 +539,10 @@ TEST_CASE("batch mode converts past bad corpus files and its summary names each 
 
 TEST_CASE("batch mode: one output that cannot be written does not stop the others, exit 3",
           "[bad][output][cli]") {
-    const std::string dir = scratch_dir("batch-output");
+    const std::string dir = scratch_dir("bad/batch-output");
     for (const char* f : {"a.gdl", "b.gdl", "c.gdl"}) write_file(dir + "/in/" + f, kGood);
     fs::create_directories(dir + "/out/b.glb");  // a directory where b's output goes
-    const Run r = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
+    const RunResult r = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
     INFO(r.output);
     CHECK(r.exit_code == 3);
     CHECK_THAT(r.output, Catch::Contains("cannot write 'out/b.glb'"));
@@ -619,21 +559,21 @@ TEST_CASE("a file name that is not UTF-8 (Latin-1): gdlinfo --json and glTF carr
     // Old archives hold Latin-1 names; JSON and glTF are UTF-8. Such a name
     // once threw out of the JSON writer: gdlinfo --json failed and a batch
     // ended at the file (fuzz_parse found it through a NUL in a file name).
-    const std::string dir = scratch_dir("latin1");
+    const std::string dir = scratch_dir("bad/latin1");
     write_file(dir + "/in/caf\xe9.unit", "polygon 3 0 0 0 1 0 0 0 1 0\n");
     write_file(dir + "/in/a.gdl", "loadunit \"caf\xe9.unit\"\n");
     write_file(dir + "/in/b.gdl", kGood);
-    const Run info = run_in(dir, gdlinfo("--json in/a.gdl"));
+    const RunResult info = run_in(dir, gdlinfo("--json in/a.gdl"));
     INFO(info.output);
     CHECK(info.exit_code == 0);
     CHECK_THAT(info.output, Catch::Contains("\"in/caf\xef\xbf\xbd.unit\""));
     for (const char* out : {"one.glb", "one.gltf"}) {
-        const Run one = run_in(dir, gdl2gltf("in/a.gdl -o " + std::string(out)));
+        const RunResult one = run_in(dir, gdl2gltf("in/a.gdl -o " + std::string(out)));
         INFO(one.output);
         CHECK(one.exit_code == 0);
     }
     CHECK_THAT(read_file(dir + "/one.gltf"), Catch::Contains("\"caf\xef\xbf\xbd\""));
-    const Run batch = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
+    const RunResult batch = run_in(dir, gdl2gltf("in -o out/ --jobs 2"));
     INFO(batch.output);
     CHECK(batch.exit_code == 0);
     CHECK(listing(dir + "/out") == (std::vector<std::string>{"a.glb", "b.glb"}));

@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(gdl_converter_test_support STATIC support.cpp)
 target_link_libraries(gdl_converter_test_support
-  PUBLIC gdl_converters gdl_imageio gdl_catch_main nlohmann_json::nlohmann_json)
+  PUBLIC gdl_converters gdl_imageio gdl_test_support nlohmann_json::nlohmann_json)
 target_include_directories(gdl_converter_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gdl_converter_test_support
   PUBLIC GDL2GLTF_EXE="$<TARGET_FILE:gdl2gltf>")

@@ -17,13 +17,6 @@ namespace gdl::test {
 
 namespace fs = std::filesystem;
 
-std::string scratch_dir(const std::string& name) {
-    const fs::path dir = fs::path(GDL_BINARY_DIR) / "test-scratch" / "converters" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir.string();
-}
-
 std::string data(const std::string& name) { return "tests/converters/data/" + name; }
 
 ExportModel load_and_flatten(const std::string& input, const std::vector<std::string>& libraries,
@@ -49,23 +42,6 @@ void convert_to(const std::string& input, const std::string& output,
     write_model(model, output, format_from_path(output));
 }
 
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-RunResult run(const std::string& command) {
-    RunResult r;
-    std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");
-    if (!p) return r;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
-    const int status = ::pclose(p);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
 std::vector<ValidatorReport> validate(const std::vector<std::string>& files) {
     const std::string script = std::string(GDL_SOURCE_DIR) + "/tools/validator/validate.mjs";
     const fs::path modules = fs::path(GDL_SOURCE_DIR) / "tools/validator/node_modules/gltf-validator";
@@ -73,7 +49,7 @@ std::vector<ValidatorReport> validate(const std::vector<std::string>& files) {
     REQUIRE(fs::exists(modules));
     // Tests run in parallel: each validator run gets its own directory.
     static int runs = 0;
-    const std::string json_path = scratch_dir("validator-run-" + std::to_string(::getpid()) + "-" +
+    const std::string json_path = scratch_dir("converters/validator-run-" + std::to_string(::getpid()) + "-" +
                                               std::to_string(++runs)) +
                                   "/reports.json";
     std::string cmd = "node " + quote(script) + " --json";

@@ -1,8 +1,10 @@
-// Helpers shared by the converter tests: scratch directories, conversion of
-// a source file through the library, running programs, the glTF validator.
+// Helpers shared by the converter tests: conversion of a source file
+// through the library, the glTF validator, glTF read back by hand (scratch
+// directories and running programs: test_support.hpp).
 #pragma once
 
 #include "gdl/convert.hpp"
+#include "test_support.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,9 +12,6 @@
 #include <vector>
 
 namespace gdl::test {
-
-// A fresh, empty directory under the build tree for one test.
-std::string scratch_dir(const std::string& name);
 
 // Converts `input` (after `libraries`) to `output` as gdl2gltf would, with
 // the real image reader. Throws what the library throws.
@@ -22,13 +21,6 @@ ExportModel load_and_flatten(const std::string& input, const std::vector<std::st
 void convert_to(const std::string& input, const std::string& output,
                 const std::vector<std::string>& libraries = {}, bool keep_order = false,
                 double scale = 1.0);
-
-struct RunResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
-RunResult run(const std::string& command);
-std::string quote(const std::string& s);
 
 // The validator's reports for `files` (one JSON report each). Fails the
 // test if node or the validator cannot run.

@@ -56,7 +56,7 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
     const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
     const std::vector<gdl::Mat4d> world = gdl::world_transforms(assembly, gdl::rest_posture(assembly));
 
-    const std::string dir = scratch_dir("assembly");
+    const std::string dir = scratch_dir("converters/assembly");
     const std::string out = dir + "/aquarobot.glb";
     const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(out));
     INFO(r.output);
@@ -126,7 +126,7 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
 }
 
 TEST_CASE("batch mode converts an assembly beside the part models", "[assembly][cli]") {
-    const std::string dir = scratch_dir("assembly-batch");
+    const std::string dir = scratch_dir("converters/assembly-batch");
     const RunResult r = run(quote(GDL2GLTF_EXE) + " models/aquarobot -o " + quote(dir + "/") +
                             " --no-progress --library models/aquarobot/materials.gdl" +
                             " --library models/aquarobot/textures.gdl");
@@ -156,7 +156,7 @@ std::pair<aiVector3D, aiVector3D> assimp_bounds(const std::string& path) {
 
 TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY, 3MF)",
           "[assembly][assimp]") {
-    const std::string dir = scratch_dir("assembly-flat");
+    const std::string dir = scratch_dir("converters/assembly-flat");
     const std::string glb = dir + "/robot.glb";
     REQUIRE(run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb)).exit_code == 0);
     const auto want = assimp_bounds(glb);
@@ -174,7 +174,7 @@ TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY,
 }
 
 TEST_CASE("gdlinfo summarizes an assembly as gdl2gltf converts it", "[assembly][cli]") {
-    const std::string dir = scratch_dir("assembly-info");
+    const std::string dir = scratch_dir("converters/assembly-info");
     const std::string glb = dir + "/robot.glb";
     REQUIRE(run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb)).exit_code == 0);
     const RunResult r = run(quote(GDLINFO_EXE) + " --json " + kAssembly);

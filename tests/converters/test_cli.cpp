@@ -14,19 +14,6 @@ namespace {
 
 RunResult gdl2gltf(const std::string& args) { return run(quote(GDL2GLTF_EXE) + " " + args); }
 
-std::vector<std::string> listing(const std::string& dir) {
-    std::vector<std::string> names;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        names.push_back(fs::relative(e.path(), dir).string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-void write_file(const std::string& path, const std::string& text) {
-    fs::create_directories(fs::path(path).parent_path());
-    std::ofstream(path) << text;
-}
-
 }  // namespace
 
 TEST_CASE("--help documents every exit code") {
@@ -37,7 +24,7 @@ TEST_CASE("--help documents every exit code") {
 }
 
 TEST_CASE("a syntax error prints the parser's diagnostic with its caret, exits 2, writes nothing") {
-    const std::string dir = scratch_dir("cli-syntax");
+    const std::string dir = scratch_dir("converters/cli-syntax");
     const RunResult r = gdl2gltf(data("bad_syntax.gdl") + " -o " + dir + "/out.glb");
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.output, Catch::Contains("bad_syntax.gdl:4:3: error: expected a number"));
@@ -46,7 +33,7 @@ TEST_CASE("a syntax error prints the parser's diagnostic with its caret, exits 2
 }
 
 TEST_CASE("bad images, missing units and missing inputs exit 2 with no output") {
-    const std::string dir = scratch_dir("cli-inputs");
+    const std::string dir = scratch_dir("converters/cli-inputs");
     struct Case {
         const char* input;
         const char* message;
@@ -66,7 +53,7 @@ TEST_CASE("bad images, missing units and missing inputs exit 2 with no output") 
 }
 
 TEST_CASE("a failed conversion leaves an existing output untouched") {
-    const std::string dir = scratch_dir("cli-keep");
+    const std::string dir = scratch_dir("converters/cli-keep");
     write_file(dir + "/out.glb", "previous");
     CHECK(gdl2gltf(data("bad_syntax.gdl") + " -o " + dir + "/out.glb").exit_code == 2);
     std::ifstream in(dir + "/out.glb");
@@ -77,7 +64,7 @@ TEST_CASE("a failed conversion leaves an existing output untouched") {
 }
 
 TEST_CASE("an output that cannot be written exits 3 and leaves nothing behind") {
-    const std::string dir = scratch_dir("cli-output");
+    const std::string dir = scratch_dir("converters/cli-output");
     write_file(dir + "/a_file", "not a directory");
     for (const char* ext : {"glb", "gltf", "obj", "dae"}) {
         INFO(ext);
@@ -90,7 +77,7 @@ TEST_CASE("an output that cannot be written exits 3 and leaves nothing behind") 
 }
 
 TEST_CASE("bad options are usage errors, exit 1") {
-    const std::string dir = scratch_dir("cli-usage");
+    const std::string dir = scratch_dir("converters/cli-usage");
     CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/out.xyz").exit_code == 1);
     CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/out").exit_code == 1);
     CHECK(gdl2gltf(data("materials.gdl") + " -o " + dir + "/o.glb --scale -2").exit_code == 1);
@@ -100,7 +87,7 @@ TEST_CASE("bad options are usage errors, exit 1") {
 }
 
 TEST_CASE("warnings are printed and keep exit 0; --werror makes them exit 2 with no output") {
-    const std::string dir = scratch_dir("cli-werror");
+    const std::string dir = scratch_dir("converters/cli-werror");
     const RunResult ok = gdl2gltf(data("texenv_blend.gdl") + " -o " + dir + "/ok.glb");
     CHECK(ok.exit_code == 0);
     CHECK_THAT(ok.output, Catch::Contains("texenv_blend.gdl:7:1: warning: texture environment BLEND"));
@@ -112,14 +99,14 @@ TEST_CASE("warnings are printed and keep exit 0; --werror makes them exit 2 with
 }
 
 TEST_CASE(".gltf output is the .gltf, a .bin named after it and its PNGs, nothing else") {
-    const std::string dir = scratch_dir("cli-gltf");
+    const std::string dir = scratch_dir("converters/cli-gltf");
     CHECK(gdl2gltf(data("texgen_spheremap.gdl") + " -o " + dir + "/sphere.gltf").exit_code == 0);
     CHECK(listing(dir) ==
           std::vector<std::string>{"sphere.bin", "sphere.gltf", "sphere_stripes.png"});
 }
 
 TEST_CASE("--library preloads definitions and -I finds units") {
-    const std::string dir = scratch_dir("cli-library");
+    const std::string dir = scratch_dir("converters/cli-library");
     write_file(dir + "/lib/materials.gdl",
                "defmaterial paint diffuse 0.1 0.5 0.9 defend\n"
                "defmaterial rubber diffuse 0.1 0.1 0.1 defend\n");
@@ -138,7 +125,7 @@ TEST_CASE("--library preloads definitions and -I finds units") {
 }
 
 TEST_CASE("repeated --library and -I take one value each, so inputs may follow them") {
-    const std::string dir = scratch_dir("cli-library-order");
+    const std::string dir = scratch_dir("converters/cli-library-order");
     write_file(dir + "/lib/materials.gdl", "defmaterial paint diffuse 0.1 0.5 0.9 defend\n");
     write_file(dir + "/lib/more.gdl", "defmaterial rubber diffuse 0.1 0.1 0.1 defend\n");
     write_file(dir + "/model.gdl", "setmaterial paint\npolygon 3 0 0 0 1 0 0 0 1 0\n");
@@ -151,7 +138,7 @@ TEST_CASE("repeated --library and -I take one value each, so inputs may follow t
 }
 
 TEST_CASE("batch mode mirrors the tree, continues past a bad file and exits 2 with a summary") {
-    const std::string dir = scratch_dir("cli-batch");
+    const std::string dir = scratch_dir("converters/cli-batch");
     const std::string in = dir + "/in";
     fs::create_directories(in);
     for (const char* f : {"materials.gdl", "primitives.gdl", "decals.gdl"})
@@ -171,7 +158,7 @@ TEST_CASE("batch mode mirrors the tree, continues past a bad file and exits 2 wi
 }
 
 TEST_CASE("batch mode takes --format, and a clean batch exits 0") {
-    const std::string dir = scratch_dir("cli-batch-obj");
+    const std::string dir = scratch_dir("converters/cli-batch-obj");
     const RunResult r = gdl2gltf(data("materials.gdl") + " " + data("decals.gdl") + " -o " +
                                  dir + "/ --format obj -j 1");
     INFO(r.output);

@@ -49,7 +49,7 @@ std::string tmesh_text(int vertices) {
 }
 
 int index_component_type(const gdl::ExportModel& model, const std::string& name) {
-    const std::string path = scratch_dir("export-index") + "/" + name + ".glb";
+    const std::string path = scratch_dir("converters/export-index") + "/" + name + ".glb";
     gdl::write_model(model, path, gdl::OutputFormat::Glb);
     GltfFile g(path);
     return g.json()["accessors"][std::size_t(g.primitives().at(0)["indices"])]["componentType"];
@@ -124,7 +124,7 @@ TEST_CASE("a file of definitions only exports no node") {
     CHECK(l->model.roots.empty());
     CHECK(l->model.nodes.empty());
     // ... and still writes a valid, empty glTF.
-    const std::string path = scratch_dir("export-empty") + "/empty.glb";
+    const std::string path = scratch_dir("converters/export-empty") + "/empty.glb";
     gdl::write_model(l->model, path, gdl::OutputFormat::Glb);
     const auto reports = validate({path});
     INFO(reports.at(0).messages);
@@ -181,7 +181,7 @@ TEST_CASE("node transforms (set by assemblies) become glTF matrices and are bake
     gdl::ExportOptions o;
     o.scale = 0.5;
     const gdl::ExportModel m = gdl::build_export_model(s, o, d);
-    const std::string dir = scratch_dir("export-transform");
+    const std::string dir = scratch_dir("converters/export-transform");
     gdl::write_model(m, dir + "/arm.gltf", gdl::OutputFormat::Gltf);
     gdl::write_model(m, dir + "/arm.obj", gdl::OutputFormat::Obj);
     GltfFile g(dir + "/arm.gltf");

@@ -62,7 +62,7 @@ TEST_CASE("an image is decoded by its content, not its file name") {
 }
 
 TEST_CASE("bad image files are gdl::Error with a reason, never a crash") {
-    const std::string dir = scratch_dir("imageio-bad");
+    const std::string dir = scratch_dir("converters/imageio-bad");
     // Truncations of every format, at several lengths.
     for (const char* f : {"textures/stripes.rgb", "textures/stripes_verbatim.sgi",
                           "textures/glass.rgba", "textures/stripes.png", "textures/stripes.jpg"}) {
@@ -89,7 +89,7 @@ TEST_CASE("SGI run-length tables pointing outside the file are refused") {
     std::ifstream in(data("textures/stripes.rgb"), std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     bytes[512] = '\x7f';  // first row's offset now far past the end
-    const std::string path = scratch_dir("imageio-rle") + "/bad.rgb";
+    const std::string path = scratch_dir("converters/imageio-rle") + "/bad.rgb";
     std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
     CHECK_THROWS_WITH(gdl::osg_image_reader().read(path), Catch::Contains("outside the file"));
 }
@@ -102,7 +102,7 @@ TEST_CASE("encode_png writes the top row first and reads back identical") {
         im.components = components;
         for (int i = 0; i < 3 * 2 * components; ++i) im.pixels.push_back(std::uint8_t(i * 11));
         const auto png = gdl::encode_png(im);
-        const std::string path = scratch_dir("imageio-png") + "/x.png";
+        const std::string path = scratch_dir("converters/imageio-png") + "/x.png";
         std::ofstream(path, std::ios::binary)
             .write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
         const gdl::Image back = gdl::osg_image_reader().read(path);

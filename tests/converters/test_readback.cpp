@@ -46,7 +46,7 @@ std::vector<std::array<float, 2>> pairs(const std::vector<float>& f) {
 }  // namespace
 
 TEST_CASE("a quad converts to two triangles with its positions, normals and byte indices") {
-    const std::string out = scratch_dir("readback-quad") + "/m.glb";
+    const std::string out = scratch_dir("converters/readback-quad") + "/m.glb";
     convert_to(data("materials.gdl"), out);
     GltfFile g(out);
     const json p = primitive_with(g, "brass");
@@ -70,7 +70,7 @@ TEST_CASE("a quad converts to two triangles with its positions, normals and byte
 }
 
 TEST_CASE("materials map to metallic-roughness with specular, emission, blending and ambient") {
-    const std::string out = scratch_dir("readback-materials") + "/m.gltf";
+    const std::string out = scratch_dir("converters/readback-materials") + "/m.gltf";
     convert_to(data("materials.gdl"), out);
     GltfFile g(out);
     // brass, brass_again (shared with brass), lamp, glass, and two setcolors.
@@ -107,7 +107,7 @@ TEST_CASE("materials map to metallic-roughness with specular, emission, blending
 }
 
 TEST_CASE("texture coordinates reach glTF with v = 1 - t, for every image format") {
-    const std::string out = scratch_dir("readback-uv") + "/t.glb";
+    const std::string out = scratch_dir("converters/readback-uv") + "/t.glb";
     convert_to(data("textures.gdl"), out);
     GltfFile g(out);
     // Each quad at x = 2k..2k+1 has (s, t) = (x - 2k, y): v must be 1 - y.
@@ -129,7 +129,7 @@ TEST_CASE("texture coordinates reach glTF with v = 1 - t, for every image format
 }
 
 TEST_CASE("linear texgen is baked into TEXCOORD_0 from the untransformed positions") {
-    const std::string out = scratch_dir("readback-texgen") + "/t.glb";
+    const std::string out = scratch_dir("converters/readback-texgen") + "/t.glb";
     convert_to(data("textures.gdl"), out);
     GltfFile g(out);
     int checked = 0;
@@ -149,7 +149,7 @@ TEST_CASE("linear texgen is baked into TEXCOORD_0 from the untransformed positio
 }
 
 TEST_CASE("samplers follow the filters and wraps; alpha textures blend; RGB decal is unlit") {
-    const std::string out = scratch_dir("readback-samplers") + "/t.gltf";
+    const std::string out = scratch_dir("converters/readback-samplers") + "/t.gltf";
     convert_to(data("textures.gdl"), out);
     GltfFile g(out);
     auto sampler_of = [&](const std::string& material) {
@@ -177,7 +177,7 @@ TEST_CASE("samplers follow the filters and wraps; alpha textures blend; RGB deca
 }
 
 TEST_CASE("embedded PNGs hold the source images with the top row first") {
-    const std::string dir = scratch_dir("readback-png");
+    const std::string dir = scratch_dir("converters/readback-png");
     convert_to(data("textures.gdl"), dir + "/t.glb");
     GltfFile g(dir + "/t.glb");
     auto decode = [&](const std::string& name) {
@@ -212,7 +212,7 @@ TEST_CASE("embedded PNGs hold the source images with the top row first") {
 }
 
 TEST_CASE("every primitive kind gives the triangles and lines its source defines") {
-    const std::string out = scratch_dir("readback-primitives") + "/p.glb";
+    const std::string out = scratch_dir("converters/readback-primitives") + "/p.glb";
     convert_to(data("primitives.gdl"), out);
     GltfFile g(out);
     // hexagon 4 + concave L 4 + tmesh 3 + qstrip 4 + coloured triangle 1.
@@ -252,7 +252,7 @@ TEST_CASE("every primitive kind gives the triangles and lines its source defines
 }
 
 TEST_CASE("flat facets leave NORMAL out; their triangles face as the source's normals") {
-    const std::string dir = scratch_dir("readback-normals");
+    const std::string dir = scratch_dir("converters/readback-normals");
     convert_to(data("normals.gdl"), dir + "/n.glb");
     convert_to(data("normals.gdl"), dir + "/n.obj");
     GltfFile g(dir + "/n.glb");
@@ -309,7 +309,7 @@ TEST_CASE("flat facets leave NORMAL out; their triangles face as the source's no
 }
 
 TEST_CASE("state runs merge by material by default and stay apart with keep_order") {
-    const std::string dir = scratch_dir("readback-runs");
+    const std::string dir = scratch_dir("converters/readback-runs");
     convert_to(data("state_runs.gdl"), dir + "/merged.glb");
     convert_to(data("state_runs.gdl"), dir + "/faithful.glb", {}, true);
     CHECK(GltfFile(dir + "/merged.glb").primitives().size() == 2);
@@ -318,7 +318,7 @@ TEST_CASE("state runs merge by material by default and stay apart with keep_orde
 }
 
 TEST_CASE("decal layers are lifted over their base, each above the one before") {
-    const std::string out = scratch_dir("readback-decals") + "/d.glb";
+    const std::string out = scratch_dir("converters/readback-decals") + "/d.glb";
     convert_to(data("decals.gdl"), out);
     GltfFile g(out);
     std::map<std::string, std::set<float>> z_of;  // by material
@@ -340,7 +340,7 @@ TEST_CASE("decal layers are lifted over their base, each above the one before") 
 }
 
 TEST_CASE("files and units become named nodes with bounds, origin and lights") {
-    const std::string out = scratch_dir("readback-structure") + "/s.gltf";
+    const std::string out = scratch_dir("converters/readback-structure") + "/s.gltf";
     convert_to(data("structure.gdl"), out, {}, false, 0.5);
     GltfFile g(out);
     const auto& nodes = g.json()["nodes"];
@@ -367,7 +367,7 @@ TEST_CASE("files and units become named nodes with bounds, origin and lights") {
 }
 
 TEST_CASE("assimp reads the glb and the obj back with the same triangles and bounds") {
-    const std::string dir = scratch_dir("readback-assimp");
+    const std::string dir = scratch_dir("converters/readback-assimp");
     convert_to(data("primitives.gdl"), dir + "/p.glb");
     convert_to(data("primitives.gdl"), dir + "/p.obj");
     for (const char* file : {"p.glb", "p.obj"}) {
@@ -396,7 +396,7 @@ TEST_CASE("assimp reads the glb and the obj back with the same triangles and bou
 }
 
 TEST_CASE("OBJ materials carry Kd, Ks, Ns, d and map_Kd with the PNG beside the file") {
-    const std::string dir = scratch_dir("readback-obj");
+    const std::string dir = scratch_dir("converters/readback-obj");
     convert_to(data("materials.gdl"), dir + "/m.obj");
     convert_to(data("textures.gdl"), dir + "/t.obj");
     Assimp::Importer importer;
@@ -428,7 +428,7 @@ TEST_CASE("OBJ materials carry Kd, Ks, Ns, d and map_Kd with the PNG beside the 
 }
 
 TEST_CASE("assimp formats (fbx, dae, stl, ply, 3mf, x3d) are written and read back") {
-    const std::string dir = scratch_dir("readback-formats");
+    const std::string dir = scratch_dir("converters/readback-formats");
     for (const char* ext : {"fbx", "dae", "stl", "ply", "3mf", "x3d"}) {
         const std::string out = dir + "/p." + ext;
         INFO(ext);

@@ -33,7 +33,7 @@ TEST_CASE("every model in models/ converts to glb and gltf with no validator mes
           "[validator]") {
     const auto models = all_models();
     REQUIRE(!models.empty());
-    const std::string dir = scratch_dir("validator-models");
+    const std::string dir = scratch_dir("converters/validator-models");
     std::vector<std::string> outputs;
     for (const std::string& m : models) {
         const std::string stem = fs::path(m).parent_path().filename().string() + "_" +
@@ -51,7 +51,7 @@ TEST_CASE("every model in models/ converts to glb and gltf with no validator mes
 
 TEST_CASE("every feature test file converts to glb and gltf with no validator message",
           "[validator]") {
-    const std::string dir = scratch_dir("validator-features");
+    const std::string dir = scratch_dir("converters/validator-features");
     std::vector<std::string> outputs;
     for (const char* f : kFeatureFiles) {
         const std::string stem = fs::path(f).stem().string();
@@ -71,7 +71,7 @@ TEST_CASE("every feature test file converts to glb and gltf with no validator me
 
 TEST_CASE("gdl2gltf batch mode writes validator-clean glb for the whole models tree",
           "[validator][cli]") {
-    const std::string dir = scratch_dir("validator-batch");
+    const std::string dir = scratch_dir("converters/validator-batch");
     std::string cmd = quote(GDL2GLTF_EXE) + " models -o " + quote(dir + "/") + " --no-progress";
     for (const std::string& lib : model_libraries("models/aquarobot"))
         cmd += " --library " + quote(lib);
@@ -92,7 +92,7 @@ TEST_CASE("a large model, whose BIN two threads write in pieces, reads back whol
     // 120,000 triangles of a 300 x 200 grid, half flat (no NORMAL) and half
     // with vertex normals: a .glb of about 7 MB and a .bin beside a .gltf,
     // both over the size at which the writer goes parallel (4 MiB).
-    const std::string dir = scratch_dir("validator-large");
+    const std::string dir = scratch_dir("converters/validator-large");
     std::string text = "setcolor 0.5 0.6 0.7\n";
     std::vector<float> want;  // every triangle's positions, in file order
     auto corner = [&](int x, int z, std::string& out) {

@@ -11,7 +11,7 @@ gdl_add_test(NAME parser_tests
     diagnostics_test.cpp
     large_file_test.cpp
     number_test.cpp
-  LIBS gdl_parser
+  LIBS gdl_parser gdl_test_support
   LABELS parser
   TIMEOUT 120)
 # number_test.cpp checks the token reader itself (gdl_parser/src/tokens.hpp).

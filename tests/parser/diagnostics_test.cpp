@@ -21,8 +21,6 @@ std::vector<std::string> lines_of(const std::string& text) {
     return out;
 }
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-
 // The golden cases of a directory, by name, in a stable order.
 std::vector<std::string> cases_in(const std::string& dir) {
     std::vector<std::string> out;
@@ -40,7 +38,7 @@ TEST_CASE("every golden error file fails with its expected diagnostic", "[diagno
     for (const auto& name : names) {
         DYNAMIC_SECTION(name) {
             const std::string path = "tests/data/errors/" + name + ".gdl";
-            const std::string want = first_line(read_text("tests/data/errors/" + name + ".expected"));
+            const std::string want = first_line(read_file("tests/data/errors/" + name + ".expected"));
             auto e = error_in_file(path);
             CHECK(first_line(e.what()) == want);
         }
@@ -56,7 +54,7 @@ TEST_CASE("every golden warning file loads with exactly its expected warnings",
             auto l = load_file("tests/data/warnings/" + name + ".gdl");
             std::vector<std::string> got;
             for (const auto& d : l.warnings()) got.push_back(first_line(gdl::format(d)));
-            CHECK(got == lines_of(read_text("tests/data/warnings/" + name + ".expected")));
+            CHECK(got == lines_of(read_file("tests/data/warnings/" + name + ".expected")));
         }
     }
 }

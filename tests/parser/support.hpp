@@ -9,6 +9,7 @@
 #include "gdl/diagnostics.hpp"
 #include "gdl/scene.hpp"
 #include "gdl/session.hpp"
+#include "test_support.hpp"
 
 #include <Eigen/Geometry>
 
@@ -140,13 +141,8 @@ inline Tri rotate_min_first(Tri t) {
     return t;
 }
 
-inline std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using gdl::test::first_line;
+using gdl::test::read_file;
 
 }  // namespace gdltest
 
