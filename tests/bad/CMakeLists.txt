@@ -1,5 +1,5 @@
-# The bad-input corpus (issue 5): every file here fails with the diagnostic
-# pinned in expected.txt, through the library and through gdlinfo/gdl2gltf;
+# The bad-input corpus (issue 5), which is also the parser's corpus of golden
+# errors: every file here fails with the diagnostic pinned in expected.txt, through the library and through gdlinfo/gdl2gltf;
 # and the converter's output safety (unwritable directory, /dev/full, output
 # equal to the input, batch mode past bad files).
 gdl_add_test(NAME bad_inputs SOURCES bad_inputs_test.cpp

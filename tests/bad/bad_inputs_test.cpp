@@ -1,4 +1,6 @@
-// The bad-input corpus (issue 5) and the converter's output safety.
+// The bad-input corpus (issue 5, with the parser's golden errors of issue 2
+// merged in: the one corpus of error diagnostics) and the converter's output
+// safety.
 //
 // tests/bad/expected.txt pins the first diagnostic of every .gdl file in
 // tests/bad/: file, line, column and message. Each is checked through the
@@ -176,7 +178,7 @@ TEST_CASE("the corpus has the files the issue asks for, each with a line in expe
           "[bad]") {
     const auto want = manifest();
     const auto files = corpus_files();
-    CHECK(files.size() >= 40);
+    CHECK(files.size() >= 100);  // the corpus of issue 5 and the golden errors of issue 2
     for (const std::string& f : files) {
         INFO(f << " has no line in tests/bad/expected.txt");
         CHECK(want.count(f) == 1);

@@ -1,8 +1,9 @@
 // Diagnostics (issue 2): every error and warning the reference names, as a
 // compiler prints it: `path:line:col: error: message`, the source line, a
-// caret. Golden files: tests/data/errors/NAME.gdl must fail with the first
-// line of NAME.expected; tests/data/warnings/NAME.gdl must load with exactly
-// the warnings listed in NAME.expected, one per line.
+// caret. Golden files: tests/data/warnings/NAME.gdl must load with exactly
+// the warnings listed in NAME.expected, one per line. The golden errors are
+// the bad-input corpus, tests/bad/ (every diagnostic pinned in expected.txt,
+// checked by tests/bad/bad_inputs_test.cpp).
 #include "support.hpp"
 
 #include <algorithm>
@@ -31,19 +32,6 @@ std::vector<std::string> cases_in(const std::string& dir) {
 }
 
 }  // namespace
-
-TEST_CASE("every golden error file fails with its expected diagnostic", "[diagnostics]") {
-    const auto names = cases_in("tests/data/errors");
-    REQUIRE(names.size() >= 30);
-    for (const auto& name : names) {
-        DYNAMIC_SECTION(name) {
-            const std::string path = "tests/data/errors/" + name + ".gdl";
-            const std::string want = first_line(read_file("tests/data/errors/" + name + ".expected"));
-            auto e = error_in_file(path);
-            CHECK(first_line(e.what()) == want);
-        }
-    }
-}
 
 TEST_CASE("every golden warning file loads with exactly its expected warnings",
           "[diagnostics]") {
@@ -96,16 +84,16 @@ TEST_CASE("warnings are reported as they are made", "[diagnostics]") {
 }
 
 TEST_CASE("an error in a unit names the unit's file, not the includer's", "[diagnostics]") {
-    auto e = error_in("\n\nloadunit tests/data/errors/nan.gdl\n");
-    CHECK(e.file() == "tests/data/errors/nan.gdl");
+    auto e = error_in("\n\nloadunit tests/bad/nan_in_vertex.gdl\n");
+    CHECK(e.file() == "tests/bad/nan_in_vertex.gdl");
     CHECK(e.line() == 4);
     CHECK(e.column() == 5);
 }
 
 TEST_CASE("an error about a whole file has no line", "[diagnostics]") {
-    auto e = error_in_file("tests/data/errors/absent.gdl");
+    auto e = error_in_file("tests/bad/absent.gdl");
     CHECK(e.line() == 0);
-    CHECK(first_line(e.what()).rfind("tests/data/errors/absent.gdl: error: cannot open", 0) == 0);
+    CHECK(first_line(e.what()).rfind("tests/bad/absent.gdl: error: cannot open", 0) == 0);
 }
 
 TEST_CASE("a long line is shown as a window around the column", "[diagnostics]") {

@@ -54,8 +54,8 @@ TEST_CASE("a unit has its own ten fresh stack levels", "[structure][loadunit]") 
 
 TEST_CASE("a unit's popmatrix at its own level 0 is an error in the unit",
           "[structure][loadunit]") {
-    auto e = error_in("pushmatrix pushmatrix\nloadunit tests/data/errors/unit_pops_level_0.gdl\n");
-    CHECK(e.file() == "tests/data/errors/unit_pops_level_0.gdl");
+    auto e = error_in("pushmatrix pushmatrix\nloadunit tests/bad/units/pops_level_0.gdl\n");
+    CHECK(e.file() == "tests/bad/units/pops_level_0.gdl");
     CHECK_ERROR_AT(e, 3, 1, "popmatrix at level 0");
 }
 
@@ -101,14 +101,14 @@ TEST_CASE("definitions made in a unit are shared with the includer", "[structure
 }
 
 TEST_CASE("a unit that includes itself is an error at its loadunit", "[structure][loadunit]") {
-    auto e = error_in_file("tests/data/errors/self_include.gdl");
-    CHECK(e.file() == "tests/data/errors/self_include.gdl");
-    CHECK_ERROR_AT(e, 3, 10, "includes itself");
+    auto e = error_in_file("tests/bad/self_include.gdl");
+    CHECK(e.file() == "tests/bad/self_include.gdl");
+    CHECK_ERROR_AT(e, 2, 10, "includes itself");
 }
 
 TEST_CASE("an include cycle is an error at the loadunit that closes it", "[structure][loadunit]") {
-    auto e = error_in("loadunit tests/data/errors/include_cycle_a.gdl\n");
-    CHECK(e.file() == "tests/data/errors/include_cycle_b.gdl");
+    auto e = error_in("loadunit tests/bad/include_cycle_a.gdl\n");
+    CHECK(e.file() == "tests/bad/units/include_cycle_b.gdl");
     CHECK_ERROR_AT(e, 2, 10, "includes itself");
 }
 
