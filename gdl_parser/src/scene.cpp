@@ -1,5 +1,6 @@
 #include "gdl/scene.hpp"
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace gdl {
@@ -46,6 +47,17 @@ std::vector<Group> Node::merged_groups() const {
         out[last].primitives.push_back(i);
     }
     return out;
+}
+
+std::uint32_t Scene::content_of(std::uint32_t node) const {
+    const int instanced = nodes[node].instance_of;
+    return instanced >= 0 ? std::uint32_t(instanced) : node;
+}
+
+int Scene::fixed_level_child(std::uint32_t node) const {
+    const Node& n = nodes[node];
+    if (n.lod_ranges.empty() || n.fixed_level < 0 || n.children.empty()) return -1;
+    return int(n.children[std::min(std::size_t(n.fixed_level), n.children.size() - 1)]);
 }
 
 Box Scene::bounding_box() const {

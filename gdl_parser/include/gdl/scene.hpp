@@ -4,7 +4,8 @@
 //
 // Coordinates are GDL's (IRIS GL: X right, Y up, Z toward the viewer,
 // right-handed), already transformed by the matrix stack: vertices are baked,
-// as the 1994 loader did, so node transforms are informational.
+// as the 1994 loader did, so node transforms are informational. Walking the
+// tree, placing vertices and decoding strips: gdl/scene_geometry.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -176,6 +177,23 @@ struct Node {
     std::optional<Vec3d> origin;                    // declared by `origin`
     std::vector<std::uint32_t> children;            // indices into Scene::nodes
     int parent = -1;
+    // Instancing (an assembly hangs one part on six legs): when >= 0 this
+    // node shows nodes[instance_of] in its place, that node's geometry,
+    // lights, file, bounds, origin and children, as if they were copied
+    // here; the instance keeps its own name and parent, and its transform
+    // applies before the instanced node's own. An instance holds no
+    // vertices, primitives or children of its own. The instanced node is a
+    // prototype: parent -1, not among Scene::roots, not an instance itself.
+    int instance_of = -1;
+    // A level-of-detail switch when not empty (an assembly's lod): child i
+    // is level i (0 the most detailed), drawn at viewing distances in
+    // [lod_ranges[i], lod_ranges[i+1]); children.size() + 1 ascending
+    // values. A consumer that draws one fixed picture (a converter,
+    // bounding_box, a summary) shows children[fixed_level] alone, in the
+    // switch's place (the switch's transform applied before the child's),
+    // or, when fixed_level is -1, the switch as a group of every level.
+    std::vector<double> lod_ranges;
+    int fixed_level = 0;
 
     // Consecutive primitives of one state (the faithful 1994 grouping).
     std::vector<Group> faithful_groups() const;
@@ -204,8 +222,16 @@ struct Scene {
     std::vector<Node> nodes;            // nodes[roots[i]] are top-level files
     std::vector<std::uint32_t> roots;
 
-    // Of every vertex of every node reachable from the roots, placed by the
-    // nodes' transforms.
+    // Node `node`'s content (geometry, lights, children): nodes[instance_of]
+    // for an instance, the node itself otherwise.
+    std::uint32_t content_of(std::uint32_t node) const;
+    // The child a fixed picture shows in place of switch `node` (see
+    // Node::lod_ranges), or -1 when `node` is no switch shown as one level.
+    int fixed_level_child(std::uint32_t node) const;
+
+    // Of every vertex of every node a fixed picture shows (from the roots,
+    // through instances and each switch's fixed level), placed by the nodes'
+    // transforms.
     Box bounding_box() const;
 };
 
