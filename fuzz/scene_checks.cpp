@@ -1,6 +1,7 @@
 #include "scene_checks.hpp"
 
 #include "gdl/info.hpp"
+#include "gdl/scene_geometry.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -16,50 +17,10 @@ void require(bool ok, const char* what) {
     std::abort();
 }
 
-namespace {
-template <typename Vec>
-bool in_range(int i, const Vec& v) {
-    return i >= -1 && (i < 0 || std::size_t(i) < v.size());
-}
-}  // namespace
-
 void check_scene(const Scene& scene) {
-    for (const State& st : scene.states) {
-        require(in_range(st.material, scene.materials), "state material in range");
-        require(in_range(st.texture, scene.textures), "state texture in range");
-        require(in_range(st.texenv, scene.texenvs), "state texenv in range");
-    }
-    for (std::uint32_t r : scene.roots) {
-        require(r < scene.nodes.size(), "root in range");
-        require(scene.nodes[r].parent < 0, "a root has no parent");
-    }
-    for (std::size_t k = 0; k < scene.nodes.size(); ++k) {
-        const Node& n = scene.nodes[k];
-        const std::size_t nv = n.positions.size();
-        require(n.normals.size() == nv, "one normal per position");
-        require(n.texcoords.empty() || n.texcoords.size() == nv, "texcoords empty or per position");
-        require(n.colors.empty() || n.colors.size() == nv, "colors empty or per position");
-        require(n.file < scene.files.size(), "node file in range");
-        for (std::uint32_t i : n.indices) require(i < nv, "index below the vertex count");
-        for (std::uint32_t c : n.children) {
-            require(c < scene.nodes.size(), "child in range");
-            require(scene.nodes[c].parent == int(k), "child's parent is the node");
-        }
-        require(n.parent < int(scene.nodes.size()), "parent in range");
-        for (int l : n.lights) require(l >= 0 && std::size_t(l) < scene.lights.size(), "light in range");
-        require(in_range(n.light_model, scene.light_models), "light model in range");
-        for (const Primitive& p : n.primitives) {
-            require(std::size_t(p.first_index) + p.index_count <= n.indices.size(),
-                    "primitive inside the node's indices");
-            require(p.state < scene.states.size(), "primitive state in range");
-            require(p.loc.file < scene.files.size(), "primitive file in range");
-            require(p.loc.line >= 1 && p.loc.column >= 1, "primitive has a source position");
-            if (p.topology == Topology::Triangles)
-                require(p.index_count % 3 == 0, "a triangle list holds whole triangles");
-            if (p.has_texcoords) require(!n.texcoords.empty(), "textured primitive has texcoords");
-            if (p.has_colors) require(!n.colors.empty(), "coloured primitive has colors");
-            (void)p.triangle_count();
-        }
+    for (const std::string& broken : validate(scene)) require(false, broken.c_str());
+    for (const Node& n : scene.nodes) {
+        for (const Primitive& p : n.primitives) (void)p.triangle_count();
         std::size_t grouped = 0;
         for (const Group& g : n.faithful_groups()) {
             for (std::uint32_t i : g.primitives) require(i < n.primitives.size(), "group member in range");

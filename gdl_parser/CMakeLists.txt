@@ -15,6 +15,7 @@ add_library(gdl_parser
   src/lower_lights.cpp
   src/session.cpp
   src/scene.cpp
+  src/scene_geometry.cpp
   src/info.cpp
   src/printer.cpp
   src/scene_compare.cpp

@@ -2,6 +2,7 @@
 #include "conversion.hpp"
 
 #include "gdl/assembly.hpp"
+#include "gdl/assembly_scene.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/session.hpp"
 
@@ -54,7 +55,7 @@ Scene load_assembly_scene(const std::string& input, const LoadOptions& options,
     AssemblySceneOptions scene_options;
     scene_options.lod_level = 0;
     scene_options.load = options;
-    return build_scene(assembly, rest_posture(assembly), scene_options, &diagnostics);
+    return AssemblyScene::load(assembly, scene_options, &diagnostics).scene();  // in its rest posture
 }
 
 bool is_batch(const Settings& s) {

@@ -2,6 +2,7 @@
 // decal lifts. See export_model.hpp.
 #include "gdl/export_model.hpp"
 
+#include "gdl/scene_geometry.hpp"
 #include "texture_images.hpp"
 
 #include <algorithm>
@@ -307,21 +308,11 @@ private:
             out.push_back(output_vertex(b, a, lift));
             out.push_back(output_vertex(b, c, lift));
         };
-        switch (p.topology) {
-        case Topology::TriangleStrip:
-            for (std::uint32_t i = 0; i + 2 < n; ++i) {
-                if (i % 2 == 0) tri(idx[i], idx[i + 1], idx[i + 2]);
-                else tri(idx[i + 1], idx[i], idx[i + 2]);  // GL flips odd ones back
-            }
-            break;
-        case Topology::Triangles:
-            for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(idx[i], idx[i + 1], idx[i + 2]);
-            break;
-        case Topology::LineStrip:
-        case Topology::LineLoop:
+        if (lines) {
             for (std::uint32_t i = 0; i + 1 < n; ++i) seg(idx[i], idx[i + 1]);
             if (p.topology == Topology::LineLoop && n > 2) seg(idx[n - 1], idx[0]);
-            break;
+        } else {
+            for_each_triangle_index(node, p, tri);
         }
     }
 
@@ -448,13 +439,21 @@ private:
         return out;
     }
 
-    int flatten_node(std::uint32_t index, int parent) {
-        const Node& node = scene_.nodes.at(index);
+    // `outer`: the transform of a lod switch the node stands in for.
+    int flatten_node(std::uint32_t index, int parent, const Mat4d& outer = Mat4d::Identity()) {
+        const Node& tree_node = scene_.nodes.at(index);
+        // glTF has no lods: a switch is written as the level it fixes.
+        if (const int level = scene_.fixed_level_child(index); level >= 0)
+            return flatten_node(std::uint32_t(level), parent, compose(outer, tree_node.transform));
+        // An instance is written as a copy of what it shows, under its own name.
+        const std::uint32_t content = scene_.content_of(index);
+        const Node& node = scene_.nodes.at(content);
         ExportNode e;
-        e.node = index;
-        e.name = node.name;
+        e.node = content;
+        e.name = tree_node.name;
         e.parent = parent;
-        e.transform = node.transform;
+        e.transform = compose(outer, tree_node.transform);
+        if (content != index) e.transform = compose(e.transform, node.transform);
         e.transform.block<3, 1>(0, 3) *= options_.scale;  // S T S^-1 for a uniform S
         e.primitives = flatten_primitives(node);
         for (ExportPrimitive& p : e.primitives) compute_bounds(e, p);

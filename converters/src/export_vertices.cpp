@@ -3,6 +3,8 @@
 // packed ones below share these helpers.
 #include "gdl/export_model.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
 #include <algorithm>
 
 namespace gdl {
@@ -76,10 +78,9 @@ std::size_t ExportModel::vertex_count() const {
 }
 
 Mat4d ExportModel::world_transform(const ExportNode& n) const {
-    Mat4d m = n.transform;
-    for (int p = n.parent; p >= 0; p = nodes[std::size_t(p)].parent)
-        m = nodes[std::size_t(p)].transform * m;
-    return m;
+    return compose_to_root(
+        n.transform, n.parent, [&](int i) { return nodes[std::size_t(i)].parent; },
+        [&](int i) -> const Mat4d& { return nodes[std::size_t(i)].transform; });
 }
 
 Vec3f ExportModel::normal(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {

@@ -1,5 +1,7 @@
 #include "gdl/info.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -22,7 +24,10 @@ std::string material_label(const Material& m) {
 SceneInfo summarize(const Scene& scene) {
     SceneInfo info;
     std::set<int> mats, texs;
-    for (const auto& n : scene.nodes) {
+    // What a fixed picture shows: an assembly's part counts once for each
+    // frame it hangs on, and only its lods' fixed levels count.
+    for_each_shown(scene, [&](const ShownNode& shown) {
+        const Node& n = scene.nodes[shown.content];
         ++info.nodes;
         info.vertices += n.positions.size();
         info.groups_faithful += n.faithful_groups().size();
@@ -39,7 +44,7 @@ SceneInfo summarize(const Scene& scene) {
             if (s.material >= 0) mats.insert(s.material);
             if (s.textured()) texs.insert(s.texture);
         }
-    }
+    });
     std::set<std::string> names;
     for (int m : mats) names.insert(material_label(scene.materials[std::size_t(m)]));
     info.materials_used.assign(names.begin(), names.end());

@@ -1,5 +1,7 @@
 #include "matrix_stack.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
 #include <cmath>
 
 namespace gdl::detail {
@@ -30,27 +32,9 @@ void MatrixStack::set_scale(double sx, double sy, double sz) {
 }
 
 void MatrixStack::set_rotate(double degrees, char axis) {
-    // Exact quarter turns keep axis-aligned models free of 1e-17 noise.
-    double a = std::fmod(degrees, 360.0);
-    if (a < 0) a += 360.0;
-    double c, s;
-    if (a == 0.0) c = 1, s = 0;
-    else if (a == 90.0) c = 0, s = 1;
-    else if (a == 180.0) c = -1, s = 0;
-    else if (a == 270.0) c = 0, s = -1;
-    else {
-        const double rad = degrees * M_PI / 180.0;
-        c = std::cos(rad);
-        s = std::sin(rad);
-    }
-    // Row-vector rotations, counter-clockwise looking down the axis.
-    RowMat4 m = RowMat4::Identity();
-    switch (axis) {
-    case 'x': m(1, 1) = c; m(1, 2) = s; m(2, 1) = -s; m(2, 2) = c; break;
-    case 'y': m(0, 0) = c; m(0, 2) = -s; m(2, 0) = s; m(2, 2) = c; break;
-    default: m(0, 0) = c; m(0, 1) = s; m(1, 0) = -s; m(1, 1) = c; break;
-    }
-    levels_[std::size_t(top_)].r = m;
+    // Row vectors: the transpose of the scene model's column-vector rotation.
+    const int index = axis == 'x' ? 0 : axis == 'y' ? 1 : 2;
+    levels_[std::size_t(top_)].r = rotation(index, degrees).transpose();
     dirty_ = true;
 }
 

@@ -1,5 +1,7 @@
 #include "gdl/scene.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
 #include <algorithm>
 #include <unordered_map>
 
@@ -62,24 +64,18 @@ int Scene::fixed_level_child(std::uint32_t node) const {
 
 Box Scene::bounding_box() const {
     Box b;
-    // Depth first from the roots, each node's vertices through its world
-    // transform (identity but in assemblies, whose joints place their parts).
-    std::vector<std::pair<std::uint32_t, Mat4d>> todo;
-    for (std::uint32_t r : roots) todo.emplace_back(r, Mat4d::Identity());
-    while (!todo.empty()) {
-        auto [i, outer] = todo.back();
-        todo.pop_back();
-        const Node& n = nodes.at(i);
-        const Mat4d world = n.transform.isIdentity() ? outer : Mat4d(outer * n.transform);
-        if (world.isIdentity()) {
+    // Each shown node's vertices through its world transform (identity but
+    // in assemblies, whose joints place their parts).
+    for_each_shown(*this, [&](const ShownNode& s) {
+        const Node& n = nodes[s.content];
+        if (s.world.isIdentity()) {
             for (const auto& p : n.positions) b.extend(p.cast<double>());
         } else {
-            const Eigen::Matrix3d r = world.topLeftCorner<3, 3>();
-            const Eigen::Vector3d t = world.topRightCorner<3, 1>();
+            const Eigen::Matrix3d r = s.world.topLeftCorner<3, 3>();
+            const Eigen::Vector3d t = s.world.topRightCorner<3, 1>();
             for (const auto& p : n.positions) b.extend(r * p.cast<double>() + t);
         }
-        for (std::uint32_t c : n.children) todo.emplace_back(c, world);
-    }
+    });
     return b;
 }
 

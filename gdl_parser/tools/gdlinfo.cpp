@@ -1,5 +1,6 @@
 // gdlinfo: what a user asks first about an NPSGDL2 model.
 #include "gdl/assembly.hpp"
+#include "gdl/assembly_scene.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/info.hpp"
 #include "gdl/session.hpp"
@@ -45,7 +46,7 @@ int run(const Settings& s) {
             const gdl::Assembly a = gdl::read_assembly(s.inputs[0]);
             gdl::AssemblySceneOptions options;
             options.load = opt;
-            assembled = gdl::build_scene(a, gdl::rest_posture(a), options, &diags);
+            assembled = gdl::AssemblyScene::load(a, options, &diags).scene();  // rest posture
         } else {
             for (const auto& lib : s.libraries) session.load(lib);
             for (const auto& in : s.inputs) session.load(in);

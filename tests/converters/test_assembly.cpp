@@ -5,6 +5,7 @@
 #include "support.hpp"
 
 #include "gdl/assembly.hpp"
+#include "gdl/scene_geometry.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,7 +16,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <functional>
 #include <map>
 
 using namespace gdl::test;
@@ -92,20 +92,12 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
     }
 
     SECTION("each frame's node sits where forward kinematics puts it (within 0.01 mm)") {
-        std::vector<gdl::Mat4d> node_world(nodes.size());
-        std::vector<bool> done(nodes.size(), false);
-        std::function<const gdl::Mat4d&(int)> world_of = [&](int n) -> const gdl::Mat4d& {
-            if (!done[std::size_t(n)]) {
-                const gdl::Mat4d local = local_matrix(nodes[std::size_t(n)]);
-                const int p = parent[std::size_t(n)];
-                node_world[std::size_t(n)] = p < 0 ? local : gdl::Mat4d(world_of(p) * local);
-                done[std::size_t(n)] = true;
-            }
-            return node_world[std::size_t(n)];
-        };
+        auto local_of = [&](int n) { return local_matrix(nodes[std::size_t(n)]); };
+        auto parent_of = [&](int n) { return parent[std::size_t(n)]; };
         for (std::size_t f = 0; f < assembly.frames.size(); ++f) {
             INFO("frame " << assembly.frames[f].name);
-            const gdl::Mat4d& got = world_of(by_name.at(assembly.frames[f].name));
+            const int n = by_name.at(assembly.frames[f].name);
+            const gdl::Mat4d got = gdl::compose_to_root(local_of(n), parent_of(n), parent_of, local_of);
             CHECK((got - world[f]).cwiseAbs().maxCoeff() < 1e-3);  // cm
         }
     }

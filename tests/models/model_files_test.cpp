@@ -94,15 +94,10 @@ TEST_CASE("the foot pad's sole, one tmesh fan with swaps, covers the 22.5 cm dis
     CHECK(primitive_area(n, *sole) == Approx(polygon48).epsilon(1e-4));
     // Every triangle keeps the first one's winding: all face +Z (the
     // robotics frame's down), which a wrong swap would break.
-    const std::uint32_t* ix = n.indices.data() + sole->first_index;
-    for (std::uint32_t i = 0; i + 2 < sole->index_count; ++i) {
-        std::uint32_t a = ix[i], b = ix[i + 1], c = ix[i + 2];
-        if (sole->topology == gdl::Topology::TriangleStrip && i % 2) std::swap(a, b);
-        if (sole->topology == gdl::Topology::Triangles && i % 3) continue;
+    gdl::for_each_triangle_index(n, *sole, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         gdl::Vec3f nrm = (n.positions[b] - n.positions[a]).cross(n.positions[c] - n.positions[a]);
-        if (nrm.norm() == 0) continue;
-        CHECK(nrm.z() > 0);
-    }
+        if (nrm.norm() > 0) CHECK(nrm.z() > 0);
+    });
 }
 
 TEST_CASE("the test floor stays within the foot's 0-20 cm reach and has rocks on both sides of 20 cm") {

@@ -1,6 +1,7 @@
 #include "model_support.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/scene_geometry.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -27,23 +28,15 @@ gdl::LoadOptions load_options() {
     return o;
 }
 
-gdl::Mat4d world_matrix(const gdl::Scene& s, std::uint32_t node) {
-    gdl::Mat4d m = gdl::Mat4d::Identity();
-    for (int n = int(node); n >= 0; n = s.nodes[std::size_t(n)].parent) m = s.nodes[std::size_t(n)].transform * m;
-    return m;
-}
-
 std::vector<gdl::Vec3d> world_positions(const gdl::Scene& s, std::uint32_t node, bool subtree) {
     std::vector<gdl::Vec3d> out;
-    std::vector<std::uint32_t> todo{node};
-    while (!todo.empty()) {
-        std::uint32_t n = todo.back();
-        todo.pop_back();
-        gdl::Mat4d m = world_matrix(s, n);
-        for (const gdl::Vec3f& p : s.nodes[n].positions)
-            out.push_back((m * p.cast<double>().homogeneous()).head<3>());
-        if (subtree) todo.insert(todo.end(), s.nodes[n].children.begin(), s.nodes[n].children.end());
-    }
+    bool first = true;
+    gdl::for_each_shown(s, node, [&](const gdl::ShownNode& shown) {
+        if (!first && !subtree) return;
+        first = false;
+        for (const gdl::Vec3f& p : s.nodes[shown.content].positions)
+            out.push_back((shown.world * p.cast<double>().homogeneous()).head<3>());
+    });
     return out;
 }
 
@@ -54,28 +47,21 @@ int find_node(const gdl::Scene& s, const std::string& name) {
 }
 
 namespace {
-// The primitive's triangles as index triples, whatever its topology.
 std::vector<std::array<std::uint32_t, 3>> triangles(const gdl::Node& n, const gdl::Primitive& p) {
     std::vector<std::array<std::uint32_t, 3>> t;
-    const std::uint32_t* ix = n.indices.data() + p.first_index;
-    if (p.topology == gdl::Topology::Triangles) {
-        for (std::uint32_t i = 0; i + 2 < p.index_count; i += 3) t.push_back({ix[i], ix[i + 1], ix[i + 2]});
-    } else if (p.topology == gdl::Topology::TriangleStrip) {
-        for (std::uint32_t i = 0; i + 2 < p.index_count; ++i)
-            t.push_back(i % 2 ? std::array<std::uint32_t, 3>{ix[i + 1], ix[i], ix[i + 2]}
-                              : std::array<std::uint32_t, 3>{ix[i], ix[i + 1], ix[i + 2]});
-    }
+    gdl::for_each_triangle_index(n, p, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        t.push_back({a, b, c});
+    });
     return t;
 }
 }  // namespace
 
 double primitive_area(const gdl::Node& n, const gdl::Primitive& p) {
     double a = 0;
-    for (const auto& t : triangles(n, p)) {
-        gdl::Vec3d p0 = n.positions[t[0]].cast<double>(), p1 = n.positions[t[1]].cast<double>(),
-                   p2 = n.positions[t[2]].cast<double>();
-        a += 0.5 * (p1 - p0).cross(p2 - p0).norm();
-    }
+    gdl::for_each_triangle(n, p, gdl::Mat4d::Identity(),
+                           [&](const gdl::Vec3d& p0, const gdl::Vec3d& p1, const gdl::Vec3d& p2) {
+                               a += 0.5 * (p1 - p0).cross(p2 - p0).norm();
+                           });
     return a;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gdl/scene.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <string>
@@ -20,9 +21,8 @@ bool is_library(const std::string& path);
 // A session that decodes images, with both libraries loaded.
 gdl::LoadOptions load_options();
 
-// World matrix of a node: the product of Node::transform up to its root.
-gdl::Mat4d world_matrix(const gdl::Scene&, std::uint32_t node);
-// World positions of a node's vertices (and, with `subtree`, its descendants').
+// World positions of the vertices a node shows (and, with `subtree`, of what
+// is shown below it: an instance's content's children, a switch's level).
 std::vector<gdl::Vec3d> world_positions(const gdl::Scene&, std::uint32_t node, bool subtree);
 // Index of the node so named, or -1.
 int find_node(const gdl::Scene&, const std::string& name);

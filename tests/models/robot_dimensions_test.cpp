@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <set>
 
 using namespace models_test;
 
@@ -107,12 +108,14 @@ TEST_CASE("the built scene's geometry sits at the joints: pins on the axes, pads
             int n = find_node(s, L + frame + ":" + part);
             REQUIRE(n >= 0);
             int pin = -1;
-            for (std::uint32_t c : s.nodes[std::size_t(n)].children) {
+            gdl::for_each_shown(s, std::uint32_t(n), [&](const gdl::ShownNode& c) {
+                if (c.parent != n) return;  // the part's own units: its pins
                 gdl::Box b;
-                for (const auto& q : world_positions(s, c, false)) b.extend(q);
+                for (const gdl::Vec3f& q : s.nodes[c.content].positions)
+                    b.extend((c.world * q.cast<double>().homogeneous()).head<3>());
                 gdl::Vec3d centre = (b.min + b.max) / 2;
-                if ((centre - k.joint_position(p, leg, joint)).norm() < kMm) pin = int(c);
-            }
+                if ((centre - k.joint_position(p, leg, joint)).norm() < kMm) pin = int(c.node);
+            });
             CHECK(pin >= 0);
         }
         // The pad: radius 22.5 about the ball joint's vertical, sole on the floor.
@@ -138,7 +141,7 @@ TEST_CASE("the built scene's geometry sits at the joints: pins on the axes, pads
     // The camera boom's base stands 87 cm above the torso origin (189 cm up).
     int boom = find_node(s, "boom_base");
     REQUIRE(boom >= 0);
-    CHECK((world_matrix(s, std::uint32_t(boom)).block<3, 1>(0, 3) - gdl::Vec3d(0, 189, 0)).norm() < kMm);
+    CHECK((gdl::world_transform(s, std::uint32_t(boom)).block<3, 1>(0, 3) - gdl::Vec3d(0, 189, 0)).norm() < kMm);
 }
 
 TEST_CASE("the built scene is the part tree: a node per frame, transforms relative to the parent") {
@@ -154,12 +157,15 @@ TEST_CASE("the built scene is the part tree: a node per frame, transforms relati
         int n = find_node(s, a.frames[f].name);
         INFO(a.frames[f].name);
         REQUIRE(n >= 0);
-        CHECK((world_matrix(s, std::uint32_t(n)) - w[f]).norm() < 1e-9);
+        CHECK((gdl::world_transform(s, std::uint32_t(n)) - w[f]).norm() < 1e-9);
         if (a.frames[f].parent >= 0)
             CHECK(s.nodes[std::size_t(s.nodes[std::size_t(n)].parent)].name == a.frames[std::size_t(a.frames[f].parent)].name);
     }
-    CHECK(find_node(s, "leg4.knee:lower_leg_m") >= 0);  // lod_level 1: the medium parts
-    CHECK(find_node(s, "leg4.knee:lower_leg_h") < 0);
+    // lod_level 1: a converter shows the medium parts, not the detailed ones.
+    std::set<std::string> shown;
+    gdl::for_each_shown(s, [&](const gdl::ShownNode& n) { shown.insert(s.nodes[n.node].name); });
+    CHECK(shown.count("leg4.knee:lower_leg_m") == 1);
+    CHECK(shown.count("leg4.knee:lower_leg_h") == 0);
     int pads = 0;
     for (const auto& n : s.nodes) pads += n.name.size() > 9 && n.name.compare(n.name.size() - 9, 9, ":foot_pad") == 0;
     CHECK(pads == 6);

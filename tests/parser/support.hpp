@@ -8,6 +8,7 @@
 
 #include "gdl/diagnostics.hpp"
 #include "gdl/scene.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <Eigen/Geometry>
@@ -92,16 +93,9 @@ inline gdl::ParseError error_in_file(const std::string& path, gdl::LoadOptions o
 // winding they are drawn with (strips: odd triangles swapped, as GL does).
 inline std::vector<Tri> triangles(const gdl::Node& n, const gdl::Primitive& p) {
     std::vector<Tri> out;
-    const std::uint32_t* ix = n.indices.data() + p.first_index;
-    if (p.topology == gdl::Topology::TriangleStrip) {
-        for (std::uint32_t i = 0; i + 2 < p.index_count; ++i) {
-            if (i % 2 == 0) out.push_back({ix[i], ix[i + 1], ix[i + 2]});
-            else out.push_back({ix[i + 1], ix[i], ix[i + 2]});
-        }
-    } else if (p.topology == gdl::Topology::Triangles) {
-        for (std::uint32_t i = 0; i + 2 < p.index_count; i += 3)
-            out.push_back({ix[i], ix[i + 1], ix[i + 2]});
-    }
+    gdl::for_each_triangle_index(n, p, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        out.push_back({a, b, c});
+    });
     return out;
 }
 

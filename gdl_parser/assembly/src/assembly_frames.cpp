@@ -1,7 +1,6 @@
 // Frames, postures and forward kinematics of an Assembly.
 #include "gdl/assembly.hpp"
 
-#include <cmath>
 
 namespace gdl {
 
@@ -37,29 +36,6 @@ int Assembly::frame(std::string_view n) const {
 Mat4d translation(const Vec3d& t) {
     Mat4d m = Mat4d::Identity();
     m.block<3, 1>(0, 3) = t;
-    return m;
-}
-
-Mat4d rotation(int axis, double degrees) {
-    // Exact quarter turns keep the thesis' 90 and 180 degree offsets free of
-    // rounding, so rest positions come out at exactly the stated lengths.
-    double r = std::fmod(degrees, 360.0);
-    if (r < 0) r += 360.0;
-    double c, s;
-    if (r == 0) c = 1, s = 0;
-    else if (r == 90) c = 0, s = 1;
-    else if (r == 180) c = -1, s = 0;
-    else if (r == 270) c = 0, s = -1;
-    else {
-        double rad = degrees * 3.14159265358979323846 / 180.0;
-        c = std::cos(rad), s = std::sin(rad);
-    }
-    int i = (axis + 1) % 3, j = (axis + 2) % 3;  // the plane the axis turns: y->z, z->x, x->y
-    Mat4d m = Mat4d::Identity();
-    m(i, i) = c;
-    m(i, j) = -s;
-    m(j, i) = s;
-    m(j, j) = c;
     return m;
 }
 

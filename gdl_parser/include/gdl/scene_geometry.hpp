@@ -52,13 +52,20 @@ void for_each_triangle(const Node& n, const Primitive& p, const Mat4d& m, F&& f)
 }
 
 // The product of the transforms from the top of a chain of placed nodes
-// down to `node` (parent(i) < 0 ends it): one composition for every tree of
-// them (the Scene's, the converters' ExportModel).
+// down to a node whose own transform is `local` and whose parent is
+// `parent` (parent(i) < 0 ends the chain): one composition for every tree
+// of them (the Scene's, the converters' ExportModel).
 template <typename Parent, typename Local>
-Mat4d compose_to_root(int node, Parent&& parent, Local&& local) {
-    Mat4d m = Mat4d::Identity();
-    for (int i = node; i >= 0; i = parent(i)) m = local(i) * m;
+Mat4d compose_to_root(const Mat4d& local, int parent, Parent&& parent_of, Local&& local_of) {
+    Mat4d m = local;  // not Identity * local: that would turn -0 into +0
+    for (int i = parent; i >= 0; i = parent_of(i)) m = local_of(i) * m;
     return m;
+}
+
+// outer * inner, an identity factor left out: it would round nothing, but
+// turn a -0 into +0 (which OBJ and COLLADA print).
+inline Mat4d compose(const Mat4d& outer, const Mat4d& inner) {
+    return outer.isIdentity() ? inner : inner.isIdentity() ? outer : Mat4d(outer * inner);
 }
 
 // Where node `node` places its own vertices: its transform composed with its
@@ -75,41 +82,57 @@ struct ShownNode {
     Mat4d world = Mat4d::Identity();  // places the content's vertices
 };
 
-// Calls f(const ShownNode&) for every node a fixed picture shows, parents
-// before children, depth first from each root in order: an instance's
-// content and the content's subtree, a switch's fixed level in its place.
+namespace detail {
+struct ShownTodo {
+    std::uint32_t node;
+    int parent;
+    Mat4d outer;
+};
+
 template <typename F>
-void for_each_shown(const Scene& scene, F&& f) {
-    struct Todo {
-        std::uint32_t node;
-        int parent;
-        Mat4d outer;
-    };
-    std::vector<Todo> todo;
-    for (auto r = scene.roots.rbegin(); r != scene.roots.rend(); ++r)
-        todo.push_back({*r, -1, Mat4d::Identity()});
-    auto place = [](const Mat4d& outer, const Mat4d& m) {
-        return m.isIdentity() ? outer : Mat4d(outer * m);  // no rounding for the identity
-    };
+void walk_shown(const Scene& scene, std::vector<ShownTodo>& todo, F& f) {
     while (!todo.empty()) {
-        Todo t = std::move(todo.back());
+        ShownTodo t = std::move(todo.back());
         todo.pop_back();
         const Node& n = scene.nodes[t.node];
         if (const int level = scene.fixed_level_child(t.node); level >= 0) {
-            todo.push_back({std::uint32_t(level), t.parent, place(t.outer, n.transform)});
+            todo.push_back({std::uint32_t(level), t.parent, compose(t.outer, n.transform)});
             continue;
         }
         ShownNode s;
         s.node = t.node;
         s.content = scene.content_of(t.node);
         s.parent = t.parent;
-        s.world = place(t.outer, n.transform);
+        s.world = compose(t.outer, n.transform);
         const Node& c = scene.nodes[s.content];
-        if (s.content != t.node) s.world = place(s.world, c.transform);
+        if (s.content != t.node) s.world = compose(s.world, c.transform);
         f(static_cast<const ShownNode&>(s));
         for (auto k = c.children.rbegin(); k != c.children.rend(); ++k)
             todo.push_back({*k, int(t.node), s.world});
     }
+}
+}  // namespace detail
+
+// Calls f(const ShownNode&) for every node a fixed picture shows, parents
+// before children, depth first from each root in order: an instance's
+// content and the content's subtree, a switch's fixed level in its place.
+template <typename F>
+void for_each_shown(const Scene& scene, F&& f) {
+    std::vector<detail::ShownTodo> todo;
+    for (auto r = scene.roots.rbegin(); r != scene.roots.rend(); ++r)
+        todo.push_back({*r, -1, Mat4d::Identity()});
+    detail::walk_shown(scene, todo, f);
+}
+
+// The same for node `from` (first) and what is shown below it, placed as
+// its parents place it; ShownNode::parent of `from` is its own parent.
+template <typename F>
+void for_each_shown(const Scene& scene, std::uint32_t from, F&& f) {
+    const int parent = scene.nodes[from].parent;
+    std::vector<detail::ShownTodo> todo;
+    todo.push_back({from, parent,
+                    parent < 0 ? Mat4d::Identity() : world_transform(scene, std::uint32_t(parent))});
+    detail::walk_shown(scene, todo, f);
 }
 
 // Space of the positions for_each_triangle gives for a whole node.

@@ -9,6 +9,7 @@
 
 #include "gdl/diagnostics.hpp"
 #include "gdl/scene.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <cstdint>
@@ -107,24 +108,25 @@ Mat4d local_transform(const Assembly&, const Posture&, int frame);
 // Every frame's matrix relative to the root (forward kinematics).
 std::vector<Mat4d> world_transforms(const Assembly&, const Posture&);
 
-// Which levels of each lod go into a built scene.
+// How an assembly's scene is loaded (AssemblyScene::load, build_scene).
 struct AssemblySceneOptions {
-    int lod_level = 0;  // 0: the most detailed; k: the k-th (clamped); -1: every level
+    // The level of every lod a fixed picture (a converter) shows: 0 the most
+    // detailed, k the k-th (clamped), -1 every level. The scene holds all.
+    int lod_level = 0;
     LoadOptions load;   // include directories, texture image reader
 };
 
-// Builds one Scene of the assembly in `posture`: the libraries and every part
-// are loaded once through one gdl::Session; then one node per frame, named
-// like the frame, with Node::transform relative to its parent node, and each
-// hung part as a child node "FRAME:PART" holding a copy of the part's geometry
-// (in the frame's coordinates, transform identity). scene.roots holds the
-// root frame only. Throws ParseError from the part models; their warnings go
-// to `diagnostics` when given.
+// The scene of AssemblyScene::load (gdl/assembly_scene.hpp) in `posture`,
+// for a caller that poses it once: a node per frame, named like the frame,
+// with Node::transform relative to its parent node; each hung part an
+// instance node "FRAME:PART" of the part's one prototype; each lod a switch
+// "FRAME:LOD". scene.roots holds the root frame only. Throws ParseError from
+// the part models; their warnings go to `diagnostics` when given.
 Scene build_scene(const Assembly&, const Posture&, const AssemblySceneOptions& = {},
                   Diagnostics* diagnostics = nullptr);
 
-// Column-vector building blocks, as the assembly steps use them.
+// Column-vector building blocks, as the assembly steps use them (rotation:
+// gdl/scene_geometry.hpp, shared with the matrix stack).
 Mat4d translation(const Vec3d& t);
-Mat4d rotation(int axis, double degrees);  // axis 0 = x, 1 = y, 2 = z; right-handed
 
 }  // namespace gdl
