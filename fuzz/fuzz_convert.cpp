@@ -14,6 +14,7 @@
 #include "gdl/convert.hpp"
 #include "gdl/export_model.hpp"
 #include "gdl/imageio.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     } catch (const gdl::Error&) {
         return 0;  // a texture that decoded at deftexture but not now: allowed, if odd
     }
+
+    // The export writes every triangle a fixed picture of the scene shows,
+    // but those of zero area (a repeated index).
+    std::size_t shown_triangles = 0;
+    gdl::for_each_shown(session.scene(), [&](const gdl::ShownNode& shown) {
+        const gdl::Node& n = session.scene().nodes[shown.content];
+        for (const gdl::Primitive& p : n.primitives)
+            gdl::for_each_triangle_index(n, p, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+                shown_triangles += a != b && b != c && a != c;
+            });
+    });
+    require(model.triangle_count() == shown_triangles, "the export has the scene's triangles");
 
     static const gdl::OutputFormat formats[] = {gdl::OutputFormat::Glb, gdl::OutputFormat::Gltf,
                                                 gdl::OutputFormat::Obj};
