@@ -70,7 +70,9 @@ std::string compare_scenes(const Scene& a, const Scene& b) {
         const Node& x = a.nodes[i];
         const Node& y = b.nodes[i];
         std::string n = "node " + std::to_string(i) + " (" + x.name + "): ";
-        if (x.name != y.name || x.children != y.children || x.parent != y.parent)
+        if (x.name != y.name || x.children != y.children || x.parent != y.parent ||
+            x.instance_of != y.instance_of || x.lod_ranges != y.lod_ranges ||
+            x.fixed_level != y.fixed_level)
             return n + "structure differs";
         if (!same_vectors(x.positions, y.positions)) return n + "positions differ";
         if (!same_vectors(x.normals, y.normals)) return n + "normals differ";

@@ -3,6 +3,7 @@
 #include "support.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <catch2/catch.hpp>
@@ -195,4 +196,69 @@ TEST_CASE("node transforms (set by assemblies) become glTF matrices and are bake
     const auto reports = validate({dir + "/arm.gltf"});
     INFO(reports.at(0).messages);
     CHECK(reports.at(0).total() == 0);
+}
+
+TEST_CASE("an instance exports as a copy of what it shows; a lod switch as its fixed level alone") {
+    gdl::Scene s;
+    s.files = {"leg.gdl"};
+    s.states.push_back({});
+    gdl::Node pad;
+    pad.name = "pad";
+    pad.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    pad.normals.assign(3, gdl::Vec3f(0, 0, 1));
+    pad.indices = {0, 1, 2};
+    gdl::Primitive p;
+    p.topology = gdl::Topology::Triangles;
+    p.index_count = 3;
+    p.loc = {0, 1, 1};
+    pad.primitives.push_back(p);
+    gdl::Node coarse = pad;
+    coarse.name = "coarse";
+    s.nodes = {gdl::Node{}, pad, coarse};  // the root, then two prototypes
+    s.nodes[0].name = "body";
+    s.roots = {0};
+    auto add = [&](std::uint32_t parent, gdl::Node n) {
+        n.parent = int(parent);
+        s.nodes.push_back(std::move(n));
+        s.nodes[parent].children.push_back(std::uint32_t(s.nodes.size() - 1));
+        return std::uint32_t(s.nodes.size() - 1);
+    };
+    for (int leg = 0; leg < 2; ++leg) {
+        gdl::Node instance;
+        instance.name = "leg" + std::to_string(leg) + ":pad";
+        instance.instance_of = 1;
+        instance.transform(0, 3) = 10.0 * (leg + 1);
+        add(0, instance);
+    }
+    gdl::Node lod;
+    lod.name = "body:lod";
+    lod.lod_ranges = {0, 10, 100};
+    lod.fixed_level = 0;
+    lod.transform(1, 3) = 7;
+    const std::uint32_t sw = add(0, lod);
+    for (std::uint32_t level : {1u, 2u}) {
+        gdl::Node instance;
+        instance.name = "body:" + s.nodes[level].name;
+        instance.instance_of = int(level);
+        add(sw, instance);
+    }
+    REQUIRE(gdl::validate(s).empty());
+
+    gdl::Diagnostics d;
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    std::vector<std::string> names;
+    for (const gdl::ExportNode& n : m.nodes) names.push_back(n.name);
+    CHECK(names == std::vector<std::string>{"body", "leg0:pad", "leg1:pad", "body:pad"});
+    REQUIRE(m.nodes.size() == 4);
+    CHECK(m.nodes[1].node == 1);  // the prototype's geometry, for each instance
+    CHECK(m.nodes[2].node == 1);
+    CHECK(m.nodes[2].transform(0, 3) == 20);
+    CHECK(m.nodes[3].parent == 0);  // in the switch's place, with its transform
+    CHECK(m.nodes[3].transform(1, 3) == 7);
+    CHECK(m.triangle_count() == 3);
+
+    s.nodes[sw].fixed_level = -1;  // every level, under the switch
+    const gdl::ExportModel all = gdl::build_export_model(s, {}, d);
+    CHECK(all.nodes.size() == 6);
+    CHECK(all.triangle_count() == 4);
 }
