@@ -78,8 +78,8 @@ struct ExportLight {
 };
 
 struct ExportNode {
-    std::uint32_t node = 0;  // Scene::nodes index
-    std::string name;
+    std::uint32_t node = 0;  // Scene::nodes index of its content (an instance's prototype)
+    std::string name;        // of the scene node it writes (the instance's own)
     Mat4d transform = Mat4d::Identity();  // Node::transform with its translation scaled
     std::vector<ExportPrimitive> primitives;
     std::vector<int> lights;  // Scene::lights indices bound in this node
