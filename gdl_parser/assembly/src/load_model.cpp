@@ -1,6 +1,7 @@
 #include "gdl/load_model.hpp"
 
 #include "gdl/assembly.hpp"
+#include "gdl/assembly_scene.hpp"
 #include "gdl/exit_code.hpp"
 
 #include <algorithm>
@@ -14,7 +15,8 @@ Scene load_assembly(const std::string& path, const LoadOptions& options,
     AssemblySceneOptions scene_options;
     scene_options.lod_level = 0;
     scene_options.load = options;
-    return build_scene(assembly, rest_posture(assembly), scene_options, &diagnostics);
+    // Loaded once into the live scene, which starts in the rest posture.
+    return AssemblyScene::load(assembly, scene_options, &diagnostics).scene();
 }
 
 }  // namespace
