@@ -4,6 +4,6 @@ gdl_add_test(NAME models_test
   LIBS gdl_parser gdl_imageio
   LABELS models TIMEOUT 120)
 gdl_add_test(NAME assembly_test
-  SOURCES assembly_reader_test.cpp robot_dimensions_test.cpp model_support.cpp
+  SOURCES assembly_reader_test.cpp model_support.cpp
   LIBS gdl_assembly gdl_imageio
   LABELS models assembly TIMEOUT 120)

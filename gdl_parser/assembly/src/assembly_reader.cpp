@@ -146,9 +146,9 @@ private:
                 templates_.emplace(name, std::move(t));
                 return i;
             }
-            if (kw != "scs" && kw != "joint" && kw != "free" && kw != "attach")
-                fail(l[0], "'" + kw + "' is not allowed in a template (scs, joint, free, attach)");
-            if (kw != "attach" && l.size() > 1) t.declared.insert(l[1].text);
+            if (kw != "scs" && kw != "joint" && kw != "free" && kw != "attach" && kw != "balljoint")
+                fail(l[0], "'" + kw + "' is not allowed in a template (scs, joint, free, attach, balljoint)");
+            if (kw != "attach" && kw != "balljoint" && l.size() > 1) t.declared.insert(l[1].text);
             t.body.push_back(l);
         }
         fail(head[0], "template '" + name + "' has no 'end'");
@@ -298,12 +298,29 @@ private:
                 else if (int d = out_.find_lod(g); d >= 0) out_.frames[f].lods.push_back(d);
                 else fail(gt, "unknown part or lod '" + g + "'");
             }
+        } else if (kw == "balljoint") {
+            balljoint(c);
         } else if (kw == "instance") {
             instance(c, l);
         } else {
             fail(l[0], "unknown statement '" + kw + "'");
         }
         c.end();
+    }
+
+    // `balljoint FRAME LIMIT_DEG`: the free frame FRAME (a foot pad) is held by
+    // a ball joint that lets it tilt at most LIMIT_DEG from the limb carrying it.
+    void balljoint(Cursor& c) {
+        Token ft = c.peek("a frame name");
+        int f = referenced_frame(ft, c.name("a frame name"), c.x);
+        AssemblyFrame& frame = out_.frames[std::size_t(f)];
+        if (frame.kind != FrameKind::Free) fail(ft, "the ball joint's frame '" + frame.name + "' is not a free frame");
+        if (frame.has_tilt_limit) fail(ft, "frame '" + frame.name + "' has a ball joint already");
+        Token lt = c.peek("the tilt limit in degrees");
+        double limit = c.number("the tilt limit in degrees");
+        if (!(limit > 0 && limit < 90)) fail(lt, "a ball-joint limit must lie between 0 and 90 degrees");
+        frame.has_tilt_limit = true;
+        frame.tilt_limit = limit;
     }
 
     void lod(Cursor& c, const Line& l) {

@@ -39,6 +39,8 @@ struct AssemblyFrame {
     double rest = 0;          // Joint: rest angle, degrees
     bool has_limits = false;  // Joint: whether [min, max] was given
     double min = 0, max = 0;  // Joint: angle limits, degrees (the offset not included)
+    bool has_tilt_limit = false;  // Free: whether a `balljoint` statement names it
+    double tilt_limit = 0;        // Free: the ball joint's limit, degrees of tilt from the limb
     std::vector<int> parts;   // geometry hung on this frame: indices into Assembly::parts
     std::vector<int> lods;    // ... and into Assembly::lods
     AssemblyLocation loc;

@@ -1,10 +1,11 @@
 // The Aquarobot's legs: thesis joint angles, forward and inverse kinematics.
-#include "gdl/leg_kinematics.hpp"
+#include "gdl/sim/leg_kinematics.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
-namespace gdl {
+namespace gdl::sim {
 namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
@@ -44,6 +45,8 @@ LegKinematics::LegKinematics(const Assembly& a) : assembly_(&a) {
         joints_[leg] = {sh, hip, knee};
         ankle_[leg] = ankle;
         foot_[leg] = foot;
+        const AssemblyFrame& pad = a.frames[std::size_t(foot)];
+        ball_limit_[leg] = pad.has_tilt_limit ? pad.tilt_limit : 90.0;
         // The legs are alike; the last one read gives the lengths.
         links_ = {a.frames[std::size_t(mount)].offset.block<3, 1>(0, 3).norm(),
                   a.frames[std::size_t(hip_mount)].offset.block<3, 1>(0, 3).norm(),
@@ -72,6 +75,25 @@ void LegKinematics::set_body_position(Posture& p, const Vec3d& world) const {
     p.placements.at(std::size_t(body_)) = translation(apply(w.inverse(), world));
 }
 
+void LegKinematics::set_body_pose(Posture& p, const Vec3d& world, double yaw_deg, double pitch_deg,
+                                  double roll_deg) const {
+    // Heading, then pitch, then roll about the robotics axes of the body's
+    // parent (Z down, Y east, X north): the aircraft order.
+    int parent = assembly_->frames[std::size_t(body_)].parent;
+    Mat4d w = world_transforms(*assembly_, p)[std::size_t(parent)];
+    Mat4d attitude = rotation(2, yaw_deg) * rotation(1, pitch_deg) * rotation(0, roll_deg);
+    Mat4d local = attitude;
+    local.block<3, 1>(0, 3) = apply(w.inverse(), world);
+    p.placements.at(std::size_t(body_)) = local;
+}
+
+Vec3d LegKinematics::lower_leg_axis(const Posture& p, int leg) const {
+    std::vector<Mat4d> w = world_transforms(*assembly_, p);
+    Vec3d knee = w[std::size_t(joints_.at(std::size_t(leg))[2])].block<3, 1>(0, 3);
+    Vec3d ball = w[std::size_t(ankle_.at(std::size_t(leg)))].block<3, 1>(0, 3);
+    return (knee - ball).normalized();
+}
+
 Vec3d LegKinematics::joint_position(const Posture& p, int leg, int joint) const {
     return world_transforms(*assembly_, p)[std::size_t(joints_.at(std::size_t(leg)).at(std::size_t(joint)))]
         .block<3, 1>(0, 3);
@@ -82,12 +104,15 @@ Vec3d LegKinematics::ankle_position(const Posture& p, int leg) const {
 }
 
 std::optional<LegAngles> LegKinematics::solve(const Posture& p, int leg, const Vec3d& ankle) const {
+    return solve_in(world_transforms(*assembly_, p), leg, ankle);
+}
+
+std::optional<LegAngles> LegKinematics::solve_in(const std::vector<Mat4d>& w, int leg, const Vec3d& ankle) const {
     const Assembly& a = *assembly_;
     const auto& j = joints_.at(std::size_t(leg));
     const AssemblyFrame& sh = a.frames[std::size_t(j[0])];
     const AssemblyFrame& hip = a.frames[std::size_t(j[1])];
     const AssemblyFrame& knee = a.frames[std::size_t(j[2])];
-    std::vector<Mat4d> w = world_transforms(a, p);
 
     // Joint 1: the yaw that turns the leg's vertical plane through the target
     // (the slopes walk.C compared, as one atan2).
@@ -111,18 +136,75 @@ std::optional<LegAngles> LegKinematics::solve(const Posture& p, int leg, const V
     return r;
 }
 
-void LegKinematics::place_foot(Posture& p, int leg, const Vec3d& ankle, const Vec3d& up) const {
+const char* to_string(LegFault f) {
+    switch (f) {
+    case LegFault::None: return "none";
+    case LegFault::OutOfReach: return "out of reach";
+    case LegFault::YawLimit: return "past the yaw joint's limit";
+    case LegFault::PitchLimit: return "past the pitch joint's limit";
+    case LegFault::KneeLimit: return "past the knee joint's limit";
+    }
+    return "?";
+}
+
+LegFault LegKinematics::check_limits(int leg, const LegAngles& q) const {
+    const auto& j = joints_.at(std::size_t(leg));
+    const double v[3] = {q.yaw, q.pitch, q.knee};
+    const LegFault faults[3] = {LegFault::YawLimit, LegFault::PitchLimit, LegFault::KneeLimit};
+    for (int i = 0; i < 3; ++i) {
+        const AssemblyFrame& f = assembly_->frames[std::size_t(j[std::size_t(i)])];
+        if (f.has_limits && (v[i] < f.min || v[i] > f.max)) return faults[i];
+    }
+    return LegFault::None;
+}
+
+LegSolution LegKinematics::solve_limited(const Posture& p, int leg, const Vec3d& ankle) const {
+    return solve_limited(world_transforms(*assembly_, p), leg, ankle);
+}
+
+LegSolution LegKinematics::solve_limited(const std::vector<Mat4d>& w, int leg, const Vec3d& ankle) const {
+    LegSolution s;
+    std::optional<LegAngles> q = solve_in(w, leg, ankle);
+    if (!q) {
+        s.fault = LegFault::OutOfReach;
+        return s;
+    }
+    s.angles = *q;
+    s.fault = check_limits(leg, *q);
+    return s;
+}
+
+Vec3d limit_tilt(const Vec3d& up, const Vec3d& axis, double limit_deg) {
+    double c = std::clamp(up.dot(axis), -1.0, 1.0);
+    double angle = std::acos(c);
+    double limit = limit_deg * kDeg;
+    if (angle <= limit) return up;
+    // Rotate `axis` toward `up` by the limit, in their common plane.
+    Vec3d side = up - c * axis;
+    if (side.norm() < 1e-12) return axis;  // opposite: any direction; keep the leg's
+    side.normalize();
+    return (std::cos(limit) * axis + std::sin(limit) * side).normalized();
+}
+
+void LegKinematics::place_foot(Posture& p, int leg, const Vec3d& ankle, const Vec3d& up,
+                               double heading_deg) const {
+    place_foot(world_transforms(*assembly_, p), p, leg, ankle, up, heading_deg);
+}
+
+void LegKinematics::place_foot(const std::vector<Mat4d>& w, Posture& p, int leg, const Vec3d& ankle,
+                               const Vec3d& up, double heading_deg) const {
     const Assembly& a = *assembly_;
     int foot = foot_.at(std::size_t(leg));
-    Mat4d parent = world_transforms(a, p)[std::size_t(a.frames[std::size_t(foot)].parent)];
+    const Mat4d& parent = w[std::size_t(a.frames[std::size_t(foot)].parent)];
     // Level, the pad's axes are the parent's (heading 000, as the thesis kept
     // it); tilted, the same frame turned by the least rotation taking world
     // up onto the ground normal.
     Mat4d world = Mat4d::Identity();
     Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Vec3d(0, 1, 0), up.normalized());
-    world.block<3, 3>(0, 0) = tilt.toRotationMatrix() * parent.block<3, 3>(0, 0);
+    world.block<3, 3>(0, 0) =
+        tilt.toRotationMatrix() * parent.block<3, 3>(0, 0) * rotation(2, heading_deg).block<3, 3>(0, 0);
     world.block<3, 1>(0, 3) = ankle;
     p.placements.at(std::size_t(foot)) = parent.inverse() * world;
 }
 
-}  // namespace gdl
+}  // namespace gdl::sim

@@ -1,8 +1,8 @@
 // The assembled Aquarobot against its dimensions (AQUAROBOT.md: LINK0..4,
 // FOOTPAD_RADIUS, ROBOT_HEIGHT, FOOT_RADIUS), within 1 mm, both through the
 // kinematics and through the geometry of the built scene.
-#include "gdl/leg_kinematics.hpp"
-#include "model_support.hpp"
+#include "gdl/sim/leg_kinematics.hpp"
+#include "../models/model_support.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -29,7 +29,7 @@ gdl::Vec3d leg_direction(int leg) {
 
 TEST_CASE("at rest the joints lie at the link lengths, and the ball joints 3 cm above the floor at 109 cm") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
-    gdl::LegKinematics k(a);
+    gdl::sim::LegKinematics k(a);
     gdl::Posture p = gdl::rest_posture(a);
     CHECK(k.link(0) == Approx(37.5));
     CHECK(k.link(1) == Approx(20));
@@ -52,7 +52,7 @@ TEST_CASE("at rest the joints lie at the link lengths, and the ball joints 3 cm 
 
 TEST_CASE("a straight leg reaches 211.5 cm from the body axis at the shoulder's height") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
-    gdl::LegKinematics k(a);
+    gdl::sim::LegKinematics k(a);
     gdl::Posture p = gdl::rest_posture(a);
     for (int leg = 0; leg < 6; ++leg) {
         k.set_angles(p, leg, {0, 0, 180});
@@ -64,7 +64,7 @@ TEST_CASE("a straight leg reaches 211.5 cm from the body axis at the shoulder's 
 
 TEST_CASE("inverse kinematics finds the rest angles and returns to any reachable ball position") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
-    gdl::LegKinematics k(a);
+    gdl::sim::LegKinematics k(a);
     gdl::Posture rest = gdl::rest_posture(a);
     for (int leg = 0; leg < 6; ++leg) {
         auto q = k.solve(rest, leg, k.ankle_position(rest, leg));
@@ -88,7 +88,7 @@ TEST_CASE("inverse kinematics finds the rest angles and returns to any reachable
 
 TEST_CASE("the built scene's geometry sits at the joints: pins on the axes, pads on the floor") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
-    gdl::LegKinematics k(a);
+    gdl::sim::LegKinematics k(a);
     gdl::Posture p = gdl::rest_posture(a);
     gdl::AssemblySceneOptions o;
     o.load = load_options();

@@ -1,0 +1,166 @@
+// The library's gaits: legs in groups that swing in turn (walk.C's tripod,
+// a ripple and a wave), planned on the ground plane.
+#include "gdl/sim/gait.hpp"
+
+#include "gdl/diagnostics.hpp"
+
+#include <cmath>
+
+namespace gdl::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+// A foot within this of its rest place counts as at rest (cm).
+constexpr double kRestTolerance = 0.5;
+
+double distance(const std::array<double, 2>& a, double x, double z) { return std::hypot(a[0] - x, a[1] - z); }
+
+bool at_neutral(const GaitView& v, const PlanarPose& pose, int leg) {
+    std::array<double, 2> n = to_world(pose, v.neutral[std::size_t(leg)]);
+    const Vec3d& f = v.feet[std::size_t(leg)];
+    return distance(n, f.x(), f.z()) <= kRestTolerance;
+}
+
+}  // namespace
+
+Gait::~Gait() = default;
+void Gait::ball_joint_limited(int, const Vec3d&) {}
+void Gait::reset() {}
+
+PlanarPose advance(const PlanarPose& start, const GaitCommand& c, double seconds) {
+    PlanarPose p = start;
+    double phi0 = (start.heading_deg + c.direction_deg) * kDeg;  // direction of travel
+    double w = c.turn_deg_s * kDeg;
+    double v = c.speed_cm_s;
+    if (std::abs(w * seconds) < 1e-9) {
+        p.x += v * seconds * std::cos(phi0);
+        p.z += v * seconds * std::sin(phi0);
+    } else {
+        // The direction of travel turns with the body: an arc of radius v / w.
+        p.x += v / w * (std::sin(phi0 + w * seconds) - std::sin(phi0));
+        p.z -= v / w * (std::cos(phi0 + w * seconds) - std::cos(phi0));
+    }
+    p.heading_deg = start.heading_deg + c.turn_deg_s * seconds;
+    return p;
+}
+
+std::array<double, 2> to_world(const PlanarPose& pose, const std::array<double, 2>& q) {
+    // Forward is (cos h, sin h) on (x, z); rightward (-sin h, cos h): the
+    // robotics frame's X north, Y east, seen from above.
+    double c = std::cos(pose.heading_deg * kDeg), s = std::sin(pose.heading_deg * kDeg);
+    return {pose.x + c * q[0] - s * q[1], pose.z + s * q[0] + c * q[1]};
+}
+
+PlanarPose group_centre(const GaitView& v, const std::vector<int>& legs) {
+    PlanarPose out;
+    out.heading_deg = v.body.heading_deg;
+    if (legs.empty()) return v.body;
+    double px = 0, pz = 0, qx = 0, qz = 0;
+    for (int l : legs) {
+        px += v.feet[std::size_t(l)].x();
+        pz += v.feet[std::size_t(l)].z();
+        qx += v.neutral[std::size_t(l)][0];
+        qz += v.neutral[std::size_t(l)][1];
+    }
+    double n = double(legs.size());
+    px /= n, pz /= n, qx /= n, qz /= n;
+    if (legs.size() >= 2) {
+        // The rotation taking the neutral places onto the feet (2-D Procrustes),
+        // measured from the body's heading so that it stays continuous.
+        double c0 = std::cos(v.body.heading_deg * kDeg), s0 = std::sin(v.body.heading_deg * kDeg);
+        double dot = 0, cross = 0;
+        for (int l : legs) {
+            double ax = v.neutral[std::size_t(l)][0] - qx, az = v.neutral[std::size_t(l)][1] - qz;
+            double rx = c0 * ax - s0 * az, rz = s0 * ax + c0 * az;  // turned by the body's heading
+            double bx = v.feet[std::size_t(l)].x() - px, bz = v.feet[std::size_t(l)].z() - pz;
+            dot += rx * bx + rz * bz;
+            cross += rx * bz - rz * bx;
+        }
+        out.heading_deg = v.body.heading_deg + std::atan2(cross, dot) / kDeg;
+    }
+    double c = std::cos(out.heading_deg * kDeg), s = std::sin(out.heading_deg * kDeg);
+    out.x = px - (c * qx - s * qz);
+    out.z = pz - (s * qx + c * qz);
+    return out;
+}
+
+GroupGait::GroupGait(std::string name, std::vector<std::vector<int>> groups)
+    : name_(std::move(name)), groups_(std::move(groups)) {
+    if (groups_.size() < 2) throw Error("gait '" + name_ + "': needs at least two groups of legs");
+}
+
+PlanarPose GroupGait::moving_body_goal(const GaitView& v, const std::vector<int>& group, double step_s) const {
+    if (groups_.size() == 2) {
+        // walk.C's plan_motion: the body's goal is half a stride past the
+        // standing tripod's centre.
+        const std::vector<int>& standing = groups_[&group == &groups_[0] ? 1 : 0];
+        return advance(group_centre(v, standing), v.command, step_s / 2);
+    }
+    return advance(v.body, v.command, step_s);
+}
+
+std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
+    const double groups = double(groups_.size());
+    const double step_s = kStrideTime / (groups - 1);
+    StepPlan p;
+    if (v.command.moving()) {
+        const std::vector<int>& group = groups_[next_ % groups_.size()];
+        next_ = (next_ + 1) % groups_.size();
+        p.legs = group;
+        p.body_goal = moving_body_goal(v, group, step_s);
+        // Each swinging foot lands where its rest place will be in the middle
+        // of its coming stance, so the stroke is centred on the rest place.
+        PlanarPose mid = advance(p.body_goal, v.command, (groups - 1) * step_s / 2);
+        for (int l : group) p.foot_goal[std::size_t(l)] = to_world(mid, v.neutral[std::size_t(l)]);
+        p.speed_cm_s = v.command.speed_cm_s + kFootRadius * std::abs(v.command.turn_deg_s) * kDeg;
+        p.min_duration_s = step_s / 2;
+        return p;
+    }
+    // A stop walks back to the rest posture at half speed (walk.C).
+    bool rest = true;
+    for (int l = 0; l < 6; ++l) rest = rest && at_neutral(v, v.body, l);
+    if (rest) {
+        next_ = 0;
+        return std::nullopt;
+    }
+    p.speed_cm_s = 0.5 * kMaxSpeed;
+    p.min_duration_s = step_s / 2;
+    p.ends_at_rest = true;
+    if (groups_.size() == 2) {
+        // The moving tripod goes to the standing one's centre, the body too.
+        const std::vector<int>& group = groups_[next_];
+        const std::vector<int>& standing = groups_[1 - next_];
+        next_ = 1 - next_;
+        p.legs = group;
+        p.body_goal = group_centre(v, standing);
+        for (int l : group) p.foot_goal[std::size_t(l)] = to_world(p.body_goal, v.neutral[std::size_t(l)]);
+        return p;
+    }
+    // More groups: the body stays; the groups not at rest step home in turn.
+    p.body_goal = v.body;
+    for (std::size_t k = 0; k < groups_.size(); ++k) {
+        const std::vector<int>& group = groups_[next_];
+        next_ = (next_ + 1) % groups_.size();
+        bool home = true;
+        for (int l : group) home = home && at_neutral(v, v.body, l);
+        if (home) continue;
+        p.legs = group;
+        for (int l : group) p.foot_goal[std::size_t(l)] = to_world(v.body, v.neutral[std::size_t(l)]);
+        return p;
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string> gait_names() { return {"tripod", "wave", "ripple"}; }
+
+std::unique_ptr<Gait> make_gait(std::string_view name) {
+    if (name == "tripod") return std::make_unique<GroupGait>("tripod", std::vector<std::vector<int>>{{0, 2, 4}, {1, 3, 5}});
+    if (name == "ripple")
+        return std::make_unique<GroupGait>("ripple", std::vector<std::vector<int>>{{0, 3}, {2, 5}, {4, 1}});
+    if (name == "wave")
+        return std::make_unique<GroupGait>("wave", std::vector<std::vector<int>>{{3}, {2}, {1}, {0}, {5}, {4}});
+    throw Error("unknown gait '" + std::string(name) + "' (known: tripod, wave, ripple)");
+}
+
+}  // namespace gdl::sim

@@ -1,0 +1,85 @@
+// The simulation's state between frames (private to sim/src).
+#pragma once
+
+#include "gdl/sim/simulation.hpp"
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gdl::sim {
+
+// One swinging foot's path for the current step.
+struct Swing {
+    Vec3d start = Vec3d::Zero();  // sole at lift-off
+    double goal_x = 0, goal_z = 0, goal_y = 0;  // goal_y: highest terrain under the pad there
+    double travel = 0;            // horizontal, cm
+    bool high = false;            // terrain ahead rises above the 1994 arc: lift first, then carry
+    double top_y = 0;             // the carry height of a high swing
+    double last_y = 0;            // sole height last frame (for the moving-down flag)
+};
+
+struct Simulation::State {
+    SimSettings settings;
+    std::shared_ptr<const World> world;
+    Assembly assembly;
+    std::unique_ptr<LegKinematics> kin;
+    Posture posture;
+    std::unique_ptr<Gait> gait, next_gait;  // next_gait: takes over between steps
+    std::unique_ptr<FootPlacement> placement;
+    GaitCommand command;
+    std::array<std::array<double, 2>, 6> neutral{};
+
+    double t = 0;
+    FrameRecord frame;
+    SimCounters counters;
+    std::vector<Touchdown> touchdowns;
+    std::array<std::vector<Segment>, 6> cast;
+    bool stopped = false;
+    std::string stop_reason;
+
+    // The body: on the ground plane, its height and attitude (filtered).
+    PlanarPose body;
+    double body_y = 0, pitch = 0, roll = 0;
+    double body_speed = 0;  // along the step's path, cm/s
+
+    // The step in progress.
+    bool in_step = false;
+    StepPlan plan;
+    PlanarPose step_start;
+    double path_length = 0, path_done = 0, step_time = 0;
+    std::array<Swing, 6> swing;
+
+    std::array<FootState, 6> feet;           // as they are (after the ball-joint limit)
+    std::array<Vec3d, 6> target_sole{}, target_normal{};  // as the ground or the swing wants them
+    std::array<double, 6> foot_heading{};  // the pad's heading (robotics yaw), degrees
+    std::array<LegAngles, 6> angles{};
+    std::vector<Mat4d> world_tf;  // the posture's world transforms this frame
+};
+
+// Stages of one frame (simulation_step.cpp).
+void begin_frame_step(Simulation::State& s);
+void advance_body(Simulation::State& s, double dt);
+void advance_swings(Simulation::State& s, double dt);
+void settle_body(Simulation::State& s, double dt, bool immediate);
+void solve_legs(Simulation::State& s);
+void finish_frame(Simulation::State& s);
+
+// Ground-plane geometry (support.cpp).
+// Signed distance (cm) from `point` to the nearest edge of the convex hull of
+// `points` (x, z): positive inside, negative outside (also with fewer than
+// three points, measured to the segment or point they make).
+double support_margin(const std::array<double, 2>& point, std::vector<std::array<double, 2>> points);
+// The least-squares plane y = a x + b z + c through the points; false with
+// fewer than three or when they are collinear on the ground plane.
+bool fit_ground_plane(const std::vector<Vec3d>& points, double& a, double& b, double& c);
+// Roll and pitch (robotics convention, degrees) that carry the body's up
+// axis onto `up` (world, unit) at `heading_deg`.
+void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg, double& pitch_deg);
+// The highest terrain under a pad of `radius` centred at (x, z): the centre
+// and eight points on a circle a little beyond the rim. NaN where none of
+// them finds ground.
+double terrain_top(const World& world, double x, double z, double radius);
+
+}  // namespace gdl::sim
