@@ -7,3 +7,13 @@ gdl_add_test(NAME sim_kinematics_test
   SOURCES robot_dimensions_test.cpp ../models/model_support.cpp
   LIBS gdl_sim gdl_assembly gdl_imageio
   LABELS sim TIMEOUT 120)
+# The terrain side (world, segment queries, foot placement, ground truth).
+add_subdirectory(terrain)
+gdl_add_test(NAME sim_ik_test
+  SOURCES ik_test.cpp
+  LIBS gdl_sim gdl_assembly
+  LABELS sim TIMEOUT 120)
+gdl_add_test(NAME sim_gait_test
+  SOURCES gait_test.cpp
+  LIBS gdl_sim
+  LABELS sim TIMEOUT 60)
