@@ -1,0 +1,182 @@
+// World loading and the Embree segment queries.
+#include "gdl/convert.hpp"
+#include "gdl/diagnostics.hpp"
+#include "gdl/sim/world.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <random>
+
+using namespace gdl::sim;
+
+namespace {
+
+const std::string kData = "tests/sim/data/";
+
+WorldFiles terrain_file(const std::string& path) {
+    WorldFiles f;
+    f.terrain = {path};
+    return f;
+}
+
+std::string scratch_dir() {
+    const std::string dir = std::string(GDL_BINARY_DIR) + "/tests/sim/terrain_scratch";
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+// The bundled world converted by the gdl2gltf library, as a user would.
+std::string converted_world(const std::string& extension) {
+    const std::string out = scratch_dir() + "/world." + extension;
+    gdl::Settings s;
+    const WorldFiles b = World::bundled();
+    s.inputs = b.terrain;
+    s.libraries = b.libraries;
+    s.output = out;
+    s.quiet = true;
+    REQUIRE(gdl::convert(s) == gdl::kExitOk);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("the bundled world has the floor's terrain and the pond's water", "[sim][world]") {
+    const World world = World::load(World::bundled());
+    REQUIRE(world.triangle_count(kTerrainMask) > 1000);
+    REQUIRE(world.triangle_count(kWaterMask) > 10);
+    // Water only where pond_water is: inside the pond, not on the floor at the origin.
+    const gdl::Box b = world.bounds();
+    REQUIRE(b.max.x() - b.min.x() > 1000);
+    REQUIRE(world.ground_below(0, 0).has_value());
+    REQUIRE_FALSE(world.ground_below(0, 0, kWaterMask).has_value());
+    REQUIRE(world.ground_below(740, 700, kWaterMask).has_value());
+    // Beyond the floor's edge there is no ground: the world ends.
+    REQUIRE_FALSE(world.ground_below(b.max.x() + 50, 0).has_value());
+}
+
+TEST_CASE("a terrain segment passes the water surface to the pond's bottom", "[sim][world]") {
+    const World world = World::load(World::bundled());
+    const auto water = world.ground_below(740, 700, kWaterMask);
+    const auto bottom = world.ground_below(740, 700, kTerrainMask);
+    REQUIRE(water);
+    REQUIRE(bottom);
+    CHECK(water->mask == kWaterMask);
+    CHECK(bottom->mask == kTerrainMask);
+    CHECK(bottom->point.y() < water->point.y() - 1.0);
+    // Both masks at once: the first surface met from above is the water.
+    const auto first = world.ground_below(740, 700, kTerrainMask | kWaterMask);
+    REQUIRE(first);
+    CHECK(first->mask == kWaterMask);
+}
+
+TEST_CASE("a segment's hit is its fraction, point and upward normal on a known plane",
+          "[sim][world]") {
+    const World world = World::load(terrain_file(kData + "slope_20.gdl"));
+    const Segment down{{30, 100, -40}, {30, -100, -40}};
+    const SegmentHit h = world.query().intersect(down, kTerrainMask);
+    REQUIRE(h.hit);
+    const double expect_y = 30 * std::tan(20 * 3.14159265358979 / 180);
+    CHECK(h.point.y() == Approx(expect_y).margin(1e-4));
+    CHECK(h.t == Approx((100 - expect_y) / 200).margin(1e-6));
+    CHECK(h.normal.y() == Approx(std::cos(20 * 3.14159265358979 / 180)).margin(1e-6));
+    CHECK(h.normal.x() < 0);
+    // Wrong mask: nothing; too short: nothing.
+    CHECK_FALSE(world.query().intersect(down, kWaterMask).hit);
+    CHECK_FALSE(world.query().intersect(Segment{{30, 100, -40}, {30, 50, -40}}, kTerrainMask).hit);
+}
+
+TEST_CASE("a world converted by gdl2gltf gives the same triangles and the same hits",
+          "[sim][world]") {
+    const World source = World::load(World::bundled());
+    // glTF keeps the floats exactly; OBJ writes decimals, so its hits agree
+    // to the decimals' precision only.
+    for (const std::string ext : {"glb", "gltf", "obj"}) {
+        INFO(ext);
+        const bool exact = ext != "obj";
+        const World converted = World::load(terrain_file(converted_world(ext)));
+        REQUIRE(converted.surfaces().size() == source.surfaces().size());
+        for (std::size_t i = 0; i < source.surfaces().size(); ++i) {
+            const Surface& a = source.surfaces()[i];
+            const Surface& b = converted.surfaces()[i];
+            CHECK(a.mask == b.mask);
+            CHECK(a.triangles.size() == b.triangles.size());
+            if (exact) {
+                CHECK(a.triangles == b.triangles);
+                CHECK(a.vertices == b.vertices);
+            }
+        }
+        // A grid of foot-like segments over the whole world, both masks.
+        const gdl::Box box = source.bounds();
+        std::size_t hits = 0, same = 0;
+        for (double x = box.min.x() - 10; x <= box.max.x() + 10; x += 7.3) {
+            for (double z = box.min.z() - 10; z <= box.max.z() + 10; z += 7.3) {
+                for (std::uint32_t mask : {kTerrainMask, kWaterMask}) {
+                    const Segment s{{x, box.max.y() + 5, z}, {x, box.min.y() - 5, z}};
+                    const SegmentHit p = source.query().intersect(s, mask);
+                    const SegmentHit q = converted.query().intersect(s, mask);
+                    hits += p.hit;
+                    same += exact ? p.hit == q.hit && p.t == q.t && p.point == q.point &&
+                                        p.normal == q.normal && p.mask == q.mask
+                                  : p.hit == q.hit && (p.point - q.point).norm() < 1e-3 &&
+                                        p.mask == q.mask;
+                }
+            }
+        }
+        CHECK(hits > 10000);
+        CHECK(same == std::size_t(std::ceil((box.max.x() - box.min.x() + 20) / 7.3)) *
+                          std::size_t(std::ceil((box.max.z() - box.min.z() + 20) / 7.3)) * 2);
+    }
+}
+
+TEST_CASE("every triangle of a --water file is water", "[sim][world]") {
+    WorldFiles f;
+    f.terrain = {kData + "flat.gdl"};
+    f.water = {kData + "step.gdl"};
+    const World world = World::load(f);
+    CHECK(world.triangle_count(kWaterMask) == 6);
+    const auto w = world.ground_below(100, 0, kWaterMask);
+    REQUIRE(w);
+    CHECK(w->point.y() == Approx(10));
+    CHECK(world.ground_below(100, 0, kTerrainMask)->point.y() == Approx(0).margin(1e-9));
+}
+
+TEST_CASE("the same segments give the same hits on every load", "[sim][world]") {
+    const World a = World::load(World::bundled());
+    const World b = World::load(World::bundled());
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-600, 1200);
+    for (int i = 0; i < 2000; ++i) {
+        const double x = u(rng), z = u(rng);
+        const Segment s{{x, 60, z}, {x, 40 - 60, z}};
+        const SegmentHit p = a.query().intersect(s, kTerrainMask);
+        const SegmentHit q = b.query().intersect(s, kTerrainMask);
+        REQUIRE(p.hit == q.hit);
+        REQUIRE(p.t == q.t);
+        REQUIRE(p.surface == q.surface);
+    }
+}
+
+TEST_CASE("a bad NPSGDL2 world file is reported at its file, line and column", "[sim][world]") {
+    try {
+        World::load(terrain_file(kData + "bad_world.gdl"));
+        FAIL("no error");
+    } catch (const gdl::ParseError& e) {
+        CHECK(e.file() == kData + "bad_world.gdl");
+        CHECK(e.line() == 4);
+        CHECK(e.column() == 8);
+        CHECK_THAT(e.what(), Catch::Contains("bad_world.gdl:4:8: error"));
+    }
+}
+
+TEST_CASE("a broken or missing asset, or an empty world, is an error naming the file",
+          "[sim][world]") {
+    CHECK_THROWS_WITH(World::load(terrain_file(kData + "broken.glb")),
+                      Catch::Contains("broken.glb: error: cannot read the world file"));
+    CHECK_THROWS_WITH(World::load(terrain_file(kData + "no_such_world.obj")),
+                      Catch::Contains("no_such_world.obj: error: cannot open"));
+    CHECK_THROWS_AS(World::load(terrain_file(kData + "no_such_world.gdl")), gdl::ParseError);
+    CHECK_THROWS_WITH(World::load(terrain_file(kData + "empty_world.gdl")),
+                      Catch::Contains("empty_world.gdl: error: the world has no triangles"));
+    CHECK_THROWS_WITH(World::load(WorldFiles{}), Catch::Contains("no terrain or water files"));
+}
