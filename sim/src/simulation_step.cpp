@@ -16,7 +16,7 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kClearance = 4.0;      // cm a high swing keeps above the terrain ahead
 constexpr double kPathSamples = 16;     // terrain probes along a swing path
 constexpr double kHighLift = 0.25;      // share of a high swing spent lifting (and lowering)
-constexpr double kDescentSpeed = 20.0;  // cm/s: a foot still in the air after its arc keeps going down
+constexpr double kDescentSpeed = 40.0;  // cm/s: a foot still in the air after its arc keeps going down
 constexpr double kMaxOvershoot = 30.0;  // cm below the planned foothold: the ground is not there
 constexpr double kAttitudeTime = 0.3;   // s, the body's time constant following the ground
 const PadGeometry kPad;
@@ -77,7 +77,10 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     w = Swing{};
     w.start = f.sole;
     w.goal_x = gx, w.goal_z = gz;
-    w.goal_y = terrain_top(*s.world, gx, gz, kPad.radius);
+    // Aim at the ground under the pad's centre: where the terrain under the
+    // rim is higher, the placement finds it on the way down.
+    auto centre = s.world->ground_below(gx, gz);
+    w.goal_y = centre ? centre->point.y() : terrain_top(*s.world, gx, gz, kPad.radius);
     w.travel = std::hypot(gx - w.start.x(), gz - w.start.z());
     w.last_y = w.start.y();
     // Query the world along the path: where the terrain (under the whole
@@ -89,7 +92,8 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
         double ground = terrain_top(*s.world, w.start.x() + (gx - w.start.x()) * u,
                                     w.start.z() + (gz - w.start.z()) * u, kPad.radius + 2);
         if (std::isnan(ground)) continue;
-        if (ground + kClearance > p.y()) w.high = true;
+        // The clearance asked for grows from nothing at lift-off and landing.
+        if (ground + kClearance * std::sin(kPi * u) > p.y()) w.high = true;
         top = std::max(top, ground + kClearance);
     }
     w.top_y = top;
@@ -170,7 +174,11 @@ void advance_body(Simulation::State& s, double dt) {
     if (s.plan.ends_at_rest) target = std::min(target, std::sqrt(2 * kMaxAcceleration * remaining));
     if (remaining <= 0) target = 0;  // waiting for a foot to find the ground
     s.body_speed = approach(s.body_speed, target, accel);
-    s.path_done = std::min(s.path_length, s.path_done + s.body_speed * dt);
+    // The last frame of a step may carry the body a little past its goal:
+    // walk.C's body did not pause between steps, and the next step starts
+    // from where it is. Past the goal it waits for the feet.
+    if (remaining > 0) s.path_done += s.body_speed * dt;
+    if (s.plan.ends_at_rest) s.path_done = std::min(s.path_done, s.path_length);
     s.step_time += dt;
     double u = s.path_length > 1e-9 ? s.path_done / s.path_length : 1.0;
     const PlanarPose &a = s.step_start, &b = s.plan.body_goal;

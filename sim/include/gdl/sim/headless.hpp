@@ -1,0 +1,63 @@
+// `aquasim --headless`: a run of the simulation for a fixed time, with its
+// per-frame CSV log, its JSON summary and its SVG plot. docs in sim/README.md.
+#pragma once
+
+#include "gdl/sim/simulation.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gdl::sim {
+
+struct HeadlessSettings {
+    SimSettings sim;
+    double duration_s = 60;
+    std::string csv_path, summary_path, plot_path;  // empty: not written
+    bool quiet = false;                              // no progress on stderr
+};
+
+// Exit statuses of aquasim (the README's table).
+enum AquasimExit : int {
+    kAquasimOk = 0,
+    kAquasimUsage = 1,     // bad options or option values
+    kAquasimInput = 2,     // a bad world or assembly: a file's error, no ground under the start
+    kAquasimOutput = 3,    // an output could not be written
+    kAquasimInternal = 4,  // a bug
+};
+
+// Runs the simulation and writes the outputs, each whole or not at all (a
+// temporary beside it, renamed when the run is complete). Prints its
+// diagnostics on stderr and returns the exit status.
+int run_headless(const HeadlessSettings& settings);
+
+// Checks the option values (speed 0..1, finite numbers, duration and dt
+// positive, a known gait and placement). Returns the first problem, or "".
+std::string check_headless_settings(const HeadlessSettings& settings);
+
+// The CSV log: the header row and one frame's row, each ending in '\n'.
+// Columns: t; body_x, body_y, body_z; body_roll_deg, body_pitch_deg,
+// body_yaw_deg; legN_yaw_deg, legN_pitch_deg, legN_knee_deg (N = 1..6);
+// footN_x, footN_y, footN_z, footN_nx, footN_ny, footN_nz, footN_contact,
+// footN_water (N = 1..6); stability_margin_cm; then feet_in_contact and
+// footN_ik_failed, footN_ball_limit (N = 1..6).
+std::string csv_header();
+void append_csv_row(std::string& out, const FrameRecord& frame);
+
+// What the plot shows of each frame.
+struct PlotSample {
+    double t = 0;
+    std::array<double, 6> foot_y{}, ground_y{};  // sole and terrain under it (NaN: none)
+    std::array<bool, 6> contact{};
+    double margin_cm = 0;
+};
+// One SVG: the gait diagram (feet down over time), foot heights against the
+// terrain under them, the static stability margin. `title` heads it.
+std::string svg_plot(const std::vector<PlotSample>& samples, const std::string& title);
+
+// The summary of a finished run as JSON text (keys in a fixed order; the
+// same run gives the same text apart from frames_per_second).
+std::string summary_json(const Simulation& sim, const HeadlessSettings& settings, double distance_cm,
+                         double frames_per_second, const std::string& stop_reason);
+
+}  // namespace gdl::sim

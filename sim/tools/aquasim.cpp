@@ -1,0 +1,93 @@
+// aquasim: the Aquarobot walking simulation. `aquasim --headless ...` runs it
+// without a window (gdl::sim::run_headless); `aquasim sweep|report ...` hand
+// over to the sweeps (gdl::sim::sweep_main / report_main).
+#include "gdl/sim/headless.hpp"
+
+#if __has_include("gdl/sim/sweep.hpp")
+#include "gdl/sim/sweep.hpp"
+#define AQUASIM_HAS_SWEEP 1
+#endif
+
+#include <CLI/CLI.hpp>
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    if (argc > 1 && (std::strcmp(argv[1], "sweep") == 0 || std::strcmp(argv[1], "report") == 0)) {
+#ifdef AQUASIM_HAS_SWEEP
+        return std::strcmp(argv[1], "sweep") == 0 ? gdl::sim::sweep_main(argc, argv) : gdl::sim::report_main(argc, argv);
+#else
+        std::cerr << "aquasim: error: '" << argv[1] << "' is not built in this aquasim (no gdl/sim/sweep.hpp)\n";
+        return gdl::sim::kAquasimUsage;
+#endif
+    }
+    gdl::sim::HeadlessSettings h;
+    gdl::sim::SimSettings& s = h.sim;
+    bool headless = false;
+    std::vector<std::string> terrain, water, libraries;
+    CLI::App app{
+        "aquasim: the Aquarobot, a six-legged underwater walker (Goetz 1994), walking over a\n"
+        "world of NPSGDL2 (or .glb/.gltf/.obj) terrain and water.\n\n"
+        "  aquasim --headless [--terrain FILE]... [--water FILE]... [--library FILE.gdl]...\n"
+        "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
+        "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
+        "          [--csv FILE] [--summary FILE.json] [--plot FILE.svg] [--seed N] [-q]\n"
+        "  aquasim sweep SPEC -o DIR ...     aquasim report DIR ...\n\n"
+        "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used.\n"
+        "The robot starts at rest on the ground beneath the origin, heading +X.\n",
+        "aquasim"};
+    app.add_flag("--headless", headless, "run without a window (the window needs the viewer build)");
+    app.add_option("--terrain", terrain, "terrain file (terrain mask; material 'water' is water)")->allow_extra_args(false);
+    app.add_option("--water", water, "water file (every triangle water)")->allow_extra_args(false);
+    app.add_option("--library", libraries, "NPSGDL2 definitions loaded before each .gdl world file")
+        ->allow_extra_args(false);
+    app.add_option("--duration", h.duration_s, "simulated seconds (default 60)");
+    app.add_option("--dt", s.dt, "fixed time step, s (default 1/30, the thesis' frame rate)");
+    app.add_option("--speed", s.speed, "fraction of MAX_SPEED (33.33 cm/s), 0..1 (default 0.6)");
+    app.add_option("--heading", s.heading_deg,
+                   "direction of travel, degrees from +X toward +Z, relative to the body (default 0)");
+    app.add_option("--turn", s.turn_deg_per_s, "turn rate, degrees per second, positive from +X toward +Z");
+    app.add_option("--gait", s.gait, "tripod (walk.C), wave or ripple (default tripod)");
+    app.add_option("--placement", s.placement, "foot placement: 1994 (the thesis') or improved (default)");
+    app.add_option("--csv", h.csv_path, "per-frame log (CSV, header row)");
+    app.add_option("--summary", h.summary_path, "run summary (JSON)");
+    app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");
+    app.add_option("--seed", s.seed, "recorded in the summary (the simulation draws no random numbers)");
+    app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
+    app.footer(
+        "Exit codes:\n"
+        "  0  success\n"
+        "  1  usage error: bad options or option values (speed outside 0..1, a duration\n"
+        "     of 0 or less, NaN or infinite numbers, an unknown gait or placement)\n"
+        "  2  input error: a world or assembly file is missing or has an error\n"
+        "     (file:line:col), or there is no ground under the robot's start\n"
+        "  3  output error: a file could not be written\n"
+        "  4  internal error (a bug; please report it)\n"
+        "On any error no output file is left behind: outputs are written to temporaries\n"
+        "beside them and renamed when the run is complete.");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? gdl::sim::kAquasimOk : gdl::sim::kAquasimUsage;
+    }
+    if (!headless) {
+        std::cerr << "aquasim: the interactive window needs the viewer build (not in this aquasim); "
+                     "run with --headless\n";
+        return gdl::sim::kAquasimUsage;
+    }
+    if (!terrain.empty() || !water.empty()) {
+        s.world = gdl::sim::WorldFiles{};
+        s.world.terrain = terrain;
+        s.world.water = water;
+    }
+    for (const auto& l : libraries) s.world.libraries.push_back(l);
+    try {
+        return gdl::sim::run_headless(h);
+    } catch (const std::exception& e) {
+        std::cerr << "aquasim: internal error: " << e.what() << "\n";
+        return gdl::sim::kAquasimInternal;
+    }
+}
