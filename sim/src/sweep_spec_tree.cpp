@@ -106,8 +106,8 @@ Node read_toml(const std::string& path, const std::string& text) {
 
 // ---- JSON ----------------------------------------------------------------
 
-// An input iterator that counts the line breaks the JSON lexer has consumed,
-// so each SAX event knows the line of the token it reports.
+// An input iterator that counts the lines and columns the JSON lexer has
+// consumed, so each SAX event knows where the token it reports ends.
 struct CountingIterator {
     using iterator_category = std::input_iterator_tag;
     using value_type = char;
@@ -115,12 +115,21 @@ struct CountingIterator {
     using pointer = const char*;
     using reference = const char&;
     const char* p = nullptr;
-    std::uint32_t* line = nullptr;
-    char* last = nullptr;
+    struct Position {
+        std::uint32_t line = 1, column = 0, previous_line_columns = 0;
+        char last = 0;
+    };
+    Position* at = nullptr;
     reference operator*() const { return *p; }
     CountingIterator& operator++() {
-        *last = *p;
-        if (*p == '\n') ++*line;
+        at->last = *p;
+        if (*p == '\n') {
+            ++at->line;
+            at->previous_line_columns = at->column;
+            at->column = 0;
+        } else {
+            ++at->column;
+        }
         ++p;
         return *this;
     }
@@ -130,15 +139,14 @@ struct CountingIterator {
 
 class JsonBuilder : public nlohmann::json_sax<nlohmann::json> {
 public:
-    std::uint32_t line = 1;
-    char last = 0;
+    CountingIterator::Position at;
     Node root;
     std::string error;
     std::uint32_t error_line = 0, error_column = 0;
 
-    bool null() override { return scalar(Node::Kind::other, false); }
+    bool null() override { return add(make(Node::Kind::other, false, 4)); }
     bool boolean(bool v) override {
-        Node n = make(Node::Kind::boolean, false);
+        Node n = make(Node::Kind::boolean, false, v ? 4 : 5);
         n.boolean = v;
         n.text = v ? "true" : "false";
         return add(std::move(n));
@@ -147,23 +155,24 @@ public:
     bool number_unsigned(number_unsigned_t v) override {
         return integer(static_cast<std::int64_t>(v));
     }
-    bool number_float(number_float_t v, const string_t&) override {
-        Node n = make(Node::Kind::real, true);
+    bool number_float(number_float_t v, const string_t& raw) override {
+        Node n = make(Node::Kind::real, true, raw.size());
         n.number = v;
         n.text = canonical_number(v);
         return add(std::move(n));
     }
     bool string(string_t& v) override {
-        Node n = make(Node::Kind::string, false);
+        Node n = make(Node::Kind::string, false, v.size() + 2);
         n.text = v;
         return add(std::move(n));
     }
-    bool binary(binary_t&) override { return scalar(Node::Kind::other, false); }
+    bool binary(binary_t&) override { return add(make(Node::Kind::other, false)); }
     bool start_object(std::size_t) override { return open(Node::Kind::table); }
     bool key(string_t& k) override {
         Member m;
         m.key = k;
-        m.line = line;
+        m.line = at.line;
+        m.column = at.column >= k.size() + 2 ? at.column - static_cast<std::uint32_t>(k.size()) - 1 : 0;
         stack_.back()->members.push_back(std::move(m));
         return true;
     }
@@ -177,29 +186,34 @@ public:
         // line 3, column 5: syntax error ..."; keep what follows the position.
         auto colon = error.find(": ");
         if (colon != std::string::npos) error = error.substr(colon + 2);
-        error_line = line;
+        error_line = at.line;
+        error_column = at.column;
         return false;
     }
 
 private:
     std::vector<Node*> stack_;
 
-    // A number's lexer reads one character past it; if that was a line
-    // break, the number stood on the line before.
-    Node make(Node::Kind k, bool lookahead) const {
+    // A token of `length` characters ends where the lexer is; a number's
+    // lexer reads one character past it, and if that was a line break, the
+    // number stood at the end of the line before. (A string's length in the
+    // file is taken as its value's plus the quotes: escapes shift the caret.)
+    Node make(Node::Kind k, bool lookahead, std::size_t length = 1) const {
         Node n;
         n.kind = k;
-        n.line = (lookahead && last == '\n') ? line - 1 : line;
+        bool back = lookahead && at.last == '\n';
+        n.line = back ? at.line - 1 : at.line;
+        std::uint32_t end = back ? at.previous_line_columns : at.column - (lookahead ? 1 : 0);
+        n.column = end >= length ? end - static_cast<std::uint32_t>(length) + 1 : 0;
         return n;
     }
     bool integer(std::int64_t v) {
-        Node n = make(Node::Kind::integer, true);
+        Node n = make(Node::Kind::integer, true, std::to_string(v).size());
         n.integer = v;
         n.number = static_cast<double>(v);
         n.text = std::to_string(v);
         return add(std::move(n));
     }
-    bool scalar(Node::Kind k, bool lookahead) { return add(make(k, lookahead)); }
     Node* slot() {
         if (stack_.empty()) return &root;
         Node* top = stack_.back();
@@ -227,10 +241,10 @@ private:
 
 Node read_json(const std::string& path, const std::string& text) {
     JsonBuilder b;
-    CountingIterator first{text.data(), &b.line, &b.last};
-    CountingIterator last{text.data() + text.size(), &b.line, &b.last};
+    CountingIterator first{text.data(), &b.at};
+    CountingIterator last{text.data() + text.size(), &b.at};
     bool ok = nlohmann::json::sax_parse(first, last, &b);
-    if (!ok) throw syntax_error(path, b.error_line, 0, b.error, text);
+    if (!ok) throw syntax_error(path, b.error_line, b.error_column, b.error, text);
     if (b.root.kind != Node::Kind::table)
         throw syntax_error(path, 1, 1, "a sweep spec is a JSON object", text);
     return std::move(b.root);

@@ -1,0 +1,127 @@
+// The sweep's plan: the product of worlds and option values, and run seeds
+// and ids that stay the same whatever else the spec holds.
+#include "gdl/diagnostics.hpp"
+#include "gdl/sim/sweep.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write_spec(const std::string& name, const std::string& text) {
+    fs::path dir = fs::path(GDL_BINARY_DIR) / "tests" / "sweep_spec_test";
+    fs::create_directories(dir);
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+}
+
+const std::string kSlope = std::string(GDL_SOURCE_DIR) + "/sim/sweeps/worlds/slope.gdl";
+
+std::string spec_text(int seed, const std::string& gaits, const std::string& extra_world) {
+    return "seed = " + std::to_string(seed) + "\n[options]\nduration = 2\ngait = [" + gaits +
+           "]\nplacement = [\"1994\", \"improved\"]\nspeed = [0.3, 0.60]\n"
+           "[[worlds]]\nname = \"bundled\"\n[[worlds]]\nname = \"slope\"\nterrain = [\"" + kSlope +
+           "\"]\n" + extra_world;
+}
+
+const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs, const std::string& world,
+                               const std::string& gait, const std::string& placement,
+                               const std::string& speed) {
+    for (const auto& r : runs) {
+        auto has = [&](const char* k, const std::string& v) {
+            return std::find(r.params.begin(), r.params.end(), std::make_pair(std::string(k), v)) !=
+                   r.params.end();
+        };
+        if (r.world == world && has("gait", gait) && has("placement", placement) && has("speed", speed))
+            return &r;
+    }
+    return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("every combination of worlds and option values is one run, worlds outermost") {
+    auto spec = gdl::sim::load_sweep_spec(write_spec("a.toml", spec_text(1, "\"tripod\", \"wave\", \"ripple\"", "")));
+    auto runs = gdl::sim::expand_sweep(spec);
+    REQUIRE(runs.size() == 2 * 3 * 2 * 2);
+    CHECK(runs.front().world == "bundled");
+    CHECK(runs.back().world == "slope");
+    for (std::size_t i = 0; i < runs.size(); ++i) CHECK(runs[i].index == i);
+    // The last option in kSweepOptions order turns fastest: speed before gait and placement.
+    CHECK(runs[0].params == std::vector<std::pair<std::string, std::string>>{
+                                {"duration", "2"}, {"speed", "0.3"}, {"gait", "tripod"}, {"placement", "1994"}});
+    CHECK(runs[1].params[3].second == "improved");
+    // Numbers in their canonical text: 0.60 is 0.6.
+    CHECK(find(runs, "slope", "wave", "1994", "0.6") != nullptr);
+    std::vector<std::string> ids;
+    for (const auto& r : runs) ids.push_back(r.id);
+    std::sort(ids.begin(), ids.end());
+    CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
+}
+
+TEST_CASE("a run's seed and id depend on the spec's seed, its world and its values only") {
+    auto small = gdl::sim::expand_sweep(
+        gdl::sim::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
+    auto big = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
+        "big.toml", spec_text(1, "\"wave\", \"tripod\"",
+                              "[[worlds]]\nname = \"steps\"\nterrain = [\"" + std::string(GDL_SOURCE_DIR) +
+                                  "/sim/sweeps/worlds/steps.gdl\"]\n"))));
+    auto reseeded = gdl::sim::expand_sweep(
+        gdl::sim::load_sweep_spec(write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
+    for (const auto& r : small) {
+        const auto* same = find(big, r.world, "tripod", r.params[3].second, r.params[1].second);
+        REQUIRE(same != nullptr);
+        CHECK(same->id == r.id);
+        CHECK(same->seed == r.seed);
+        CHECK(same->index != r.index);  // its place in the product moved, its seed did not
+        CHECK(reseeded[r.index].seed != r.seed);
+    }
+}
+
+TEST_CASE("a run's arguments are aquasim's options, the world's files absolute") {
+    auto runs = gdl::sim::expand_sweep(
+        gdl::sim::load_sweep_spec(write_spec("args.toml", spec_text(3, "\"wave\"", ""))));
+    const auto* r = find(runs, "slope", "wave", "improved", "0.3");
+    REQUIRE(r != nullptr);
+    std::vector<std::string> expected = {"--terrain", fs::path(kSlope).lexically_normal().string(),
+                                         "--duration", "2", "--speed", "0.3", "--gait", "wave",
+                                         "--placement", "improved", "--seed", std::to_string(r->seed)};
+    CHECK(r->args == expected);
+    CHECK(r->seed <= 0xffffffffull);
+    const auto* bundled = find(runs, "bundled", "wave", "improved", "0.3");
+    REQUIRE(bundled != nullptr);
+    CHECK(bundled->args.front() == "--duration");  // no files: aquasim's bundled world
+}
+
+TEST_CASE("a JSON spec gives the runs of the same TOML spec") {
+    auto toml = gdl::sim::expand_sweep(
+        gdl::sim::load_sweep_spec(write_spec("same.toml", spec_text(9, "\"tripod\", \"ripple\"", ""))));
+    auto json = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
+        "same.json", "{\"seed\": 9, \"options\": {\"duration\": 2.0, \"gait\": [\"tripod\", \"ripple\"],\n"
+                     "\"placement\": [\"1994\", \"improved\"], \"speed\": [0.3, 0.6]},\n"
+                     "\"worlds\": [{\"name\": \"bundled\"}, {\"name\": \"slope\", \"terrain\": [\"" +
+                         kSlope + "\"]}]}\n")));
+    REQUIRE(json.size() == toml.size());
+    for (std::size_t i = 0; i < json.size(); ++i) {
+        CHECK(json[i].id == toml[i].id);
+        CHECK(json[i].args == toml[i].args);
+    }
+}
+
+TEST_CASE("a spec naming a world file that is not there is an error at that name's line") {
+    std::string path = write_spec("gone.toml", "seed = 1\n[options]\nspeed = 0.5\n[[worlds]]\nname = \"w\"\n"
+                                                "water = [\"gone.gdl\"]\n");
+    try {
+        gdl::sim::load_sweep_spec(path);
+        FAIL("no error");
+    } catch (const gdl::ParseError& e) {
+        CHECK(e.line() == 6);
+        CHECK(e.column() == 10);
+        CHECK(e.message().find("'gone.gdl' does not exist") != std::string::npos);
+    }
+}
