@@ -31,7 +31,10 @@ struct Document {
     std::vector<std::string> blocks;  // Markdown-ish: "## h", "P text", "F index", "T table"
 };
 
-std::string fmt(double v, int decimals = 2) {
+// Fewer decimals as values grow: 0.014 cm, 1.55 cm, 15.8 degrees, 6132 frames/s.
+std::string fmt(double v) {
+    double a = std::fabs(v);
+    int decimals = a >= 100 ? 0 : a >= 10 ? 1 : a >= 1 ? 2 : 3;
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
     return buf;
@@ -51,10 +54,11 @@ std::vector<std::string> series_of(const Table& t) {
     return s;
 }
 
-std::vector<std::string> worlds_of(const Table& t) {
+// The values of `column` (worlds, gaits) in the order the sweep ran them.
+std::vector<std::string> values_of(const Table& t, const std::string& column = "world") {
     std::vector<std::string> w;
     for (std::size_t r = 0; r < t.rows.size(); ++r)
-        if (std::find(w.begin(), w.end(), t.at(r, "world")) == w.end()) w.push_back(t.at(r, "world"));
+        if (std::find(w.begin(), w.end(), t.at(r, column)) == w.end()) w.push_back(t.at(r, column));
     return w;
 }
 
@@ -63,13 +67,13 @@ std::string placement(const Table& t, std::size_t r) {
     return p.empty() ? "improved" : p;
 }
 
-Grouped group(const Table& t, const std::string& column) {
+Grouped group(const Table& t, const std::string& column, const std::string& by = "world") {
     Grouped g;
-    g.groups = worlds_of(t);
+    g.groups = values_of(t, by);
     g.series = series_of(t);
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
         if (t.at(r, "status") != "ok") continue;
-        if (auto v = t.number(r, column)) g.values[{t.at(r, "world"), placement(t, r)}].push_back(*v);
+        if (auto v = t.number(r, column)) g.values[{t.at(r, by), placement(t, r)}].push_back(*v);
     }
     return g;
 }
@@ -87,10 +91,11 @@ Figure box(const Table& t, const std::string& name, const std::string& column,
     return f;
 }
 
-// Median of `column` per world and placement, modes side by side.
-std::string side_by_side(const Table& t, const std::vector<std::pair<std::string, std::string>>& cols) {
+// Median of each column per world (or gait) and placement, modes side by side.
+std::string side_by_side(const Table& t, const std::vector<std::pair<std::string, std::string>>& cols,
+                         const std::string& by = "world") {
     std::vector<std::string> series = series_of(t);
-    std::string md = "| world |";
+    std::string md = "| " + by + " |";
     std::string rule = "|---|";
     for (const auto& [col, label] : cols)
         for (const std::string& s : series) {
@@ -98,10 +103,10 @@ std::string side_by_side(const Table& t, const std::vector<std::pair<std::string
             rule += "---:|";
         }
     md += "\n" + rule + "\n";
-    for (const std::string& w : worlds_of(t)) {
-        md += "| " + w + " |";
+    for (const std::string& w : values_of(t, by)) {
+        md += "| " + (w.empty() ? std::string("(default)") : w) + " |";
         for (const auto& [col, label] : cols) {
-            Grouped g = group(t, col);
+            Grouped g = group(t, col, by);
             for (const std::string& s : series) {
                 auto it = g.values.find({w, s});
                 md += " " + (it == g.values.end() || it->second.empty()
@@ -114,6 +119,25 @@ std::string side_by_side(const Table& t, const std::vector<std::pair<std::string
     return md;
 }
 
+// What the run was asked to walk: its speed (aquasim's default 0.6) of
+// MAX_SPEED for its duration, unless the summary says itself.
+std::optional<double> commanded_cm(const Table& t, std::size_t r) {
+    if (auto c = t.number(r, "commanded_distance_cm")) return c;
+    auto dur = t.number(r, "duration") ? t.number(r, "duration") : t.number(r, "duration_s");
+    if (!dur) return std::nullopt;
+    return t.number(r, "speed").value_or(0.6) * kMaxSpeed * *dur;
+}
+
+// A column `achieved_over_commanded` for the distance table.
+void add_distance_ratio(Table& t) {
+    t.columns.push_back("achieved_over_commanded");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        auto got = t.number(r, "distance_cm");
+        auto want = commanded_cm(t, r);
+        t.rows[r].push_back(got && want && *want > 0 ? fmt(*got / *want) : "");
+    }
+}
+
 Figure distance(const Table& t) {
     Figure f{"distance", "Distance achieved against commanded", "", ""};
     if (t.column("distance_cm") < 0) {
@@ -124,10 +148,7 @@ Figure distance(const Table& t) {
     for (std::size_t r = 0; r < t.rows.size(); ++r) {
         if (t.at(r, "status") != "ok") continue;
         auto got = t.number(r, "distance_cm");
-        auto dur = t.number(r, "duration") ? t.number(r, "duration") : t.number(r, "duration_s");
-        double speed = t.number(r, "speed").value_or(0.6);
-        auto commanded = t.number(r, "commanded_distance_cm");
-        if (!commanded && dur) commanded = speed * kMaxSpeed * *dur;
+        auto commanded = commanded_cm(t, r);
         if (got && commanded) pts.push_back({*commanded, *got, placement(t, r)});
     }
     f.svg = scatter_plot(f.title + " (cm)", "commanded: speed x MAX_SPEED (33.33 cm/s) x duration, cm",
@@ -181,6 +202,7 @@ struct ReportOptions {
 
 int write_report(const ReportOptions& o) {
     Table t = read_csv(o.dir + "/results.csv");
+    add_distance_ratio(t);
     for (const char* c : {"world", "status", "id", "index"})
         if (t.column(c) < 0)
             throw Error(o.dir + "/results.csv: error: no column '" + c + "' (not a sweep's results)");
@@ -200,10 +222,11 @@ int write_report(const ReportOptions& o) {
         distance(t),
         box(t, "ik", "ik_failures", "IK failures per run", "count"),
         box(t, "fps", "frames_per_second", "Simulated frames per second of wall time", "frames/s")};
-    std::string placement_table = side_by_side(
-        t, {{"penetration_cm_p95", "pen."}, {"gap_cm_p95", "gap"}, {"orientation_error_deg_p95", "orient."}});
+    const std::vector<std::pair<std::string, std::string>> p95 = {
+        {"penetration_cm_p95", "pen."}, {"gap_cm_p95", "gap"}, {"orientation_error_deg_p95", "orient."}};
+    std::string placement_table = side_by_side(t, p95);
     std::string fail = failures(t);
-    std::string intro = std::to_string(t.rows.size()) + " runs over " + std::to_string(worlds_of(t).size()) +
+    std::string intro = std::to_string(t.rows.size()) + " runs over " + std::to_string(values_of(t).size()) +
                         " worlds, " + std::to_string(ok) + " ok, " + std::to_string(t.rows.size() - ok) +
                         " failed or missing. Figures from `" + o.dir + "/results.csv`.";
 
@@ -252,7 +275,13 @@ int write_report(const ReportOptions& o) {
          "lower is better.");
     table(placement_table);
     for (std::size_t i = 0; i < 3; ++i) figure(figs[i]);
+    if (t.column("gait") >= 0) {
+        para("The same medians by gait, over all worlds:");
+        table(side_by_side(t, p95, "gait"));
+    }
     section("Distance");
+    para("Medians of distance_cm over the commanded distance, per world and placement mode.");
+    table(side_by_side(t, {{"achieved_over_commanded", "achieved/commanded"}}));
     figure(figs[3]);
     section("IK failures");
     figure(figs[4]);
