@@ -52,7 +52,7 @@ int run_collect(const SweepOptions& o) {
 std::string shape(const SweepSpec& spec) {
     std::string s = std::to_string(spec.worlds.size()) + " worlds";
     for (const SweepAxis& a : spec.axes)
-        if (a.values.size() > 1) s += " x " + std::to_string(a.values.size()) + " " + a.option;
+        if (a.values.size() > 1) s += " x " + std::to_string(a.values.size()) + " " + a.option + "s";
     return s;
 }
 
@@ -130,7 +130,8 @@ int sweep_main(int argc, char** argv) {
         "  0  every run succeeded (or the job list was written / submitted)\n"
         "  1  usage error\n"
         "  2  a bad spec (file:line), nothing run; or some runs failed, each recorded\n"
-        "     in results.csv with its error, the others run to the end\n"
+        "     in results.csv with its error, the others run to the end; or sbatch\n"
+        "     refused the submission (its message above)\n"
         "  3  the sweep directory or a file in it could not be written\n"
         "  4  internal error");
     try {
