@@ -70,15 +70,25 @@ EmbreeTerrain::~EmbreeTerrain() {
 }
 
 SegmentHit EmbreeTerrain::intersect(const Segment& segment, std::uint32_t mask) const {
-    SegmentHit hit;
-    const Vec3d d = segment.to - segment.from;
-    const double length = d.norm();
-    if (!(length > 0) || !std::isfinite(length)) return hit;
-    const Vec3d dir = d / length;
-    const Vec3d org = segment.from - origin_;
-
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    SegmentHit hit;
+    intersect_one(segment, mask, &context, hit);
+    return hit;
+}
+
+// Fills `hit` in place: the batch writes straight into the caller's array.
+void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
+                                  RTCIntersectContext* context, SegmentHit& hit) const {
+    const Vec3d d = segment.to - segment.from;
+    const double length = d.norm();
+    if (!(length > 0) || !std::isfinite(length)) {
+        hit = SegmentHit{};
+        return;
+    }
+    const Vec3d dir = d * (1.0 / length);
+    const Vec3d org = segment.from - origin_;
+
     RTCRayHit rh;
     rh.ray.org_x = float(org.x());
     rh.ray.org_y = float(org.y());
@@ -94,28 +104,30 @@ SegmentHit EmbreeTerrain::intersect(const Segment& segment, std::uint32_t mask) 
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_, &context, &rh);
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+    rtcIntersect1(scene_, context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        hit = SegmentHit{};
+        return;
+    }
 
     hit.hit = true;
     hit.t = std::min(1.0, double(rh.ray.tfar) / length);
     hit.point = segment.from + hit.t * d;
     Vec3d n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
     const double nn = n.norm();
-    n = nn > 0 ? Vec3d(n / nn) : Vec3d(-dir);
     if (n.dot(dir) > 0) n = -n;  // face `from`
-    hit.normal = n;
+    hit.normal = nn > 0 ? Vec3d(n * (1.0 / nn)) : Vec3d(-dir);
     hit.surface = rh.hit.geomID;
     hit.mask = masks_[rh.hit.geomID];
-    return hit;
 }
 
 void EmbreeTerrain::intersect(const Segment* segments, std::size_t n, std::uint32_t mask,
                               SegmentHit* out) const {
-    // Per segment, as the 1994 pfSegsIsectNode answered a foot's 30: Embree's
-    // packet calls gain little on 30 rays of one foot and would complicate
-    // the float conversion kept in one place above.
-    for (std::size_t i = 0; i < n; ++i) out[i] = intersect(segments[i], mask);
+    // One rtcIntersect1 per segment, as the 1994 pfSegsIsectNode answered a
+    // foot's 30, with one context for the batch.
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (std::size_t i = 0; i < n; ++i) intersect_one(segments[i], mask, &context, out[i]);
 }
 
 }  // namespace gdl::sim

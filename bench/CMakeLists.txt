@@ -1,0 +1,14 @@
+# Benchmark programs (coord's BENCH_JSON convention): each takes --quick and
+# --json FILE; target name = file stem. The shell benchmarks beside them
+# (parse_bench.sh, convert_bench.sh) need no build.
+if(TARGET gdl_sim AND TARGET gdl_terrain)
+  # OpenSceneGraph is the competitor here only: gdl_sim never links it.
+  find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgUtil)
+  find_package(embree 3 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  add_executable(terrain_query_bench terrain_query_bench.cpp)
+  target_include_directories(terrain_query_bench SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+  target_link_libraries(terrain_query_bench PRIVATE gdl_sim gdl_terrain embree
+    nlohmann_json::nlohmann_json CLI11::CLI11 ${OPENSCENEGRAPH_LIBRARIES})
+endif()
