@@ -4,6 +4,7 @@
 
 #include "gdl/diagnostics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace gdl::sim {
@@ -53,35 +54,20 @@ std::array<double, 2> to_world(const PlanarPose& pose, const std::array<double, 
 }
 
 PlanarPose group_centre(const GaitView& v, const std::vector<int>& legs) {
+    // walk.C's tripod position: the mean of the feet less their offsets from
+    // the centre, at the body's heading. The heading is the body's, not fitted
+    // to the feet: a foothold moved off an edge must not turn the robot.
+    if (legs.empty()) return v.body;
     PlanarPose out;
     out.heading_deg = v.body.heading_deg;
-    if (legs.empty()) return v.body;
-    double px = 0, pz = 0, qx = 0, qz = 0;
-    for (int l : legs) {
-        px += v.feet[std::size_t(l)].x();
-        pz += v.feet[std::size_t(l)].z();
-        qx += v.neutral[std::size_t(l)][0];
-        qz += v.neutral[std::size_t(l)][1];
-    }
-    double n = double(legs.size());
-    px /= n, pz /= n, qx /= n, qz /= n;
-    if (legs.size() >= 2) {
-        // The rotation taking the neutral places onto the feet (2-D Procrustes),
-        // measured from the body's heading so that it stays continuous.
-        double c0 = std::cos(v.body.heading_deg * kDeg), s0 = std::sin(v.body.heading_deg * kDeg);
-        double dot = 0, cross = 0;
-        for (int l : legs) {
-            double ax = v.neutral[std::size_t(l)][0] - qx, az = v.neutral[std::size_t(l)][1] - qz;
-            double rx = c0 * ax - s0 * az, rz = s0 * ax + c0 * az;  // turned by the body's heading
-            double bx = v.feet[std::size_t(l)].x() - px, bz = v.feet[std::size_t(l)].z() - pz;
-            dot += rx * bx + rz * bz;
-            cross += rx * bz - rz * bx;
-        }
-        out.heading_deg = v.body.heading_deg + std::atan2(cross, dot) / kDeg;
-    }
     double c = std::cos(out.heading_deg * kDeg), s = std::sin(out.heading_deg * kDeg);
-    out.x = px - (c * qx - s * qz);
-    out.z = pz - (s * qx + c * qz);
+    for (int l : legs) {
+        const auto& q = v.neutral[std::size_t(l)];
+        out.x += v.feet[std::size_t(l)].x() - (c * q[0] - s * q[1]);
+        out.z += v.feet[std::size_t(l)].z() - (s * q[0] + c * q[1]);
+    }
+    out.x /= double(legs.size());
+    out.z /= double(legs.size());
     return out;
 }
 
@@ -115,6 +101,20 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
         for (int l : group) p.foot_goal[std::size_t(l)] = to_world(mid, v.neutral[std::size_t(l)]);
         p.speed_cm_s = v.command.speed_cm_s + kFootRadius * std::abs(v.command.turn_deg_s) * kDeg;
         p.min_duration_s = step_s / 2;
+        // A swing longer than this gait's own (the first after a switch, or
+        // after a change of speed) takes longer, and the body slows to match:
+        // no foot moves faster than in the gait's steady walk.
+        double travel = 0;
+        for (int l : group)
+            travel = std::max(travel, distance(p.foot_goal[std::size_t(l)], v.feet[std::size_t(l)].x(),
+                                               v.feet[std::size_t(l)].z()));
+        double own = p.speed_cm_s * step_s * groups;  // a steady swing's travel
+        if (own > 0 && travel > 1.1 * own) {
+            p.min_duration_s = std::max(p.min_duration_s, step_s * travel / own);
+            double path = std::hypot(p.body_goal.x - v.body.x, p.body_goal.z - v.body.z) +
+                          kFootRadius * std::abs(p.body_goal.heading_deg - v.body.heading_deg) * kDeg;
+            p.speed_cm_s = std::min(p.speed_cm_s, std::max(path / p.min_duration_s, 0.1 * p.speed_cm_s));
+        }
         return p;
     }
     // A stop walks back to the rest posture at half speed (walk.C).

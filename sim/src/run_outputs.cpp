@@ -108,6 +108,7 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
     j["measured_touchdowns"] = measured;
     j["steps"] = c.steps;
     j["ball_joint_limits"] = c.ball_joint_limits;
+    j["footholds_moved"] = c.footholds_moved;
     const FrameRecord& f = sim.frame();
     j["final_body"] = {{"x", round3(f.body_pos.x())}, {"y", round3(f.body_pos.y())}, {"z", round3(f.body_pos.z())},
                        {"yaw_deg", round3(f.body_rpy_deg.z())}};

@@ -102,6 +102,54 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     f.moving_down = false;
 }
 
+// How far the terrain under a pad at (x, z) departs from its own best plane
+// (cm): small on flat ground, slopes and hills; large across a step's edge,
+// where a pad would rest on the corner. Infinite where part of it has no
+// terrain.
+double foothold_roughness(const World& world, double x, double z) {
+    std::vector<Vec3d> pts;
+    pts.reserve(17);
+    auto probe = [&](double px, double pz) {
+        if (auto h = world.ground_below(px, pz)) pts.push_back(h->point);
+    };
+    probe(x, z);
+    for (int i = 0; i < 8; ++i) {
+        double a = i * kPi / 4;
+        probe(x + kPad.radius / 2 * std::cos(a + kPi / 8), z + kPad.radius / 2 * std::sin(a + kPi / 8));
+        probe(x + kPad.radius * std::cos(a), z + kPad.radius * std::sin(a));
+    }
+    if (pts.size() < 17) return std::numeric_limits<double>::infinity();
+    double a, b, c;
+    if (!fit_ground_plane(pts, a, b, c)) return std::numeric_limits<double>::infinity();
+    double worst = 0;
+    for (const Vec3d& p : pts) worst = std::max(worst, std::abs(p.y() - (a * p.x() + b * p.z() + c)));
+    return worst;
+}
+
+// The gait's foothold, or the nearest one along the swing's direction
+// (up to a pad radius and a bit each way) whose terrain is close to a plane:
+// a pad does not land astride a step's edge. Returns whether it moved.
+bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz, double heading_deg) {
+    constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
+    double best = foothold_roughness(world, gx, gz);
+    if (best <= kFlatEnough) return false;
+    double dx = gx - from.x(), dz = gz - from.z(), len = std::hypot(dx, dz);
+    if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
+    dx /= len, dz /= len;
+    double bx = gx, bz = gz;
+    for (double step = 4; step <= kPad.radius + 4; step += 4) {
+        for (double sign : {-1.0, 1.0}) {  // short of it first: back from an edge ahead
+            double x = gx + sign * step * dx, z = gz + sign * step * dz;
+            double r = foothold_roughness(world, x, z);
+            if (r < best) best = r, bx = x, bz = z;
+        }
+        if (best <= kFlatEnough) break;
+    }
+    bool moved = bx != gx || bz != gz;
+    gx = bx, gz = bz;
+    return moved;
+}
+
 void touch_down(Simulation::State& s, int leg, const PadContact& c) {
     FootState& f = s.feet[std::size_t(leg)];
     f.sole = c.sole_center;
@@ -157,6 +205,8 @@ void begin_frame_step(Simulation::State& s) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
         const Vec3d& f = s.feet[std::size_t(leg)].sole;
         if (std::hypot(gx - f.x(), gz - f.z()) < 0.5) continue;  // already there: stays down
+        if (choose_foothold(*s.world, f, gx, gz, s.body.heading_deg)) ++s.counters.footholds_moved;
+        s.plan.foot_goal[std::size_t(leg)] = {gx, gz};
         start_swing(s, leg, gx, gz);
         moving.push_back(leg);
     }
@@ -220,7 +270,7 @@ void advance_swings(Simulation::State& s, double dt) {
         }
         if (!f.contact) {
             all_down = false;
-            if (p.y() < w.goal_y - kMaxOvershoot) {
+            if (u >= 1 && p.y() < w.goal_y - kMaxOvershoot) {
                 stop(s, "leg " + std::to_string(leg + 1) + " found no ground within " + cm(kMaxOvershoot) +
                             " cm below its foothold at (" + cm(w.goal_x) + ", " + cm(w.goal_z) + ") cm");
                 return;
@@ -234,9 +284,16 @@ void advance_swings(Simulation::State& s, double dt) {
 }
 
 void settle_body(Simulation::State& s, double dt, bool immediate) {
+    // The ground under the feet: where a foot stands, its sole; where it
+    // swings, the foothold it is going to. The body so rises and tilts onto a
+    // ledge as its feet plan to, not only once they are up, and no lifted
+    // foot makes it drop.
     std::vector<Vec3d> standing;
-    for (const FootState& f : s.feet)
+    for (std::size_t l = 0; l < 6; ++l) {
+        const FootState& f = s.feet[l];
         if (f.contact) standing.push_back(f.sole);
+        else if (f.swinging) standing.push_back(Vec3d(s.swing[l].goal_x, s.swing[l].goal_y, s.swing[l].goal_z));
+    }
     double a, b, c;
     if (!fit_ground_plane(standing, a, b, c)) return;  // hold the last attitude
     double target_y = a * s.body.x + b * s.body.z + c + kRobotHeight;

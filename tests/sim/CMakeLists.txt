@@ -17,3 +17,7 @@ gdl_add_test(NAME sim_gait_test
   SOURCES gait_test.cpp
   LIBS gdl_sim
   LABELS sim TIMEOUT 60)
+gdl_add_test(NAME sim_walk_test
+  SOURCES walk_test.cpp
+  LIBS gdl_sim
+  LABELS sim TIMEOUT 300)

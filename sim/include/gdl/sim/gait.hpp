@@ -119,9 +119,8 @@ private:
 PlanarPose advance(const PlanarPose& start, const GaitCommand& command, double seconds);
 // A body-frame point (forward, rightward) placed by `pose` on the ground plane.
 std::array<double, 2> to_world(const PlanarPose& pose, const std::array<double, 2>& body_point);
-// The pose that best carries `legs`' neutral places onto their feet (a
-// least-squares rigid fit on the ground plane): a group's centre, walk.C's
-// tripod position.
+// A group's centre, walk.C's tripod position: the mean over `legs` of each
+// foot less its rest offset, at the body's heading.
 PlanarPose group_centre(const GaitView&, const std::vector<int>& legs);
 
 // "tripod", "wave" or "ripple"; throws gdl::Error naming the known ones.

@@ -76,6 +76,7 @@ struct SimCounters {
     long water_touchdowns = 0;
     long ik_failures = 0;          // leg-frames whose target was out of reach or past a limit
     long ball_joint_limits = 0;    // times a pad came to its ball joint's limit
+    long footholds_moved = 0;      // planned footholds moved off a step's edge
     double min_stability_margin_cm = 0;
 };
 

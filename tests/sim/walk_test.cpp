@@ -1,0 +1,221 @@
+// The robot walking: the bundled world, flat ground, a ledge, the world's
+// edge, gait switches, the two foot placements side by side.
+#include "gdl/sim/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+using namespace gdl::sim;
+
+namespace {
+
+SimSettings on(const std::string& terrain_file = "") {
+    SimSettings s;
+    if (!terrain_file.empty()) s.world = WorldFiles{{terrain_file}, {}, {}, {}};
+    return s;
+}
+
+struct Run {
+    double distance = 0;
+    bool finite = true;
+    double max_foot_step = 0;    // the largest move of any sole between two frames, cm
+    double max_stance_step = 0;  // ... of a sole on the ground in both frames
+};
+
+Run walk(Simulation& sim, double seconds) {
+    Run r;
+    const gdl::Vec3d start = sim.frame().body_pos;
+    FrameRecord last = sim.frame();
+    const long frames = std::lround(seconds / sim.settings().dt);
+    for (long i = 0; i < frames && !sim.stopped(); ++i) {
+        sim.step();
+        const FrameRecord& f = sim.frame();
+        r.finite = r.finite && f.body_pos.allFinite() && f.body_rpy_deg.allFinite() && std::isfinite(f.stability_margin_cm);
+        for (std::size_t l = 0; l < 6; ++l) {
+            r.finite = r.finite && f.feet[l].sole.allFinite() && f.feet[l].normal.allFinite() &&
+                       std::isfinite(f.legs[l].yaw + f.legs[l].pitch + f.legs[l].knee);
+            double moved = (f.feet[l].sole - last.feet[l].sole).norm();
+            r.max_foot_step = std::max(r.max_foot_step, moved);
+            if (f.feet[l].contact && last.feet[l].contact) r.max_stance_step = std::max(r.max_stance_step, moved);
+        }
+        last = f;
+    }
+    const gdl::Vec3d end = sim.frame().body_pos;
+    r.distance = std::hypot(end.x() - start.x(), end.z() - start.z());
+    return r;
+}
+
+double p95(const Simulation& sim, double PadTruth::*field) {
+    std::vector<double> v;
+    for (const Touchdown& t : sim.touchdowns())
+        if (t.truth.valid) v.push_back(t.truth.*field);
+    REQUIRE(!v.empty());
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, std::size_t(std::ceil(0.95 * double(v.size()))) - 1)];
+}
+
+}  // namespace
+
+TEST_CASE("40 s from the origin on the bundled world at 60% speed advance 800 cm within 5%, no IK failure, no NaN") {
+    Simulation sim(SimSettings{});
+    Run r = walk(sim, 40);
+    INFO("stop reason: " << sim.stop_reason());
+    CHECK(r.finite);
+    CHECK(sim.counters().ik_failures == 0);
+    CHECK(r.distance == Approx(800).epsilon(0.05));
+    CHECK(sim.counters().min_stability_margin_cm > 20);
+    CHECK(sim.counters().touchdowns > 60);
+}
+
+TEST_CASE("on flat ground the touchdowns sit flat: p95 orientation error under 0.5 degree, penetration and gap under 0.2 cm") {
+    for (const char* placement : {"1994", "improved"}) {
+        INFO(placement);
+        SimSettings s = on("tests/sim/data/flat.gdl");
+        s.placement = placement;
+        Simulation sim(s);
+        Run r = walk(sim, 30);
+        CHECK(r.finite);
+        CHECK(sim.counters().ik_failures == 0);
+        CHECK(sim.touchdowns().size() > 50);
+        CHECK(p95(sim, &PadTruth::orientation_error_deg) < 0.5);
+        CHECK(p95(sim, &PadTruth::penetration_cm) < 0.2);
+        CHECK(p95(sim, &PadTruth::gap_cm) < 0.2);
+        // walk.C on flat ground: 60% of 33.33 cm/s for 30 s, less the first half step.
+        CHECK(r.distance == Approx(0.6 * kMaxSpeed * 30).epsilon(0.03));
+    }
+}
+
+TEST_CASE("the robot climbs onto a 40 cm ledge and walks on along its top") {
+    Simulation sim(on("tests/sim/data/ledge.gdl"));
+    Run r = walk(sim, 40);
+    INFO("stop reason: " << sim.stop_reason());
+    CHECK_FALSE(sim.stopped());
+    CHECK(r.finite);
+    CHECK(sim.counters().ik_failures == 0);
+    const FrameRecord& f = sim.frame();
+    CHECK(f.body_pos.x() > 600);  // well past the face at x = 250
+    CHECK(f.body_pos.y() == Approx(40 + kRobotHeight).margin(1.0));
+    for (const FootState& foot : f.feet) {
+        CHECK(foot.sole.x() > 260);
+        if (foot.contact) CHECK(foot.sole.y() == Approx(40).margin(0.2));
+    }
+    CHECK(sim.counters().min_stability_margin_cm > 0);
+}
+
+TEST_CASE("where the world ends under a planned foothold the step is not taken and the robot stops, saying why") {
+    Simulation sim(on("tests/sim/data/island.gdl"));  // ground to x = 300
+    Run r = walk(sim, 60);
+    REQUIRE(sim.stopped());
+    CHECK_THAT(sim.stop_reason(), Catch::StartsWith("no terrain under leg 1's planned foothold at ("));
+    CHECK_THAT(sim.stop_reason(), Catch::EndsWith("the step was not taken"));
+    CHECK(r.distance > 100);
+    CHECK(sim.frame().body_pos.x() < 300 - kFootRadius);
+    // Every foot still on the island, and down.
+    for (const FootState& f : sim.frame().feet) {
+        CHECK(f.sole.x() <= 300);
+        CHECK(f.contact);
+    }
+    double t = sim.time();
+    sim.step();
+    CHECK(sim.time() == t);  // nothing moves once stopped
+}
+
+TEST_CASE("no ground under the start is an error naming it") {
+    CHECK_THROWS_WITH(Simulation(on("tests/sim/data/offside.gdl")), Catch::Contains("no ground under the robot's start"));
+}
+
+TEST_CASE("switching gait while walking moves no foot faster than the new gait's own swings, no standing foot at all") {
+    for (const char* to : {"wave", "ripple", "tripod"}) {
+        INFO("tripod to " << to);
+        // The new gait's own fastest sole, walking from the start.
+        SimSettings own = on("tests/sim/data/flat.gdl");
+        own.gait = to;
+        Simulation steady(own);
+        walk(steady, 3);
+        Run reference = walk(steady, 12);
+
+        Simulation sim(on("tests/sim/data/flat.gdl"));
+        walk(sim, 5.2);  // mid-step: the switch waits for the step's end
+        sim.set_gait(to);
+        Run after = walk(sim, 15);
+        CHECK(after.finite);
+        CHECK(sim.counters().ik_failures == 0);
+        CHECK(sim.gait().name() == to);
+        CHECK(after.max_stance_step < 1e-6);
+        CHECK(after.max_foot_step < 1.25 * reference.max_foot_step);
+        CHECK(after.distance > 0.8 * 0.6 * kMaxSpeed * 15);
+    }
+}
+
+TEST_CASE("wave and ripple walk at the commanded speed with more feet down than the tripod") {
+    for (auto [name, least_down] : {std::pair{"wave", 5}, std::pair{"ripple", 4}}) {
+        INFO(name);
+        SimSettings s = on("tests/sim/data/flat.gdl");
+        s.gait = name;
+        Simulation sim(s);
+        int fewest = 6;
+        for (int i = 0; i < 600; ++i) {
+            sim.step();
+            if (i > 60) fewest = std::min(fewest, sim.frame().feet_in_contact);
+        }
+        CHECK(fewest == least_down);
+        CHECK(sim.counters().ik_failures == 0);
+        CHECK(sim.frame().body_pos.x() == Approx(0.6 * kMaxSpeed * 20).epsilon(0.05));
+    }
+}
+
+TEST_CASE("a heading and a turn rate: the robot walks toward the heading and turns as commanded") {
+    SimSettings s = on("tests/sim/data/flat.gdl");
+    s.heading_deg = 90;  // toward +Z
+    Simulation sim(s);
+    walk(sim, 20);
+    CHECK(sim.frame().body_pos.z() > 300);
+    CHECK(std::abs(sim.frame().body_pos.x()) < 1);
+    CHECK(sim.counters().ik_failures == 0);
+
+    SimSettings t = on("tests/sim/data/flat.gdl");
+    t.speed = 0;
+    t.turn_deg_per_s = 6;
+    Simulation spin(t);
+    walk(spin, 30);
+    CHECK(spin.frame().body_rpy_deg.z() == Approx(6 * 30).margin(15));
+    CHECK(spin.frame().body_pos.head<1>().norm() + std::abs(spin.frame().body_pos.z()) < 5);
+    CHECK(spin.counters().ik_failures == 0);
+}
+
+TEST_CASE("a stop walks back to the rest posture and the robot stands") {
+    Simulation sim(on("tests/sim/data/flat.gdl"));
+    walk(sim, 6);
+    sim.set_speed(0);
+    walk(sim, 10);
+    const FrameRecord& f = sim.frame();
+    for (int l = 0; l < 6; ++l) {
+        double a = l * M_PI / 3;
+        gdl::Vec3d rest = f.body_pos + gdl::Vec3d(kFootRadius * std::cos(a), -f.body_pos.y(), kFootRadius * std::sin(a));
+        CHECK((f.feet[std::size_t(l)].sole - rest).norm() < 1.0);
+        CHECK(f.feet[std::size_t(l)].contact);
+    }
+    const gdl::Vec3d at = f.body_pos;
+    walk(sim, 3);
+    CHECK((sim.frame().body_pos - at).norm() < 1e-9);
+}
+
+TEST_CASE("on the bundled world the improved placement beats the 1994 one at p95 penetration and orientation, and is no worse at gap") {
+    auto run = [](const char* placement) {
+        SimSettings s;
+        s.placement = placement;
+        auto sim = std::make_unique<Simulation>(s);
+        walk(*sim, 38);
+        return sim;
+    };
+    auto old = run("1994"), improved = run("improved");
+    CHECK(p95(*improved, &PadTruth::penetration_cm) < p95(*old, &PadTruth::penetration_cm));
+    CHECK(p95(*improved, &PadTruth::orientation_error_deg) < p95(*old, &PadTruth::orientation_error_deg));
+    // The 1994 pads sink into the terrain, so they have no gap; the improved
+    // ones touch it at the segments' hits, between the dense samples: a gap
+    // of micrometres to a tenth of a millimetre.
+    CHECK(p95(*improved, &PadTruth::gap_cm) <= std::max(p95(*old, &PadTruth::gap_cm), 0.02));
+}
