@@ -1,5 +1,5 @@
 // Beyond one machine, on existing engines: a job list for GNU parallel, and a
-// Slurm job array. Every task is `aquasim sweep --task INDEX -o DIR`, the same
+// Slurm job array. Every task is `aquasim sweep --task RUN -o DIR`, the same
 // code path as a local run, so the results land in DIR exactly as they do
 // locally and `aquasim sweep --collect` (here, a job that waits for the array)
 // builds results.csv from them.
@@ -25,8 +25,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string task_line(const Plan& plan, const SweepRun& run) {
-    return shell_quote(plan.aquasim) + " sweep --task " + std::to_string(run.index) + " -o " +
-           shell_quote(plan.dir);
+    return shell_quote(plan.aquasim) + " sweep --task " + run.id + " -o " + shell_quote(plan.dir);
 }
 
 // Slurm's --array syntax, consecutive indices as ranges: "0-47" or "3,7,9-12".
@@ -103,17 +102,19 @@ int submit_slurm(const Plan& plan, const std::vector<const SweepRun*>& todo,
     if (ec) throw OutputError(dir + ": error: cannot create the directory: " + ec.message());
     std::string script = dir + "/array.sbatch";
     std::string name = "aquasim-" + (plan.name.empty() ? std::string("sweep") : plan.name);
+    // The job's name and output go on sbatch's command line, not in #SBATCH
+    // lines, where a directory with a space in it could not be quoted.
     write_atomic(script, "#!/bin/sh\n"
-                         "# One run of the sweep per array task; written by aquasim sweep --slurm.\n"
-                         "#SBATCH --job-name=" + name + "\n"
+                         "# One run of the sweep per array task (the run's index in plan.json);\n"
+                         "# written and submitted by aquasim sweep --slurm.\n"
                          "#SBATCH --ntasks=1\n"
                          "#SBATCH --cpus-per-task=1\n"
-                         "#SBATCH --output=" + dir + "/task-%A_%a.out\n"
                          "exec " + shell_quote(plan.aquasim) +
                          " sweep --task \"$SLURM_ARRAY_TASK_ID\" -o " + shell_quote(plan.dir) + "\n");
     fs::permissions(script, fs::perms::owner_exec, fs::perm_options::add, ec);
 
-    std::vector<std::string> array = {"sbatch", "--parsable", "--array=" + array_ranges(todo)};
+    std::vector<std::string> array = {"sbatch", "--parsable", "--array=" + array_ranges(todo),
+                                      "--job-name=" + name, "--output=" + dir + "/task-%A_%a.out"};
     array.insert(array.end(), sbatch_args.begin(), sbatch_args.end());
     array.push_back(script);
     std::string array_job = job_id(run_capture(array), "job array");

@@ -58,6 +58,8 @@ bool run_complete(const Plan& plan, const SweepRun& run);
 // Starts one run as a child process (posix_spawn of plan.aquasim), its output
 // into its log; returns the pid. Throws gdl::Error when it cannot start.
 int start_run(const Plan& plan, const SweepRun& run);
+// Records a run that could not even start.
+void record_failure(const Plan& plan, const SweepRun& run, const std::string& error);
 // After the child exited with wait status `status`: moves the summary into
 // place, or records the failure. Returns an empty string on success, else a
 // one-line description of the failure.
@@ -72,7 +74,8 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
 // failed or are missing.
 std::size_t collect(const Plan& plan);
 
-// One line per run in `todo`, each `aquasim sweep --task INDEX -o DIR`.
+// One line per run in `todo`, each `aquasim sweep --task ID -o DIR` (by id,
+// so a line still means its run after the plan is rewritten).
 void emit_jobs(const Plan& plan, const std::vector<const SweepRun*>& todo,
                const std::string& file);
 // Writes slurm/array.sbatch, submits it as an array over `todo`, and a

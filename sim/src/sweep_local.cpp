@@ -103,7 +103,7 @@ public:
         bar.resize(width, '.');
         std::fprintf(stderr, "%ssweep [%s] %zu/%zu done, %zu failed, %zu running, %s%s",
                      tty_ ? "\r" : "", bar.c_str(), done, total_, failed, running,
-                     eta.c_str(), tty_ ? "   " : "\n");
+                     eta.c_str(), tty_ ? "\033[K" : "\n");
         std::fflush(stderr);
     }
     void note(const std::string& line) {
@@ -143,6 +143,15 @@ int start_run(const Plan& plan, const SweepRun& run) {
     if (rc != 0)
         throw Error(plan.aquasim + ": error: cannot start a run: " + std::strerror(rc));
     return pid;
+}
+
+void record_failure(const Plan& plan, const SweepRun& run, const std::string& error) {
+    nlohmann::ordered_json e;
+    e["id"] = run.id;
+    e["index"] = run.index;
+    e["error"] = error;
+    e["output"] = "";
+    write_atomic(error_path(plan, run), e.dump(1) + "\n");
 }
 
 std::string finish_run(const Plan& plan, const SweepRun& run, int status) {
@@ -192,7 +201,17 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
     while (next < todo.size() || !running.empty()) {
         while (running.size() < jobs && next < todo.size()) {
             const SweepRun* run = todo[next++];
-            running[start_run(plan, *run)] = run;
+            try {
+                running[start_run(plan, *run)] = run;
+            } catch (const OutputError&) {
+                throw;
+            } catch (const Error& e) {  // the binary vanished (a rebuild): this run fails, the sweep goes on
+                record_failure(plan, *run, e.what());
+                ++done;
+                ++failed;
+                progress.note("sweep: run " + std::to_string(run->index) + " (" + run->id +
+                              ") failed: " + e.what());
+            }
         }
         int status = 0;
         pid_t pid = ::waitpid(-1, &status, WNOHANG);

@@ -21,16 +21,19 @@ struct SweepOptions {
     std::string spec, dir, emit_jobs;
     unsigned jobs = 0;
     bool slurm = false, resume = false, quiet = false, collect = false;
-    long task = -1;
+    std::string task;  // a run's index or id
     std::vector<std::string> sbatch_args;
 };
 
 int run_task(const SweepOptions& o) {
     Plan plan = read_plan(o.dir);
-    if (o.task < 0 || static_cast<std::size_t>(o.task) >= plan.runs.size())
-        throw Error("--task " + std::to_string(o.task) + ": the sweep has runs 0 to " +
-                    std::to_string(plan.runs.size() - 1));
-    const SweepRun& run = plan.runs[static_cast<std::size_t>(o.task)];
+    const SweepRun* found = nullptr;
+    for (const SweepRun& r : plan.runs)
+        if (r.id == o.task || std::to_string(r.index) == o.task) found = &r;
+    if (!found)
+        throw Error("--task " + o.task + ": no such run in " + plan.dir + "/plan.json (runs 0 to " +
+                    std::to_string(plan.runs.size() - 1) + ", or a run's id)");
+    const SweepRun& run = *found;
     int pid = start_run(plan, run);
     int status = 0;
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
@@ -110,7 +113,7 @@ int sweep_main(int argc, char** argv) {
         "  aquasim sweep SPEC -o DIR --emit-jobs FILE     then: parallel < FILE\n"
         "  aquasim sweep SPEC -o DIR --slurm [--sbatch-arg ARG]...\n"
         "  aquasim sweep --collect -o DIR                 results.csv from DIR/runs\n"
-        "  aquasim sweep --task INDEX -o DIR              one run of DIR's plan\n",
+        "  aquasim sweep --task INDEX|ID -o DIR           one run of DIR's plan\n",
         "aquasim sweep"};
     app.add_option("SPEC", o.spec, "the sweep spec, TOML (.toml) or JSON (.json)");
     app.add_option("-o,--output", o.dir, "the sweep's directory")->required();
@@ -123,7 +126,7 @@ int sweep_main(int argc, char** argv) {
         ->allow_extra_args(false);
     app.add_flag("--resume", o.resume, "skip the runs whose summaries are complete in DIR");
     app.add_flag("--collect", o.collect, "only write DIR/results.csv from the runs there");
-    app.add_option("--task", o.task, "run the run INDEX of DIR's plan (job arrays call this)");
+    app.add_option("--task", o.task, "run one run of DIR's plan, by index or id (job lists call this)");
     app.add_flag("-q,--quiet", o.quiet, "no progress, errors only");
     app.footer(
         "Exit codes:\n"
@@ -136,17 +139,17 @@ int sweep_main(int argc, char** argv) {
         "  4  internal error");
     try {
         app.parse(argc, argv);
-        int modes = (o.task >= 0) + o.collect + (!o.emit_jobs.empty()) + o.slurm;
+        int modes = !o.task.empty() + o.collect + (!o.emit_jobs.empty()) + o.slurm;
         if (modes > 1)
             throw CLI::ValidationError("--task, --collect, --emit-jobs and --slurm exclude each other");
-        if (o.task < 0 && !o.collect && o.spec.empty())
+        if (o.task.empty() && !o.collect && o.spec.empty())
             throw CLI::RequiredError("SPEC");
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? kOk : kUsage;
     }
     try {
-        if (o.task >= 0) return run_task(o);
+        if (!o.task.empty()) return run_task(o);
         if (o.collect) return run_collect(o);
         return run_sweep(o);
     } catch (const ParseError& e) {

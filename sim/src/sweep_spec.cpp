@@ -124,9 +124,10 @@ public:
         return out;
     }
 
-    std::vector<std::string> files(const Member& m, const fs::path& base) const {
+    std::vector<std::string> files(const Member& m, const fs::path& base, std::string& given) const {
         std::vector<std::string> out;
         for (const Node* v : values(m, true)) {
+            given += m.key + "=" + v->text + "\n";
             if (v->kind != Node::Kind::string)
                 fail(*v, "'" + m.key + "' takes file names, not " + v->kind_name());
             fs::path p = fs::path(v->text).is_absolute() ? fs::path(v->text) : base / v->text;
@@ -158,10 +159,14 @@ public:
             for (const SweepWorld& other : out)
                 if (other.name == name->text) fail(*name, "two worlds are named '" + name->text + "'");
             world.name = name->text;
-            for (const Member& f : w.members) {
-                if (f.key == "terrain") world.terrain = files(f, base);
-                if (f.key == "water") world.water = files(f, base);
-                if (f.key == "library") world.libraries = files(f, base);
+            for (const char* kind : {"terrain", "water", "library"}) {  // a fixed order for the hash
+                for (const Member& f : w.members) {
+                    if (f.key != kind) continue;
+                    std::vector<std::string> found = files(f, base, world.files_as_given);
+                    if (f.key == "terrain") world.terrain = found;
+                    if (f.key == "water") world.water = found;
+                    if (f.key == "library") world.libraries = found;
+                }
             }
             out.push_back(std::move(world));
         }
@@ -259,7 +264,7 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
             r.index = runs.size();
             r.world = world.name;
             std::string key = "aquasim-sweep/1\nseed=" + std::to_string(spec.seed) + "\nworld=" +
-                              world.name + "\n";
+                              world.name + "\n" + world.files_as_given;
             for (const std::string& f : world.terrain) r.args.insert(r.args.end(), {"--terrain", f});
             for (const std::string& f : world.water) r.args.insert(r.args.end(), {"--water", f});
             for (const std::string& f : world.libraries) r.args.insert(r.args.end(), {"--library", f});

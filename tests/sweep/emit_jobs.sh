@@ -11,7 +11,8 @@ small_spec spec.toml
 [ "$(wc -l <jobs.txt)" = 8 ] || fail "$(wc -l <jobs.txt) command lines for 8 runs"
 [ -z "$(ls par/runs)" ] || fail "--emit-jobs ran something"
 [ ! -e par/results.csv ] || fail "--emit-jobs wrote results.csv"
-head -n 1 jobs.txt | grep -q "^$AQUASIM sweep --task 0 -o $SCRATCH/par\$" || fail "unexpected line: $(head -n 1 jobs.txt)"
+first_id=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["runs"][0]["id"])' par/plan.json)
+head -n 1 jobs.txt | grep -q "^$AQUASIM sweep --task $first_id -o $SCRATCH/par\$" || fail "unexpected line: $(head -n 1 jobs.txt)"
 
 parallel --will-cite --jobs 2 --halt never <jobs.txt || fail "parallel reported failed jobs"
 "$AQUASIM" sweep --collect -o par -q || fail "--collect failed"

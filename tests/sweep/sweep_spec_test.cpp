@@ -65,6 +65,15 @@ TEST_CASE("every combination of worlds and option values is one run, worlds oute
 }
 
 TEST_CASE("a run's seed and id depend on the spec's seed, its world and its values only") {
+    std::string other = std::string(GDL_SOURCE_DIR) + "/sim/sweeps/worlds/rough.gdl";
+    std::string text = spec_text(1, "\"tripod\"", "");
+    std::string moved = text;
+    moved.replace(moved.find(kSlope), kSlope.size(), other);  // "slope" now names other files
+    auto as_given = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("given.toml", text)));
+    auto renamed = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("moved.toml", moved)));
+    CHECK(as_given[0].id == renamed[0].id);          // bundled: unchanged
+    CHECK(as_given.back().id != renamed.back().id);  // slope: other files, other runs
+
     auto small = gdl::sim::expand_sweep(
         gdl::sim::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
     auto big = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(

@@ -26,6 +26,10 @@ int report_main(int argc, char** argv);
 struct SweepWorld {
     std::string name;
     std::vector<std::string> terrain, water, libraries;  // absolute paths
+    // The files as the spec names them ("terrain=worlds/slope.gdl\n..."):
+    // part of each run's identity, so a world given other files under the
+    // same name gets new runs, while moving spec and worlds together keeps them.
+    std::string files_as_given;
 };
 
 // One option of aquasim and the values the sweep takes it through, each in
@@ -69,8 +73,9 @@ struct SweepRun {
 // The product of the spec's worlds and axes: worlds outermost, then the axes
 // in kSweepOptions order, each list in the spec's order. Each run's seed and
 // id come from a stable hash (FNV-1a, then a SplitMix64 finalizer) of the
-// spec's seed, the world's name and the run's option values, so they do not
-// depend on where the sweep runs or which other runs it has.
+// spec's seed, the world's name and files as given, and the run's option
+// values, so they do not depend on where the sweep runs or which other runs
+// it has.
 std::vector<SweepRun> expand_sweep(const SweepSpec& spec);
 
 }  // namespace gdl::sim
