@@ -9,7 +9,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libboost-dev libeigen3-dev libfast-float-dev nlohmann-json3-dev libcli11-dev catch2
   libassimp-dev assimp-utils libembree-dev
-  libtomlplusplus-dev slurm-wlm munge parallel
+  libtomlplusplus-dev slurm-wlm munge parallel librsvg2-bin
   libopenscenegraph-dev openscenegraph
   libpng-dev zlib1g-dev
   xvfb xauth mesa-utils libgl1-mesa-dri f3d

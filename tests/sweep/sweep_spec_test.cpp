@@ -134,3 +134,13 @@ TEST_CASE("a spec naming a world file that is not there is an error at that name
         CHECK(e.message().find("'gone.gdl' does not exist") != std::string::npos);
     }
 }
+
+TEST_CASE("the example specs in sim/sweeps load, each world's files found") {
+    auto example = gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/example.toml");
+    CHECK(gdl::sim::expand_sweep(example).size() == 5 * 3 * 2 * 2);
+    CHECK(example.worlds.back().water.size() == 1);
+    auto quick = gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/quick.json");
+    CHECK(gdl::sim::expand_sweep(quick).size() == 4 * 3 * 2 * 2);
+    for (const auto& w : quick.worlds)
+        for (const auto& f : w.terrain) CHECK(fs::is_regular_file(f));
+}
