@@ -21,3 +21,12 @@ gdl_add_test(NAME sim_walk_test
   SOURCES walk_test.cpp
   LIBS gdl_sim
   LABELS sim TIMEOUT 300)
+if(TARGET aquasim)
+  find_package(nlohmann_json 3 REQUIRED)
+  gdl_add_test(NAME sim_aquasim_test
+    SOURCES aquasim_test.cpp
+    LIBS nlohmann_json::nlohmann_json
+    LABELS sim TIMEOUT 300)
+  target_compile_definitions(sim_aquasim_test PRIVATE AQUASIM_BIN="$<TARGET_FILE:aquasim>")
+  add_dependencies(sim_aquasim_test aquasim)
+endif()
