@@ -60,6 +60,11 @@ if(GDL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The plug-in examples (a user's own gait) build over the simulation; after
+# enable_testing(), so that their tests are registered.
+if(GDL_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()
 # libFuzzer targets (GDL_BUILD_FUZZERS), and in every test build the replay of
 # their seed and regression inputs through the same entry points.
 if((GDL_BUILD_FUZZERS OR GDL_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
