@@ -12,3 +12,8 @@ if(TARGET gdl_sim AND TARGET gdl_terrain)
   target_link_libraries(terrain_query_bench PRIVATE gdl_sim gdl_terrain embree
     nlohmann_json::nlohmann_json CLI11::CLI11 ${OPENSCENEGRAPH_LIBRARIES})
 endif()
+if(TARGET gdl_sim AND TARGET gdl_terrain)
+  # Headless simulation frame rate on a generated 2M-triangle terrain.
+  add_executable(sim_fps_bench sim_fps_bench.cpp)
+  target_link_libraries(sim_fps_bench PRIVATE gdl_sim gdl_terrain nlohmann_json::nlohmann_json CLI11::CLI11)
+endif()

@@ -36,6 +36,16 @@ std::string cm(double v) {
     return b;
 }
 
+// The ground under (x, z), or, where a query lands exactly on a mesh edge
+// and slips through it, under a point a millimetre aside: "no terrain"
+// must mean the world ends, not a crack between two triangles.
+std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
+    if (auto g = world.ground_below(x, z)) return g;
+    for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07}, std::pair{0.07, -0.1}})
+        if (auto g = world.ground_below(x + dx, z + dz)) return g;
+    return std::nullopt;
+}
+
 GaitView make_view(const Simulation::State& s) {
     GaitView v;
     v.body = s.body;
@@ -79,7 +89,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     w.goal_x = gx, w.goal_z = gz;
     // Aim at the ground under the pad's centre: where the terrain under the
     // rim is higher, the placement finds it on the way down.
-    auto centre = s.world->ground_below(gx, gz);
+    auto centre = ground_at(*s.world, gx, gz);
     w.goal_y = centre ? centre->point.y() : terrain_top(*s.world, gx, gz, kPad.radius);
     w.travel = std::hypot(gx - w.start.x(), gz - w.start.z());
     w.last_y = w.start.y();
@@ -110,7 +120,7 @@ double foothold_roughness(const World& world, double x, double z) {
     std::vector<Vec3d> pts;
     pts.reserve(17);
     auto probe = [&](double px, double pz) {
-        if (auto h = world.ground_below(px, pz)) pts.push_back(h->point);
+        if (auto h = ground_at(world, px, pz)) pts.push_back(h->point);
     };
     probe(x, z);
     for (int i = 0; i < 8; ++i) {
@@ -187,7 +197,7 @@ void begin_frame_step(Simulation::State& s) {
     // Where the ground ends under a planned foothold, the step is not taken.
     for (int leg : plan->legs) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
-        if (!s.world->ground_below(gx, gz)) {
+        if (!ground_at(*s.world, gx, gz)) {
             stop(s, "no terrain under leg " + std::to_string(leg + 1) + "'s planned foothold at (" + cm(gx) +
                         ", " + cm(gz) + ") cm: the step was not taken");
             return;
@@ -258,7 +268,7 @@ void advance_swings(Simulation::State& s, double dt) {
         f.normal = Vec3d::UnitY();  // level in the air, as walk.C kept it
         s.target_sole[std::size_t(leg)] = p;
         s.target_normal[std::size_t(leg)] = f.normal;
-        auto g = s.world->ground_below(p.x(), p.z());
+        auto g = ground_at(*s.world, p.x(), p.z());
         f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
         f.in_water = false;
         if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask)) f.in_water = wsurf->point.y() > p.y();
