@@ -219,3 +219,34 @@ TEST_CASE("on the bundled world the improved placement beats the 1994 one at p95
     // of micrometres to a tenth of a millimetre.
     CHECK(p95(*improved, &PadTruth::gap_cm) <= std::max(p95(*old, &PadTruth::gap_cm), 0.02));
 }
+
+namespace {
+// A tripod that keeps a note of what the simulation tells it.
+class ListeningTripod : public GroupGait {
+public:
+    ListeningTripod() : GroupGait("listening tripod", {{0, 2, 4}, {1, 3, 5}}) {}
+    void ball_joint_limited(int leg, const gdl::Vec3d& sole) override { told.push_back({leg, sole}); }
+    std::vector<std::pair<int, gdl::Vec3d>> told;
+};
+}  // namespace
+
+TEST_CASE("a pad the terrain would tilt past the ball joint's limit tilts with the leg, and the gait is told") {
+    Simulation sim(on("tests/sim/data/wedge.gdl"));
+    auto gait = std::make_unique<ListeningTripod>();
+    ListeningTripod* listening = gait.get();
+    sim.set_gait(std::move(gait));
+    sim.reset();  // the pads are placed again, with the listening gait in charge
+    const FootState& pad = sim.frame().feet[0];
+    REQUIRE(pad.contact);
+    CHECK(pad.ball_joint_limited);
+    CHECK(sim.counters().ball_joint_limits >= 1);
+    REQUIRE_FALSE(listening->told.empty());
+    CHECK(listening->told.front().first == 0);
+    CHECK((listening->told.front().second - pad.sole).norm() < 1e-9);
+    // The pad's tilt from the lower leg is the limit, 30 degrees, not the wedge's 45.
+    const LegKinematics& k = sim.kinematics();
+    const gdl::Vec3d axis = k.lower_leg_axis(sim.posture(), 0);
+    CHECK(std::acos(pad.normal.dot(axis)) * 180 / M_PI == Approx(k.ball_joint_limit(0)).margin(1e-6));
+    // The other pads stand level.
+    for (int l = 1; l < 6; ++l) CHECK_FALSE(sim.frame().feet[std::size_t(l)].ball_joint_limited);
+}
