@@ -258,3 +258,37 @@ TEST_CASE("a foot over the pond stands on the bottom, flagged in water", "[sim][
     REQUIRE(dry);
     CHECK_FALSE(dry->in_water);
 }
+
+TEST_CASE("water over a flat bottom: the foot stands on the bottom, in water only under it",
+          "[sim][placement]") {
+    WorldFiles f;
+    f.terrain = {"tests/sim/data/flat.gdl"};
+    f.water = {"tests/sim/data/water_sheet.gdl"};
+    const World world = World::load(f);
+    for (const std::string name : {"1994", "improved"}) {
+        INFO(name);
+        const auto placement = make_placement(name);
+        const auto wet = placement->place(world.query(), descending(20, 0.5, -30, 0));
+        REQUIRE(wet);
+        CHECK(wet->in_water);
+        CHECK(wet->sole_center.y() == Approx(0).margin(1e-6));
+        const auto dry = placement->place(world.query(), descending(300, 0.5, 0, 0));
+        REQUIRE(dry);
+        CHECK_FALSE(dry->in_water);
+    }
+}
+
+TEST_CASE("at the world's edge the improved pad stays level on the ground it has",
+          "[sim][placement]") {
+    const World world = load_terrain("flat.gdl");  // ends at x = 500
+    std::vector<Segment> cast;
+    const auto c = make_placement("improved")->place(world.query(), descending(495, 0.5, 0, 0), &cast);
+    REQUIRE(c);
+    CHECK(c->contact);
+    CHECK(c->sole_center.y() == Approx(0).margin(1e-6));
+    CHECK(angle_deg(c->normal, Vec3d::UnitY()) < 0.01);
+    // Beyond the edge the segments found nothing.
+    std::size_t beyond = 0;
+    for (const Segment& s : cast) beyond += s.from.x() > 500;
+    CHECK(beyond > 10);
+}

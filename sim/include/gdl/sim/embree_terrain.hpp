@@ -4,8 +4,8 @@
 //
 // Vertices are stored as float relative to `origin()` (the world's
 // bounding-box centre, rounded to whole centimetres so that the same world
-// gets the same floats however it was read): a float's spacing at distance
-// d from the origin is d * 6e-8, e.g. 6e-5 cm at 10 m. Segments are shifted
+// gets the same floats however it was read): a float at distance d from the
+// origin is rounded by at most d * 6e-8, e.g. 6e-5 cm at 10 m. Segments are shifted
 // by the same origin in double before the conversion, and hit points are
 // recomputed in double from the segment and the hit fraction.
 //

@@ -6,10 +6,10 @@
 //
 // Precision: coordinates are double world centimetres at this interface.
 // The Embree implementation holds vertices as float relative to a local
-// origin (the world's bounding-box centre), so the float spacing is that of
-// the distance from the centre, not from the world origin: about 1e-5 cm
-// within 100 m of it. Hit points are recomputed in double from the segment
-// and the hit fraction.
+// origin (the world's bounding-box centre), so the rounding is that of the
+// distance d from the centre, not from the world origin: at most d x 6e-8
+// (6e-5 cm at 10 m, 6e-4 cm at 100 m). Hit points are recomputed in double
+// from the segment and the hit fraction.
 #pragma once
 
 #include "gdl/scene.hpp"
