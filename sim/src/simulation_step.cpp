@@ -136,8 +136,8 @@ double foothold_roughness(const World& world, double x, double z) {
     return worst;
 }
 
-// The gait's foothold, or the nearest one along the swing's direction
-// (up to a pad radius and a bit each way) whose terrain is close to a plane:
+// The gait's foothold, or the nearest one around it (up to a pad radius and
+// a bit, along the swing and across it) whose terrain is close to a plane:
 // a pad does not land astride a step's edge. Returns whether it moved.
 bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz, double heading_deg) {
     constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
@@ -147,9 +147,13 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
     if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
     dx /= len, dz /= len;
     double bx = gx, bz = gz;
-    for (double step = 4; step <= kPad.radius + 4; step += 4) {
-        for (double sign : {-1.0, 1.0}) {  // short of it first: back from an edge ahead
-            double x = gx + sign * step * dx, z = gz + sign * step * dz;
+    // Rings of candidates, nearest first; on each, short of the goal, beyond
+    // it, then to either side.
+    for (double step = 4; step <= kPad.radius + 8; step += 4) {
+        for (auto [along, across] : {std::pair{-1.0, 0.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
+                                     std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
+                                     std::pair{0.7071, 0.7071}}) {
+            double x = gx + step * (along * dx - across * dz), z = gz + step * (along * dz + across * dx);
             double r = foothold_roughness(world, x, z);
             if (r < best) best = r, bx = x, bz = z;
         }
