@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <vector>
 
@@ -39,21 +40,50 @@ PadTruth measure_pad(const TerrainQuery& terrain, const PadContact& pad,
 
     // Heights are vertical, as the 1994 correction measured them: terrain
     // height minus the sole's height at the same (x, z).
-    double highest = -1e300;
+    auto rise = [&](const Segment& seg, const SegmentHit& h) {
+        return h.point.y() - (seg.from.y() - options.reach_above_cm);
+    };
     Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
     Eigen::Vector3d aty = Eigen::Vector3d::Zero();
     const Vec3d& c = pad.sole_center;
+    std::vector<std::pair<double, std::size_t>> ranked;
     for (std::size_t i = 0; i < segs.size(); ++i) {
         if (!hits[i].hit) continue;
         ++out.hits;
-        const Vec3d& h = hits[i].point;
-        const double sole_y = segs[i].from.y() - options.reach_above_cm;
-        highest = std::max(highest, h.y() - sole_y);
+        ranked.emplace_back(rise(segs[i], hits[i]), i);
         // Least squares y = a + b dx + c dz about the pad's centre.
+        const Vec3d& h = hits[i].point;
         const Eigen::Vector3d row(1.0, h.x() - c.x(), h.z() - c.z());
         ata += row * row.transpose();
         aty += row * (h.y() - c.y());
     }
+    if (ranked.empty()) return out;
+
+    // The highest terrain lies between samples as often as on one: around
+    // the three highest, a 7 x 7 grid at a quarter of the sample spacing
+    // finds it to a sixteenth of the error (a pad that touches the terrain
+    // at a point would otherwise show a gap of the sampling's making).
+    std::partial_sort(ranked.begin(), ranked.begin() + std::ptrdiff_t(std::min<std::size_t>(3, ranked.size())),
+                      ranked.end(), std::greater<>());
+    double highest = ranked.front().first;
+    const double step = geometry.radius * std::sqrt(detail::kPi / n) / 4;
+    std::vector<Segment> fine;
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, ranked.size()); ++k) {
+        const Vec3d at = segs[ranked[k].second].from - Vec3d(0, options.reach_above_cm, 0);
+        for (int u = -3; u <= 3; ++u) {
+            for (int v = -3; v <= 3; ++v) {
+                const Vec3d p = at + step * (u * e1 + v * e2);
+                if ((p - c).norm() > geometry.radius) continue;
+                fine.push_back(Segment{p + Vec3d(0, options.reach_above_cm, 0),
+                                       p - Vec3d(0, options.reach_below_cm, 0)});
+            }
+        }
+    }
+    std::vector<SegmentHit> fine_hits(fine.size());
+    terrain.intersect(fine.data(), fine.size(), options.mask, fine_hits.data());
+    for (std::size_t i = 0; i < fine.size(); ++i)
+        if (fine_hits[i].hit) highest = std::max(highest, rise(fine[i], fine_hits[i]));
+
     if (out.hits < std::max(3, n / 10)) return out;
     out.penetration_cm = std::max(0.0, highest);
     out.gap_cm = std::max(0.0, -highest);
