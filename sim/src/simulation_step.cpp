@@ -175,6 +175,8 @@ void touch_down(Simulation::State& s, int leg, const PadContact& c) {
     s.target_sole[std::size_t(leg)] = c.sole_center;
     s.target_normal[std::size_t(leg)] = c.normal;
     s.foot_heading[std::size_t(leg)] = s.body.heading_deg;
+    auto g = ground_at(*s.world, c.sole_center.x(), c.sole_center.z());
+    f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
     ++s.counters.touchdowns;
     if (c.in_water) ++s.counters.water_touchdowns;
     Touchdown td;

@@ -250,3 +250,25 @@ TEST_CASE("a pad the terrain would tilt past the ball joint's limit tilts with t
     // The other pads stand level.
     for (int l = 1; l < 6; ++l) CHECK_FALSE(sim.frame().feet[std::size_t(l)].ball_joint_limited);
 }
+
+TEST_CASE("walking into the bundled world's pond, the feet stand on its bottom and are flagged in water") {
+    SimSettings s;
+    s.heading_deg = 47;  // toward the pond in the north-east cell
+    Simulation sim(s);
+    bool bottom_seen = false;
+    for (int i = 0; i < 1500 && !sim.stopped(); ++i) {
+        sim.step();
+        for (const FootState& f : sim.frame().feet) {
+            if (!f.contact || !f.in_water) continue;
+            CHECK(f.sole.y() < 0);  // below the water's surface at y = 0, on the bottom
+            // On the bottom under its centre (a bowl: the pad rests on its rim
+            // a little above the lowest point).
+            CHECK(f.sole.y() - f.ground_y > -0.2);
+            CHECK(f.sole.y() - f.ground_y < 2.0);
+            bottom_seen = true;
+        }
+    }
+    CHECK(bottom_seen);
+    CHECK(sim.counters().water_touchdowns > 10);
+    CHECK(sim.counters().ik_failures == 0);
+}
