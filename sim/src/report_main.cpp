@@ -153,8 +153,9 @@ Figure distance(const Table& t) {
     }
     f.svg = scatter_plot(f.title + " (cm)", "commanded: speed x MAX_SPEED (33.33 cm/s) x duration, cm",
                          "achieved distance_cm", pts, series_of(t));
-    f.caption = "A dot per run; the robot starts at rest and accelerates, so short runs fall below "
-                "the diagonal.";
+    f.caption = "A dot per run, the modes moved a few pixels apart where they share a commanded "
+                "distance; the robot starts at rest and accelerates, so short runs fall below the "
+                "diagonal.";
     return f;
 }
 

@@ -190,10 +190,16 @@ std::string scatter_plot(const std::string& title, const std::string& x_label,
     s += "<text x=\"" + num(a.to_x(a.hi) - 4) + "\" y=\"" + num(a.to_y(a.hi) + 16) +
          "\" text-anchor=\"end\" fill=\"#666\">achieved = commanded</text>\n";
     // X and Y share one range, so the dashed diagonal is where they are equal.
+    // Runs of one commanded distance share an x: each mode is moved a few
+    // pixels to its own side, and each run within it a little more, so the
+    // modes do not hide each other.
+    std::vector<std::size_t> count(series.size() + 1, 0);
     for (const Point& p : points) {
         std::size_t si = static_cast<std::size_t>(
             std::find(series.begin(), series.end(), p.series) - series.begin());
-        s += "<circle cx=\"" + num(a.to_x(p.x)) + "\" cy=\"" + num(a.to_y(p.y)) +
+        double dodge = 6.0 * (static_cast<double>(si) - 0.5 * static_cast<double>(series.size() - 1)) +
+                       4.0 * jitter(count[si]++);
+        s += "<circle cx=\"" + num(a.to_x(p.x) + dodge) + "\" cy=\"" + num(a.to_y(p.y)) +
              "\" r=\"3.5\" fill=\"" + colour(p.series, si) + "\" fill-opacity=\"0.75\"/>\n";
     }
     return s + "</svg>\n";
