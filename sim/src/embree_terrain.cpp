@@ -36,6 +36,9 @@ EmbreeTerrain::EmbreeTerrain(const std::vector<Surface>& surfaces) {
         throw gdl::Error("terrain: this Embree was built without ray masks (EMBREE_RAY_MASK)");
     }
     scene_ = rtcNewScene(device_);
+    // Robust: conservative traversal and a watertight triangle test, so a
+    // segment through a shared edge or vertex of a mesh finds the ground.
+    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     for (const Surface& s : surfaces) {
         if (s.triangles.empty()) {
