@@ -3,7 +3,7 @@
 
 #include "gdl/convert.hpp"  // OutputError
 #include "gdl/diagnostics.hpp"
-#include "output_file.hpp"  // converters/src, until OutputSet has a public header
+#include "gdl/output_file.hpp"
 
 #include <chrono>
 #include <cmath>

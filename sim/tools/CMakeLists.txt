@@ -2,10 +2,9 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# aquasim's outputs are written through the converters' OutputFile/OutputSet
-# (converters/src/output_file.hpp) until that has a public header.
+# aquasim's outputs are written atomically through gdl/output_file.hpp
+# (OutputSet); recorded walks through the converters' glTF writer.
 target_link_libraries(gdl_sim PRIVATE gdl_converters nlohmann_json::nlohmann_json)
-target_include_directories(gdl_sim PRIVATE ${PROJECT_SOURCE_DIR}/converters/src)
 
 add_executable(aquasim aquasim.cpp)
 target_link_libraries(aquasim PRIVATE gdl_sim CLI11::CLI11)
