@@ -36,9 +36,11 @@ std::string cm(double v) {
     return b;
 }
 
-// The ground under (x, z), or, where a query lands exactly on a mesh edge
-// and slips through it, under a point a millimetre aside: "no terrain"
-// must mean the world ends, not a crack between two triangles.
+// The ground under (x, z), or, should a query on a mesh edge slip through,
+// under a point a millimetre aside: "no terrain" must mean the world ends,
+// not a crack between two triangles. (EmbreeTerrain's scene is watertight
+// now; this costs one query where there is ground, and keeps the walker
+// safe over a TerrainQuery of another make.)
 std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
     if (auto g = world.ground_below(x, z)) return g;
     for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07}, std::pair{0.07, -0.1}})
