@@ -197,7 +197,7 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
     Progress progress(todo.size(), quiet);
     std::map<int, const SweepRun*> running;
     std::size_t next = 0, done = 0, failed = 0;
-    progress.update(0, 0, 0, true);
+    bool changed = true;  // redraw once the pool is refilled, so "running" is true
     while (next < todo.size() || !running.empty()) {
         while (running.size() < jobs && next < todo.size()) {
             const SweepRun* run = todo[next++];
@@ -209,10 +209,14 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
                 record_failure(plan, *run, e.what());
                 ++done;
                 ++failed;
+                changed = true;
                 progress.note("sweep: run " + std::to_string(run->index) + " (" + run->id +
                               ") failed: " + e.what());
             }
         }
+        if (changed) progress.update(done, failed, running.size(), true);
+        changed = false;
+        if (running.empty()) continue;
         int status = 0;
         pid_t pid = ::waitpid(-1, &status, WNOHANG);
         if (pid == 0) {
@@ -235,8 +239,9 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
             progress.note("sweep: run " + std::to_string(run->index) + " (" + run->id +
                           ") failed: " + why);
         }
-        progress.update(done, failed, running.size(), true);
+        changed = true;
     }
+    if (changed) progress.update(done, failed, running.size(), true);
     progress.finish();
     return failed ? kRunsFailed : kOk;
 }
