@@ -166,3 +166,28 @@ TEST_CASE("where the world ends the summary's stop_reason says why") {
     CHECK(j["stopped"] == true);
     CHECK(j["duration_s"].get<double>() < 60);
 }
+
+#ifdef GDL2GLTF_BIN
+TEST_CASE("a world converted by gdl2gltf walks exactly as its source: the two summaries are equal") {
+    fs::path d = scratch("converted");
+    const std::string glb = (d / "world.glb").string();
+    std::string convert = std::string(GDL2GLTF_BIN) +
+                          " models/terrain/world.gdl --library models/aquarobot/materials.gdl"
+                          " --library models/aquarobot/textures.gdl -q -o '" + glb + "'";
+    REQUIRE(std::system(convert.c_str()) == 0);
+    REQUIRE(aquasim("--headless -q --duration 40 --heading 47 --summary '" + (d / "gdl.json").string() + "'", d).status == 0);
+    REQUIRE(aquasim("--headless -q --duration 40 --heading 47 --terrain '" + glb + "' --summary '" +
+                        (d / "glb.json").string() + "'",
+                    d)
+                .status == 0);
+    auto strip = [](std::string s) {
+        auto j = nlohmann::json::parse(s);
+        j.erase("frames_per_second");
+        j["settings"].erase("terrain");  // the file names differ, nothing else may
+        return j;
+    };
+    auto a = strip(slurp(d / "gdl.json")), b = strip(slurp(d / "glb.json"));
+    CHECK(a == b);
+    CHECK(a["water_touchdowns"].get<int>() > 0);  // the pond's water came through as water
+}
+#endif
