@@ -149,10 +149,11 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
     if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
     dx /= len, dz /= len;
     double bx = gx, bz = gz;
-    // Rings of candidates, nearest first; on each, short of the goal, beyond
-    // it, then to either side.
+    // Rings of candidates, nearest first; on each, beyond the goal (a moved
+    // foothold then shortens the coming stance rather than lengthening it
+    // past the leg's limits), short of it, then to either side.
     for (double step = 4; step <= kPad.radius + 8; step += 4) {
-        for (auto [along, across] : {std::pair{-1.0, 0.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
+        for (auto [along, across] : {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
                                      std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
                                      std::pair{0.7071, 0.7071}}) {
             double x = gx + step * (along * dx - across * dz), z = gz + step * (along * dz + across * dx);

@@ -88,8 +88,12 @@ TEST_CASE("on flat ground the touchdowns sit flat: p95 orientation error under 0
     }
 }
 
-TEST_CASE("the robot climbs onto a 40 cm ledge and walks on along its top") {
-    Simulation sim(on("tests/sim/data/ledge.gdl"));
+TEST_CASE("the robot climbs onto a 40 cm ledge and walks on along its top, in every gait") {
+  for (const char* gait : {"tripod", "ripple", "wave"}) {
+    INFO(gait);
+    SimSettings s = on("tests/sim/data/ledge.gdl");
+    s.gait = gait;
+    Simulation sim(s);
     Run r = walk(sim, 40);
     INFO("stop reason: " << sim.stop_reason());
     CHECK_FALSE(sim.stopped());
@@ -103,6 +107,7 @@ TEST_CASE("the robot climbs onto a 40 cm ledge and walks on along its top") {
         if (foot.contact) CHECK(foot.sole.y() == Approx(40).margin(0.2));
     }
     CHECK(sim.counters().min_stability_margin_cm > 0);
+  }
 }
 
 TEST_CASE("where the world ends under a planned foothold the step is not taken and the robot stops, saying why") {
