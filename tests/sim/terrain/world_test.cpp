@@ -35,7 +35,7 @@ std::string converted_world(const std::string& extension) {
     s.libraries = b.libraries;
     s.output = out;
     s.quiet = true;
-    REQUIRE(gdl::convert(s) == gdl::kExitOk);
+    REQUIRE(gdl::convert(s) == gdl::ExitCode::Ok);
     return out;
 }
 
