@@ -61,3 +61,7 @@ endif()
 if((GDL_BUILD_FUZZERS OR GDL_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
+# Benchmark programs and the dry run of bench/run (after enable_testing, for its test).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -13,6 +13,7 @@ packages=(
   libpng-dev zlib1g-dev
   xvfb xauth mesa-utils libgl1-mesa-dri f3d
   clang libclang-rt-14-dev
+  time libtinyobjloader-dev python3 python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -31,4 +32,10 @@ fi
 if [ -f "$here/tools/validator/package.json" ] && [ ! -d "$here/tools/validator/node_modules/gltf-validator" ]; then
   echo "setup: installing gltf-validator (npm)"
   (cd "$here/tools/validator" && npm install --no-audit --no-fund --loglevel=error)
+fi
+# obj2gltf, the benchmarks' competitor, pinned in bench/package-lock.json
+# (bench/run installs it too when it is missing).
+if [ -f "$here/bench/package-lock.json" ] && [ ! -d "$here/bench/node_modules/obj2gltf" ]; then
+  echo "setup: installing obj2gltf into bench/node_modules (npm ci)"
+  (cd "$here/bench" && npm ci --no-audit --no-fund --loglevel=error)
 fi
