@@ -46,7 +46,8 @@ def markdown(b, info, errors, plots_rel):
                 for p in plots_rel if p.endswith(".svg")]
         out += [""]
     if errors:
-        out += ["### Errors", ""] + ["- `%s`: %s" % (s, e.splitlines()[0]) for s, e in errors.items()] + [""]
+        out += ["### Errors", ""] + ["- `%s`: %s" % (s, " / ".join(l.strip() for l in e.splitlines()[:4]))
+                                     for s, e in errors.items()] + [""]
     out += ["### Targets", ""] + targets_table(b.targets) + [""]
     return out
 
@@ -60,7 +61,9 @@ def write_json(path, b, info, errors, exit_code):
         suites.setdefault(suite, {"status": "ran", "series": {}}).update(extra)
     for suite, err in errors.items():
         suites.setdefault(suite, {"series": {}}).update(status="failed", error=err)
-    doc = dict(info, suites=suites, targets=b.targets, plots=b.plots, exit=exit_code)
+    inputs = {os.path.basename(p): {"bytes": os.path.getsize(p), "triangles": n}
+              for p, n in sorted(b.triangles.items()) if os.path.exists(p)}
+    doc = dict(info, inputs=inputs, suites=suites, targets=b.targets, plots=b.plots, exit=exit_code)
     tmp = path + ".tmp"
     with open(tmp, "w", encoding="utf-8") as fh:
         json.dump(doc, fh, indent=1, sort_keys=False)

@@ -46,12 +46,10 @@ def run(b, suite):
     if path is None:
         b.log("== %s: %s not built; skipped" % (suite, prog))
         b.suites[suite] = {"status": "not built", "program": prog}
-        for name in expected or ["(%s's own targets)" % prog]:
-            b.targets.append({"suite": suite, "name": name, "value": None, "unit": "", "target": "-",
-                              "pass": None, "status": "not built"})
+        placeholders(b, suite, "not built")
+        shown = b.build if os.path.relpath(b.build, b.repo).startswith("..") else os.path.relpath(b.build, b.repo)
         b.section(suite, prog, ["Not built: %s absent." % " and ".join(
-            "`%s`" % (p[1:] if p.startswith("@") else os.path.join(os.path.relpath(b.build, b.repo), p))
-            for p in PROGRAMS[suite][1])])
+            "`%s`" % (p[1:] if p.startswith("@") else os.path.join(shown, p)) for p in PROGRAMS[suite][1])])
         return
     out = b.path("%s.json" % suite)
     argv = [path, "--json", out] + (["--quick"] if b.quick or b.dry else [])
@@ -80,6 +78,14 @@ def run(b, suite):
         ok = t.get("pass")
         b.targets.append({"suite": suite, "name": str(t.get("name", "?")), "value": t.get("value"), "unit": "",
                           "target": str(t.get("target", "?")), "pass": None if b.dry else bool(ok)})
+
+
+def placeholders(b, suite, status):
+    """The targets a program's issue sets, listed while they cannot be judged."""
+    prog, _, expected = PROGRAMS[suite]
+    for name in expected or ["(%s's own targets)" % prog]:
+        b.targets.append({"suite": suite, "name": name, "value": None, "unit": "", "target": "-",
+                          "pass": None, "status": status})
 
 
 def _num(v):

@@ -27,7 +27,8 @@ def run(b):
     outs = {k: b.path("parts_%s.glb" % k) for k, *_ in cmds}
     for _ in range(runs):
         for key, label, inp, argv in cmds:
-            b.rec.measure("parts." + key, label, argv(outs[key]), output=outs[key], input=os.path.basename(inp))
+            b.rec.measure("parts." + key, label, argv(outs[key]), output=outs[key], input=os.path.basename(inp),
+                          input_bytes=os.path.getsize(inp), polygons=polygons)
     val = gltf.validate(b.repo, list(outs.values()))
     A = b.rec.series["parts.assimp"]
     rows = []
