@@ -48,7 +48,7 @@ def markdown(b, info, errors, plots_rel):
     if errors:
         out += ["### Errors", ""] + ["- `%s`: %s" % (s, " / ".join(l.strip() for l in e.splitlines()[:4]))
                                      for s, e in errors.items()] + [""]
-    out += ["### Targets", ""] + targets_table(b.targets) + [""]
+    out += ["### Targets", ""] + (targets_table(b.targets) if b.targets else ["None judged: nothing ran."]) + [""]
     return out
 
 
