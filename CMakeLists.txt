@@ -52,10 +52,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
-# Benchmark programs (after tools/: they generate their inputs with its libraries).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
-  add_subdirectory(bench)
-endif()
 if(GDL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -70,7 +66,8 @@ endif()
 if((GDL_BUILD_FUZZERS OR GDL_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
   add_subdirectory(fuzz)
 endif()
-# Benchmark programs and the dry run of bench/run (after enable_testing, for its test).
+# Benchmark programs (after tools/, whose libraries make their inputs) and the
+# dry run of bench/run (after enable_testing, for its test).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
