@@ -13,7 +13,7 @@ packages=(
   libopenscenegraph-dev openscenegraph
   libpng-dev zlib1g-dev
   xvfb xauth mesa-utils libgl1-mesa-dri f3d
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format ccache
   time libtinyobjloader-dev python3 python3-matplotlib
 )
 missing=()

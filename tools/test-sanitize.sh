@@ -15,6 +15,7 @@ seconds="${1:-60}"
 [ $# -gt 0 ] && shift
 bash tools/setup-deps.sh
 build="$here/build-sanitize"  # the preset's binaryDir
+command -v ccache >/dev/null 2>&1 && export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
 
 # halt_on_error: the first report fails the test. The LSan suppressions are
 # third-party leaks only (OpenSceneGraph's PNG/JPEG plugins on corrupt files),
