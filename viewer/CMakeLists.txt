@@ -1,0 +1,34 @@
+# gdl_viewer: the OpenSceneGraph side. One builder from the scene model to an
+# OSG graph (scene_graph.cpp), used by gdlview, the osgdb_gdl plugin and
+# aquasim's window. Needs a display only to draw, never to build or convert.
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgUtil osgViewer osgText)
+find_package(assimp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenGL REQUIRED)
+
+add_library(gdl_viewer
+  src/state_sets.cpp
+  src/scene_graph.cpp
+  src/assembly_graph.cpp
+  src/foreign_model.cpp
+  src/model_loader.cpp
+  src/render.cpp
+  src/overlays.cpp
+  src/picking.cpp
+  src/gdlview.cpp
+  src/gdlview_window.cpp)
+target_include_directories(gdl_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(gdl_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(gdl_viewer
+  PUBLIC gdl_parser gdl_assembly gdl_imageio ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL
+  PRIVATE assimp::assimp)
+# The plugin is a shared object: everything it links must be position independent.
+set_target_properties(gdl_viewer gdl_imageio gdl_assembly PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/gdlview.cpp)
+  add_executable(gdlview tools/gdlview.cpp)
+  target_link_libraries(gdlview PRIVATE gdl_viewer CLI11::CLI11)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
+  add_subdirectory(plugin)
+endif()

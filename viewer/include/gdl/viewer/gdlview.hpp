@@ -1,0 +1,28 @@
+// gdlview: model inspection. The program's main only fills GdlviewSettings
+// and calls run_gdlview.
+#pragma once
+
+#include "gdl/viewer/model_loader.hpp"
+
+#include <string>
+#include <vector>
+
+namespace gdl::viewer {
+
+struct GdlviewSettings {
+    std::vector<std::string> files;
+    ModelSources sources;
+    bool side_by_side = false;  // files spaced along X instead of overlaid
+    std::string screenshot;     // non-empty: render one frame off-screen, write it, exit
+    int width = 1280, height = 720;
+    bool quiet = false;         // no warnings
+};
+
+// The keys, as `h` shows them and --help prints them.
+const char* gdlview_keys();
+
+// Exit codes: 0 ok, 2 bad input, 3 the screenshot could not be written,
+// 5 no OpenGL display. Throws only for internal errors.
+int run_gdlview(const GdlviewSettings&);
+
+}  // namespace gdl::viewer

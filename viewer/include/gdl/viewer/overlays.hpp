@@ -1,0 +1,38 @@
+// What gdlview draws over a model: normals, bounding boxes, a HUD.
+#pragma once
+
+#include <osg/Camera>
+#include <osg/Geode>
+#include <osg/Node>
+#include <osgText/Text>
+
+#include <string>
+
+namespace gdl::viewer {
+
+// Node mask bit of everything that is not the model (overlays, highlights):
+// picking and framing leave such nodes out.
+constexpr unsigned kOverlayMask = 0x80000000u;
+
+// One line per vertex from the vertex along its normal, `length` long, in
+// world coordinates (the model's transforms applied). Unlit cyan.
+osg::ref_ptr<osg::Node> make_normals(osg::Node* model, float length);
+// The box of each Geode, in world coordinates. Unlit yellow.
+osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model);
+
+// A screen-space HUD of text blocks, drawn last, over everything.
+class Hud {
+public:
+    Hud(int width, int height);
+    osg::Camera* camera() const { return camera_.get(); }
+    void resize(int width, int height);
+    osgText::Text* top_left() const { return top_left_.get(); }
+    osgText::Text* center() const { return center_.get(); }
+    osgText::Text* bottom_left() const { return bottom_left_.get(); }
+
+private:
+    osg::ref_ptr<osg::Camera> camera_;
+    osg::ref_ptr<osgText::Text> top_left_, center_, bottom_left_;
+};
+
+}  // namespace gdl::viewer

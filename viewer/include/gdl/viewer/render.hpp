@@ -1,0 +1,83 @@
+// Windows, off-screen frames and pictures: what gdlview's --screenshot, its
+// `p` key, the screenshot tests and aquasim's --screenshot share.
+#pragma once
+
+#include "gdl/diagnostics.hpp"
+#include "gdl/image.hpp"
+
+#include <osg/BoundingSphere>
+#include <osg/Camera>
+#include <osg/GraphicsContext>
+#include <osg/Node>
+
+#include <optional>
+#include <string>
+
+namespace osgViewer {
+class Viewer;
+}
+
+namespace gdl::viewer {
+
+// OpenGL could not be started: no X display, or no GLX on it.
+class DisplayError : public Error {
+public:
+    using Error::Error;
+};
+// A picture could not be written.
+class OutputError : public Error {
+public:
+    using Error::Error;
+};
+
+// A camera placement: where gdlview's trackball starts and screenshots look from.
+struct ViewPoint {
+    osg::Vec3d eye, center, up;
+};
+// Y-up models (GDL's axes) seen from the front, right and above, far enough
+// that the bounding sphere fills the height of a `fovy_deg` view.
+ViewPoint home_view(const osg::BoundingSphere&, double fovy_deg = 30.0);
+
+// The light a model without `setlight` is shown under: GL light 0,
+// directional from above, in front and to the right, in world coordinates
+// (a headlight leaves a floor seen at a grazing angle nearly black), and a
+// light model ambient of 0.3. The builder numbers the file's own lights
+// from 1, so a scene holding both stays within OpenGL's eight.
+osg::ref_ptr<osg::Node> default_light();
+
+// A graphics context on $DISPLAY: a pbuffer (no window manager needed, for
+// screenshots) or a window. Throws DisplayError naming the display.
+osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuffer,
+                                                const std::string& title = "gdlview");
+
+struct Snapshot {
+    int width = 1280, height = 720;
+    double fovy_deg = 30.0;
+    std::optional<ViewPoint> view;  // default: home_view of the scene's bound
+    bool default_light = true;      // false when the scene brings its own lights
+    osg::Vec4 clear{0.18f, 0.2f, 0.24f, 1.f};
+    int frames = 1;                 // frames drawn before the one read back
+};
+
+// Renders `scene` off-screen and reads the frame back (row 0 at the bottom,
+// RGB). Throws DisplayError when no context can be made.
+Image render_offscreen(osg::Node* scene, const Snapshot&);
+
+// Reads the current frame of `camera` back after its next draw: attach, call
+// viewer.frame(), then take().
+class FrameGrab : public osg::Camera::DrawCallback {
+public:
+    void operator()(osg::RenderInfo&) const override;
+    bool ready() const { return ready_; }
+    Image take();
+
+private:
+    mutable Image image_;
+    mutable bool ready_ = false;
+};
+
+// Writes `image` as a PNG through a temporary beside `path`, renamed over it
+// once complete. Throws OutputError naming the path and the reason.
+void write_png(const Image& image, const std::string& path);
+
+}  // namespace gdl::viewer

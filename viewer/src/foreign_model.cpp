@@ -1,0 +1,204 @@
+// assimp -> OSG. Materials map back onto fixed-function state the way the
+// converters mapped NPSGDL2 onto glTF (converters/README.md): base colour is
+// the diffuse colour, unlit is lighting off, BLEND is alpha blending.
+#include "gdl/viewer/foreign_model.hpp"
+
+#include "gdl/diagnostics.hpp"
+
+#include <assimp/GltfMaterial.h>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <osg/BlendFunc>
+#include <osg/Geode>
+#include <osg/Geometry>
+#include <osg/Material>
+#include <osg/Texture2D>
+#include <osgDB/FileNameUtils>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+
+#include <sstream>
+
+namespace gdl::viewer {
+namespace {
+
+osg::Matrixd to_osg(const aiMatrix4x4& m) {
+    // assimp: row-major, column vectors; OSG: row vectors. Transpose.
+    return osg::Matrixd(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4,
+                        m.c4, m.d4);
+}
+
+osg::Vec4 color_of(const aiMaterial& m, const char* key, unsigned type, unsigned index, osg::Vec4 fallback) {
+    aiColor4D c;
+    if (m.Get(key, type, index, c) == AI_SUCCESS) return {c.r, c.g, c.b, c.a};
+    return fallback;
+}
+
+class Converter {
+public:
+    Converter(const aiScene& s, std::string dir) : s_(s), dir_(std::move(dir)) {}
+
+    ForeignModel run() {
+        out_.root = new osg::Group;
+        out_.root->addChild(node(*s_.mRootNode));
+        return std::move(out_);
+    }
+
+private:
+    osg::Node* node(const aiNode& n) {
+        osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform(to_osg(n.mTransformation));
+        t->setName(n.mName.C_Str());
+        if (n.mName.length > 0) out_.nodes[n.mName.C_Str()] = t;
+        if (n.mNumMeshes > 0) {
+            osg::ref_ptr<osg::Geode> g = new osg::Geode;
+            g->setName(n.mName.C_Str());
+            for (unsigned i = 0; i < n.mNumMeshes; ++i)
+                if (osg::Geometry* geom = mesh(n.mMeshes[i])) g->addDrawable(geom);
+            t->addChild(g.get());
+        }
+        for (unsigned i = 0; i < n.mNumChildren; ++i) t->addChild(node(*n.mChildren[i]));
+        return t.release();
+    }
+
+    osg::Geometry* mesh(unsigned index) {
+        const aiMesh& m = *s_.mMeshes[index];
+        osg::ref_ptr<osg::Geometry> geom = new osg::Geometry;
+        geom->setName(m.mName.C_Str());
+        geom->setUseDisplayList(false);
+        geom->setUseVertexBufferObjects(true);
+        osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array(m.mNumVertices);
+        for (unsigned i = 0; i < m.mNumVertices; ++i) (*v)[i].set(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
+        geom->setVertexArray(v.get());
+        if (m.mNormals) {
+            osg::ref_ptr<osg::Vec3Array> nv = new osg::Vec3Array(m.mNumVertices);
+            for (unsigned i = 0; i < m.mNumVertices; ++i) (*nv)[i].set(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z);
+            geom->setNormalArray(nv.get(), osg::Array::BIND_PER_VERTEX);
+        }
+        if (m.mTextureCoords[0]) {
+            // assimp hands glTF's top-down v back bottom-up, as OSG images are.
+            osg::ref_ptr<osg::Vec2Array> tv = new osg::Vec2Array(m.mNumVertices);
+            for (unsigned i = 0; i < m.mNumVertices; ++i) (*tv)[i].set(m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y);
+            geom->setTexCoordArray(0, tv.get(), osg::Array::BIND_PER_VERTEX);
+        }
+        bool translucent_colors = false;
+        if (m.mColors[0]) {
+            osg::ref_ptr<osg::Vec4Array> cv = new osg::Vec4Array(m.mNumVertices);
+            for (unsigned i = 0; i < m.mNumVertices; ++i) {
+                const aiColor4D& c = m.mColors[0][i];
+                (*cv)[i].set(c.r, c.g, c.b, c.a);
+                translucent_colors |= c.a < 1.f;
+            }
+            geom->setColorArray(cv.get(), osg::Array::BIND_PER_VERTEX);
+        }
+        osg::ref_ptr<osg::DrawElementsUInt> tris = new osg::DrawElementsUInt(GL_TRIANGLES);
+        osg::ref_ptr<osg::DrawElementsUInt> lines = new osg::DrawElementsUInt(GL_LINES);
+        for (unsigned f = 0; f < m.mNumFaces; ++f) {
+            const aiFace& face = m.mFaces[f];
+            if (face.mNumIndices == 3) {
+                tris->insert(tris->end(), face.mIndices, face.mIndices + 3);
+            } else if (face.mNumIndices == 2) {
+                lines->insert(lines->end(), face.mIndices, face.mIndices + 2);
+            }
+        }
+        out_.stats.vertices += m.mNumVertices;
+        out_.stats.triangles += tris->size() / 3;
+        out_.stats.line_segments += lines->size() / 2;
+        if (!tris->empty()) geom->addPrimitiveSet(tris.get());
+        if (!lines->empty()) geom->addPrimitiveSet(lines.get());
+        if (tris->empty() && lines->empty()) return nullptr;
+        ++out_.stats.groups;
+        geom->setStateSet(state(m.mMaterialIndex, m.mColors[0] != nullptr, translucent_colors, tris->empty()));
+        return geom.release();
+    }
+
+    osg::StateSet* state(unsigned index, bool colors, bool translucent_colors, bool lines_only) {
+        const auto key = std::make_tuple(index, colors, translucent_colors, lines_only);
+        if (auto it = states_.find(key); it != states_.end()) return it->second.get();
+        const aiMaterial& m = *s_.mMaterials[index];
+        osg::ref_ptr<osg::StateSet> ss = new osg::StateSet;
+        osg::Vec4 diffuse = color_of(m, AI_MATKEY_COLOR_DIFFUSE, {0.8f, 0.8f, 0.8f, 1.f});
+        diffuse = color_of(m, AI_MATKEY_BASE_COLOR, diffuse);
+        float opacity = 1.f;
+        if (m.Get(AI_MATKEY_OPACITY, opacity) == AI_SUCCESS && opacity < 1.f) diffuse.a() = opacity;
+        aiString alpha_mode;
+        const bool blend = diffuse.a() < 1.f || translucent_colors ||
+                           (m.Get(AI_MATKEY_GLTF_ALPHAMODE, alpha_mode) == AI_SUCCESS &&
+                            std::string(alpha_mode.C_Str()) == "BLEND");
+        int shading = aiShadingMode_Phong;
+        m.Get(AI_MATKEY_SHADING_MODEL, shading);
+        osg::ref_ptr<osg::Material> mat = new osg::Material;
+        mat->setName(m.GetName().C_Str());
+        mat->setDiffuse(osg::Material::FRONT_AND_BACK, diffuse);
+        mat->setAmbient(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_AMBIENT, diffuse));
+        mat->setSpecular(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_SPECULAR, {0, 0, 0, 1}));
+        mat->setEmission(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_EMISSIVE, {0, 0, 0, 1}));
+        float shininess = 0.f;
+        if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS)
+            mat->setShininess(osg::Material::FRONT_AND_BACK, std::min(shininess, 128.f));
+        if (colors) mat->setColorMode(osg::Material::DIFFUSE);
+        ss->setAttributeAndModes(mat.get(), osg::StateAttribute::ON);
+        const bool unlit = lines_only || shading == aiShadingMode_NoShading;
+        ss->setMode(GL_LIGHTING, unlit ? osg::StateAttribute::OFF : osg::StateAttribute::ON);
+        ss->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+        if (osg::Texture2D* tex = texture(m)) ss->setTextureAttributeAndModes(0, tex, osg::StateAttribute::ON);
+        if (blend) {
+            ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+            ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+        }
+        states_[key] = ss;
+        return ss.get();
+    }
+
+    osg::Texture2D* texture(const aiMaterial& m) {
+        aiString path;
+        if (m.GetTexture(aiTextureType_BASE_COLOR, 0, &path) != AI_SUCCESS &&
+            m.GetTexture(aiTextureType_DIFFUSE, 0, &path) != AI_SUCCESS)
+            return nullptr;
+        const std::string name = path.C_Str();
+        if (auto it = textures_.find(name); it != textures_.end()) return it->second.get();
+        osg::ref_ptr<osg::Image> image;
+        if (const aiTexture* t = s_.GetEmbeddedTexture(path.C_Str())) {
+            if (t->mHeight == 0) {  // compressed: mWidth bytes of a PNG or JPEG file
+                std::string ext = t->achFormatHint;
+                if (ext == "jpeg") ext = "jpg";
+                if (osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(ext)) {
+                    std::istringstream in(std::string(reinterpret_cast<const char*>(t->pcData), t->mWidth));
+                    image = rw->readImage(in).takeImage();
+                }
+            }
+        } else {
+            image = osgDB::readRefImageFile(osgDB::concatPaths(dir_, name));
+        }
+        osg::ref_ptr<osg::Texture2D> tex;
+        if (image) {
+            tex = new osg::Texture2D(image.get());
+            tex->setWrap(osg::Texture::WRAP_S, osg::Texture::REPEAT);
+            tex->setWrap(osg::Texture::WRAP_T, osg::Texture::REPEAT);
+            tex->setFilter(osg::Texture::MIN_FILTER, osg::Texture::LINEAR_MIPMAP_LINEAR);
+        }
+        textures_[name] = tex;
+        return tex.get();
+    }
+
+    const aiScene& s_;
+    std::string dir_;
+    ForeignModel out_;
+    std::map<std::tuple<unsigned, bool, bool, bool>, osg::ref_ptr<osg::StateSet>> states_;
+    std::map<std::string, osg::ref_ptr<osg::Texture2D>> textures_;
+};
+
+}  // namespace
+
+ForeignModel read_with_assimp(const std::string& path) {
+    Assimp::Importer importer;
+    // Flat normals where the file has none: glTF leaves them out of flat
+    // facets and tells readers to compute them (gdl2gltf does so).
+    const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenNormals);
+    if (!s || !s->mRootNode) throw Error(path + ": " + importer.GetErrorString());
+    ForeignModel m = Converter(*s, osgDB::getFilePath(path)).run();
+    m.root->setName(path);
+    return m;
+}
+
+}  // namespace gdl::viewer

@@ -1,0 +1,96 @@
+#include "gdl/viewer/gdlview.hpp"
+
+#include "gdlview_window.hpp"
+#include "gdl/viewer/render.hpp"
+
+#include <osg/ComputeBoundsVisitor>
+#include <osg/MatrixTransform>
+
+#include <iostream>
+
+namespace gdl::viewer {
+
+const char* gdlview_keys() {
+    return "  h        this help\n"
+           "  s        statistics: frame rate; vertices, triangles, groups, state changes\n"
+           "  S        OpenSceneGraph's own statistics (cycles)\n"
+           "  w        wireframe (cycles fill, lines, points)\n"
+           "  n        normals\n"
+           "  x        bounding boxes\n"
+           "  t        texturing on/off\n"
+           "  l        lighting on/off\n"
+           "  b        back-face culling on/off\n"
+           "  f        fog on/off\n"
+           "  d        next level of detail (automatic, then each level)\n"
+           "  p        screenshot (gdlview-N.png in the working directory)\n"
+           "  click    pick a face: highlight its primitive, print file:line:col, material, texture\n"
+           "  space    home view;  drag: rotate (left), pan (middle), zoom (right)\n"
+           "  Esc      quit\n";
+}
+
+namespace {
+
+// Side by side: each model moved along +X so its box starts a gap after the
+// previous one's (the gap: a tenth of the widest model).
+osg::ref_ptr<osg::Group> arrange(std::vector<LoadedModel>& models, bool side_by_side) {
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    if (!side_by_side) {
+        for (auto& m : models) root->addChild(m.node.get());
+        return root;
+    }
+    std::vector<osg::BoundingBox> boxes;
+    double widest = 0;
+    for (auto& m : models) {
+        osg::ComputeBoundsVisitor cb;
+        m.node->accept(cb);
+        boxes.push_back(cb.getBoundingBox());
+        if (boxes.back().valid()) widest = std::max<double>(widest, boxes.back().xMax() - boxes.back().xMin());
+    }
+    double x = 0;
+    for (std::size_t i = 0; i < models.size(); ++i) {
+        const osg::BoundingBox& b = boxes[i];
+        const double shift = b.valid() ? x - b.xMin() : x;
+        osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform(osg::Matrixd::translate(shift, 0, 0));
+        t->addChild(models[i].node.get());
+        root->addChild(t.get());
+        x += (b.valid() ? b.xMax() - b.xMin() : 0) + 0.1 * widest;
+    }
+    return root;
+}
+
+}  // namespace
+
+int run_gdlview(const GdlviewSettings& settings) {
+    std::vector<LoadedModel> models;
+    Diagnostics diagnostics;
+    if (!settings.quiet)
+        diagnostics.on_report = [](const Diagnostic& d) { std::cerr << format(d) << '\n'; };
+    try {
+        for (const std::string& f : settings.files) models.push_back(load_model(f, settings.sources, &diagnostics));
+    } catch (const Error& e) {
+        std::cerr << e.what() << '\n';
+        return 2;
+    }
+    osg::ref_ptr<osg::Group> root = arrange(models, settings.side_by_side);
+    bool lights = false;
+    for (const auto& m : models) lights |= m.has_lights;
+    try {
+        if (!settings.screenshot.empty()) {
+            Snapshot shot;
+            shot.width = settings.width;
+            shot.height = settings.height;
+            shot.default_light = !lights;
+            write_png(render_offscreen(root.get(), shot), settings.screenshot);
+            return 0;
+        }
+        return run_window(root.get(), models, settings);
+    } catch (const DisplayError& e) {
+        std::cerr << "gdlview: error: " << e.what() << '\n';
+        return 5;
+    } catch (const OutputError& e) {
+        std::cerr << "gdlview: error: " << e.what() << '\n';
+        return 3;
+    }
+}
+
+}  // namespace gdl::viewer

@@ -1,0 +1,264 @@
+#include "gdlview_window.hpp"
+
+#include "gdl/viewer/overlays.hpp"
+#include "gdl/viewer/picking.hpp"
+#include "gdl/viewer/render.hpp"
+
+#include <osg/Fog>
+#include <osg/KdTree>
+#include <osg/LOD>
+#include <osg/Switch>
+#include <osgGA/StateSetManipulator>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/ViewerEventHandlers>
+#include <osgViewer/Viewer>
+
+#include <cfloat>
+#include <cstdio>
+#include <iostream>
+
+namespace gdl::viewer {
+namespace {
+
+class LodCollector : public osg::NodeVisitor {
+public:
+    LodCollector() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+    void apply(osg::LOD& lod) override {
+        lods.push_back(&lod);
+        traverse(lod);
+    }
+    std::vector<osg::ref_ptr<osg::LOD>> lods;
+};
+
+// Forces every LOD to one level, or gives them their own ranges back.
+class LodForcing {
+public:
+    explicit LodForcing(osg::Node* model) {
+        LodCollector c;
+        model->accept(c);
+        for (auto& l : c.lods) {
+            ranges_.push_back(l->getRangeList());
+            lods_.push_back(l);
+            levels_ = std::max(levels_, int(l->getNumChildren()));
+        }
+    }
+    // -1: automatic; k: level k (clamped per LOD). Returns a label.
+    std::string next() {
+        if (lods_.empty()) return "no levels of detail in this model";
+        level_ = level_ + 1 >= levels_ ? -1 : level_ + 1;
+        for (std::size_t i = 0; i < lods_.size(); ++i) {
+            osg::LOD& l = *lods_[i];
+            for (unsigned c = 0; c < l.getNumChildren(); ++c) {
+                const int pick = std::min(level_, int(l.getNumChildren()) - 1);
+                if (level_ < 0) l.setRange(c, ranges_[i][c].first, ranges_[i][c].second);
+                else l.setRange(c, 0.f, int(c) == pick ? FLT_MAX : 0.f);
+            }
+        }
+        return level_ < 0 ? "level of detail: automatic (the file's ranges)"
+                          : "level of detail: " + std::to_string(level_) + (level_ == 0 ? " (most detailed)" : "");
+    }
+
+private:
+    std::vector<osg::ref_ptr<osg::LOD>> lods_;
+    std::vector<osg::LOD::RangeList> ranges_;
+    int levels_ = 0, level_ = -1;
+};
+
+class Inspector : public osgGA::GUIEventHandler {
+public:
+    Inspector(osg::Group* scene, osg::Group* models, Hud& hud, ModelStats stats, const osg::Vec4& fog_color)
+        : scene_(scene), models_(models), hud_(hud), stats_(stats), lods_(models), overlays_(new osg::Group),
+          highlight_(new osg::Group), grab_(new FrameGrab) {
+        overlays_->setNodeMask(kOverlayMask);
+        highlight_->setNodeMask(kOverlayMask);
+        scene_->addChild(overlays_.get());
+        scene_->addChild(highlight_.get());
+        const osg::BoundingSphere b = models->getBound();
+        fog_ = new osg::Fog;
+        fog_->setMode(osg::Fog::LINEAR);
+        fog_->setColor(fog_color);
+        const float eye = float(b.radius() / std::sin(osg::DegreesToRadians(15.0)));
+        fog_->setStart(eye - b.radius());
+        fog_->setEnd(eye + b.radius());
+        radius_ = b.radius();
+        hud_.center()->setText(std::string("gdlview keys\n") + gdlview_keys());
+        hud_.center()->setNodeMask(0);
+        show_stats(false);
+    }
+
+    bool handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) override {
+        auto* view = dynamic_cast<osgViewer::View*>(&aa);
+        switch (ea.getEventType()) {
+        case osgGA::GUIEventAdapter::FRAME: frame(ea, *view); return false;
+        case osgGA::GUIEventAdapter::RESIZE: hud_.resize(ea.getWindowWidth(), ea.getWindowHeight()); return false;
+        case osgGA::GUIEventAdapter::PUSH:
+            push_x_ = ea.getX();
+            push_y_ = ea.getY();
+            return false;
+        case osgGA::GUIEventAdapter::RELEASE:
+            if (ea.getButton() == osgGA::GUIEventAdapter::LEFT_MOUSE_BUTTON &&
+                std::abs(ea.getX() - push_x_) < 3 && std::abs(ea.getY() - push_y_) < 3)
+                click(*view, ea.getX(), ea.getY());
+            return false;
+        case osgGA::GUIEventAdapter::KEYDOWN: return key(ea.getKey(), *view);
+        default: return false;
+        }
+    }
+
+private:
+    bool key(int k, osgViewer::View& view) {
+        switch (k) {
+        case 'h':
+            hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0 : ~0u);
+            std::cout << gdlview_keys() << std::flush;
+            return true;
+        case 's': show_stats(!stats_on_); return true;
+        case 'n': toggle_overlay(normals_, [&] { return make_normals(models_, float(radius_ * 0.02)); }); return true;
+        case 'x': toggle_overlay(boxes_, [&] { return make_bounding_boxes(models_); }); return true;
+        case 'f':
+            fog_on_ = !fog_on_;
+            scene_->getOrCreateStateSet()->setAttributeAndModes(
+                fog_.get(), fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+            say(fog_on_ ? "fog on" : "fog off");
+            return true;
+        case 'd': say(lods_.next()); return true;
+        case 'p':
+            view.getCamera()->setFinalDrawCallback(grab_.get());
+            return true;
+        default: (void)view; return false;
+        }
+    }
+
+    template <class Make>
+    void toggle_overlay(osg::ref_ptr<osg::Node>& node, Make make) {
+        if (!node) {
+            node = make();  // built in the pose of this moment
+            overlays_->addChild(node.get());
+        } else {
+            overlays_->removeChild(node.get());
+            node = nullptr;
+        }
+    }
+
+    void click(osgViewer::View& view, float x, float y) {
+        highlight_->removeChildren(0, highlight_->getNumChildren());
+        if (!kdtrees_) {  // picking a 2M-triangle terrain without a KdTree takes seconds
+            osg::ref_ptr<osg::KdTreeBuilder> kd = new osg::KdTreeBuilder;
+            models_->accept(*kd);
+            kdtrees_ = true;
+        }
+        std::optional<Pick> p = pick(view, x, y);
+        if (!p) {
+            say("nothing picked (or not an NPSGDL2 face)");
+            return;
+        }
+        highlight_->addChild(p->highlight.get());
+        std::cout << p->description << std::endl;
+        say(p->description);
+    }
+
+    void say(const std::string& text) {
+        message_ = text;
+        hud_.bottom_left()->setText(message_);
+    }
+
+    void show_stats(bool on) {
+        stats_on_ = on;
+        hud_.top_left()->setNodeMask(on ? ~0u : 0u);
+    }
+
+    void frame(const osgGA::GUIEventAdapter& ea, osgViewer::View& view) {
+        const double t = ea.getTime();
+        if (last_time_ > 0) {
+            const double dt = t - last_time_;
+            fps_ = fps_ <= 0 ? 1.0 / dt : 0.9 * fps_ + 0.1 / dt;
+        }
+        last_time_ = t;
+        if (stats_on_) {
+            char buf[256];
+            std::snprintf(buf, sizeof buf,
+                          "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
+                          "groups %llu\nstate sets %llu\nstate changes %llu",
+                          fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
+                          (unsigned long long)stats_.line_segments, (unsigned long long)stats_.groups,
+                          (unsigned long long)stats_.state_sets, (unsigned long long)stats_.state_changes);
+            hud_.top_left()->setText(buf);
+        }
+        if (grab_->ready()) {
+            view.getCamera()->setFinalDrawCallback(nullptr);
+            const std::string name = "gdlview-" + std::to_string(++shots_) + ".png";
+            try {
+                write_png(grab_->take(), name);
+                say("screenshot " + name);
+                std::cout << "gdlview: wrote " << name << std::endl;
+            } catch (const Error& e) {
+                say(e.what());
+                std::cerr << "gdlview: error: " << e.what() << std::endl;
+            }
+        }
+    }
+
+    osg::ref_ptr<osg::Group> scene_, models_;
+    Hud& hud_;
+    ModelStats stats_;
+    LodForcing lods_;
+    osg::ref_ptr<osg::Group> overlays_, highlight_;
+    osg::ref_ptr<osg::Node> normals_, boxes_;
+    osg::ref_ptr<osg::Fog> fog_;
+    osg::ref_ptr<FrameGrab> grab_;
+    double radius_ = 1, fps_ = 0, last_time_ = 0;
+    float push_x_ = 0, push_y_ = 0;
+    bool stats_on_ = false, fog_on_ = false, kdtrees_ = false;
+    int shots_ = 0;
+    std::string message_;
+};
+
+}  // namespace
+
+int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const GdlviewSettings& settings) {
+    ModelStats stats;
+    bool lights = false;
+    for (const auto& m : models) {
+        stats += m.stats;
+        lights |= m.has_lights;
+    }
+    osgViewer::Viewer viewer;
+    osg::ref_ptr<osg::GraphicsContext> gc = make_context(settings.width, settings.height, false);
+    osg::Camera* cam = viewer.getCamera();
+    cam->setGraphicsContext(gc.get());
+    cam->setViewport(0, 0, settings.width, settings.height);
+    const Snapshot look;  // the screenshots' clear colour and field of view
+    cam->setClearColor(look.clear);
+    cam->setProjectionMatrixAsPerspective(look.fovy_deg, double(settings.width) / settings.height, 1.0, 10000.0);
+    viewer.setLightingMode(osg::View::NO_LIGHT);
+
+    osg::ref_ptr<osg::Group> scene = new osg::Group;
+    if (lights) {
+        scene->addChild(models_root);
+    } else {
+        osg::ref_ptr<osg::Node> light = default_light();
+        light->asGroup()->addChild(models_root);
+        scene->addChild(light.get());
+    }
+    Hud hud(settings.width, settings.height);
+    scene->addChild(hud.camera());
+    viewer.setSceneData(scene.get());
+
+    osg::ref_ptr<osgGA::TrackballManipulator> ball = new osgGA::TrackballManipulator;
+    const ViewPoint home = home_view(models_root->getBound(), look.fovy_deg);
+    ball->setAutoComputeHomePosition(false);
+    ball->setHomePosition(home.eye, home.center, home.up);
+    viewer.setCameraManipulator(ball.get());
+    // w (polygon mode), t (texturing), l (lighting), b (back faces): OSG's own.
+    viewer.addEventHandler(new osgGA::StateSetManipulator(cam->getOrCreateStateSet()));
+    osg::ref_ptr<osgViewer::StatsHandler> osg_stats = new osgViewer::StatsHandler;
+    osg_stats->setKeyEventTogglesOnScreenStats('S');
+    osg_stats->setKeyEventPrintsOutStats(0);
+    viewer.addEventHandler(osg_stats.get());
+    viewer.addEventHandler(new Inspector(scene.get(), models_root, hud, stats, look.clear));
+    viewer.realize();
+    if (!viewer.isRealized()) throw DisplayError("the gdlview window could not be opened");
+    return viewer.run();
+}
+
+}  // namespace gdl::viewer

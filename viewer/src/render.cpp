@@ -1,0 +1,152 @@
+#include "gdl/viewer/render.hpp"
+
+#include "gdl/imageio.hpp"
+
+#include <osg/Camera>
+#include <osg/LightModel>
+#include <osg/LightSource>
+#include <osgViewer/Viewer>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <unistd.h>
+
+namespace gdl::viewer {
+
+ViewPoint home_view(const osg::BoundingSphere& bound, double fovy_deg) {
+    const osg::Vec3d center = bound.valid() ? osg::Vec3d(bound.center()) : osg::Vec3d();
+    const double radius = bound.valid() && bound.radius() > 0 ? bound.radius() : 1.0;
+    osg::Vec3d dir(0.55, 0.45, 1.0);  // +Z toward the viewer, as GDL's default view
+    dir.normalize();
+    const double distance = radius / std::sin(osg::DegreesToRadians(fovy_deg) / 2) * 0.8;
+    return {center + dir * distance, center, osg::Vec3d(0, 1, 0)};
+}
+
+osg::ref_ptr<osg::Node> default_light() {
+    osg::ref_ptr<osg::Light> light = new osg::Light(0);
+    osg::Vec3 from(0.45f, 1.f, 0.7f);
+    from.normalize();
+    light->setPosition(osg::Vec4(from, 0.f));
+    light->setDiffuse({0.85f, 0.85f, 0.85f, 1.f});
+    light->setSpecular({0.6f, 0.6f, 0.6f, 1.f});
+    light->setAmbient({0.f, 0.f, 0.f, 1.f});
+    osg::ref_ptr<osg::LightSource> source = new osg::LightSource;
+    source->setName("gdlview default light");
+    source->setLight(light.get());
+    source->setReferenceFrame(osg::LightSource::ABSOLUTE_RF);
+    osg::ref_ptr<osg::Group> g = new osg::Group;
+    g->addChild(source.get());
+    osg::ref_ptr<osg::LightModel> model = new osg::LightModel;
+    model->setAmbientIntensity({0.3f, 0.3f, 0.3f, 1.f});
+    source->setStateSetModes(*g->getOrCreateStateSet(), osg::StateAttribute::ON);
+    g->getOrCreateStateSet()->setAttributeAndModes(model.get(), osg::StateAttribute::ON);
+    return g;
+}
+
+osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuffer, const std::string& title) {
+    osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
+    // OSG would open :0.0; xvfb-run -a serves :99 or above.
+    traits->readDISPLAY();
+    traits->setUndefinedScreenDetailsToDefaultScreen();
+    traits->x = 0;
+    traits->y = 0;
+    traits->width = width;
+    traits->height = height;
+    traits->red = traits->green = traits->blue = 8;
+    traits->alpha = 8;
+    traits->depth = 24;
+    traits->doubleBuffer = !pbuffer;
+    traits->pbuffer = pbuffer;
+    traits->windowDecoration = !pbuffer;
+    traits->windowName = title;
+    osg::ref_ptr<osg::GraphicsContext> gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+    if (!gc && pbuffer) {  // some GLX servers have no pbuffers: an undecorated window will do
+        traits->pbuffer = false;
+        traits->doubleBuffer = true;
+        gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+    }
+    if (!gc || !gc->valid()) {
+        const char* d = std::getenv("DISPLAY");
+        throw DisplayError(std::string("cannot open an OpenGL context on DISPLAY=") + (d ? d : "(unset)") +
+                           " (headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
+    }
+    return gc;
+}
+
+void FrameGrab::operator()(osg::RenderInfo& info) const {
+    const osg::Viewport* vp = info.getCurrentCamera()->getViewport();
+    const int w = vp ? int(vp->width()) : 0, h = vp ? int(vp->height()) : 0;
+    image_.width = w;
+    image_.height = h;
+    image_.components = 3;
+    image_.pixels.assign(std::size_t(w) * std::size_t(h) * 3, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadBuffer(info.getState()->getGraphicsContext()->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT);
+    // glReadPixels gives row 0 at the bottom: gdl::Image's order.
+    glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, image_.pixels.data());
+    ready_ = true;
+}
+
+Image FrameGrab::take() {
+    ready_ = false;
+    return std::move(image_);
+}
+
+Image render_offscreen(osg::Node* scene, const Snapshot& s) {
+    osgViewer::Viewer viewer;
+    viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+    osg::ref_ptr<osg::GraphicsContext> gc = make_context(s.width, s.height, true);
+    osg::Camera* cam = viewer.getCamera();
+    cam->setGraphicsContext(gc.get());
+    cam->setViewport(0, 0, s.width, s.height);
+    cam->setClearColor(s.clear);
+    const GLenum buffer = gc->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
+    cam->setDrawBuffer(buffer);
+    cam->setReadBuffer(buffer);
+    cam->setProjectionMatrixAsPerspective(s.fovy_deg, double(s.width) / s.height, 1.0, 10000.0);
+    const ViewPoint v = s.view ? *s.view : home_view(scene->getBound(), s.fovy_deg);
+    cam->setViewMatrixAsLookAt(v.eye, v.center, v.up);
+    viewer.setLightingMode(osg::View::NO_LIGHT);
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    if (s.default_light) {
+        osg::ref_ptr<osg::Node> light = default_light();
+        light->asGroup()->addChild(scene);
+        root->addChild(light.get());
+    } else {
+        root->addChild(scene);
+    }
+    viewer.setSceneData(root.get());
+    viewer.realize();
+    osg::ref_ptr<FrameGrab> grab = new FrameGrab;
+    for (int i = 0; i < s.frames; ++i) viewer.frame();
+    cam->setFinalDrawCallback(grab.get());
+    viewer.frame();
+    cam->setFinalDrawCallback(nullptr);
+    return grab->take();
+}
+
+void write_png(const Image& image, const std::string& path) {
+    const std::vector<std::uint8_t> png = encode_png(image);
+    const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (out) out.write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+        if (out) out.close();
+        if (!out) {
+            const int err = errno;
+            std::remove(tmp.c_str());
+            throw OutputError(path + ": cannot be written: " + std::strerror(err));
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int err = errno;
+        std::remove(tmp.c_str());
+        throw OutputError(path + ": cannot be written: " + std::strerror(err));
+    }
+}
+
+}  // namespace gdl::viewer

@@ -1,0 +1,47 @@
+// gdlview: look at NPSGDL2 models, assemblies and their conversions.
+#include "gdl/viewer/gdlview.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+    gdl::viewer::GdlviewSettings s;
+    std::string size;
+    bool faithful = false;
+    CLI::App app{"gdlview: look at NPSGDL2 models (.gdl), assemblies (.assembly) and their conversions\n"
+                 "(.glb/.gltf through assimp; .obj, .osgb and the rest through OpenSceneGraph)."};
+    app.add_option("files", s.files, "Models to show (overlaid, or side by side with --side-by-side)")
+        ->required();
+    app.add_option("--library", s.sources.libraries, "Definition file loaded before each .gdl (repeatable)")
+        ->allow_extra_args(false);
+    app.add_option("-I,--include", s.sources.include_dirs, "Directory searched for units and textures (repeatable)")
+        ->allow_extra_args(false);
+    app.add_flag("--side-by-side", s.side_by_side, "Space the files along X instead of overlaying them");
+    app.add_option("--screenshot", s.screenshot, "Render one frame off-screen to this PNG and exit");
+    app.add_option("--size", size, "Window or screenshot size WxH (default 1280x720)");
+    app.add_flag("--keep-order", faithful, "The 1994 grouping: a new group at every state change");
+    app.add_flag("-q,--quiet", s.quiet, "No warnings");
+    app.footer(std::string("Keys:\n") + gdl::viewer::gdlview_keys() +
+               "\nExit status: 0 ok, 1 usage, 2 bad input, 3 screenshot not written, 4 internal error,\n"
+               "5 no OpenGL display (headless: xvfb-run -a -s \"-screen 0 1280x720x24\" gdlview ...).");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 1;
+    }
+    if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &s.width, &s.height) != 2 || s.width < 16 ||
+                          s.height < 16 || s.width > 16384 || s.height > 16384)) {
+        std::cerr << "gdlview: error: --size wants WxH, e.g. 1280x720, got '" << size << "'\n";
+        return 1;
+    }
+    s.sources.build.merge_groups = !faithful;
+    try {
+        return gdl::viewer::run_gdlview(s);
+    } catch (const std::exception& e) {
+        std::cerr << "gdlview: internal error: " << e.what() << '\n';
+        return 4;
+    }
+}
