@@ -137,9 +137,20 @@ Image to_gdl_image(const osg::Image& src, const std::string& path) {
     return out;
 }
 
+class QuietOsg {
+public:
+    QuietOsg() : previous_(osg::getNotifyHandler()) { osg::setNotifyHandler(new SilentNotifyHandler); }
+    ~QuietOsg() { osg::setNotifyHandler(previous_.get()); }
+    QuietOsg(const QuietOsg&) = delete;
+    QuietOsg& operator=(const QuietOsg&) = delete;
+
+private:
+    osg::ref_ptr<osg::NotifyHandler> previous_;
+};
+
 class OsgImageReader : public ImageReader {
 public:
-    OsgImageReader() { osg::setNotifyHandler(new SilentNotifyHandler); }
+    OsgImageReader() = default;
 
     Image read(const std::string& path) const override {
         std::ifstream in(path, std::ios::binary);
@@ -167,6 +178,10 @@ public:
         std::istringstream stream(std::string(bytes.begin(), bytes.end()), std::ios::binary);
 
         std::lock_guard<std::mutex> lock(mutex_);
+        // OSG is silenced only while it decodes (its messages would repeat
+        // ours); a program that also draws with OSG (the viewer, the osgDB
+        // plugin inside osgconv) keeps its own messages.
+        const QuietOsg quiet;
         osgDB::ReaderWriter* rw =
             osgDB::Registry::instance()->getReaderWriterForExtension(ext);
         if (!rw)
