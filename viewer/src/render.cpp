@@ -22,7 +22,7 @@ ViewPoint home_view(const osg::BoundingSphere& bound, double fovy_deg) {
     const double radius = bound.valid() && bound.radius() > 0 ? bound.radius() : 1.0;
     osg::Vec3d dir(0.55, 0.45, 1.0);  // +Z toward the viewer, as GDL's default view
     dir.normalize();
-    const double distance = radius / std::sin(osg::DegreesToRadians(fovy_deg) / 2) * 0.8;
+    const double distance = radius / std::sin(osg::DegreesToRadians(fovy_deg) / 2) * 0.9;
     return {center + dir * distance, center, osg::Vec3d(0, 1, 0)};
 }
 
@@ -57,7 +57,6 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
     traits->width = width;
     traits->height = height;
     traits->red = traits->green = traits->blue = 8;
-    traits->alpha = 8;
     traits->depth = 24;
     traits->doubleBuffer = !pbuffer;
     traits->pbuffer = pbuffer;

@@ -1,0 +1,19 @@
+# The viewer's tests: the builder's graph (no display), headless pictures
+# against tests/viewer/reference/ (each test process starts its own Xvfb;
+# exit 77 = skipped when OpenGL cannot start), gdlview's command line, and
+# osgconv through the osgdb_gdl plugin.
+if(NOT TARGET gdl_viewer)
+  return()
+endif()
+gdl_add_test(NAME viewer_builder_test SOURCES builder_test.cpp LIBS gdl_viewer LABELS viewer)
+gdl_add_test(NAME viewer_screenshot_test SOURCES screenshot_test.cpp support.cpp
+  LIBS gdl_viewer LABELS viewer TIMEOUT 600)
+set_tests_properties(viewer_screenshot_test PROPERTIES SKIP_RETURN_CODE 77)
+if(TARGET gdl2gltf)
+  add_dependencies(viewer_screenshot_test gdl2gltf)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
+  gdl_add_test(NAME viewer_cli_test SOURCES cli_test.cpp support.cpp LIBS gdl_viewer LABELS viewer TIMEOUT 600)
+  set_tests_properties(viewer_cli_test PROPERTIES SKIP_RETURN_CODE 77)
+  add_dependencies(viewer_cli_test gdlview osgdb_gdl)
+endif()

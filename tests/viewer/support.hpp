@@ -1,0 +1,36 @@
+// Helpers of the viewer tests: an X server of their own, pictures compared
+// with a tolerance, and the programs they run.
+#pragma once
+
+#include "gdl/image.hpp"
+
+#include <string>
+
+namespace gdl::viewer::test {
+
+// Starts Xvfb once per test process (DISPLAY set to it) and checks that an
+// OpenGL context opens. If either fails, prints why and exits with 77,
+// which CTest reports as skipped (SKIP_RETURN_CODE): only a machine where
+// GL truly cannot start skips.
+void ensure_display();
+
+// Pixels of `a` with no pixel of `b` within one pixel (its 3x3
+// neighbourhood) whose channels all lie within `tolerance`, and the same
+// the other way round: a picture moved by one pixel differs nowhere, a
+// missing part differs over its whole area.
+std::size_t differing_pixels(const Image& a, const Image& b, int tolerance = 40);
+
+// The picture moved right by dx and up by dy (edges repeat).
+Image shifted(const Image& image, int dx, int dy);
+
+// Reads tests/viewer/reference/NAME.png; with GDL_UPDATE_REFERENCES=1 set,
+// first writes `rendered` there (to make or renew a reference).
+Image reference(const std::string& name, const Image& rendered);
+
+// Runs a shell command; returns its exit status (-1 if it did not exit).
+int run(const std::string& command);
+std::string quote(const std::string& s);
+// A fresh scratch directory under the build tree.
+std::string scratch_dir(const std::string& name);
+
+}  // namespace gdl::viewer::test
