@@ -64,6 +64,17 @@ osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap&
     return geode;
 }
 
+// osg::LOD chooses its child by getDistanceToViewPoint, which
+// IntersectionVisitor leaves at 0: below the assembly's first range (1 cm)
+// no level would be hit. Hit the level that is drawn instead.
+class PickVisitor : public osgUtil::IntersectionVisitor {
+public:
+    using osgUtil::IntersectionVisitor::IntersectionVisitor;
+    float getDistanceToViewPoint(const osg::Vec3& pos, bool with_lod_scale) const override {
+        return getDistanceToEyePoint(pos, with_lod_scale);
+    }
+};
+
 }  // namespace
 
 std::string describe(const PrimitiveMap& map, int primitive) {
@@ -104,7 +115,8 @@ std::string describe(const PrimitiveMap& map, int primitive) {
 std::optional<Pick> pick(osgViewer::View& view, float x, float y) {
     osg::ref_ptr<osgUtil::LineSegmentIntersector> ray =
         new osgUtil::LineSegmentIntersector(osgUtil::Intersector::WINDOW, x, y);
-    osgUtil::IntersectionVisitor visit(ray.get());
+    PickVisitor visit(ray.get());
+    visit.setLODSelectionMode(osgUtil::IntersectionVisitor::USE_EYE_POINT_FOR_LOD_LEVEL_SELECTION);
     visit.setTraversalMask(~kOverlayMask);
     view.getCamera()->accept(visit);
     for (const auto& hit : ray->getIntersections()) {
