@@ -1,10 +1,13 @@
 #include "gdl/viewer/gdlview.hpp"
 
 #include "gdlview_window.hpp"
+#include "gdl/viewer/overlays.hpp"
+#include "gdl/viewer/picking.hpp"
 #include "gdl/viewer/render.hpp"
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/MatrixTransform>
+#include <osgViewer/Viewer>
 
 #include <iostream>
 
@@ -80,7 +83,21 @@ int run_gdlview(const GdlviewSettings& settings) {
             shot.width = settings.width;
             shot.height = settings.height;
             shot.default_light = !lights;
+            const ViewPoint home = home_view(root->getBound(), shot.fovy_deg);
+            if (settings.fog)
+                root->getOrCreateStateSet()->setAttributeAndModes(
+                    make_fog(root->getBound(), (home.eye - home.center).length(), shot.clear).get());
+            int picked = 0;
+            if (settings.pick)
+                shot.prepare = [&](osgViewer::Viewer& viewer, osg::Group& extra) {
+                    std::optional<Pick> p = pick(viewer, settings.pick_x, settings.pick_y);
+                    if (!p) return;
+                    picked = 1;
+                    extra.addChild(p->highlight.get());
+                    std::cout << p->description << std::endl;
+                };
             write_png(render_offscreen(root.get(), shot), settings.screenshot);
+            if (settings.pick && !picked) std::cerr << "gdlview: warning: --pick hit no NPSGDL2 face\n";
             return 0;
         }
         return run_window(root.get(), models, settings);

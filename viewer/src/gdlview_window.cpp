@@ -8,12 +8,14 @@
 #include <osg/KdTree>
 #include <osg/LOD>
 #include <osg/Switch>
+#include <osg/Timer>
 #include <osgGA/StateSetManipulator>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/ViewerEventHandlers>
 #include <osgViewer/Viewer>
 
 #include <cfloat>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 
@@ -74,12 +76,8 @@ public:
         scene_->addChild(overlays_.get());
         scene_->addChild(highlight_.get());
         const osg::BoundingSphere b = models->getBound();
-        fog_ = new osg::Fog;
-        fog_->setMode(osg::Fog::LINEAR);
-        fog_->setColor(fog_color);
-        const float eye = float(b.radius() / std::sin(osg::DegreesToRadians(15.0)));
-        fog_->setStart(eye - b.radius());
-        fog_->setEnd(eye + b.radius());
+        const ViewPoint home = home_view(b);
+        fog_ = make_fog(b, (home.eye - home.center).length(), fog_color);
         radius_ = b.radius();
         hud_.center()->setText(std::string("gdlview keys\n") + gdlview_keys());
         hud_.center()->setNodeMask(0);
@@ -116,9 +114,7 @@ private:
         case 'n': toggle_overlay(normals_, [&] { return make_normals(models_, float(radius_ * 0.02)); }); return true;
         case 'x': toggle_overlay(boxes_, [&] { return make_bounding_boxes(models_); }); return true;
         case 'f':
-            fog_on_ = !fog_on_;
-            scene_->getOrCreateStateSet()->setAttributeAndModes(
-                fog_.get(), fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+            set_fog(!fog_on_);
             say(fog_on_ ? "fog on" : "fog off");
             return true;
         case 'd': say(lods_.next()); return true;
@@ -140,6 +136,7 @@ private:
         }
     }
 
+public:
     void click(osgViewer::View& view, float x, float y) {
         highlight_->removeChildren(0, highlight_->getNumChildren());
         if (!kdtrees_) {  // picking a 2M-triangle terrain without a KdTree takes seconds
@@ -157,6 +154,16 @@ private:
         say(p->description);
     }
 
+private:
+
+public:
+    void set_fog(bool on) {
+        fog_on_ = on;
+        scene_->getOrCreateStateSet()->setAttributeAndModes(
+            fog_.get(), fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    }
+
+private:
     void say(const std::string& text) {
         message_ = text;
         hud_.bottom_left()->setText(message_);
@@ -255,10 +262,25 @@ int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const 
     osg_stats->setKeyEventTogglesOnScreenStats('S');
     osg_stats->setKeyEventPrintsOutStats(0);
     viewer.addEventHandler(osg_stats.get());
-    viewer.addEventHandler(new Inspector(scene.get(), models_root, hud, stats, look.clear));
+    osg::ref_ptr<Inspector> inspector = new Inspector(scene.get(), models_root, hud, stats, look.clear);
+    inspector->set_fog(settings.fog);
+    viewer.addEventHandler(inspector.get());
     viewer.realize();
     if (!viewer.isRealized()) throw DisplayError("the gdlview window could not be opened");
-    return viewer.run();
+    if (settings.pick) inspector->click(viewer, settings.pick_x, settings.pick_y);
+    if (settings.frames <= 0) return viewer.run();
+    // A frame-rate measurement: the first frame (compiling VBOs and
+    // textures) apart, then `frames` frames as fast as they come.
+    viewer.frame();
+    const osg::Timer_t start = osg::Timer::instance()->tick();
+    const std::clock_t cpu_start = std::clock();  // all threads: llvmpipe rasterizes on several
+    for (int i = 0; i < settings.frames; ++i) viewer.frame();
+    const double seconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
+    const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    std::printf("gdlview: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
+                settings.frames, settings.width, settings.height, seconds, cpu, 1000 * cpu / settings.frames,
+                settings.frames / seconds);
+    return 0;
 }
 
 }  // namespace gdl::viewer

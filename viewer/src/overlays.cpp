@@ -4,6 +4,7 @@
 #include <osg/Geometry>
 #include <osg/NodeVisitor>
 
+#include <algorithm>
 #include <set>
 
 namespace gdl::viewer {
@@ -94,6 +95,15 @@ osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model) {
     BoxLines walk;
     model->accept(walk);
     return line_geode(walk.out.get(), {1.f, 0.85f, 0.1f, 1.f});
+}
+
+osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance, const osg::Vec4& color) {
+    osg::ref_ptr<osg::Fog> fog = new osg::Fog;
+    fog->setMode(osg::Fog::LINEAR);
+    fog->setColor(color);
+    fog->setStart(float(std::max(0.0, distance - bound.radius())));
+    fog->setEnd(float(distance + 0.25 * bound.radius()));
+    return fog;
 }
 
 namespace {

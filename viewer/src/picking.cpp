@@ -47,7 +47,7 @@ osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap&
         osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
         g->setVertexArray(points.get());
         osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array(1);
-        (*c)[0] = outline ? osg::Vec4(1.f, 0.1f, 0.6f, 1.f) : osg::Vec4(1.f, 0.9f, 0.f, 0.55f);
+        (*c)[0] = outline ? osg::Vec4(1.f, 0.1f, 0.6f, 1.f) : osg::Vec4(0.1f, 0.95f, 1.f, 0.6f);
         g->setColorArray(c.get(), osg::Array::BIND_OVERALL);
         g->addPrimitiveSet(new osg::DrawArrays(map.lines() ? GL_LINES : GL_TRIANGLES, 0, GLsizei(points->size())));
         osg::StateSet* ss = g->getOrCreateStateSet();

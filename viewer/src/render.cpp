@@ -118,8 +118,11 @@ Image render_offscreen(osg::Node* scene, const Snapshot& s) {
     } else {
         root->addChild(scene);
     }
+    osg::ref_ptr<osg::Group> extra = new osg::Group;
+    root->addChild(extra.get());
     viewer.setSceneData(root.get());
     viewer.realize();
+    if (s.prepare) s.prepare(viewer, *extra);
     osg::ref_ptr<FrameGrab> grab = new FrameGrab;
     for (int i = 0; i < s.frames; ++i) viewer.frame();
     cam->setFinalDrawCallback(grab.get());

@@ -24,6 +24,12 @@ int main(int argc, char** argv) {
     app.add_option("--size", size, "Window or screenshot size WxH (default 1280x720)");
     app.add_flag("--keep-order", faithful, "The 1994 grouping: a new group at every state change");
     app.add_flag("-q,--quiet", s.quiet, "No warnings");
+    std::string pick;
+    app.add_flag("--fog", s.fog, "Start with fog on");
+    app.add_option("--pick", pick, "X,Y: pick the face at this window pixel (y up) before the first frame; "
+                                   "prints it and highlights it (with --screenshot too)");
+    app.add_option("--frames", s.frames, "Draw N frames after the first in the window, print the frame rate, exit")
+        ->check(CLI::PositiveNumber);
     app.footer(std::string("Keys:\n") + gdl::viewer::gdlview_keys() +
                "\nExit status: 0 ok, 1 usage, 2 bad input, 3 screenshot not written, 4 internal error,\n"
                "5 no OpenGL display (headless: xvfb-run -a -s \"-screen 0 1280x720x24\" gdlview ...).");
@@ -36,6 +42,13 @@ int main(int argc, char** argv) {
                           s.height < 16 || s.width > 16384 || s.height > 16384)) {
         std::cerr << "gdlview: error: --size wants WxH, e.g. 1280x720, got '" << size << "'\n";
         return 1;
+    }
+    if (!pick.empty()) {
+        if (std::sscanf(pick.c_str(), "%f,%f", &s.pick_x, &s.pick_y) != 2) {
+            std::cerr << "gdlview: error: --pick wants X,Y, e.g. 640,360, got '" << pick << "'\n";
+            return 1;
+        }
+        s.pick = true;
     }
     s.sources.build.merge_groups = !faithful;
     try {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <osg/Camera>
+#include <osg/Fog>
 #include <osg/Geode>
 #include <osg/Node>
 #include <osgText/Text>
@@ -19,6 +20,10 @@ constexpr unsigned kOverlayMask = 0x80000000u;
 osg::ref_ptr<osg::Node> make_normals(osg::Node* model, float length);
 // The box of each Geode, in world coordinates. Unlit yellow.
 osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model);
+
+// Linear fog over the depth of `bound` seen from `distance` away: the near
+// side clear, the far side in `color` (the background, or the water).
+osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance, const osg::Vec4& color);
 
 // A screen-space HUD of text blocks, drawn last, over everything.
 class Hud {

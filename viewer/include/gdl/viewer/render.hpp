@@ -10,6 +10,7 @@
 #include <osg/GraphicsContext>
 #include <osg/Node>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -57,6 +58,9 @@ struct Snapshot {
     bool default_light = true;      // false when the scene brings its own lights
     osg::Vec4 clear{0.18f, 0.2f, 0.24f, 1.f};
     int frames = 1;                 // frames drawn before the one read back
+    // Called once the view is set up, before any frame (to pick, to add an
+    // overlay under `extra`, which is drawn with the scene).
+    std::function<void(osgViewer::Viewer&, osg::Group& extra)> prepare;
 };
 
 // Renders `scene` off-screen and reads the frame back (row 0 at the bottom,
