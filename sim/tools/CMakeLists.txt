@@ -9,3 +9,8 @@ target_include_directories(gdl_sim PRIVATE ${PROJECT_SOURCE_DIR}/converters/src)
 
 add_executable(aquasim aquasim.cpp)
 target_link_libraries(aquasim PRIVATE gdl_sim CLI11::CLI11)
+# With the viewer built, aquasim without --headless opens the window.
+if(TARGET gdl_viewer_sim)
+  target_link_libraries(aquasim PRIVATE gdl_viewer_sim)
+  target_compile_definitions(aquasim PRIVATE AQUASIM_WINDOW=1)
+endif()

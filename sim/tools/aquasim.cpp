@@ -8,8 +8,13 @@
 #define AQUASIM_HAS_SWEEP 1
 #endif
 
+#ifdef AQUASIM_WINDOW
+#include "gdl/viewer/sim_window.hpp"
+#endif
+
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -56,6 +61,15 @@ int main(int argc, char** argv) {
     app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");
     app.add_option("--seed", s.seed, "recorded in the summary (the simulation draws no random numbers)");
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
+#ifdef AQUASIM_WINDOW
+    std::string screenshot, size;
+    bool fog = false, show_feet = false;
+    app.add_option("--screenshot", screenshot,
+                   "without a window: run --duration seconds, render one frame to this PNG, exit");
+    app.add_option("--size", size, "window or screenshot size WxH (default 1280x720)");
+    app.add_flag("--fog", fog, "start with fog on (the underwater look, F3)");
+    app.add_flag("--show-feet", show_feet, "start with the feet's segments and contact points shown");
+#endif
     app.footer(
         "Exit codes:\n"
         "  0  success\n"
@@ -73,17 +87,41 @@ int main(int argc, char** argv) {
         const int rc = app.exit(e);
         return rc == 0 ? gdl::sim::kAquasimOk : gdl::sim::kAquasimUsage;
     }
-    if (!headless) {
-        std::cerr << "aquasim: the interactive window needs the viewer build (not in this aquasim); "
-                     "run with --headless\n";
-        return gdl::sim::kAquasimUsage;
-    }
     if (!terrain.empty() || !water.empty()) {
         s.world = gdl::sim::WorldFiles{};
         s.world.terrain = terrain;
         s.world.water = water;
     }
     for (const auto& l : libraries) s.world.libraries.push_back(l);
+    if (!headless) {
+#ifdef AQUASIM_WINDOW
+        gdl::viewer::SimWindowSettings w;
+        w.sim = s;
+        w.screenshot = screenshot;
+        w.duration_s = h.duration_s;
+        w.fog = fog;
+        w.show_feet = show_feet;
+        w.quiet = h.quiet;
+        if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 || w.width < 16 ||
+                              w.height < 16 || w.width > 16384 || w.height > 16384)) {
+            std::cerr << "aquasim: error: --size wants WxH, e.g. 1280x720, got '" << size << "'\n";
+            return gdl::sim::kAquasimUsage;
+        }
+        try {
+            return gdl::viewer::run_sim_window(w);
+        } catch (const gdl::Error& e) {
+            std::cerr << "aquasim: error: " << e.what() << "\n";
+            return gdl::sim::kAquasimUsage;
+        } catch (const std::exception& e) {
+            std::cerr << "aquasim: internal error: " << e.what() << "\n";
+            return gdl::sim::kAquasimInternal;
+        }
+#else
+        std::cerr << "aquasim: the interactive window needs the viewer build (not in this aquasim); "
+                     "run with --headless\n";
+        return gdl::sim::kAquasimUsage;
+#endif
+    }
     try {
         return gdl::sim::run_headless(h);
     } catch (const std::exception& e) {

@@ -148,11 +148,14 @@ TEST_CASE("an output that cannot be written is exit 3, and the others are not le
     CHECK(outputs_in(d) == 0);
 }
 
-TEST_CASE("without --headless aquasim says the window needs the viewer build; --help lists the exit codes") {
+TEST_CASE("without --headless and without a display aquasim says why there is no window; --help lists the exit codes") {
     fs::path d = scratch("window");
+    ::unsetenv("DISPLAY");  // never open a window in a test
     Result r = aquasim("", d);
-    CHECK(r.status == 1);
-    CHECK_THAT(r.err, Catch::Contains("needs the viewer build"));
+    // Built without the viewer: a usage error. With it: no OpenGL display (5).
+    INFO(r.err);
+    CHECK(((r.status == 1 && r.err.find("needs the viewer build") != std::string::npos) ||
+           (r.status == 5 && r.err.find("cannot open an OpenGL context") != std::string::npos)));
     CHECK(aquasim("--help > '" + (d / "help.txt").string() + "'", d).status == 0);
     CHECK_THAT(slurp(d / "help.txt"), Catch::Contains("Exit codes:"));
 }

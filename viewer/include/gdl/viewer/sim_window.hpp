@@ -1,0 +1,31 @@
+// aquasim's window: the robot walking on the world, driven by gdl::sim
+// exactly as headless (the same Simulation, the same fixed step), drawn by
+// the one builder. Keys as in the thesis, chapter VI (sim_window_keys()).
+#pragma once
+
+#include "gdl/sim/simulation.hpp"
+
+#include <string>
+
+namespace gdl::viewer {
+
+struct SimWindowSettings {
+    gdl::sim::SimSettings sim;
+    int width = 1280, height = 720;
+    // Non-empty: run `duration_s` simulated seconds with no window, render
+    // one frame off-screen (the follow camera), write it, exit.
+    std::string screenshot;
+    double duration_s = 0;
+    bool fog = false;         // start with the underwater look
+    bool show_feet = false;   // start with the feet's segments and contact points shown
+    bool quiet = false;
+};
+
+const char* sim_window_keys();
+
+// Exit codes as aquasim's: 0 ok, 2 bad world or assembly, 3 the screenshot
+// could not be written, 5 no OpenGL display. Throws gdl::Error for bad
+// settings (usage) and nothing else but internal errors.
+int run_sim_window(const SimWindowSettings&);
+
+}  // namespace gdl::viewer

@@ -1,0 +1,237 @@
+#include "sim_scene.hpp"
+
+#include "gdl/imageio.hpp"
+#include "gdl/viewer/model_loader.hpp"
+
+#include <osg/Point>
+#include <osgText/Text>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace gdl::viewer {
+namespace {
+
+// The water's colour: the underwater look of F3 (fog and background).
+const osg::Vec4 kWater(0.05f, 0.2f, 0.26f, 1.f);
+const osg::Vec4 kAir(0.18f, 0.2f, 0.24f, 1.f);
+const char* const kBoomJoints[3] = {"boom_base", "link1", "link2"};
+
+osg::ref_ptr<osg::Geometry> dynamic_lines(GLenum mode, const osg::Vec4& color) {
+    osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+    g->setDataVariance(osg::Object::DYNAMIC);
+    g->setUseDisplayList(false);
+    g->setUseVertexBufferObjects(true);
+    g->setVertexArray(new osg::Vec3Array);
+    osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array(1);
+    (*c)[0] = color;
+    g->setColorArray(c.get(), osg::Array::BIND_OVERALL);
+    g->addPrimitiveSet(new osg::DrawArrays(mode, 0, 0));
+    return g;
+}
+
+void set_points(osg::Geometry& g, const std::vector<osg::Vec3>& points) {
+    auto* v = static_cast<osg::Vec3Array*>(g.getVertexArray());
+    v->assign(points.begin(), points.end());
+    v->dirty();
+    static_cast<osg::DrawArrays*>(g.getPrimitiveSet(0))->setCount(GLsizei(points.size()));
+    g.dirtyBound();
+}
+
+osg::Vec3 to_osg(const Vec3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
+
+}  // namespace
+
+SimScene::SimScene(const SimWindowSettings& settings)
+    : sim_(std::make_unique<sim::Simulation>(settings.sim)), root_(new osg::Group), world_(new osg::Group),
+      hud_(settings.width, settings.height) {
+    speed_ = settings.sim.speed;
+    turn_ = settings.sim.turn_deg_per_s;
+    ModelSources sources;
+    sources.libraries = settings.sim.world.libraries;
+    sources.include_dirs = settings.sim.world.include_dirs;
+    for (const auto* list : {&settings.sim.world.terrain, &settings.sim.world.water})
+        for (const std::string& f : *list) {
+            LoadedModel m = load_model(f, sources);
+            stats_ += m.stats;
+            world_->addChild(m.node.get());
+        }
+    AssemblySceneOptions load;
+    load.load.images = &osg_image_reader();
+    load.load.include_dirs = settings.sim.world.include_dirs;
+    robot_ = std::make_unique<AssemblyGraph>(sim_->assembly(), sim_->posture(), load);
+    stats_ += robot_->graph().stats;
+
+    osg::ref_ptr<osg::Node> lit = default_light();
+    lit->asGroup()->addChild(world_.get());
+    lit->asGroup()->addChild(robot_->root());
+    feet_ = new osg::Geode;
+    segments_ = dynamic_lines(GL_LINES, {1.f, 0.85f, 0.1f, 1.f});
+    contacts_ = dynamic_lines(GL_POINTS, {1.f, 0.15f, 0.15f, 1.f});
+    feet_->addDrawable(segments_.get());
+    feet_->addDrawable(contacts_.get());
+    osg::StateSet* ss = feet_->getOrCreateStateSet();
+    ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
+    ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);  // probes run inside the terrain
+    ss->setAttributeAndModes(new osg::Point(6.f));
+    ss->setRenderBinDetails(20, "RenderBin");
+    feet_->setNodeMask(0);
+    lit->asGroup()->addChild(feet_.get());
+    root_->addChild(lit.get());
+    root_->addChild(hud_.camera());
+    hud_.center()->setText(std::string("aquasim keys\n") + sim_window_keys());
+    hud_.center()->setNodeMask(0);
+    hud_.top_left()->setNodeMask(0);
+    const osg::BoundingSphere b = robot_->root()->getBound();
+    fog_ = make_fog(b, 250.0, kWater);
+    fog_->setStart(50.f);
+    fog_->setEnd(1200.f);
+    update();
+}
+
+void SimScene::advance_to(double seconds) {
+    if (start_ < 0) start_ = seconds - sim_->time();
+    if (last_ >= 0 && seconds > last_) fps_ = fps_ <= 0 ? 1 / (seconds - last_) : 0.9 * fps_ + 0.1 / (seconds - last_);
+    last_ = seconds;
+    const double dt = sim_->settings().dt;
+    int budget = std::max(1, int(0.25 / dt));
+    while (sim_->time() + dt <= seconds - start_ && budget-- > 0 && !sim_->stopped()) sim_->step();
+    if (budget <= 0) start_ = seconds - sim_->time();  // too slow for real time: let the clock slip
+    update();
+}
+
+void SimScene::run_for(double seconds) {
+    const long steps = std::lround(seconds / sim_->settings().dt);
+    for (long i = 0; i < steps && !sim_->stopped(); ++i) sim_->step();
+    update();
+}
+
+void SimScene::update() {
+    Posture p = sim_->posture();
+    const Assembly& a = sim_->assembly();
+    for (int j = 0; j < 3; ++j)
+        if (a.find_frame(kBoomJoints[j]) >= 0) p.set_angle(a, kBoomJoints[j], p.angle(a, kBoomJoints[j]) + boom_[std::size_t(j)]);
+    robot_->set_posture(p);
+    if (feet_on_) update_feet();
+    hud_.bottom_left()->setText(status_line());
+    if (stats_on_) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "%.1f frames/s\nvertices %llu\ntriangles %llu\ngroups %llu\nstate sets %llu",
+                      fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
+                      (unsigned long long)stats_.groups, (unsigned long long)stats_.state_sets);
+        hud_.top_left()->setText(buf);
+    }
+}
+
+void SimScene::update_feet() {
+    std::vector<osg::Vec3> lines, points;
+    for (int leg = 0; leg < 6; ++leg)
+        for (const sim::Segment& s : sim_->cast_segments(leg)) {
+            lines.push_back(to_osg(s.from));
+            lines.push_back(to_osg(s.to));
+        }
+    // The contact points of each leg's last touchdown.
+    std::array<bool, 6> seen{};
+    const auto& downs = sim_->touchdowns();
+    for (auto it = downs.rbegin(); it != downs.rend(); ++it) {
+        if (it->leg < 0 || it->leg > 5 || seen[std::size_t(it->leg)]) continue;
+        seen[std::size_t(it->leg)] = true;
+        for (const Vec3d& c : it->pad.contact_points) points.push_back(to_osg(c));
+    }
+    set_points(*segments_, lines);
+    set_points(*contacts_, points);
+}
+
+osg::Vec3d SimScene::body_position() const {
+    const Vec3d& b = sim_->frame().body_pos;
+    return {b.x(), b.y(), b.z()};
+}
+
+ViewPoint SimScene::follow_view() const {
+    const osg::Vec3d body = body_position();
+    const osg::Vec3d center = body - osg::Vec3d(0, 50, 0);
+    return {center + osg::Vec3d(330, 300, 560), center, osg::Vec3d(0, 1, 0)};
+}
+
+osg::Vec4 SimScene::clear_color() const { return fog_on_ ? kWater : kAir; }
+
+std::string SimScene::status_line() const {
+    const sim::FrameRecord& f = sim_->frame();
+    std::string water;
+    for (int leg = 0; leg < 6; ++leg)
+        if (f.feet[std::size_t(leg)].in_water) water += (water.empty() ? "" : ",") + std::to_string(leg + 1);
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "t %.1f s  speed %.0f%%  turn %.0f deg/s  gait %s  placement %s\n"
+                  "feet in contact %d/6  stability margin %.1f cm  water: %s%s",
+                  sim_->time(), 100 * speed_, turn_, sim_->gait().name().c_str(),
+                  sim_->placement().name().c_str(), f.feet_in_contact, f.stability_margin_cm,
+                  water.empty() ? "no foot" : ("feet " + water).c_str(),
+                  sim_->stopped() ? ("\nstopped: " + sim_->stop_reason()).c_str() : "");
+    return buf;
+}
+
+void SimScene::set_fog(bool on) {
+    fog_on_ = on;
+    root_->getOrCreateStateSet()->setAttributeAndModes(fog_.get(), on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    apply_clear();
+}
+
+void SimScene::apply_clear() {
+    if (camera_) camera_->setClearColor(clear_color());
+}
+
+void SimScene::set_show_feet(bool on) {
+    feet_on_ = on;
+    feet_->setNodeMask(on ? ~0u : 0u);
+    if (on) update_feet();
+}
+
+void SimScene::toggle_stats() {
+    stats_on_ = !stats_on_;
+    hud_.top_left()->setNodeMask(stats_on_ ? ~0u : 0u);
+}
+
+void SimScene::toggle_help() { hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0u : ~0u); }
+
+void SimScene::toggle_texturing() {
+    textures_on_ = !textures_on_;
+    root_->getOrCreateStateSet()->setTextureMode(
+        0, GL_TEXTURE_2D, (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) | osg::StateAttribute::OVERRIDE);
+}
+
+void SimScene::change_speed(double delta) {
+    speed_ = std::clamp(std::round((speed_ + delta) * 5) / 5, 0.0, 1.0);  // 20% steps, as the thesis' arrows
+    sim_->set_speed(speed_);
+}
+
+void SimScene::change_turn(double delta) {
+    turn_ += delta;
+    sim_->set_turn(turn_);
+}
+
+void SimScene::next_gait() {
+    const auto names = sim::gait_names();
+    auto it = std::find(names.begin(), names.end(), sim_->gait().name());
+    sim_->set_gait(it == names.end() || std::next(it) == names.end() ? names.front() : *std::next(it));
+}
+
+void SimScene::next_placement() {
+    const auto names = sim::placement_names();
+    auto it = std::find(names.begin(), names.end(), sim_->placement().name());
+    sim_->set_placement(it == names.end() || std::next(it) == names.end() ? names.front() : *std::next(it));
+}
+
+void SimScene::reset() {
+    sim_->reset();
+    start_ = -1;
+    update();
+}
+
+void SimScene::move_boom(int joint, double delta) {
+    boom_[std::size_t(joint)] += delta;
+    update();
+}
+
+}  // namespace gdl::viewer

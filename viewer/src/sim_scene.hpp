@@ -1,0 +1,74 @@
+// What aquasim's window shows: the world and the robot built once, the robot
+// posed from the Simulation every frame, the feet's probes and contacts, the
+// HUD. The window (sim_window.cpp) and --screenshot both drive it.
+#pragma once
+
+#include "gdl/viewer/assembly_graph.hpp"
+#include "gdl/viewer/overlays.hpp"
+#include "gdl/viewer/render.hpp"
+#include "gdl/viewer/sim_window.hpp"
+
+#include <osg/Camera>
+#include <osg/Fog>
+#include <osg/Geometry>
+
+#include <array>
+#include <memory>
+
+namespace gdl::viewer {
+
+class SimScene {
+public:
+    // Throws ParseError / gdl::Error for a bad world, assembly or setting.
+    explicit SimScene(const SimWindowSettings& settings);
+
+    osg::Group* root() const { return root_.get(); }
+    Hud& hud() { return hud_; }
+    void set_camera(osg::Camera* camera) { camera_ = camera; apply_clear(); }
+
+    // Steps the simulation until it has caught up with `seconds` of real
+    // time since the first call (at most a quarter second of steps per
+    // call), then poses the robot.
+    void advance_to(double seconds);
+    // Steps `seconds` of simulated time at once (for --screenshot).
+    void run_for(double seconds);
+
+    osg::Vec3d body_position() const;
+    ViewPoint follow_view() const;
+    osg::Vec4 clear_color() const;
+    std::string status_line() const;
+
+    bool fog() const { return fog_on_; }
+    void set_fog(bool on);
+    bool show_feet() const { return feet_on_; }
+    void set_show_feet(bool on);
+    void toggle_stats();
+    void toggle_help();
+    void toggle_texturing();
+    void change_speed(double delta);
+    void change_turn(double delta_deg_per_s);
+    void next_gait();
+    void next_placement();
+    void reset();
+    void move_boom(int joint, double delta_deg);  // 0 base, 1 link 1, 2 link 2
+
+private:
+    void update();
+    void update_feet();
+    void apply_clear();
+
+    std::unique_ptr<sim::Simulation> sim_;
+    std::unique_ptr<AssemblyGraph> robot_;
+    osg::ref_ptr<osg::Group> root_, world_;
+    Hud hud_;
+    osg::ref_ptr<osg::Fog> fog_;
+    osg::ref_ptr<osg::Geometry> segments_, contacts_;
+    osg::ref_ptr<osg::Geode> feet_;
+    osg::Camera* camera_ = nullptr;
+    std::array<double, 3> boom_{0, 0, 0};
+    double start_ = -1, speed_ = 0, turn_ = 0, fps_ = 0, last_ = -1;
+    bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true;
+    ModelStats stats_;
+};
+
+}  // namespace gdl::viewer
