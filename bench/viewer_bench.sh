@@ -34,7 +34,7 @@ for t in Xvfb osgviewer python3; do command -v "$t" >/dev/null || die "$t not fo
 ensure_system_tools
 
 make_workdir
-snapshot_binaries viewer/gdlview tools/gdl_terrain_gen
+snapshot_binaries viewer/gdlview tools/gdl_terrain_gen sim/tools/aquasim
 # The plugin-free gdlview and OSG's own osgviewer; one X server for both.
 exec 3< <(exec Xvfb -displayfd 1 -screen 0 1280x720x24 -nolisten tcp 2>/dev/null)
 xvfb_pid=$!
@@ -54,6 +54,10 @@ for ((r = 1; r <= runs; r++)); do
       --frames "$frames" --size 1280x720 > "$work/fps.out"
   sed -n 's/.*: \([0-9.]*\) frames\/s/\1/p' "$work/fps.out" >> "$work/res/fps"
   sed -n 's/.*, \([0-9.]*\) ms a frame.*/\1/p' "$work/fps.out" >> "$work/res/frame_cpu_ms"
+  # The walk in aquasim's window: the follow camera close behind the robot.
+  (cd "$repo" && "$work/bin/aquasim" -q --frames "$frames" --size 1280x720) > "$work/walk.out"
+  sed -n 's/.*: \([0-9.]*\) frames\/s/\1/p' "$work/walk.out" >> "$work/res/walk_fps"
+  sed -n 's/.*, \([0-9.]*\) ms a frame.*/\1/p' "$work/walk.out" >> "$work/res/walk_cpu_ms"
 done
 fps="$(sort -g "$work/res/fps" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')"
 g_wall="$(median_wall gdlview_first)" o_wall="$(median_wall osgviewer_first)"
@@ -64,6 +68,9 @@ machine_header
 printf '%-52s %12s %10s %10s\n' "measure" "median" "cpu s" "peak MiB"
 cpu_ms="$(sort -g "$work/res/frame_cpu_ms" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')"
 printf '%-52s %9.1f f/s %7.2f ms cpu a frame (all threads)\n' "robot on the bundled world, 1280x720, $frames frames" "$fps" "$cpu_ms"
+walk_fps="$(sort -g "$work/res/walk_fps" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')"
+walk_ms="$(sort -g "$work/res/walk_cpu_ms" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')"
+printf '%-52s %9.1f f/s %7.2f ms cpu a frame (all threads)\n' "the walk in aquasim's window, 1280x720" "$walk_fps" "$walk_ms"
 printf '%-52s %10.2f s %10.2f %10.0f\n' "gdlview t.gdl, to first frame ($triangles tris)" "$g_wall" "$g_cpu" "$(mib "$(median_rss gdlview_first)")"
 printf '%-52s %10.2f s %10.2f %10.0f\n' "osgviewer t.obj, to first frame ($triangles tris)" "$o_wall" "$o_cpu" "$(mib "$(median_rss osgviewer_first)")"
 printf '%-52s %10.2fx\n' "gdlview faster than osgviewer (wall)" "$ratio"
@@ -79,6 +86,8 @@ def median(v):
     return v[n // 2] if n % 2 else (v[n // 2 - 1] + v[n // 2]) / 2
 fps_runs = [float(l) for l in open(f"{res}/fps") if l.strip()]
 cpu_ms = [float(l) for l in open(f"{res}/frame_cpu_ms") if l.strip()]
+walk = [float(l) for l in open(f"{res}/walk_fps") if l.strip()]
+walk_ms = [float(l) for l in open(f"{res}/walk_cpu_ms") if l.strip()]
 g, o = rows("gdlview_first"), rows("osgviewer_first")
 gw, ow = median([r[0] for r in g]), median([r[0] for r in o])
 doc = {
@@ -87,13 +96,17 @@ doc = {
   "results": [
     {"label": f"robot on the bundled world, gdlview, {frames} frames", "value": fps, "unit": "frames/s",
      "runs": fps_runs, "cpu_ms_per_frame": cpu_ms},
+    {"label": "the walk in aquasim's window (follow camera), 1280x720", "value": median(walk), "unit": "frames/s",
+     "runs": walk, "cpu_ms_per_frame": walk_ms},
     {"label": f"gdlview t.gdl to first frame, {tris} triangles", "value": gw, "unit": "s",
      "wall_s": [r[0] for r in g], "cpu_s": [r[2] for r in g], "peak_rss_mb": median([r[1] for r in g]) / 1024},
     {"label": f"osgviewer t.obj to first frame, {tris} triangles", "value": ow, "unit": "s",
      "wall_s": [r[0] for r in o], "cpu_s": [r[2] for r in o], "peak_rss_mb": median([r[1] for r in o]) / 1024},
   ],
   "targets": [
-    {"name": "robot on the bundled world at 1280x720", "value": fps, "target": ">= 60", "pass": fps >= 60},
+    {"name": "robot on the bundled world at 1280x720 (gdlview)", "value": fps, "target": ">= 60", "pass": fps >= 60},
+    {"name": "the walk on the bundled world at 1280x720 (aquasim)", "value": median(walk), "target": ">= 60",
+     "pass": median(walk) >= 60},
     {"name": f"time to first frame, osgviewer OBJ / gdlview GDL ({tris} triangles)", "value": ow / gw,
      "target": ">= 1", "pass": ow / gw >= 1},
   ],

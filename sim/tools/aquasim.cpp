@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
     app.add_option("--size", size, "window or screenshot size WxH (default 1280x720)");
     app.add_flag("--fog", fog, "start with fog on (the underwater look, F3)");
     app.add_flag("--show-feet", show_feet, "start with the feet's segments and contact points shown");
+    int frames = 0;
+    app.add_option("--frames", frames, "window: draw N frames after the first, print the frame rate, exit")
+        ->check(CLI::PositiveNumber);
 #endif
     app.footer(
         "Exit codes:\n"
@@ -101,6 +104,7 @@ int main(int argc, char** argv) {
         w.duration_s = h.duration_s;
         w.fog = fog;
         w.show_feet = show_feet;
+        w.frames = frames;
         w.quiet = h.quiet;
         if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 || w.width < 16 ||
                               w.height < 16 || w.width > 16384 || w.height > 16384)) {

@@ -19,6 +19,7 @@ struct SimWindowSettings {
     bool fog = false;         // start with the underwater look
     bool show_feet = false;   // start with the feet's segments and contact points shown
     bool quiet = false;
+    int frames = 0;           // > 0: draw this many frames after the first in the window, print the rate, exit
 };
 
 const char* sim_window_keys();
