@@ -48,6 +48,11 @@ osg::ref_ptr<osg::Node> default_light() {
 }
 
 osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuffer, const std::string& title) {
+    const char* display = std::getenv("DISPLAY");
+    // Without DISPLAY, OSG would try :0.0, which may be some other program's server.
+    if (!display || !*display)
+        throw DisplayError("cannot open an OpenGL context: DISPLAY is not set "
+                           "(headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
     osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
     // OSG would open :0.0; xvfb-run -a serves :99 or above.
     traits->readDISPLAY();
