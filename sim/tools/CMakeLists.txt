@@ -8,3 +8,8 @@ target_link_libraries(gdl_sim PRIVATE gdl_converters nlohmann_json::nlohmann_jso
 
 add_executable(aquasim aquasim.cpp)
 target_link_libraries(aquasim PRIVATE gdl_sim CLI11::CLI11)
+# With the viewer built, aquasim without --headless opens the window.
+if(TARGET gdl_viewer_sim)
+  target_link_libraries(aquasim PRIVATE gdl_viewer_sim)
+  target_compile_definitions(aquasim PRIVATE AQUASIM_WINDOW=1)
+endif()
