@@ -152,10 +152,10 @@ TEST_CASE("without --headless and without a display aquasim says why there is no
     fs::path d = scratch("window");
     ::unsetenv("DISPLAY");  // never open a window in a test
     Result r = aquasim("", d);
-    // Built without the viewer: a usage error. With it: no OpenGL display (5).
+    // Built without the viewer: a usage error. With it: no OpenGL display (6).
     INFO(r.err);
     CHECK(((r.status == 1 && r.err.find("needs the viewer build") != std::string::npos) ||
-           (r.status == 5 && r.err.find("cannot open an OpenGL context") != std::string::npos)));
+           (r.status == 6 && r.err.find("cannot open an OpenGL context") != std::string::npos)));
     CHECK(aquasim("--help > '" + (d / "help.txt").string() + "'", d).status == 0);
     CHECK_THAT(slurp(d / "help.txt"), Catch::Contains("Exit codes:"));
 }

@@ -9,6 +9,8 @@
 #include <osg/MatrixTransform>
 #include <osgViewer/Viewer>
 
+#include "gdl/exit_code.hpp"
+
 #include <iostream>
 
 namespace gdl::viewer {
@@ -103,10 +105,10 @@ int run_gdlview(const GdlviewSettings& settings) {
         return run_window(root.get(), models, settings);
     } catch (const DisplayError& e) {
         std::cerr << "gdlview: error: " << e.what() << '\n';
-        return 5;
+        return int(ExitCode::NoDisplay);
     } catch (const OutputError& e) {
         std::cerr << "gdlview: error: " << e.what() << '\n';
-        return 3;
+        return int(ExitCode::OutputFailed);
     }
 }
 

@@ -6,6 +6,8 @@
 #include "gdl/viewer/render.hpp"
 #include "sim_scene.hpp"
 
+#include "gdl/exit_code.hpp"
+
 #include <osg/Point>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
@@ -147,10 +149,10 @@ int run_sim_window(const SimWindowSettings& settings) {
         return 0;
     } catch (const DisplayError& e) {
         std::cerr << "aquasim: error: " << e.what() << '\n';
-        return 5;
+        return int(ExitCode::NoDisplay);
     } catch (const OutputError& e) {
         std::cerr << "aquasim: error: " << e.what() << '\n';
-        return 3;
+        return int(ExitCode::OutputFailed);
     }
 }
 

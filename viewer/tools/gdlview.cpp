@@ -1,11 +1,9 @@
 // gdlview: look at NPSGDL2 models, assemblies and their conversions.
 #include "gdl/viewer/gdlview.hpp"
 
-#include <CLI/CLI.hpp>
+#include "gdl/command_line.hpp"
 
 #include <cstdio>
-#include <exception>
-#include <iostream>
 
 int main(int argc, char** argv) {
     gdl::viewer::GdlviewSettings s;
@@ -32,29 +30,18 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.footer(std::string("Keys:\n") + gdl::viewer::gdlview_keys() +
                "\nExit status: 0 ok, 1 usage, 2 bad input, 3 screenshot not written, 4 internal error,\n"
-               "5 no OpenGL display (headless: xvfb-run -a -s \"-screen 0 1280x720x24\" gdlview ...).");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 1;
-    }
-    if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &s.width, &s.height) != 2 || s.width < 16 ||
-                          s.height < 16 || s.width > 16384 || s.height > 16384)) {
-        std::cerr << "gdlview: error: --size wants WxH, e.g. 1280x720, got '" << size << "'\n";
-        return 1;
-    }
-    if (!pick.empty()) {
-        if (std::sscanf(pick.c_str(), "%f,%f", &s.pick_x, &s.pick_y) != 2) {
-            std::cerr << "gdlview: error: --pick wants X,Y, e.g. 640,360, got '" << pick << "'\n";
-            return 1;
+               "6 no OpenGL display (headless: xvfb-run -a -s \"-screen 0 1280x720x24\" gdlview ...).");
+    return gdl::run_tool("gdlview", app, argc, argv, [&] {
+        if (!size.empty() &&
+            (std::sscanf(size.c_str(), "%dx%d", &s.width, &s.height) != 2 || s.width < 16 ||
+             s.height < 16 || s.width > 16384 || s.height > 16384))
+            throw gdl::UsageError("--size wants WxH, e.g. 1280x720, got '" + size + "'");
+        if (!pick.empty()) {
+            if (std::sscanf(pick.c_str(), "%f,%f", &s.pick_x, &s.pick_y) != 2)
+                throw gdl::UsageError("--pick wants X,Y, e.g. 640,360, got '" + pick + "'");
+            s.pick = true;
         }
-        s.pick = true;
-    }
-    s.sources.build.merge_groups = !faithful;
-    try {
-        return gdl::viewer::run_gdlview(s);
-    } catch (const std::exception& e) {
-        std::cerr << "gdlview: internal error: " << e.what() << '\n';
-        return 4;
-    }
+        s.sources.build.merge_groups = !faithful;
+        return gdl::ExitCode(gdl::viewer::run_gdlview(s));
+    });
 }

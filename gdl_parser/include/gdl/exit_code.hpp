@@ -24,6 +24,7 @@ enum class ExitCode : int {
     OutputFailed = 3,  // an output could not be written; nothing is left half-written
     Internal = 4,      // a bug: an exception the program did not expect
     NotCanonical = 5,  // gdlfmt --check: a file is not canonically formatted
+    NoDisplay = 6,     // gdlview, aquasim's window: no OpenGL display could be opened
 };
 
 // A command line the option parser took but the program cannot run as asked

@@ -26,7 +26,7 @@ struct GdlviewSettings {
 const char* gdlview_keys();
 
 // Exit codes: 0 ok, 2 bad input, 3 the screenshot could not be written,
-// 5 no OpenGL display. Throws only for internal errors.
+// 6 no OpenGL display (gdl::ExitCode). Throws only for internal errors.
 int run_gdlview(const GdlviewSettings&);
 
 }  // namespace gdl::viewer

@@ -25,7 +25,7 @@ struct SimWindowSettings {
 const char* sim_window_keys();
 
 // Exit codes as aquasim's: 0 ok, 2 bad world or assembly, 3 the screenshot
-// could not be written, 5 no OpenGL display. Throws gdl::Error for bad
+// could not be written, 6 no OpenGL display (gdl::ExitCode). Throws gdl::Error for bad
 // settings (usage) and nothing else but internal errors.
 int run_sim_window(const SimWindowSettings&);
 
