@@ -17,14 +17,16 @@ add_library(gdl_converters
   src/export_vertices.cpp
   src/gltf_json.cpp
   src/gltf_writer.cpp
+  src/key_reduction.cpp
   src/obj_writer.cpp
   src/output_file.cpp
   src/texture_images.cpp
+  src/walk_recording.cpp
+  src/world_scene.cpp
   src/write_model.cpp)
 target_include_directories(gdl_converters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(gdl_converters
-  PUBLIC gdl_parser Eigen3::Eigen
-  PRIVATE gdl_assembly
+  PUBLIC gdl_parser gdl_assembly Eigen3::Eigen
   PRIVATE gdl_imageio nlohmann_json::nlohmann_json assimp::assimp Threads::Threads)
 
 add_executable(gdl2gltf tools/gdl2gltf.cpp)

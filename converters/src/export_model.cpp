@@ -75,7 +75,8 @@ public:
     // at the first decal (a model without decals never needs its box).
     float decal_step() {
         if (!decal_step_) {
-            const Box box = scene_.bounding_box();
+            const Box box =
+                options_.decal_extent.empty() ? scene_.bounding_box() : options_.decal_extent;
             decal_step_ = box.empty() ? 0.f : float((box.max - box.min).norm() * 5e-4);
         }
         return *decal_step_;

@@ -87,6 +87,13 @@ std::size_t GltfDocument::add_accessor(std::size_t view, int component_type, std
     return accessors_.size() - 1;
 }
 
+std::size_t GltfDocument::add_scalar_accessor(std::size_t view, std::size_t count, float min,
+                                              float max) {
+    accessors_.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", count},
+                          {"type", "SCALAR"}, {"min", {double(min)}}, {"max", {double(max)}}});
+    return accessors_.size() - 1;
+}
+
 std::size_t GltfDocument::sampler_for(const ExportMaterial& m) {
     const int mag = m.mag_filter == MagFilter::Point ? kNearest : kLinear;
     const int min = m.min_filter == MinFilter::Point      ? kNearest
@@ -224,7 +231,13 @@ json GltfDocument::node_json(std::uint32_t n) {
     const Node& src = model_.scene->nodes[e.node];
     json node = {{"name", e.name}};
     if (mesh_of_node_[n] >= 0) node["mesh"] = mesh_of_node_[n];
-    if (!e.transform.isIdentity(1e-12)) {
+    const auto pose = poses_.find(n);
+    if (pose != poses_.end()) {
+        const GltfPose& p = pose->second;
+        if (!p.translation.isZero(0)) node["translation"] = vec(p.translation);
+        if (p.rotation != Vec4d(0, 0, 0, 1))
+            node["rotation"] = {p.rotation.x(), p.rotation.y(), p.rotation.z(), p.rotation.w()};
+    } else if (!e.transform.isIdentity(1e-12)) {
         json m = json::array();  // glTF and Eigen are both column-major
         for (int i = 0; i < 16; ++i) m.push_back(e.transform.data()[i]);
         node["matrix"] = std::move(m);
@@ -270,6 +283,7 @@ void GltfDocument::finish(std::size_t bin_length) {
         if (!array.empty()) root_[key] = std::move(array);
     };
     put("nodes", nodes_);
+    put("animations", animations_);
     put("meshes", meshes_);
     put("materials", materials_);
     put("textures", textures_);

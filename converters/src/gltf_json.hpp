@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gdl/export_model.hpp"
+#include "gltf_animation.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,11 @@ public:
     std::size_t add_accessor(std::size_t view, int component_type, std::size_t count,
                              const char* type, const Vec3f* min = nullptr,
                              const Vec3f* max = nullptr);
+    // A float SCALAR accessor with its min and max (animation key times).
+    std::size_t add_scalar_accessor(std::size_t view, std::size_t count, float min, float max);
+    // Node n is written with this translation and rotation, not a matrix.
+    void set_pose(std::uint32_t n, const GltfPose& pose) { poses_[n] = pose; }
+    void add_animation(json animation) { animations_.push_back(std::move(animation)); }
     // The glTF material for ExportModel::materials[m], made on first use.
     std::size_t material(std::uint32_t m);
     // The mesh of ExportModel::nodes[node]; a node without primitives gets none.
@@ -51,7 +57,8 @@ private:
     json buffer_views_ = json::array(), accessors_ = json::array();
     json materials_ = json::array(), textures_ = json::array();
     json samplers_ = json::array(), images_ = json::array(), meshes_ = json::array();
-    json nodes_ = json::array(), lights_ = json::array();
+    json nodes_ = json::array(), lights_ = json::array(), animations_ = json::array();
+    std::map<std::uint32_t, GltfPose> poses_;
     std::vector<int> mesh_of_node_;
     std::map<std::uint32_t, std::size_t> material_index_;
     std::map<std::size_t, std::size_t> texture_of_image_;

@@ -3,6 +3,7 @@
 // The layout is planned first and the JSON written with every offset known,
 // so the binary data streams straight from the export model to the file
 // without a second in-memory copy of the meshes.
+#include "gltf_animation.hpp"
 #include "gltf_json.hpp"
 #include "output_file.hpp"
 #include "writers.hpp"
@@ -37,7 +38,7 @@ std::size_t component_size(int type) {
 
 std::size_t pad4(std::size_t n) { return (n + 3) & ~std::size_t(3); }
 
-enum class Attribute { Position, Normal, TexCoord, Color, Indices };
+enum class Attribute { Position, Normal, TexCoord, Color, Indices, Floats };
 
 // One bufferView of the BIN chunk, in write order.
 struct Block {
@@ -45,12 +46,14 @@ struct Block {
     std::uint32_t node = 0, primitive = 0;
     std::size_t offset = 0, length = 0;
     int image = -1;  // for image blocks (glb)
+    const std::vector<float>* floats = nullptr;  // Floats: animation keys, as they are
 };
 
 class GltfWriter {
 public:
-    GltfWriter(const ExportModel& model, const std::string& path, bool binary)
-        : model_(model), path_(path), binary_(binary) {}
+    GltfWriter(const ExportModel& model, const std::string& path, bool binary,
+               const GltfAnimation* animation)
+        : model_(model), path_(path), binary_(binary), animation_(animation) {}
 
     void write() {
         GltfDocument doc(model_, path_, binary_);
@@ -76,7 +79,7 @@ public:
 private:
     std::size_t add_block(GltfDocument& doc, Attribute what, std::uint32_t node,
                           std::uint32_t prim, std::size_t length, int target) {
-        Block b{what, node, prim, bin_length_, length, -1};
+        Block b{what, node, prim, bin_length_, length, -1, nullptr};
         blocks_.push_back(b);
         bin_length_ = pad4(bin_length_ + length);
         return doc.add_buffer_view(b.offset, length, target);
@@ -118,18 +121,52 @@ private:
             }
             doc.set_mesh(n, std::move(prims));
         }
+        if (animation_) plan_animation(doc, *animation_);
         if (binary_) {
-            // Images go after the meshes, inside the same BIN chunk.
+            // Images go after the meshes and the animation, inside the same BIN chunk.
             for (std::size_t i = 0; i < doc.used_images().size(); ++i) {
                 const ExportImage& img = model_.images[doc.used_images()[i]];
                 Block b{Attribute::Indices, 0, 0, bin_length_, img.png.size(),
-                        int(doc.used_images()[i])};
+                        int(doc.used_images()[i]), nullptr};
                 blocks_.push_back(b);
                 bin_length_ = pad4(bin_length_ + img.png.size());
                 doc.set_image_view(i, doc.add_buffer_view(b.offset, b.length, 0));
             }
         }
         doc.finish(bin_length_);
+    }
+
+    std::size_t add_floats(GltfDocument& doc, const std::vector<float>& floats) {
+        Block b{Attribute::Floats, 0, 0, bin_length_, floats.size() * 4, -1, &floats};
+        blocks_.push_back(b);
+        bin_length_ = pad4(bin_length_ + b.length);
+        return doc.add_buffer_view(b.offset, b.length, 0);  // no target: not vertex data
+    }
+
+    // One sampler and one channel per track; key times written once however
+    // many tracks share them.
+    void plan_animation(GltfDocument& doc, const GltfAnimation& a) {
+        std::vector<std::size_t> time_accessor;
+        for (const std::vector<float>& t : a.times)
+            time_accessor.push_back(
+                doc.add_scalar_accessor(add_floats(doc, t), t.size(), t.front(), t.back()));
+        json samplers = json::array(), channels = json::array();
+        for (const GltfTrack& track : a.tracks) {
+            const bool rotation = track.path == AnimatedPath::Rotation;
+            const std::size_t keys = a.times[track.times].size();
+            const std::size_t output = doc.add_accessor(add_floats(doc, track.values), kFloat,
+                                                        keys, rotation ? "VEC4" : "VEC3");
+            samplers.push_back({{"input", time_accessor[track.times]},
+                                {"interpolation", "LINEAR"},
+                                {"output", output}});
+            channels.push_back({{"sampler", samplers.size() - 1},
+                                {"target", {{"node", track.node},
+                                            {"path", rotation ? "rotation" : "translation"}}}});
+        }
+        for (const auto& [node, pose] : a.poses) doc.set_pose(node, pose);
+        if (!channels.empty())
+            doc.add_animation({{"name", a.name}, {"channels", std::move(channels)},
+                               {"samplers", std::move(samplers)}});
     }
 
     void write_glb(OutputFile& out, std::string text) {
@@ -161,6 +198,7 @@ private:
         case Attribute::Normal: return 12;
         case Attribute::TexCoord: return 8;
         case Attribute::Color: return 16;
+        case Attribute::Floats: return 4;
         case Attribute::Indices:
             if (b.image >= 0) return 1;
             return component_size(index_type(primitive(b).vertices.size()));
@@ -255,6 +293,7 @@ private:
             const auto& png = model_.images[std::size_t(b.image)].png;
             return {png.data(), png.size()};
         }
+        if (b.floats) return {b.floats->data() + piece.first, piece.count * 4};
         const ExportNode& n = model_.nodes[b.node];
         const ExportPrimitive& p = primitive(b);
         const std::size_t first = piece.first, m = piece.count;
@@ -279,7 +318,8 @@ private:
         case Attribute::Normal: model_.normals(n, p, first, m, f); break;
         case Attribute::TexCoord: model_.uvs(n, p, first, m, f); break;
         case Attribute::Color: model_.colors(n, p, first, m, f); break;
-        case Attribute::Indices: break;
+        case Attribute::Indices:
+        case Attribute::Floats: break;
         }
         return {f, staging.floats.size() * sizeof(float)};
     }
@@ -287,14 +327,16 @@ private:
     const ExportModel& model_;
     const std::string& path_;
     bool binary_;
+    const GltfAnimation* animation_;
     std::vector<Block> blocks_;
     std::size_t bin_length_ = 0;
 };
 
 }  // namespace
 
-void write_gltf(const ExportModel& model, const std::string& path, bool binary) {
-    GltfWriter(model, path, binary).write();
+void write_gltf(const ExportModel& model, const std::string& path, bool binary,
+                const GltfAnimation* animation) {
+    GltfWriter(model, path, binary, animation).write();
 }
 
 }  // namespace gdl

@@ -6,7 +6,11 @@
 
 namespace gdl {
 
-void write_gltf(const ExportModel& model, const std::string& path, bool binary);
+struct GltfAnimation;
+// `animation` (may be null) adds one animation; its nodes get translation and
+// rotation instead of a matrix.
+void write_gltf(const ExportModel& model, const std::string& path, bool binary,
+                const GltfAnimation* animation = nullptr);
 void write_obj(const ExportModel& model, const std::string& path);
 void write_with_assimp(const ExportModel& model, const std::string& path, OutputFormat format);
 

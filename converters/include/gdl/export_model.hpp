@@ -21,6 +21,10 @@ struct ExportOptions {
     double scale = 1.0;       // applied to positions, translations, bounds, lights
     // Decodes the textures' images. Null: textures are dropped, with a warning.
     const ImageReader* images = nullptr;
+    // The box whose diagonal sets the decal layers' lift (1/2000 of it per
+    // layer). Empty: the scene's own bounding box. A recording passes the
+    // robot's, so a world added beside it does not lift the robot's decals.
+    Box decal_extent;
 };
 
 // A texture image as written: PNG bytes of the decoded image (resampled to a

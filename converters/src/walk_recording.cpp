@@ -1,0 +1,197 @@
+// A recorded walk as an animated glTF: the assembly's scene as gdl2gltf
+// exports it, the world beside it, and one LINEAR channel per joint rotation
+// and free-frame translation and rotation.
+#include "gdl/walk_recording.hpp"
+
+#include "gdl/convert.hpp"
+#include "gdl/imageio.hpp"
+#include "gltf_animation.hpp"
+#include "key_reduction.hpp"
+#include "world_scene.hpp"
+#include "writers.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace gdl {
+namespace {
+
+bool binary_output(const std::string& path) {
+    std::string ext = base_name(path);
+    const auto dot = ext.find_last_of('.');
+    ext = dot == std::string::npos ? "" : ext.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == "glb") return true;
+    if (ext == "gltf") return false;
+    throw Error("cannot record to '" + path + "': a recording is a .glb or .gltf file");
+}
+
+void check_samples(const Assembly& a, const std::vector<PostureSample>& samples) {
+    if (samples.empty()) throw Error("a recording needs at least one posture sample");
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const PostureSample& s = samples[i];
+        const std::string which = "posture sample " + std::to_string(i);
+        if (!std::isfinite(s.time)) throw Error(which + ": the time is not a finite number");
+        // glTF stores key times as floats: they must still increase as floats.
+        if (i > 0 && !(float(s.time - samples[0].time) > float(samples[i - 1].time - samples[0].time)))
+            throw Error(which + ": time " + std::to_string(s.time) +
+                        " s does not come after the previous sample's " +
+                        std::to_string(samples[i - 1].time) + " s");
+        if (s.posture.angles.size() != a.frames.size() ||
+            s.posture.placements.size() != a.frames.size())
+            throw Error(which + ": the posture has " + std::to_string(s.posture.angles.size()) +
+                        " angles and " + std::to_string(s.posture.placements.size()) +
+                        " placements; the assembly '" + a.name + "' has " +
+                        std::to_string(a.frames.size()) + " frames");
+    }
+}
+
+// One animated frame's samples, split into glTF's translation and rotation.
+struct FrameTrack {
+    std::uint32_t node = 0;  // ExportModel node
+    bool translates = false;  // free frames; a joint only turns
+    std::vector<Vec3d> translation;
+    std::vector<Eigen::Quaterniond> rotation;
+};
+
+FrameTrack sample_frame(const Assembly& a, int frame, const std::vector<PostureSample>& samples) {
+    FrameTrack t;
+    t.translates = a.frames[std::size_t(frame)].kind == FrameKind::Free;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const Mat4d m = local_transform(a, samples[i].posture, frame);
+        const Eigen::Matrix3d r = m.block<3, 3>(0, 0);
+        const bool rigid = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+                           r.determinant() > 0 && m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
+        if (!rigid)
+            throw Error("posture sample " + std::to_string(i) + ": the placement of '" +
+                        a.frames[std::size_t(frame)].name +
+                        "' is not a rotation and a translation (glTF animates no shear or scale)");
+        Eigen::Quaterniond q(r);
+        q.normalize();
+        // Neighbouring keys in one hemisphere: readers that interpolate
+        // quaternions component-wise (Blender) then turn the short way.
+        if (!t.rotation.empty() && q.dot(t.rotation.back()) < 0) q.coeffs() = -q.coeffs();
+        t.rotation.push_back(q);
+        t.translation.push_back(m.block<3, 1>(0, 3));
+    }
+    return t;
+}
+
+// The export model's node of each frame, by the scene node build_scene made
+// for it (named like the frame, from the assembly file).
+std::map<int, std::uint32_t> frame_nodes(const Assembly& a, const Scene& scene,
+                                         std::uint32_t assembly_file, const ExportModel& model) {
+    std::map<std::uint32_t, std::uint32_t> export_of_scene;
+    for (std::uint32_t e = 0; e < model.nodes.size(); ++e) export_of_scene[model.nodes[e].node] = e;
+    std::map<std::string, std::uint32_t> scene_of_name;
+    for (std::uint32_t n = 0; n < scene.nodes.size(); ++n)
+        if (scene.nodes[n].file == assembly_file) scene_of_name.emplace(scene.nodes[n].name, n);
+    std::map<int, std::uint32_t> out;
+    for (std::size_t f = 0; f < a.frames.size(); ++f) {
+        const auto s = scene_of_name.find(a.frames[f].name);
+        if (s == scene_of_name.end()) continue;
+        const auto e = export_of_scene.find(s->second);
+        // A frame with nothing below it and at the identity is not exported.
+        if (e != export_of_scene.end()) out[int(f)] = e->second;
+    }
+    return out;
+}
+
+}  // namespace
+
+RecordingReport write_walk_recording(const Assembly& a, const std::vector<PostureSample>& samples,
+                                     const std::string& path, const RecordingOptions& options,
+                                     Diagnostics* diagnostics) {
+    const bool binary = binary_output(path);
+    check_samples(a, samples);
+    Diagnostics local;
+    Diagnostics& diag = diagnostics ? *diagnostics : local;
+
+    AssemblySceneOptions scene_options;
+    scene_options.lod_level = 0;  // as gdl2gltf: the most detailed level
+    scene_options.load = options.load;
+    if (!scene_options.load.images) scene_options.load.images = &osg_image_reader();
+    // The rest posture, as gdl2gltf builds it: the frames that move get their
+    // sampled transforms from the animation and its first sample.
+    Scene scene = build_scene(a, rest_posture(a), scene_options, &diag);
+    const auto assembly_file = std::uint32_t(scene.files.size() - 1);
+    ExportOptions export_options;
+    export_options.scale = options.scale;
+    export_options.images = scene_options.load.images;
+    export_options.decal_extent = scene.bounding_box();
+    if (options.world) {
+        for (const Scene* w : options.world->scenes) append_scene(scene, *w);
+        for (const TriangleSurface& s : options.world->surfaces) append_scene(scene, surface_scene(s));
+    }
+    const ExportModel model = build_export_model(scene, export_options, diag);
+
+    std::vector<double> times;
+    for (const PostureSample& s : samples) times.push_back(s.time - samples.front().time);
+    GltfAnimation anim;
+    anim.name = options.animation_name;
+    std::map<std::vector<std::size_t>, std::size_t> times_of_keys;
+    RecordingReport report;
+    report.samples = samples.size();
+    report.duration = times.back();
+    report.triangles = model.triangle_count();
+    auto add_track = [&](std::uint32_t node, AnimatedPath path_kind, const ReducedKeys& keys,
+                         const auto& value_of) {
+        auto [it, fresh] = times_of_keys.emplace(keys.keys, anim.times.size());
+        if (fresh) {
+            std::vector<float> t;
+            for (std::size_t k : keys.keys) t.push_back(float(times[k]));
+            anim.times.push_back(std::move(t));
+        }
+        GltfTrack track;
+        track.node = node;
+        track.path = path_kind;
+        track.times = it->second;
+        for (std::size_t k : keys.keys) value_of(k, track.values);
+        anim.tracks.push_back(std::move(track));
+        ++report.channels;
+        report.keys += keys.keys.size();
+    };
+    for (const auto& [frame, node] : frame_nodes(a, scene, assembly_file, model)) {
+        const FrameKind kind = a.frames[std::size_t(frame)].kind;
+        if (kind != FrameKind::Joint && kind != FrameKind::Free) continue;
+        const FrameTrack t = sample_frame(a, frame, samples);
+        const double scale = options.scale;
+        GltfPose pose;
+        const Eigen::Quaterniond& q0 = t.rotation.front();
+        pose.rotation = {q0.x(), q0.y(), q0.z(), q0.w()};
+        if (t.translates) {
+            pose.translation = t.translation.front() * scale;
+            const ReducedKeys keys =
+                reduce_translation_keys(times, t.translation, options.reduction.position_tolerance);
+            report.max_position_error = std::max(report.max_position_error, keys.max_error);
+            add_track(node, AnimatedPath::Translation, keys, [&](std::size_t k, std::vector<float>& v) {
+                for (int c = 0; c < 3; ++c) v.push_back(float(t.translation[k][c] * scale));
+            });
+        }
+        const ReducedKeys keys = reduce_rotation_keys(times, t.rotation,
+                                                      options.reduction.angle_tolerance_deg,
+                                                      kMaxKeyGapDegrees);
+        report.max_angle_error_deg = std::max(report.max_angle_error_deg, keys.max_error);
+        add_track(node, AnimatedPath::Rotation, keys, [&](std::size_t k, std::vector<float>& v) {
+            const Eigen::Quaterniond& q = t.rotation[k];
+            for (double c : {q.x(), q.y(), q.z(), q.w()}) v.push_back(float(c));
+        });
+        anim.poses[node] = pose;
+    }
+    // As gdl2gltf: a missing output directory is made.
+    std::error_code ec;
+    const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent, ec) &&
+        !std::filesystem::create_directories(parent, ec) && ec)
+        throw OutputError("cannot write '" + path + "': cannot create directory '" +
+                          parent.string() + "': " + ec.message());
+    write_gltf(model, path, binary, &anim);
+    return report;
+}
+
+}  // namespace gdl
