@@ -10,6 +10,7 @@ if(NOT TARGET gdl_imageio)
 endif()
 
 add_library(gdl_converters
+  src/animate.cpp
   src/assimp_writer.cpp
   src/batch.cpp
   src/convert.cpp
@@ -20,6 +21,7 @@ add_library(gdl_converters
   src/key_reduction.cpp
   src/obj_writer.cpp
   src/output_file.cpp
+  src/posture_file.cpp
   src/texture_images.cpp
   src/walk_recording.cpp
   src/world_scene.cpp

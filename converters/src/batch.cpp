@@ -4,6 +4,7 @@
 #include "conversion.hpp"
 
 #include "gdl/assembly.hpp"
+#include "output_file.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -71,6 +72,63 @@ std::vector<Job> plan_jobs(const Settings& s, OutputFormat format, std::vector<s
     return jobs;
 }
 
+// A word for a POSIX shell, as GNU parallel and Slurm's bash run job lines.
+std::string shell_word(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+// The gdl2gltf command that converts one file of the batch exactly as the
+// batch would: the same options, the output format spelt out, and a file
+// without geometry skipped rather than written empty.
+std::string job_line(const Settings& s, const std::string& program, OutputFormat format,
+                     const Job& job) {
+    std::string line = shell_word(program) + " " + shell_word(job.input) + " -o " +
+                       shell_word(job.output) + " --format " + extension_of(format) +
+                       " --skip-empty --no-progress";
+    for (const std::string& l : s.libraries) line += " --library " + shell_word(l);
+    for (const std::string& d : s.include_dirs) line += " -I " + shell_word(d);
+    if (s.keep_order) line += " --keep-order";
+    if (s.scale != 1.0) {
+        char scale[32];
+        std::snprintf(scale, sizeof scale, "%.17g", s.scale);
+        line += std::string(" --scale ") + scale;
+    }
+    if (s.werror) line += " --werror";
+    if (s.quiet) line += " --quiet";
+    if (s.max_warnings != 20) line += " --max-warnings " + std::to_string(s.max_warnings);
+    return line + "\n";
+}
+
+// --emit-jobs: the batch as a job list, one command line per file. The
+// lines name this very program by its absolute path and the files as they
+// were given, so they run from the directory the list was made in.
+int emit_job_list(const Settings& s, OutputFormat format, const std::vector<Job>& jobs,
+                  bool input_errors) {
+    std::error_code ec;
+    std::string program = fs::read_symlink("/proc/self/exe", ec).string();
+    if (ec) program = "gdl2gltf";
+    std::string text;
+    for (const Job& job : jobs) text += job_line(s, program, format, job);
+    try {
+        if (s.emit_jobs == "-") {
+            std::cout << text << std::flush;
+        } else {
+            OutputSet outputs;
+            outputs.add(s.emit_jobs).write(text);
+            outputs.commit();
+        }
+    } catch (const Error& e) {
+        std::cerr << "gdl2gltf: error: " << e.what() << "\n";
+        return kExitOutput;
+    }
+    if (!s.quiet && s.emit_jobs != "-")
+        std::cerr << "gdl2gltf: wrote " << jobs.size() << " job lines to " << s.emit_jobs
+                  << " (nothing converted)\n";
+    return input_errors ? kExitInput : kExitOk;
+}
+
 class Progress {
 public:
     Progress(std::size_t total, bool enabled) : total_(total), enabled_(enabled) {}
@@ -127,6 +185,7 @@ int convert_batch(const Settings& settings, OutputFormat format) {
         std::cerr << "gdl2gltf: error: no .gdl or .assembly files to convert\n";
         return kExitInput;
     }
+    if (!settings.emit_jobs.empty()) return emit_job_list(settings, format, jobs, !errors.empty());
 
     unsigned workers = settings.jobs ? settings.jobs : std::thread::hardware_concurrency();
     workers = std::max(1u, std::min<unsigned>(workers, unsigned(jobs.size())));

@@ -28,4 +28,7 @@ FileReport convert_file(const Settings& settings, const std::string& input,
 // Batch mode: directories and several files into an output directory.
 int convert_batch(const Settings& settings, OutputFormat format);
 
+// --animate: a posture file recorded as an animated glTF of the assembly.
+int record_animation(const Settings& settings);
+
 }  // namespace gdl

@@ -172,6 +172,24 @@ int convert(const Settings& settings) {
     }
     OutputFormat format = OutputFormat::Glb;
     const bool batch = is_batch(settings);
+    if (!settings.animate.empty()) {
+        if (batch || !settings.emit_jobs.empty()) {
+            std::cerr << tool_error("--animate writes one file: give one .assembly and -o FILE.glb")
+                      << "\n";
+            return kExitUsage;
+        }
+        return record_animation(settings);
+    }
+    if (!settings.world.empty()) {
+        std::cerr << tool_error("--world is for --animate recordings") << "\n";
+        return kExitUsage;
+    }
+    if (!settings.emit_jobs.empty() && !batch) {
+        std::cerr << tool_error("--emit-jobs needs batch mode (directories or several inputs, "
+                                "-o OUTDIR/)")
+                  << "\n";
+        return kExitUsage;
+    }
     try {
         if (!settings.format.empty()) format = format_from_name(settings.format);
         else if (!batch) format = format_from_path(settings.output);
@@ -194,7 +212,7 @@ int convert(const Settings& settings) {
     auto print = [](const std::string& message) { std::cerr << message << std::endl; };
     const auto start = std::chrono::steady_clock::now();
     const FileReport r = convert_file(settings, settings.inputs[0], settings.output, format,
-                                      true, print);
+                                      !settings.skip_empty, print);
     switch (r.outcome) {
     case Outcome::Converted:
         if (!settings.quiet) {

@@ -14,7 +14,9 @@ int main(int argc, char** argv) {
         "through assimp to fbx, dae, stl, ply, 3mf, x3d.\n\n"
         "  gdl2gltf INPUT.gdl -o OUTPUT.(glb|gltf|obj|...) [-I DIR]... [--library FILE]...\n"
         "  gdl2gltf ROBOT.assembly -o OUTPUT.glb\n"
-        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n\n"
+        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n"
+        "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ --emit-jobs JOBS.txt   (then: parallel < JOBS.txt)\n"
+        "  gdl2gltf ROBOT.assembly --animate WALK.json -o WALK.glb [--world TERRAIN.gdl]...\n\n"
         "An .assembly file (docs/assembly.md) converts in its rest posture into one\n"
         "model whose node tree is its frame tree (a node per joint); it names its own\n"
         "libraries. Batch mode converts every .gdl and .assembly file it finds.\n",
@@ -43,6 +45,26 @@ int main(int argc, char** argv) {
     app.add_option("--max-warnings", s.max_warnings,
                    "print at most this many warnings per file (0: all; all are counted)")
         ->capture_default_str();
+    app.add_option("--emit-jobs", s.emit_jobs,
+                   "batch mode: write one gdl2gltf command line per file to FILE ('-': stdout), "
+                   "for GNU parallel or a Slurm array, instead of converting");
+    app.add_flag("--skip-empty", s.skip_empty,
+                 "a file without geometry writes nothing (batch mode always skips it)");
+    app.add_option("--animate", s.animate,
+                   "record the .assembly input animated by this posture file (JSON, "
+                   "docs/recording.md) as .glb/.gltf");
+    app.add_option("--world", s.world,
+                   "with --animate: an NPSGDL2 file put beside the robot (terrain, water), "
+                   "loaded after the --library files")
+        ->allow_extra_args(false);
+    app.add_option("--angle-tolerance", s.angle_tolerance,
+                   "with --animate: drop keys that interpolation reproduces within DEG degrees "
+                   "(default 0: a key at every sample)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--position-tolerance", s.position_tolerance,
+                   "with --animate: drop keys that interpolation reproduces within this "
+                   "distance, model units (default 0)")
+        ->check(CLI::NonNegativeNumber);
     bool no_progress = false;
     app.add_flag("--no-progress", no_progress, "no progress bar in batch mode");
     app.footer(

@@ -53,6 +53,20 @@ struct Settings {
     std::size_t max_warnings = 20;  // printed per input file; 0: all (all are counted)
     bool quiet = false;     // no warnings, no progress, no summary
     bool progress = true;   // a progress bar, when stderr is a terminal
+    // Single-file mode: a file without geometry writes nothing and is not an
+    // error, as in batch mode (the job lines of emit_jobs use it).
+    bool skip_empty = false;
+    // Batch mode: write one gdl2gltf command line per input file to this file
+    // ("-": standard output), for GNU parallel or a Slurm array, instead of
+    // converting. Running every line gives the same files as the batch.
+    std::string emit_jobs;
+
+    // A recorded walk (docs/recording.md): the one .assembly input animated
+    // by this posture file (JSON), written as .glb or .gltf.
+    std::string animate;
+    std::vector<std::string> world;  // NPSGDL2 files beside the robot, after `libraries`
+    double angle_tolerance = 0;      // key reduction, degrees; 0: a key at every sample
+    double position_tolerance = 0;   // key reduction, model units; 0: a key at every sample
 };
 
 // Runs a conversion as the command line asked for it; prints diagnostics to

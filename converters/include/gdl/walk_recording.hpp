@@ -108,3 +108,20 @@ private:
 };
 
 }  // namespace gdl
+
+namespace gdl {
+
+// Reads a walk from a posture file (JSON; docs/recording.md):
+//   {"samples": [{"t": 0.0,
+//                 "joints": {"leg1.knee": 86.46, ...},            // degrees
+//                 "free": {"body": {"translation": [0, 0, -102],   // cm, parent's axes
+//                                   "rotation": [0, 0, 0, 1]}}},   // x y z w
+//                ...]}
+// What a sample leaves out keeps the assembly's rest value (for a free frame:
+// its rest translation or rotation). Throws ParseError at the file's
+// line:col for bad JSON syntax; gdl::Error naming the file, the sample and
+// the key for an unknown frame, a frame of the wrong kind, a value of the
+// wrong type, or a file that cannot be read.
+std::vector<PostureSample> read_posture_samples(const Assembly& assembly, const std::string& path);
+
+}  // namespace gdl
