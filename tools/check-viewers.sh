@@ -16,6 +16,16 @@
 #    print no ERROR, and the image must not be nearly uniform
 #    (tools/viewer-checks/png_stats.py). For glTF, f3d's polygon and line
 #    counts (from --verbose) must match the file too.
+# 5. A recorded walk (docs/recording.md): a 20 s walk at 30 samples a second
+#    (tools/viewer-checks/synthetic_walk.py until the simulation records one)
+#    through gdl2gltf --animate, once with a key at every sample and once
+#    reduced (0.1 degree, 0.05 cm) with the test world in the file. Each must
+#    be validator-clean; Blender (blender_animation.py) must import actions
+#    spanning the walk and show leg1.hip and the body at 12.5 s as the
+#    posture file has them; three.js's AnimationMixer (three_animation.mjs)
+#    the same; f3d renders the walk's first frame, and frames of it at four
+#    times (the walk re-recorded from each, whose first pose f3d shows) for
+#    docs/recording.md.
 # Exits non-zero if any step fails; prints a table of the counts at the end.
 # Outputs (models, screenshots, logs) stay in DIR (default out/viewers/).
 #
@@ -176,6 +186,65 @@ EOF
   done
 fi
 
+# --- 5. a recorded walk --------------------------------------------------------
+echo "== recorded walk"
+walk="$out/walk.json"
+$NICE python3 "$checks/synthetic_walk.py" 20 30 > "$walk"
+walks=(walk.glb walk_world.glb)
+$NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly --animate "$walk" -o "$out/walk.glb"
+$NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly --animate "$walk" \
+  --angle-tolerance 0.1 --position-tolerance 0.05 "${libs[@]}" --world models/terrain/world.gdl \
+  -o "$out/walk_world.glb"
+# Tolerances of the playback checks: float rounding for the full walk; the
+# reduction's own for the reduced one, plus the same rounding.
+declare -A tol=([walk.glb]="0.01 0.01" [walk_world.glb]="0.11 0.06")
+if [ -d "$here/tools/validator/node_modules/gltf-validator" ]; then
+  node "$here/tools/validator/validate.mjs" "$out/walk.glb" "$out/walk_world.glb" \
+    || fail "recorded walks: the validator reported messages"
+else
+  fail "recorded walks: the validator is not installed (tools/setup-deps.sh)"
+fi
+$NICE python3 "$checks/expected_pose.py" "$walk" 12.5 leg1.hip > "$out/walk.pose.json"
+for f in "${walks[@]}"; do
+  if [ $do_blender = 1 ]; then
+    run_viewer blender-walk "$f" '^blender:' \
+      blender -b --factory-startup -t 1 --python-exit-code 3 \
+      --python "$checks/blender_animation.py" -- "$out/$f" "$out/walk.pose.json" ${tol[$f]}
+  fi
+  if [ $do_three = 1 ]; then
+    run_viewer three-walk "$f" '^three:' node "$checks/three_animation.mjs" "$out/$f" "$out/walk.pose.json" ${tol[$f]}
+  fi
+done
+if [ $do_f3d = 1 ]; then
+  # A fixed camera south-east of the walk, so that frames of it line up.
+  cam=(--camera-position=330,330,780 --camera-focal-point=40,80,0 --resolution=960,540)
+  shots=("walk_world.glb:$out/walk_world_f3d.png")
+  for t in 0 0.4 0.8 1.2; do
+    python3 - "$walk" "$t" > "$out/walk_from_$t.json" <<'EOF2'
+import json, sys
+walk, t = json.load(open(sys.argv[1])), float(sys.argv[2])
+walk["samples"] = [s for s in walk["samples"] if s["t"] >= t - 1e-9]
+json.dump(walk, sys.stdout)
+EOF2
+    $NICE "$build/converters/gdl2gltf" -q models/aquarobot/aquarobot.assembly --animate "$out/walk_from_$t.json" \
+      "${libs[@]}" --world models/terrain/test_floor.gdl -o "$out/walk_at_$t.glb"
+    shots+=("walk_at_$t.glb:$out/walk_frame_$t.png")
+  done
+  for s in "${shots[@]}"; do
+    f="${s%%:*}" shot="${s#*:}" rc=0
+    echo "-- f3d: $f -> $shot"
+    $NICE xvfb-run -a -s "-screen 0 960x540x24" f3d --verbose "${cam[@]}" --output="$shot" \
+      "$out/$f" > "$out/$f.f3d.log" 2>&1 || rc=$?
+    if [ $rc != 0 ]; then fail "$f: f3d exited $rc (log $out/$f.f3d.log)"
+    elif grep -q 'ERROR' "$out/$f.f3d.log"; then fail "$f: f3d reported errors (log $out/$f.f3d.log)"
+    elif [ ! -s "$shot" ]; then fail "$f: f3d wrote no screenshot"
+    elif ! stats="$($NICE python3 "$checks/png_stats.py" "$shot")"; then
+      echo "$stats"; fail "$f: the f3d screenshot is nearly uniform"
+    else echo "f3d: $stats"
+    fi
+  done
+fi
+
 # --- summary -------------------------------------------------------------------
 echo
 echo "== counts (file: what the converter wrote; then what each viewer built)"
@@ -214,6 +283,24 @@ for f in files:
         lin = s["lines"] if s["lines"] is not None else "-"
         shot = f"screenshot: {s.get('colours', '?')} colours, {float(s.get('coverage', 0)):.1%} covered"
         print(f"| | f3d | {shot} | - | {tri} | {lin} | - | - |")
+EOF
+python3 - "$out" "${walks[@]}" <<'EOF'
+import json, os, sys
+out, files = sys.argv[1], sys.argv[2:]
+def load(f, kind):
+    p = os.path.join(out, f"{f}.{kind}.json")
+    return json.load(open(p)) if os.path.exists(p) and os.path.getsize(p) else None
+print()
+print("| recorded walk | viewer | length | leg1.hip at 12.5 s: error | body at 12.5 s: error |")
+print("|---|---|---|---|---|")
+for f in files:
+    b, t = load(f, "blender-walk"), load(f, "three-walk")
+    if b:
+        print(f"| {f} | Blender | {b['actions']} actions, frames {b['frame_range'][0]:g}-{b['frame_range'][1]:g} at {b['fps']:g} fps "
+              f"| {b['joint_error_deg']:.4f} deg | {b['body_error_cm']:.4f} cm |")
+    if t:
+        print(f"| {f} | three.js | clip '{t['clip']}' {t['duration']:g} s, {t['tracks']} tracks "
+              f"| {t['joint_error_deg']:.4f} deg | {t['body_error_cm']:.4f} cm |")
 EOF
 echo
 if [ ${#failures[@]} -gt 0 ]; then
