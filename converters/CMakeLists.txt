@@ -14,13 +14,13 @@ add_library(gdl_converters
   src/assimp_writer.cpp
   src/batch.cpp
   src/convert.cpp
+  src/convert_file.cpp
   src/export_model.cpp
   src/export_vertices.cpp
   src/gltf_json.cpp
   src/gltf_writer.cpp
   src/key_reduction.cpp
   src/obj_writer.cpp
-  src/output_file.cpp
   src/posture_file.cpp
   src/texture_images.cpp
   src/walk_recording.cpp

@@ -1,6 +1,7 @@
 // gdl2gltf ROBOT.assembly --animate WALK.json: a walk recorded without the
 // simulation, through the same library call aquasim --record makes.
-#include "conversion.hpp"
+#include "animate.hpp"
+#include "convert_file.hpp"
 
 #include "gdl/imageio.hpp"
 #include "gdl/session.hpp"
@@ -12,15 +13,15 @@
 
 namespace gdl {
 
-int record_animation(const Settings& s) {
+ExitCode record_animation(const Settings& s) {
     auto error = [](const std::string& m) { std::cerr << "gdl2gltf: error: " << m << "\n"; };
     if (s.inputs.size() != 1 || !is_assembly_path(s.inputs[0])) {
         error("--animate needs one .assembly input");
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     if (!(s.angle_tolerance >= 0) || !(s.position_tolerance >= 0)) {
         error("--angle-tolerance and --position-tolerance must not be negative");
-        return kExitUsage;
+        return ExitCode::Usage;
     }
     Diagnostics diagnostics;
     diagnostics.on_report = [&](const Diagnostic& d) {
@@ -44,18 +45,18 @@ int record_animation(const Settings& s) {
         options.world = &world;
         if (s.werror && diagnostics.warning_count() > 0) {
             error("warnings treated as errors (--werror); nothing written");
-            return kExitInput;
+            return ExitCode::BadInput;
         }
         report = write_walk_recording(assembly, samples, s.output, options, &diagnostics);
     } catch (const OutputError& e) {
         error(e.what());
-        return kExitOutput;
+        return ExitCode::OutputFailed;
     } catch (const ParseError& e) {
         std::cerr << e.what() << "\n";
-        return kExitInput;
+        return ExitCode::BadInput;
     } catch (const Error& e) {
         error(e.what());
-        return kExitInput;
+        return ExitCode::BadInput;
     }
     if (!s.quiet) {
         char line[256];
@@ -67,7 +68,7 @@ int record_animation(const Settings& s) {
                       report.triangles);
         std::cerr << line << "\n";
     }
-    return kExitOk;
+    return ExitCode::Ok;
 }
 
 }  // namespace gdl

@@ -1,10 +1,11 @@
 // Batch mode: whole directory trees, converted in parallel. Each file gets
 // its own loading session (with the libraries loaded first), so one bad file
 // cannot spoil another.
-#include "conversion.hpp"
+#include "batch.hpp"
+#include "convert_file.hpp"
 
 #include "gdl/assembly.hpp"
-#include "output_file.hpp"
+#include "gdl/output_file.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -104,7 +105,7 @@ std::string job_line(const Settings& s, const std::string& program, OutputFormat
 // --emit-jobs: the batch as a job list, one command line per file. The
 // lines name this very program by its absolute path and the files as they
 // were given, so they run from the directory the list was made in.
-int emit_job_list(const Settings& s, OutputFormat format, const std::vector<Job>& jobs,
+ExitCode emit_job_list(const Settings& s, OutputFormat format, const std::vector<Job>& jobs,
                   bool input_errors) {
     std::error_code ec;
     std::string program = fs::read_symlink("/proc/self/exe", ec).string();
@@ -121,12 +122,12 @@ int emit_job_list(const Settings& s, OutputFormat format, const std::vector<Job>
         }
     } catch (const Error& e) {
         std::cerr << "gdl2gltf: error: " << e.what() << "\n";
-        return kExitOutput;
+        return ExitCode::OutputFailed;
     }
     if (!s.quiet && s.emit_jobs != "-")
         std::cerr << "gdl2gltf: wrote " << jobs.size() << " job lines to " << s.emit_jobs
                   << " (nothing converted)\n";
-    return input_errors ? kExitInput : kExitOk;
+    return input_errors ? ExitCode::BadInput : ExitCode::Ok;
 }
 
 class Progress {
@@ -176,14 +177,14 @@ private:
 
 }  // namespace
 
-int convert_batch(const Settings& settings, OutputFormat format) {
+ExitCode convert_batch(const Settings& settings, OutputFormat format) {
     const auto start = std::chrono::steady_clock::now();
     std::vector<std::string> errors;
     std::vector<Job> jobs = plan_jobs(settings, format, errors);
     for (const std::string& e : errors) std::cerr << "gdl2gltf: error: " << e << "\n";
     if (jobs.empty()) {
         std::cerr << "gdl2gltf: error: no .gdl or .assembly files to convert\n";
-        return kExitInput;
+        return ExitCode::BadInput;
     }
     if (!settings.emit_jobs.empty()) return emit_job_list(settings, format, jobs, !errors.empty());
 
@@ -245,9 +246,9 @@ int convert_batch(const Settings& settings, OutputFormat format) {
             if (j.report.outcome == Outcome::InputFailed || j.report.outcome == Outcome::OutputFailed)
                 std::cerr << "  failed: " << j.input << "\n";
     }
-    if (input_failed > 0 || !errors.empty()) return kExitInput;
-    if (output_failed > 0) return kExitOutput;
-    return kExitOk;
+    if (input_failed > 0 || !errors.empty()) return ExitCode::BadInput;
+    if (output_failed > 0) return ExitCode::OutputFailed;
+    return ExitCode::Ok;
 }
 
 }  // namespace gdl

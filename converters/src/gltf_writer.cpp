@@ -5,7 +5,7 @@
 // without a second in-memory copy of the meshes.
 #include "gltf_animation.hpp"
 #include "gltf_json.hpp"
-#include "output_file.hpp"
+#include "gdl/output_file.hpp"
 #include "writers.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,8 +1,9 @@
 // Diagnostics (issue 2): every error and warning the reference names, as a
 // compiler prints it: `path:line:col: error: message`, the source line, a
-// caret. Golden files: tests/data/errors/NAME.gdl must fail with the first
-// line of NAME.expected; tests/data/warnings/NAME.gdl must load with exactly
-// the warnings listed in NAME.expected, one per line.
+// caret. Golden files: tests/data/warnings/NAME.gdl must load with exactly
+// the warnings listed in NAME.expected, one per line. The golden errors are
+// the bad-input corpus, tests/bad/ (every diagnostic pinned in expected.txt,
+// checked by tests/bad/bad_inputs_test.cpp).
 #include "support.hpp"
 
 #include <algorithm>
@@ -21,8 +22,6 @@ std::vector<std::string> lines_of(const std::string& text) {
     return out;
 }
 
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
-
 // The golden cases of a directory, by name, in a stable order.
 std::vector<std::string> cases_in(const std::string& dir) {
     std::vector<std::string> out;
@@ -34,19 +33,6 @@ std::vector<std::string> cases_in(const std::string& dir) {
 
 }  // namespace
 
-TEST_CASE("every golden error file fails with its expected diagnostic", "[diagnostics]") {
-    const auto names = cases_in("tests/data/errors");
-    REQUIRE(names.size() >= 30);
-    for (const auto& name : names) {
-        DYNAMIC_SECTION(name) {
-            const std::string path = "tests/data/errors/" + name + ".gdl";
-            const std::string want = first_line(read_text("tests/data/errors/" + name + ".expected"));
-            auto e = error_in_file(path);
-            CHECK(first_line(e.what()) == want);
-        }
-    }
-}
-
 TEST_CASE("every golden warning file loads with exactly its expected warnings",
           "[diagnostics]") {
     const auto names = cases_in("tests/data/warnings");
@@ -56,7 +42,7 @@ TEST_CASE("every golden warning file loads with exactly its expected warnings",
             auto l = load_file("tests/data/warnings/" + name + ".gdl");
             std::vector<std::string> got;
             for (const auto& d : l.warnings()) got.push_back(first_line(gdl::format(d)));
-            CHECK(got == lines_of(read_text("tests/data/warnings/" + name + ".expected")));
+            CHECK(got == lines_of(read_file("tests/data/warnings/" + name + ".expected")));
         }
     }
 }
@@ -98,16 +84,16 @@ TEST_CASE("warnings are reported as they are made", "[diagnostics]") {
 }
 
 TEST_CASE("an error in a unit names the unit's file, not the includer's", "[diagnostics]") {
-    auto e = error_in("\n\nloadunit tests/data/errors/nan.gdl\n");
-    CHECK(e.file() == "tests/data/errors/nan.gdl");
+    auto e = error_in("\n\nloadunit tests/bad/nan_in_vertex.gdl\n");
+    CHECK(e.file() == "tests/bad/nan_in_vertex.gdl");
     CHECK(e.line() == 4);
     CHECK(e.column() == 5);
 }
 
 TEST_CASE("an error about a whole file has no line", "[diagnostics]") {
-    auto e = error_in_file("tests/data/errors/absent.gdl");
+    auto e = error_in_file("tests/bad/absent.gdl");
     CHECK(e.line() == 0);
-    CHECK(first_line(e.what()).rfind("tests/data/errors/absent.gdl: error: cannot open", 0) == 0);
+    CHECK(first_line(e.what()).rfind("tests/bad/absent.gdl: error: cannot open", 0) == 0);
 }
 
 TEST_CASE("a long line is shown as a window around the column", "[diagnostics]") {

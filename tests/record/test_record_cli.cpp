@@ -138,9 +138,9 @@ TEST_CASE("gdl2gltf --animate records a posture file; bad ones fail at their lin
     };
     for (const Bad& b : bad) {
         INFO(b.text);
-        const std::string file = dir + "/walk_bad.json";
-        write_text(file, b.text);
-        const RunResult r = run(kExe + " models/aquarobot/aquarobot.assembly --animate " + quote(file) +
+        const std::string bad_file = dir + "/walk_bad.json";
+        write_text(bad_file, b.text);
+        const RunResult r = run(kExe + " models/aquarobot/aquarobot.assembly --animate " + quote(bad_file) +
                                 " -o " + quote(dir + "/bad/walk.glb"));
         INFO(r.output);
         CHECK(r.exit_code == 2);
