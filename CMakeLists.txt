@@ -52,9 +52,18 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
+# Benchmark programs (after tools/: they generate their inputs with its libraries).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
 if(GDL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The plug-in examples (a user's own gait) build over the simulation; after
+# enable_testing(), so that their tests are registered.
+if(GDL_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
 endif()
 # libFuzzer targets (GDL_BUILD_FUZZERS), and in every test build the replay of
 # their seed and regression inputs through the same entry points.

@@ -1,5 +1,8 @@
 #include "gdl/scene.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
+#include <algorithm>
 #include <unordered_map>
 
 namespace gdl {
@@ -48,26 +51,31 @@ std::vector<Group> Node::merged_groups() const {
     return out;
 }
 
+std::uint32_t Scene::content_of(std::uint32_t node) const {
+    const int instanced = nodes[node].instance_of;
+    return instanced >= 0 ? std::uint32_t(instanced) : node;
+}
+
+int Scene::fixed_level_child(std::uint32_t node) const {
+    const Node& n = nodes[node];
+    if (n.lod_ranges.empty() || n.fixed_level < 0 || n.children.empty()) return -1;
+    return int(n.children[std::min(std::size_t(n.fixed_level), n.children.size() - 1)]);
+}
+
 Box Scene::bounding_box() const {
     Box b;
-    // Depth first from the roots, each node's vertices through its world
-    // transform (identity but in assemblies, whose joints place their parts).
-    std::vector<std::pair<std::uint32_t, Mat4d>> todo;
-    for (std::uint32_t r : roots) todo.emplace_back(r, Mat4d::Identity());
-    while (!todo.empty()) {
-        auto [i, outer] = todo.back();
-        todo.pop_back();
-        const Node& n = nodes.at(i);
-        const Mat4d world = n.transform.isIdentity() ? outer : Mat4d(outer * n.transform);
-        if (world.isIdentity()) {
+    // Each shown node's vertices through its world transform (identity but
+    // in assemblies, whose joints place their parts).
+    for_each_shown(*this, [&](const ShownNode& s) {
+        const Node& n = nodes[s.content];
+        if (s.world.isIdentity()) {
             for (const auto& p : n.positions) b.extend(p.cast<double>());
         } else {
-            const Eigen::Matrix3d r = world.topLeftCorner<3, 3>();
-            const Eigen::Vector3d t = world.topRightCorner<3, 1>();
+            const Eigen::Matrix3d r = s.world.topLeftCorner<3, 3>();
+            const Eigen::Vector3d t = s.world.topRightCorner<3, 1>();
             for (const auto& p : n.positions) b.extend(r * p.cast<double>() + t);
         }
-        for (std::uint32_t c : n.children) todo.emplace_back(c, world);
-    }
+    });
     return b;
 }
 
