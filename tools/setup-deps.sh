@@ -13,7 +13,6 @@ packages=(
   libopenscenegraph-dev openscenegraph
   libpng-dev zlib1g-dev
   xvfb xauth mesa-utils libgl1-mesa-dri f3d
-  parallel
   clang libclang-rt-14-dev
 )
 missing=()

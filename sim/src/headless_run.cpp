@@ -4,6 +4,8 @@
 #include "gdl/convert.hpp"  // OutputError
 #include "gdl/diagnostics.hpp"
 #include "gdl/output_file.hpp"
+#include "gdl/walk_recording.hpp"
+#include "recorded_world.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -52,8 +54,33 @@ std::string check_headless_settings(const HeadlessSettings& h) {
     if (!known(placement_names(), s.placement))
         return "unknown placement '" + s.placement + "' (known: " + joined(placement_names()) + ")";
     if (h.duration_s / s.dt > 1e9) return "--duration / --dt makes more than a billion frames";
+    if (h.record_path.empty() && h.record_world) return "--record-world needs --record FILE.glb";
+    if (!(h.record_angle_tolerance >= 0) || !(h.record_position_tolerance >= 0))
+        return "--record-angle-tolerance and --record-position-tolerance must not be negative";
     return "";
 }
+
+namespace {
+
+// Written before the other outputs are committed: if it fails, none appears.
+void write_recording(const WalkRecorder& recorder, const Simulation& sim, const HeadlessSettings& h) {
+    RecordingOptions options;
+    options.reduction = {h.record_angle_tolerance, h.record_position_tolerance};
+    std::optional<RecordedWorldFiles> world;
+    if (h.record_world) {
+        world.emplace(sim);
+        options.world = &world->world();
+    }
+    options.load.include_dirs = h.sim.world.include_dirs;
+    const RecordingReport r = recorder.write(h.record_path, options);
+    if (!h.quiet)
+        std::fprintf(stderr, "aquasim: recorded %s: %zu frames over %.2f s, %zu channels, %zu keys "
+                             "(max error %.3g deg, %.3g cm), %zu triangles\n",
+                     h.record_path.c_str(), r.samples, r.duration, r.channels, r.keys,
+                     r.max_angle_error_deg, r.max_position_error, r.triangles);
+}
+
+}  // namespace
 
 int run_headless(const HeadlessSettings& h) {
     if (std::string problem = check_headless_settings(h); !problem.empty()) {
@@ -80,6 +107,12 @@ int run_headless(const HeadlessSettings& h) {
         std::string rows;
         if (csv) rows = csv_header();
         std::vector<PlotSample> samples;
+        // The recording holds every frame's posture, the start's included.
+        std::optional<WalkRecorder> recorder;
+        if (!h.record_path.empty()) {
+            recorder.emplace(sim->assembly());
+            recorder->add(sim->time(), sim->posture());
+        }
         const Vec3d start = sim->frame().body_pos;
         const long frames = long(std::llround(h.duration_s / h.sim.dt));
         using clock = std::chrono::steady_clock;
@@ -99,6 +132,7 @@ int run_headless(const HeadlessSettings& h) {
                 }
             }
             if (plot) samples.push_back(plot_sample(sim->frame()));
+            if (recorder) recorder->add(sim->time(), sim->posture());
             if (!h.quiet && std::chrono::duration<double>(b - last_report).count() >= 2.0) {
                 last_report = b;
                 std::fprintf(stderr, "aquasim: t = %.1f of %.1f s (%.0f%%), %.0f frames/s\n", sim->time(),
@@ -117,6 +151,7 @@ int run_headless(const HeadlessSettings& h) {
                           h.sim.gait.c_str(), h.sim.placement.c_str(), h.sim.speed * 100, sim->time());
             plot->write(svg_plot(samples, title));
         }
+        if (recorder) write_recording(*recorder, *sim, h);
         outputs.commit();
         if (!h.quiet) {
             std::fprintf(stderr, "aquasim: %.1f s, %ld frames (%.0f frames/s), %.1f cm; %s\n", sim->time(),

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
         "          [--csv FILE] [--summary FILE.json] [--plot FILE.svg] [--seed N] [-q]\n"
+        "          [--record WALK.glb [--record-world] [--record-angle-tolerance DEG]\n"
+        "                             [--record-position-tolerance CM]]\n"
         "  aquasim sweep SPEC -o DIR ...     aquasim report DIR ...\n\n"
         "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used.\n"
         "The robot starts at rest on the ground beneath the origin, heading +X.\n",
@@ -54,6 +56,13 @@ int main(int argc, char** argv) {
     app.add_option("--csv", h.csv_path, "per-frame log (CSV, header row)");
     app.add_option("--summary", h.summary_path, "run summary (JSON)");
     app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");
+    app.add_option("--record", h.record_path,
+                   "the walk as an animated glTF (.glb or .gltf), a key per frame (docs/recording.md)");
+    app.add_flag("--record-world", h.record_world, "with --record: the terrain and water in the same file");
+    app.add_option("--record-angle-tolerance", h.record_angle_tolerance,
+                   "with --record: drop rotation keys interpolation reproduces within DEG degrees");
+    app.add_option("--record-position-tolerance", h.record_position_tolerance,
+                   "with --record: drop translation keys interpolation reproduces within CM");
     app.add_option("--seed", s.seed, "recorded in the summary (the simulation draws no random numbers)");
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
     app.footer(

@@ -14,6 +14,11 @@ struct HeadlessSettings {
     SimSettings sim;
     double duration_s = 60;
     std::string csv_path, summary_path, plot_path;  // empty: not written
+    // The walk as an animated glTF (docs/recording.md); empty: not written.
+    std::string record_path;
+    bool record_world = false;            // the terrain and water in the same file
+    double record_angle_tolerance = 0;    // key reduction, degrees; 0: a key per frame
+    double record_position_tolerance = 0; // key reduction, cm; 0: a key per frame
     bool quiet = false;                              // no progress on stderr
 };
 

@@ -1,0 +1,75 @@
+// aquasim --headless --record: a simulated walk as an animated glTF, played
+// back by hand against the run's own CSV log (the body's position and every
+// knee's angle at every frame), validator-clean, with the world in the file.
+#include "gltf_animation_reader.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace gdl;
+using namespace gdl::test;
+
+namespace {
+
+// The CSV log as columns by header name.
+std::map<std::string, std::vector<double>> read_csv(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    for (std::stringstream h(line); std::getline(h, line, ',');) names.push_back(line);
+    std::map<std::string, std::vector<double>> cols;
+    for (std::string row; std::getline(in, row);) {
+        std::stringstream r(row);
+        std::string cell;
+        for (std::size_t i = 0; i < names.size() && std::getline(r, cell, ','); ++i)
+            cols[names[i]].push_back(std::strtod(cell.c_str(), nullptr));
+    }
+    return cols;
+}
+
+}  // namespace
+
+TEST_CASE("aquasim --record writes the walk it simulated, frame for frame",
+          "[record][sim][validator]") {
+    const std::string dir = scratch_dir("aquasim-record");
+    const std::string glb = dir + "/walk.glb", csv = dir + "/walk.csv";
+    const RunResult r = run(quote(AQUASIM_EXE) + " --headless --duration 4 -q --csv " + quote(csv) +
+                            " --record " + quote(glb) + " --record-world");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    for (const ValidatorReport& v : validate({glb})) {
+        INFO(v.messages);
+        CHECK(v.total() == 0);
+    }
+    const auto log = read_csv(csv);
+    const std::vector<double>& t = log.at("t");
+    REQUIRE(t.size() == 120);  // 4 s at 30 frames a second
+    const AnimatedGltf file(glb);
+    CHECK(file.node("test_floor") >= 0);  // the bundled world is in the file
+    const int body = file.node("body");
+    REQUIRE(body >= 0);
+    // The recording starts at the start's posture (t = 0), then one key a
+    // frame; the log has a row a frame.
+    CHECK(file.keys(body, false) == t.size() + 1);
+    double body_error = 0, knee_error = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const Mat4d w = file.world(body, t[i]);
+        const Vec3d want(log.at("body_x")[i], log.at("body_y")[i], log.at("body_z")[i]);
+        body_error = std::max(body_error, (w.block<3, 1>(0, 3) - want).norm());
+        for (int leg = 1; leg <= 6; ++leg) {
+            const std::string n = "leg" + std::to_string(leg);
+            const Mat4d k = file.local(file.node(n + ".knee"), t[i]);
+            const double angle = std::atan2(k(1, 0), k(0, 0)) * 180 / 3.14159265358979323846;
+            // Rz(180 + knee): the knee angle is the turn less 180, in -180..180.
+            double diff = std::remainder(angle - (180 + log.at(n + "_knee_deg")[i]), 360.0);
+            knee_error = std::max(knee_error, std::abs(diff));
+        }
+    }
+    CHECK(body_error < 0.01);  // cm; the CSV prints a few decimals
+    CHECK(knee_error < 0.01);  // degrees
+}
