@@ -16,16 +16,19 @@
 #    print no ERROR, and the image must not be nearly uniform
 #    (tools/viewer-checks/png_stats.py). For glTF, f3d's polygon and line
 #    counts (from --verbose) must match the file too.
-# 5. A recorded walk (docs/recording.md): a 20 s walk at 30 samples a second
-#    (tools/viewer-checks/synthetic_walk.py until the simulation records one)
-#    through gdl2gltf --animate, once with a key at every sample and once
-#    reduced (0.1 degree, 0.05 cm) with the test world in the file. Each must
+# 5. Recorded walks (docs/recording.md): a simulated 20 s walk, `aquasim
+#    --headless --duration 20 --record walk_sim.glb --record-world --csv`
+#    (when build/sim/tools/aquasim is built), its pose expected from its CSV
+#    log; and a synthetic 20 s walk at 30 samples a second
+#    (tools/viewer-checks/synthetic_walk.py) through gdl2gltf --animate, once
+#    with a key at every sample and once reduced (0.1 degree, 0.05 cm) with
+#    the test world in the file, its pose expected from the posture file. Each must
 #    be validator-clean; Blender (blender_animation.py) must import actions
 #    spanning the walk and show leg1.hip and the body at 12.5 s as the
-#    posture file has them; three.js's AnimationMixer (three_animation.mjs)
-#    the same; f3d renders the walk's first frame, and frames of it at four
-#    times (the walk re-recorded from each, whose first pose f3d shows) for
-#    docs/recording.md.
+#    posture file or log has them; three.js's AnimationMixer
+#    (three_animation.mjs) the same; Blender renders four frames of the first
+#    walk (blender_frames.py, for docs/recording.md) and f3d each walk's first
+#    frame.
 # Exits non-zero if any step fails; prints a table of the counts at the end.
 # Outputs (models, screenshots, logs) stay in DIR (default out/viewers/).
 #
@@ -195,43 +198,50 @@ $NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly --animate
 $NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly --animate "$walk" \
   --angle-tolerance 0.1 --position-tolerance 0.05 "${libs[@]}" --world models/terrain/world.gdl \
   -o "$out/walk_world.glb"
-# Tolerances of the playback checks: float rounding for the full walk; the
-# reduction's own for the reduced one, plus the same rounding.
-declare -A tol=([walk.glb]="0.01 0.01" [walk_world.glb]="0.11 0.06")
+# Tolerances of the playback checks: float rounding (and the CSV's four
+# decimals) for the full walks; the reduction's own for the reduced one, plus
+# the same rounding.
+declare -A tol=([walk.glb]="0.01 0.01" [walk_world.glb]="0.11 0.06" [walk_sim.glb]="0.01 0.01")
+declare -A pose=([walk.glb]="$out/walk.pose.json" [walk_world.glb]="$out/walk.pose.json")
+$NICE python3 "$checks/expected_pose.py" "$walk" 12.5 leg1.hip > "$out/walk.pose.json"
+if [ -x "$build/sim/tools/aquasim" ]; then
+  $NICE "$build/sim/tools/aquasim" --headless --duration 20 -q --csv "$out/walk_sim.csv" \
+    --record "$out/walk_sim.glb" --record-world || fail "aquasim --record failed"
+  $NICE python3 "$checks/expected_pose.py" "$out/walk_sim.csv" 12.5 leg1.hip > "$out/walk_sim.pose.json"
+  walks=(walk_sim.glb "${walks[@]}")
+  pose[walk_sim.glb]="$out/walk_sim.pose.json"
+else
+  echo "check-viewers: $build/sim/tools/aquasim is not built: no simulated walk, the synthetic ones only"
+fi
 if [ -d "$here/tools/validator/node_modules/gltf-validator" ]; then
-  node "$here/tools/validator/validate.mjs" "$out/walk.glb" "$out/walk_world.glb" \
+  node "$here/tools/validator/validate.mjs" "${walks[@]/#/$out/}" \
     || fail "recorded walks: the validator reported messages"
 else
   fail "recorded walks: the validator is not installed (tools/setup-deps.sh)"
 fi
-$NICE python3 "$checks/expected_pose.py" "$walk" 12.5 leg1.hip > "$out/walk.pose.json"
 for f in "${walks[@]}"; do
   if [ $do_blender = 1 ]; then
     run_viewer blender-walk "$f" '^blender:' \
       blender -b --factory-startup -t 1 --python-exit-code 3 \
-      --python "$checks/blender_animation.py" -- "$out/$f" "$out/walk.pose.json" ${tol[$f]}
+      --python "$checks/blender_animation.py" -- "$out/$f" "${pose[$f]}" ${tol[$f]}
   fi
   if [ $do_three = 1 ]; then
-    run_viewer three-walk "$f" '^three:' node "$checks/three_animation.mjs" "$out/$f" "$out/walk.pose.json" ${tol[$f]}
+    run_viewer three-walk "$f" '^three:' node "$checks/three_animation.mjs" "$out/$f" "${pose[$f]}" ${tol[$f]}
   fi
 done
+if [ $do_blender = 1 ]; then
+  # Frames of the walk for docs/recording.md, rendered by Blender (Workbench).
+  framed="${walks[0]}"
+  echo "-- blender: frames of $framed -> $out/${framed%.glb}_frame_N.png"
+  $NICE xvfb-run -a -s "-screen 0 960x540x24" blender -b --factory-startup -t 1 --python-exit-code 3 \
+    --python "$checks/blender_frames.py" -- "$out/$framed" "$out/${framed%.glb}_frame" 5 5.4 5.8 6.2 \
+    > "$out/$framed.frames.log" 2>&1 || fail "$framed: Blender could not render its frames (log $out/$framed.frames.log)"
+fi
 if [ $do_f3d = 1 ]; then
-  # A fixed camera south-east of the walk, so that frames of it line up.
+  # f3d 1.3 has no option for the animation's time: it renders the first frame.
   cam=(--camera-position=330,330,780 --camera-focal-point=40,80,0 --resolution=960,540)
-  shots=("walk_world.glb:$out/walk_world_f3d.png")
-  for t in 0 0.4 0.8 1.2; do
-    python3 - "$walk" "$t" > "$out/walk_from_$t.json" <<'EOF2'
-import json, sys
-walk, t = json.load(open(sys.argv[1])), float(sys.argv[2])
-walk["samples"] = [s for s in walk["samples"] if s["t"] >= t - 1e-9]
-json.dump(walk, sys.stdout)
-EOF2
-    $NICE "$build/converters/gdl2gltf" -q models/aquarobot/aquarobot.assembly --animate "$out/walk_from_$t.json" \
-      "${libs[@]}" --world models/terrain/test_floor.gdl -o "$out/walk_at_$t.glb"
-    shots+=("walk_at_$t.glb:$out/walk_frame_$t.png")
-  done
-  for s in "${shots[@]}"; do
-    f="${s%%:*}" shot="${s#*:}" rc=0
+  for f in "${walks[@]}"; do
+    shot="$out/${f%.glb}_f3d.png" rc=0
     echo "-- f3d: $f -> $shot"
     $NICE xvfb-run -a -s "-screen 0 960x540x24" f3d --verbose "${cam[@]}" --output="$shot" \
       "$out/$f" > "$out/$f.f3d.log" 2>&1 || rc=$?
