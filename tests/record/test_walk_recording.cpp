@@ -227,3 +227,26 @@ TEST_CASE("bad recordings are refused with a clear error and leave no file", "[r
     CHECK(fs::is_empty(dir));
     CHECK_THROWS_AS(write_walk_recording(a, walk, "/proc/no/walk.glb"), OutputError);
 }
+
+TEST_CASE("a recording's scale applies to the animated translations as to the geometry",
+          "[record]") {
+    const Assembly a = read_assembly(kAssembly);
+    const auto walk = synthetic_walk(a, 1.0, 10);
+    const std::string dir = scratch_dir("record-scale");
+    RecordingOptions o;
+    o.scale = 0.01;  // centimetres to metres
+    write_walk_recording(a, walk, dir + "/walk_m.glb", o);
+    const AnimatedGltf file(dir + "/walk_m.glb");
+    double distance = 0, angle = 0;
+    for (const PostureSample& s : walk) {
+        const std::vector<Mat4d> expected = world_transforms(a, s.posture);
+        for (const char* name : {"body", "leg4.ankle", "leg2.foot"}) {
+            const std::size_t f = std::size_t(a.frame(name));
+            const Mat4d got = file.world(file.node(name), s.time);
+            distance = std::max(distance, (got.block<3, 1>(0, 3) - 0.01 * expected[f].block<3, 1>(0, 3)).norm());
+            angle = std::max(angle, angle_deg(got, expected[f]));
+        }
+    }
+    CHECK(distance < 1e-5);  // metres
+    CHECK(angle < 1e-3);
+}
