@@ -20,3 +20,6 @@ if(TARGET gdl_sim AND TARGET gdl_terrain)
   add_executable(sim_fps_bench sim_fps_bench.cpp)
   target_link_libraries(sim_fps_bench PRIVATE gdl_sim gdl_terrain nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()
+
+# bench/run: its own programs (tinyobj_parse) and its CTest dry run.
+include(${CMAKE_CURRENT_SOURCE_DIR}/run.cmake)

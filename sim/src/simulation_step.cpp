@@ -36,9 +36,11 @@ std::string cm(double v) {
     return b;
 }
 
-// The ground under (x, z), or, where a query lands exactly on a mesh edge
-// and slips through it, under a point a millimetre aside: "no terrain"
-// must mean the world ends, not a crack between two triangles.
+// The ground under (x, z), or, should a query on a mesh edge slip through,
+// under a point a millimetre aside: "no terrain" must mean the world ends,
+// not a crack between two triangles. (EmbreeTerrain's scene is watertight
+// now; this costs one query where there is ground, and keeps the walker
+// safe over a TerrainQuery of another make.)
 std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
     if (auto g = world.ground_below(x, z)) return g;
     for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07}, std::pair{0.07, -0.1}})
@@ -147,10 +149,11 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
     if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
     dx /= len, dz /= len;
     double bx = gx, bz = gz;
-    // Rings of candidates, nearest first; on each, short of the goal, beyond
-    // it, then to either side.
+    // Rings of candidates, nearest first; on each, beyond the goal (a moved
+    // foothold then shortens the coming stance rather than lengthening it
+    // past the leg's limits), short of it, then to either side.
     for (double step = 4; step <= kPad.radius + 8; step += 4) {
-        for (auto [along, across] : {std::pair{-1.0, 0.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
+        for (auto [along, across] : {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
                                      std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
                                      std::pair{0.7071, 0.7071}}) {
             double x = gx + step * (along * dx - across * dz), z = gz + step * (along * dz + across * dx);
