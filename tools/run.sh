@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Installs what the project needs, builds it, and runs the main job on the
-# bundled models: reports on every model (gdlinfo) and converts each to glTF
-# (out/*.glb), with the shared material and texture libraries preloaded.
+# bundled models: reports on every model (gdlinfo), converts each to glTF
+# (out/*.glb) with the shared material and texture libraries preloaded, walks
+# the Aquarobot 40 s over the bundled world with each foot placement
+# (out/walk-*.csv, .json, .svg, and the walk as animated glTF out/walk.glb),
+# and, where a display can be had (Xvfb), renders the walk (out/walk.png).
 # Safe to run again.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
 bash tools/setup-deps.sh
 build="${GDL_BUILD_DIR:-build}"
+command -v ccache >/dev/null 2>&1 && export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
 
@@ -29,4 +33,29 @@ done
 if [ -x "$build/converters/gdl2gltf" ]; then
   echo "== gdl2gltf: models/ -> out/"
   "$build/converters/gdl2gltf" "${libs[@]}" models -o out/ --format glb
+fi
+aquasim="$build/sim/tools/aquasim"
+if [ -x "$aquasim" ]; then
+  mkdir -p out
+  for placement in 1994 improved; do
+    echo "== aquasim: 40 s on the bundled world, $placement foot placement -> out/walk-$placement.*"
+    record=()
+    [ "$placement" = improved ] && record=(--record out/walk.glb --record-world)
+    "$aquasim" --headless --duration 40 --placement "$placement" -q \
+      --csv "out/walk-$placement.csv" --summary "out/walk-$placement.json" \
+      --plot "out/walk-$placement.svg" "${record[@]}"
+    python3 - "out/walk-$placement.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print("   distance %.1f cm in %.1f s, %d touchdowns, %d IK failures, stop: %s" % (
+    s["distance_cm"], s["duration_s"], s["touchdowns"], s["ik_failures"], s["stop_reason"] or "-"))
+print("   p95 penetration %.3f cm, gap %.4f cm, orientation error %.2f deg" % (
+    s["penetration_cm"]["p95"], s["gap_cm"]["p95"], s["orientation_error_deg"]["p95"]))
+PY
+  done
+  if command -v xvfb-run >/dev/null 2>&1; then
+    echo "== aquasim --screenshot: the walk after 8 s -> out/walk.png"
+    xvfb-run -a -s "-screen 0 1280x720x24" "$aquasim" --screenshot out/walk.png --duration 8 -q ||
+      echo "   (no screenshot: no OpenGL display could be opened)"
+  fi
 fi

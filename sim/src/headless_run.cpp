@@ -3,6 +3,7 @@
 
 #include "gdl/convert.hpp"  // OutputError
 #include "gdl/diagnostics.hpp"
+#include "gdl/exit_code.hpp"
 #include "gdl/output_file.hpp"
 #include "gdl/walk_recording.hpp"
 #include "recorded_world.hpp"
@@ -85,17 +86,17 @@ void write_recording(const WalkRecorder& recorder, const Simulation& sim, const 
 int run_headless(const HeadlessSettings& h) {
     if (std::string problem = check_headless_settings(h); !problem.empty()) {
         std::cerr << "aquasim: error: " << problem << "\n";
-        return kAquasimUsage;
+        return int(ExitCode::Usage);
     }
     std::unique_ptr<Simulation> sim;
     try {
         sim = std::make_unique<Simulation>(h.sim);
     } catch (const ParseError& e) {
         std::cerr << e.what() << (std::string(e.what()).empty() || std::string(e.what()).back() == '\n' ? "" : "\n");
-        return kAquasimInput;
+        return int(ExitCode::BadInput);
     } catch (const Error& e) {
         std::cerr << "aquasim: error: " << e.what() << "\n";
-        return kAquasimInput;
+        return int(ExitCode::BadInput);
     }
 
     try {
@@ -158,10 +159,10 @@ int run_headless(const HeadlessSettings& h) {
                          sim->counters().frames, fps, distance, reason.c_str());
             (void)t0;
         }
-        return kAquasimOk;
+        return int(ExitCode::Ok);
     } catch (const OutputError& e) {
         std::cerr << "aquasim: error: " << e.what() << "\n";
-        return kAquasimOutput;
+        return int(ExitCode::OutputFailed);
     }
 }
 

@@ -12,11 +12,10 @@
 #include "gdl/viewer/sim_window.hpp"
 #endif
 
-#include <CLI/CLI.hpp>
+#include "gdl/command_line.hpp"
 
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -25,7 +24,7 @@ int main(int argc, char** argv) {
         return std::strcmp(argv[1], "sweep") == 0 ? gdl::sim::sweep_main(argc, argv) : gdl::sim::report_main(argc, argv);
 #else
         std::cerr << "aquasim: error: '" << argv[1] << "' is not built in this aquasim (no gdl/sim/sweep.hpp)\n";
-        return gdl::sim::kAquasimUsage;
+        return int(gdl::ExitCode::Usage);
 #endif
     }
     gdl::sim::HeadlessSettings h;
@@ -91,21 +90,17 @@ int main(int argc, char** argv) {
         "     (file:line:col), or there is no ground under the robot's start\n"
         "  3  output error: a file could not be written\n"
         "  4  internal error (a bug; please report it)\n"
+        "  6  the window or --screenshot: no OpenGL display could be opened\n"
         "On any error no output file is left behind: outputs are written to temporaries\n"
         "beside them and renamed when the run is complete.");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? gdl::sim::kAquasimOk : gdl::sim::kAquasimUsage;
-    }
-    if (!terrain.empty() || !water.empty()) {
-        s.world = gdl::sim::WorldFiles{};
-        s.world.terrain = terrain;
-        s.world.water = water;
-    }
-    for (const auto& l : libraries) s.world.libraries.push_back(l);
-    if (!headless) {
+    return gdl::run_tool("aquasim", app, argc, argv, [&]() -> gdl::ExitCode {
+        if (!terrain.empty() || !water.empty()) {
+            s.world = gdl::sim::WorldFiles{};
+            s.world.terrain = terrain;
+            s.world.water = water;
+        }
+        for (const auto& l : libraries) s.world.libraries.push_back(l);
+        if (headless) return gdl::ExitCode(gdl::sim::run_headless(h));
 #ifdef AQUASIM_WINDOW
         gdl::viewer::SimWindowSettings w;
         w.sim = s;
@@ -115,30 +110,15 @@ int main(int argc, char** argv) {
         w.show_feet = show_feet;
         w.frames = frames;
         w.quiet = h.quiet;
-        if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 || w.width < 16 ||
-                              w.height < 16 || w.width > 16384 || w.height > 16384)) {
-            std::cerr << "aquasim: error: --size wants WxH, e.g. 1280x720, got '" << size << "'\n";
-            return gdl::sim::kAquasimUsage;
-        }
-        try {
-            return gdl::viewer::run_sim_window(w);
-        } catch (const gdl::Error& e) {
-            std::cerr << "aquasim: error: " << e.what() << "\n";
-            return gdl::sim::kAquasimUsage;
-        } catch (const std::exception& e) {
-            std::cerr << "aquasim: internal error: " << e.what() << "\n";
-            return gdl::sim::kAquasimInternal;
-        }
+        if (!size.empty() &&
+            (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 || w.width < 16 ||
+             w.height < 16 || w.width > 16384 || w.height > 16384))
+            throw gdl::UsageError("--size wants WxH, e.g. 1280x720, got '" + size + "'");
+        return gdl::ExitCode(gdl::viewer::run_sim_window(w));
 #else
-        std::cerr << "aquasim: the interactive window needs the viewer build (not in this aquasim); "
-                     "run with --headless\n";
-        return gdl::sim::kAquasimUsage;
+        throw gdl::UsageError(
+            "the interactive window needs the viewer build (not in this aquasim); run with "
+            "--headless");
 #endif
-    }
-    try {
-        return gdl::sim::run_headless(h);
-    } catch (const std::exception& e) {
-        std::cerr << "aquasim: internal error: " << e.what() << "\n";
-        return gdl::sim::kAquasimInternal;
-    }
+    });
 }

@@ -22,18 +22,11 @@ struct HeadlessSettings {
     bool quiet = false;                              // no progress on stderr
 };
 
-// Exit statuses of aquasim (the README's table).
-enum AquasimExit : int {
-    kAquasimOk = 0,
-    kAquasimUsage = 1,     // bad options or option values
-    kAquasimInput = 2,     // a bad world or assembly: a file's error, no ground under the start
-    kAquasimOutput = 3,    // an output could not be written
-    kAquasimInternal = 4,  // a bug
-};
-
 // Runs the simulation and writes the outputs, each whole or not at all (a
 // temporary beside it, renamed when the run is complete). Prints its
-// diagnostics on stderr and returns the exit status.
+// diagnostics on stderr and returns the exit status (gdl::ExitCode: Usage for a
+// bad option value, BadInput for a bad world, OutputFailed for an unwritable
+// output).
 int run_headless(const HeadlessSettings& settings);
 
 // Checks the option values (speed 0..1, finite numbers, duration and dt
