@@ -1,5 +1,5 @@
 # shellcheck shell=bash
-# Shared by bench/parse_bench.sh and bench/convert_bench.sh (sourced, not run).
+# Shell helpers for the benchmarks written in bash (bench/viewer_bench.sh; sourced, not run).
 #
 # measure NAME CMD...   runs CMD (stdout to /dev/null) under /usr/bin/time and
 #                       appends "wall_s peak_rss_kib cpu_s" to $work/res/NAME

@@ -28,7 +28,8 @@ start=$(date +%s)
 cmake --preset sanitize
 cmake --build "$build" -j "$(nproc)"
 echo "test-sanitize: built in $(( $(date +%s) - start )) s"
-(cd "$build" && ctest --output-on-failure -j "$(nproc)" "$@")
+# bench/run's dry run (label bench) times commands; the release suite runs it.
+(cd "$build" && ctest --output-on-failure -j "$(nproc)" -LE bench "$@")
 echo "test-sanitize: tests done at $(( $(date +%s) - start )) s"
 
 # One fuzz target at a time, one process each (tools/fuzz.sh). The full log
