@@ -68,7 +68,7 @@ void swing(const gdl::Assembly& a, gdl::Posture& p, int i) {
 
 nlohmann::json result(const std::string& label, double value, const std::string& unit,
                       const Samples& s, double rss) {
-    return {{"label", label}, {"value", value}, {"unit", unit},
+    return {{"label", label},     {"value", value},   {"unit", unit},
             {"wall_s", s.wall_s}, {"cpu_s", s.cpu_s}, {"peak_rss_mb", rss}};
 }
 
@@ -79,7 +79,7 @@ int run(const Settings& settings) {
     const int rounds = settings.quick ? 3 : 7;
     const int poses = settings.quick ? 2000 : 20000;  // a round's set_posture calls
     Samples pose, rebuild;
-    double checksum = 0;  // keeps the reads from being optimized away
+    double checksum = 0;                 // keeps the reads from being optimized away
     (void)gdl::build_scene(a, posture);  // warm the file cache for both
     for (int r = 0; r < rounds; ++r) {
         time_calls(pose, poses, [&](int i) {
@@ -99,8 +99,8 @@ int run(const Settings& settings) {
     const double ratio = median(rebuild.wall_s) / median(pose.wall_s);
     const std::string frames = std::to_string(a.frames.size()) + " frames";
 
-    std::printf("assembly_posture_bench: %s (%s, %zu parts), %d rounds, medians\n",
-                a.name.c_str(), frames.c_str(), a.parts.size(), rounds);
+    std::printf("assembly_posture_bench: %s (%s, %zu parts), %d rounds, medians\n", a.name.c_str(),
+                frames.c_str(), a.parts.size(), rounds);
     std::printf("  %-52s %10.2f us  (cpu %.2f us)\n", "set_posture + every frame's world transform",
                 pose_us, median(pose.cpu_s) * 1e6);
     std::printf("  %-52s %10.2f ms  (cpu %.2f ms)\n", "build_scene rebuild (parts reloaded)",
@@ -112,10 +112,10 @@ int run(const Settings& settings) {
         nlohmann::json j;
         j["benchmark"] = "assembly_posture";
         j["machine_note"] = "per-call wall and cpu seconds, one entry a round";
-        j["results"] = {result("set_posture + every frame's world transform (" + frames + ")",
-                               pose_us, "us", pose, rss),
-                        result("build_scene rebuild of the same assembly", rebuild_ms, "ms",
-                               rebuild, rss)};
+        j["results"] = {
+            result("set_posture + every frame's world transform (" + frames + ")", pose_us, "us",
+                   pose, rss),
+            result("build_scene rebuild of the same assembly", rebuild_ms, "ms", rebuild, rss)};
         j["targets"] = {{{"name", "build_scene rebuild vs set_posture + world transforms"},
                          {"value", ratio},
                          {"target", ">= 100"},
@@ -134,11 +134,12 @@ int run(const Settings& settings) {
 
 int main(int argc, char** argv) {
     Settings s;
-    CLI::App app{"assembly_posture_bench: the cost of posing a live AssemblyScene (set_posture,\n"
-                 "then every frame's world transform) against a build_scene rebuild, measured\n"
-                 "in interleaved rounds and reported as a ratio of medians.\n\n"
-                 "Exit status: 0 measured (whether or not the target is met), 1 usage error,\n"
-                 "2 the assembly could not be loaded, 3 the JSON could not be written,\n4 internal error."};
+    CLI::App app{
+        "assembly_posture_bench: the cost of posing a live AssemblyScene (set_posture,\n"
+        "then every frame's world transform) against a build_scene rebuild, measured\n"
+        "in interleaved rounds and reported as a ratio of medians.\n\n"
+        "Exit status: 0 measured (whether or not the target is met), 1 usage error,\n"
+        "2 the assembly could not be loaded, 3 the JSON could not be written,\n4 internal error."};
     app.add_option("assembly", s.assembly, "the assembly to pose")->capture_default_str();
     app.add_flag("--quick", s.quick, "fewer rounds and poses (seconds)");
     app.add_option("--json", s.json, "also write the results to FILE as JSON");

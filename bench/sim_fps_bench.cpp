@@ -35,7 +35,8 @@ double cpu_now() {
 }
 
 double wall_now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 double median(std::vector<double> v) {
@@ -70,7 +71,8 @@ void run_round(Mode& m, const std::shared_ptr<const World>& world, long frames) 
     m.touchdowns = sim.counters().touchdowns;
     m.ik_failures = sim.counters().ik_failures;
     m.distance = sim.frame().body_pos.head<1>().norm();
-    if (sim.stopped()) std::cerr << "sim_fps_bench: the robot stopped: " << sim.stop_reason() << "\n";
+    if (sim.stopped())
+        std::cerr << "sim_fps_bench: the robot stopped: " << sim.stop_reason() << "\n";
 }
 
 }  // namespace
@@ -79,8 +81,9 @@ int main(int argc, char** argv) {
     bool quick = false;
     std::string json_path;
     int rounds = 5;
-    CLI::App app{"sim_fps_bench: headless Aquarobot frames per second on a generated 2M-triangle terrain,\n"
-                 "one thread, dense-truth metrics on and off (--quick: 180k triangles, fewer rounds)."};
+    CLI::App app{
+        "sim_fps_bench: headless Aquarobot frames per second on a generated 2M-triangle terrain,\n"
+        "one thread, dense-truth metrics on and off (--quick: 180k triangles, fewer rounds)."};
     app.add_flag("--quick", quick, "small terrain, seconds");
     app.add_option("--json", json_path, "write the results as JSON (BENCH_JSON.md)");
     app.add_option("--rounds", rounds, "interleaved rounds per mode (default 5; --quick 3)");
@@ -88,7 +91,8 @@ int main(int argc, char** argv) {
     if (quick) rounds = std::min(rounds, 3);
 
     try {
-        const fs::path dir = fs::temp_directory_path() / ("sim_fps_bench." + std::to_string(getpid()));
+        const fs::path dir =
+            fs::temp_directory_path() / ("sim_fps_bench." + std::to_string(getpid()));
         fs::create_directories(dir);
         gdl::TerrainSettings ts;
         ts.cells = quick ? 300 : 1000;  // 2 x cells^2 triangles: 180,000 or 2,000,000
@@ -102,8 +106,11 @@ int main(int argc, char** argv) {
         const double load_s = wall_now() - load0;
         fs::remove_all(dir);
         const gdl::Box b = world->bounds();
-        std::printf("terrain: %llu triangles, x %.0f..%.0f, z %.0f..%.0f cm; written in %.1f s, loaded in %.1f s\n",
-                    (unsigned long long)tr.triangles, b.min.x(), b.max.x(), b.min.z(), b.max.z(), load0 - gen0, load_s);
+        std::printf(
+            "terrain: %llu triangles, x %.0f..%.0f, z %.0f..%.0f cm; written in %.1f s, loaded in "
+            "%.1f s\n",
+            (unsigned long long)tr.triangles, b.min.x(), b.max.x(), b.min.z(), b.max.z(),
+            load0 - gen0, load_s);
 
         const long frames = 1800;  // 60 s at the thesis' 30 frames per second
         std::vector<Mode> modes = {{"truth on", true, {}, {}}, {"truth off", false, {}, {}}};
@@ -111,13 +118,16 @@ int main(int argc, char** argv) {
             for (Mode& m : modes) run_round(m, world, frames);
 
         const std::string tris = quick ? "180k" : "2M";
-        nlohmann::ordered_json results = nlohmann::ordered_json::array(), targets = nlohmann::ordered_json::array();
-        std::printf("\n%-34s %12s %10s %10s %8s\n", "simulation, tripod, improved", "frames/s", "frames", "touchdowns",
-                    "IK fail");
+        nlohmann::ordered_json results = nlohmann::ordered_json::array(),
+                               targets = nlohmann::ordered_json::array();
+        std::printf("\n%-34s %12s %10s %10s %8s\n", "simulation, tripod, improved", "frames/s",
+                    "frames", "touchdowns", "IK fail");
         for (const Mode& m : modes) {
             const double fps = double(m.frames) / median(m.cpu);
-            const std::string label = "headless frames, " + tris + " tris, dense truth " + (m.truth ? "on" : "off");
-            std::printf("%-34s %12.0f %10ld %10ld %8ld\n", label.c_str(), fps, m.frames, m.touchdowns, m.ik_failures);
+            const std::string label =
+                "headless frames, " + tris + " tris, dense truth " + (m.truth ? "on" : "off");
+            std::printf("%-34s %12.0f %10ld %10ld %8ld\n", label.c_str(), fps, m.frames,
+                        m.touchdowns, m.ik_failures);
             results.push_back({{"label", label},
                                {"value", std::round(fps)},
                                {"unit", "frames/s"},
@@ -127,8 +137,8 @@ int main(int argc, char** argv) {
                                {"frames", m.frames},
                                {"touchdowns", m.touchdowns},
                                {"ik_failures", m.ik_failures}});
-            targets.push_back({{"name", "headless frames per second on one core, " + tris + " triangles, dense truth " +
-                                            (m.truth ? "on" : "off")},
+            targets.push_back({{"name", "headless frames per second on one core, " + tris +
+                                            " triangles, dense truth " + (m.truth ? "on" : "off")},
                                {"value", std::round(fps)},
                                {"target", ">= 10000"},
                                {"pass", fps >= 10000}});
@@ -141,8 +151,10 @@ int main(int argc, char** argv) {
                            {"peak_rss_mb", peak_rss_mb()}});
         nlohmann::ordered_json doc = {
             {"benchmark", "sim_fps"},
-            {"machine_note", "one thread; value = frames / median CPU seconds of Simulation::step over " +
-                                 std::to_string(rounds) + " interleaved rounds of 1800 frames (the machine is shared)"},
+            {"machine_note",
+             "one thread; value = frames / median CPU seconds of Simulation::step over " +
+                 std::to_string(rounds) +
+                 " interleaved rounds of 1800 frames (the machine is shared)"},
             {"results", results},
             {"targets", targets}};
         if (!json_path.empty()) {

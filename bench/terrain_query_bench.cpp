@@ -80,7 +80,9 @@ std::vector<Segment> foot_segments(const gdl::sim::World& world, std::size_t fee
         for (int s = 0; s < 3; ++s) {
             for (int k = 0; k < 10; ++k) {
                 const double step = 120.0 / 9;
-                const double a = (heading + (k == 0 ? 120.0 * s + 60 : step * (k - 1) + step / 2 + 120.0 * s)) * kDeg;
+                const double a =
+                    (heading + (k == 0 ? 120.0 * s + 60 : step * (k - 1) + step / 2 + 120.0 * s)) *
+                    kDeg;
                 const double r = k == 0 ? 3.0 : 22.5;
                 const Vec3d from(x + r * std::cos(a), top, z - r * std::sin(a));
                 out.push_back(Segment{from, from - Vec3d(0, 20, 0)});
@@ -154,50 +156,70 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
     std::vector<SegmentHit> out(30);
     const std::uint32_t mask = gdl::sim::kTerrainMask;
 
-    r.methods.push_back({"gdl::sim TerrainQuery (Embree)", [&] {
-        std::size_t hits = 0;
-        for (std::size_t i = 0; i < segs.size(); i += 30) {  // one foot's batch at a time
-            terrain.intersect(&segs[i], 30, mask, out.data());
-            for (std::size_t k = 0; k < 30; ++k) hits += out[k].hit;
-        }
-        return hits;
-    }, {}, 0});
-    r.methods.push_back({"raw rtcIntersect1", [&] {
-        std::size_t hits = 0;
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        for (const Segment& s : segs) {
-            const Vec3d d = s.to - s.from;
-            const double len = d.norm();
-            const Vec3d o = s.from - origin, u = d / len;
-            RTCRayHit rh;
-            rh.ray.org_x = float(o.x()); rh.ray.org_y = float(o.y()); rh.ray.org_z = float(o.z());
-            rh.ray.dir_x = float(u.x()); rh.ray.dir_y = float(u.y()); rh.ray.dir_z = float(u.z());
-            rh.ray.tnear = 0.f; rh.ray.tfar = float(len); rh.ray.time = 0.f;
-            rh.ray.mask = mask; rh.ray.id = 0; rh.ray.flags = 0;
-            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-            rtcIntersect1(terrain.scene(), &ctx, &rh);
-            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
-        }
-        return hits;
-    }, {}, 0});
-    r.methods.push_back({"OSG LineSegmentIntersector + KdTree", [&] {
-        std::size_t hits = 0;
-        osgUtil::IntersectionVisitor iv;
-        iv.setTraversalMask(mask);
-        for (const Segment& s : segs) {
-            const Vec3d a = s.from - origin, b = s.to - origin;
-            osg::ref_ptr<osgUtil::LineSegmentIntersector> li = new osgUtil::LineSegmentIntersector(
-                osg::Vec3d(a.x(), a.y(), a.z()), osg::Vec3d(b.x(), b.y(), b.z()));
-            li->setIntersectionLimit(osgUtil::Intersector::LIMIT_NEAREST);
-            iv.reset();
-            iv.setIntersector(li.get());
-            osg_root->accept(iv);
-            hits += li->containsIntersections();
-        }
-        return hits;
-    }, {}, 0});
+    r.methods.push_back({"gdl::sim TerrainQuery (Embree)",
+                         [&] {
+                             std::size_t hits = 0;
+                             for (std::size_t i = 0; i < segs.size();
+                                  i += 30) {  // one foot's batch at a time
+                                 terrain.intersect(&segs[i], 30, mask, out.data());
+                                 for (std::size_t k = 0; k < 30; ++k) hits += out[k].hit;
+                             }
+                             return hits;
+                         },
+                         {},
+                         0});
+    r.methods.push_back({"raw rtcIntersect1",
+                         [&] {
+                             std::size_t hits = 0;
+                             RTCIntersectContext ctx;
+                             rtcInitIntersectContext(&ctx);
+                             for (const Segment& s : segs) {
+                                 const Vec3d d = s.to - s.from;
+                                 const double len = d.norm();
+                                 const Vec3d o = s.from - origin, u = d / len;
+                                 RTCRayHit rh;
+                                 rh.ray.org_x = float(o.x());
+                                 rh.ray.org_y = float(o.y());
+                                 rh.ray.org_z = float(o.z());
+                                 rh.ray.dir_x = float(u.x());
+                                 rh.ray.dir_y = float(u.y());
+                                 rh.ray.dir_z = float(u.z());
+                                 rh.ray.tnear = 0.f;
+                                 rh.ray.tfar = float(len);
+                                 rh.ray.time = 0.f;
+                                 rh.ray.mask = mask;
+                                 rh.ray.id = 0;
+                                 rh.ray.flags = 0;
+                                 rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+                                 rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+                                 rtcIntersect1(terrain.scene(), &ctx, &rh);
+                                 hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+                             }
+                             return hits;
+                         },
+                         {},
+                         0});
+    r.methods.push_back({"OSG LineSegmentIntersector + KdTree",
+                         [&] {
+                             std::size_t hits = 0;
+                             osgUtil::IntersectionVisitor iv;
+                             iv.setTraversalMask(mask);
+                             for (const Segment& s : segs) {
+                                 const Vec3d a = s.from - origin, b = s.to - origin;
+                                 osg::ref_ptr<osgUtil::LineSegmentIntersector> li =
+                                     new osgUtil::LineSegmentIntersector(
+                                         osg::Vec3d(a.x(), a.y(), a.z()),
+                                         osg::Vec3d(b.x(), b.y(), b.z()));
+                                 li->setIntersectionLimit(osgUtil::Intersector::LIMIT_NEAREST);
+                                 iv.reset();
+                                 iv.setIntersector(li.get());
+                                 osg_root->accept(iv);
+                                 hits += li->containsIntersections();
+                             }
+                             return hits;
+                         },
+                         {},
+                         0});
 
     // Interleaved rounds, the order turned each round, one warm-up round.
     for (int round = -1; round < rounds; ++round) {
@@ -232,15 +254,18 @@ int main(int argc, char** argv) {
         const fs::path dir = fs::path(tmp ? tmp : fs::temp_directory_path().string()) /
                              ("terrain_query_bench." + std::to_string(::getpid()));
         fs::create_directories(dir);
-        struct Size { std::string label; std::uint32_t cells; };
+        struct Size {
+            std::string label;
+            std::uint32_t cells;
+        };
         std::vector<Size> sizes{{"20k", 100}, {"180k", 300}, {"2M", 1000}};
         if (quick) sizes.pop_back();
         const std::size_t feet = quick ? 2000 : 20000;
         if (quick) rounds = std::min(rounds, 3);
 
         nlohmann::json results = nlohmann::json::array(), targets = nlohmann::json::array();
-        std::printf("%-6s %-38s %14s %10s %10s %8s\n", "tris", "method", "segments/s", "cpu s", "wall s",
-                    "hits");
+        std::printf("%-6s %-38s %14s %10s %10s %8s\n", "tris", "method", "segments/s", "cpu s",
+                    "wall s", "hits");
         for (const Size& sz : sizes) {
             const SizeResult r = bench_size(sz.label, sz.cells, feet, rounds, dir);
             std::vector<double> rate;
@@ -262,21 +287,30 @@ int main(int argc, char** argv) {
                                    {"peak_rss_mb", peak_rss_mb()}});
             }
             const double vs_osg = rate[0] / rate[2], vs_raw = rate[1] / rate[0];
-            std::printf("%-6s ours/OSG %.2fx (target >= 4), raw/ours %.3fx (target <= 1.25), "
-                        "hits %s\n", sz.label.c_str(), vs_osg, vs_raw,
-                        r.methods[0].hits == r.methods[1].hits ? "equal to raw" : "DIFFER from raw");
+            std::printf(
+                "%-6s ours/OSG %.2fx (target >= 4), raw/ours %.3fx (target <= 1.25), "
+                "hits %s\n",
+                sz.label.c_str(), vs_osg, vs_raw,
+                r.methods[0].hits == r.methods[1].hits ? "equal to raw" : "DIFFER from raw");
             targets.push_back({{"name", "terrain queries vs OSG LineSegmentIntersector+KdTree (" +
                                             sz.label + ")"},
-                               {"value", vs_osg}, {"target", ">= 4"}, {"pass", vs_osg >= 4}});
-            targets.push_back({{"name", "terrain queries slowdown vs raw rtcIntersect1 (" +
-                                            sz.label + ")"},
-                               {"value", vs_raw}, {"target", "<= 1.25"}, {"pass", vs_raw <= 1.25}});
+                               {"value", vs_osg},
+                               {"target", ">= 4"},
+                               {"pass", vs_osg >= 4}});
+            targets.push_back(
+                {{"name", "terrain queries slowdown vs raw rtcIntersect1 (" + sz.label + ")"},
+                 {"value", vs_raw},
+                 {"target", "<= 1.25"},
+                 {"pass", vs_raw <= 1.25}});
         }
         fs::remove_all(dir);
         if (!json_path.empty()) {
             const nlohmann::json doc{{"benchmark", "terrain_queries"},
-                                     {"machine_note", "one thread; value = segments / median CPU seconds (the machine is shared); peak_rss_mb is the process's so far"},
-                                     {"results", results}, {"targets", targets}};
+                                     {"machine_note",
+                                      "one thread; value = segments / median CPU seconds (the "
+                                      "machine is shared); peak_rss_mb is the process's so far"},
+                                     {"results", results},
+                                     {"targets", targets}};
             const std::string part = json_path + ".part";
             {
                 std::ofstream f(part);

@@ -46,11 +46,13 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "tinyobj_parse: %s: %s\n", path.c_str(), reader.Error().c_str());
         return 2;
     }
-    if (!reader.Warning().empty()) std::fprintf(stderr, "tinyobj_parse: %s: %s", path.c_str(), reader.Warning().c_str());
+    if (!reader.Warning().empty())
+        std::fprintf(stderr, "tinyobj_parse: %s: %s", path.c_str(), reader.Warning().c_str());
     std::size_t faces = 0;
     for (const tinyobj::shape_t& s : reader.GetShapes()) faces += s.mesh.num_face_vertices.size();
     const tinyobj::attrib_t& a = reader.GetAttrib();
-    std::printf("vertices: %zu\nnormals: %zu\nfaces: %zu\nshapes: %zu\nmaterials: %zu\n", a.vertices.size() / 3,
-                a.normals.size() / 3, faces, reader.GetShapes().size(), reader.GetMaterials().size());
+    std::printf("vertices: %zu\nnormals: %zu\nfaces: %zu\nshapes: %zu\nmaterials: %zu\n",
+                a.vertices.size() / 3, a.normals.size() / 3, faces, reader.GetShapes().size(),
+                reader.GetMaterials().size());
     return 0;
 }

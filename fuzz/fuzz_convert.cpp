@@ -83,7 +83,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
     gdl::ExportOptions export_options;
     export_options.images = &gdl::osg_image_reader();
-    export_options.keep_order = std::hash<std::string_view>{}(text) & 4;
+    export_options.keep_order = std::hash<std::string_view>{}(text)&4;
     gdl::ExportModel model;
     try {
         model = gdl::build_export_model(session.scene(), export_options, session.diagnostics());
@@ -97,9 +97,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gdl::for_each_shown(session.scene(), [&](const gdl::ShownNode& shown) {
         const gdl::Node& n = session.scene().nodes[shown.content];
         for (const gdl::Primitive& p : n.primitives)
-            gdl::for_each_triangle_index(n, p, [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-                shown_triangles += a != b && b != c && a != c;
-            });
+            gdl::for_each_triangle_index(n, p,
+                                         [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+                                             shown_triangles += a != b && b != c && a != c;
+                                         });
     });
     require(model.triangle_count() == shown_triangles, "the export has the scene's triangles");
 

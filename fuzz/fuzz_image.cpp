@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     gdl::fuzz::require(image.width > 0 && image.height > 0, "a decoded image has a size");
     gdl::fuzz::require(image.components >= 1 && image.components <= 4, "1 to 4 components");
     gdl::fuzz::require(image.pixels.size() == std::size_t(image.width) * std::size_t(image.height) *
-                                                 std::size_t(image.components),
+                                                  std::size_t(image.components),
                        "pixels match width * height * components");
     const std::vector<std::uint8_t> png = gdl::encode_png(image);
     gdl::fuzz::require(png.size() > 8, "the PNG encoding has content");

@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
         const fs::path arg(argv[i]);
         if (fs::is_directory(arg)) {
             for (const auto& e : fs::recursive_directory_iterator(arg))
-                if (e.is_regular_file() && e.path().filename() != ".gitkeep") files.push_back(e.path());
+                if (e.is_regular_file() && e.path().filename() != ".gitkeep")
+                    files.push_back(e.path());
         } else {
             files.push_back(arg);
         }

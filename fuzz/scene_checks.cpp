@@ -23,7 +23,8 @@ void check_scene(const Scene& scene) {
         for (const Primitive& p : n.primitives) (void)p.triangle_count();
         std::size_t grouped = 0;
         for (const Group& g : n.faithful_groups()) {
-            for (std::uint32_t i : g.primitives) require(i < n.primitives.size(), "group member in range");
+            for (std::uint32_t i : g.primitives)
+                require(i < n.primitives.size(), "group member in range");
             grouped += g.primitives.size();
         }
         require(grouped == n.primitives.size(), "faithful groups hold every primitive once");
@@ -58,7 +59,8 @@ const std::string& scratch_dir() {
     static const std::string dir = [] {
         namespace fs = std::filesystem;
         std::error_code ec;
-        fs::path base = fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
+        fs::path base =
+            fs::is_directory("/dev/shm", ec) ? fs::path("/dev/shm") : fs::temp_directory_path();
         fs::path d = base / ("gdl-fuzz-" + std::to_string(::getpid()));
         fs::create_directories(d);
         static const std::string keep = d.string();

@@ -39,7 +39,8 @@ ExitCode record_animation(const Settings& s) {
         const Assembly assembly = read_assembly(s.inputs[0]);
         const std::vector<PostureSample> samples = read_posture_samples(assembly, s.animate);
         for (const std::string& w : s.world) {
-            scenes.push_back(std::make_unique<Scene>(load_scene(w, s.libraries, options.load, &diagnostics)));
+            scenes.push_back(
+                std::make_unique<Scene>(load_scene(w, s.libraries, options.load, &diagnostics)));
             world.scenes.push_back(scenes.back().get());
         }
         options.world = &world;

@@ -17,10 +17,10 @@ namespace {
 
 const char* assimp_format_id(OutputFormat f) {
     switch (f) {
-    case OutputFormat::Fbx: return "fbx";       // binary FBX
+    case OutputFormat::Fbx: return "fbx";  // binary FBX
     case OutputFormat::Collada: return "collada";
-    case OutputFormat::Stl: return "stlb";      // binary STL
-    case OutputFormat::Ply: return "plyb";      // binary PLY
+    case OutputFormat::Stl: return "stlb";  // binary STL
+    case OutputFormat::Ply: return "plyb";  // binary PLY
     case OutputFormat::ThreeMf: return "3mf";
     case OutputFormat::X3d: return "x3d";
     default: return nullptr;
@@ -43,9 +43,9 @@ aiMaterial* to_ai(const ExportMaterial& m, const std::string& texture_file) {
     auto* mat = new aiMaterial;
     aiString name(m.name);
     mat->AddProperty(&name, AI_MATKEY_NAME);
-    const aiColor3D kd = m.vertex_colors ? aiColor3D(1, 1, 1)
-                                         : aiColor3D(m.base_color.x(), m.base_color.y(),
-                                                     m.base_color.z());
+    const aiColor3D kd = m.vertex_colors
+                             ? aiColor3D(1, 1, 1)
+                             : aiColor3D(m.base_color.x(), m.base_color.y(), m.base_color.z());
     const aiColor3D ka(m.ambient.x(), m.ambient.y(), m.ambient.z());
     const aiColor3D ks(m.specular.x(), m.specular.y(), m.specular.z());
     const aiColor3D ke(m.emissive.x(), m.emissive.y(), m.emissive.z());
@@ -56,8 +56,8 @@ aiMaterial* to_ai(const ExportMaterial& m, const std::string& texture_file) {
     const float opacity = m.base_color.w();
     mat->AddProperty(&opacity, 1, AI_MATKEY_OPACITY);
     mat->AddProperty(&m.shininess, 1, AI_MATKEY_SHININESS);
-    const int shading = m.shading == ShadingModel::Unlit ? aiShadingMode_NoShading
-                                                         : aiShadingMode_Phong;
+    const int shading =
+        m.shading == ShadingModel::Unlit ? aiShadingMode_NoShading : aiShadingMode_Phong;
     mat->AddProperty(&shading, 1, AI_MATKEY_SHADING_MODEL);
     if (!texture_file.empty()) {
         aiString file(texture_file);
@@ -198,7 +198,8 @@ void write_with_assimp(const ExportModel& model, const std::string& path, Output
     // assimp opens the file itself and ignores failed writes: a device
     // (/dev/full) would look written. Only regular files, then.
     if (out.direct())
-        throw OutputError("cannot write '" + path + "': not a regular file (assimp writes only to files)");
+        throw OutputError("cannot write '" + path +
+                          "': not a regular file (assimp writes only to files)");
     out.close();
     Assimp::Exporter exporter;
     const unsigned steps = bakes_transforms(format) ? unsigned(aiProcess_PreTransformVertices) : 0u;

@@ -30,13 +30,15 @@ struct Job {
 bool is_model_input(const fs::path& p) {
     if (is_assembly_path(p.string())) return true;
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext == ".gdl";
 }
 
 // Input files and where each goes: a directory's tree is mirrored under the
 // output directory; a file named on its own goes to the top of it.
-std::vector<Job> plan_jobs(const Settings& s, OutputFormat format, std::vector<std::string>& errors) {
+std::vector<Job> plan_jobs(const Settings& s, OutputFormat format,
+                           std::vector<std::string>& errors) {
     std::vector<fs::path> libraries;
     for (const std::string& l : s.libraries) {
         std::error_code ec;
@@ -60,7 +62,8 @@ std::vector<Job> plan_jobs(const Settings& s, OutputFormat format, std::vector<s
             std::vector<fs::path> found;
             for (auto it = fs::recursive_directory_iterator(in, ec);
                  !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-                if (it->is_regular_file(ec) && is_model_input(it->path())) found.push_back(it->path());
+                if (it->is_regular_file(ec) && is_model_input(it->path()))
+                    found.push_back(it->path());
             if (ec) errors.push_back(in + ": " + ec.message());
             std::sort(found.begin(), found.end());
             for (const fs::path& p : found) add(p, fs::relative(p, in, ec));
@@ -106,7 +109,7 @@ std::string job_line(const Settings& s, const std::string& program, OutputFormat
 // lines name this very program by its absolute path and the files as they
 // were given, so they run from the directory the list was made in.
 ExitCode emit_job_list(const Settings& s, OutputFormat format, const std::vector<Job>& jobs,
-                  bool input_errors) {
+                       bool input_errors) {
     std::error_code ec;
     std::string program = fs::read_symlink("/proc/self/exe", ec).string();
     if (ec) program = "gdl2gltf";
@@ -207,7 +210,8 @@ ExitCode convert_batch(const Settings& settings, OutputFormat format) {
                 // A bug met in one file must not end the batch (an exception
                 // leaving a worker thread terminates the program): that file fails.
                 try {
-                    job.report = convert_file(settings, job.input, job.output, format, false, collect);
+                    job.report =
+                        convert_file(settings, job.input, job.output, format, false, collect);
                 } catch (const std::exception& e) {
                     collect("gdl2gltf: internal error: " + job.input + ": " + e.what());
                     job.report.outcome = Outcome::InputFailed;
@@ -226,7 +230,10 @@ ExitCode convert_batch(const Settings& settings, OutputFormat format) {
     std::size_t converted = 0, empty = 0, input_failed = 0, output_failed = 0, triangles = 0;
     for (const Job& j : jobs) {
         switch (j.report.outcome) {
-        case Outcome::Converted: ++converted; triangles += j.report.triangles; break;
+        case Outcome::Converted:
+            ++converted;
+            triangles += j.report.triangles;
+            break;
         case Outcome::NoGeometry: ++empty; break;
         case Outcome::InputFailed: ++input_failed; break;
         case Outcome::OutputFailed: ++output_failed; break;
@@ -243,7 +250,8 @@ ExitCode convert_batch(const Settings& settings, OutputFormat format) {
                       seconds, workers);
         std::cerr << line << "\n";
         for (const Job& j : jobs)
-            if (j.report.outcome == Outcome::InputFailed || j.report.outcome == Outcome::OutputFailed)
+            if (j.report.outcome == Outcome::InputFailed ||
+                j.report.outcome == Outcome::OutputFailed)
                 std::cerr << "  failed: " << j.input << "\n";
     }
     if (input_failed > 0 || !errors.empty()) return ExitCode::BadInput;

@@ -55,14 +55,17 @@ ExitCode convert(const Settings& settings) {
         return ExitCode::Usage;
     }
     if (!settings.emit_jobs.empty() && !batch) {
-        std::cerr << tool_error("--emit-jobs needs batch mode (directories or several inputs, "
-                                "-o OUTDIR/)")
+        std::cerr << tool_error(
+                         "--emit-jobs needs batch mode (directories or several inputs, "
+                         "-o OUTDIR/)")
                   << "\n";
         return ExitCode::Usage;
     }
     try {
-        if (!settings.format.empty()) format = format_from_name(settings.format);
-        else if (!batch) format = format_from_path(settings.output);
+        if (!settings.format.empty())
+            format = format_from_name(settings.format);
+        else if (!batch)
+            format = format_from_path(settings.output);
     } catch (const Error& e) {
         std::cerr << tool_error(e.what()) << "\n";
         return ExitCode::Usage;
@@ -74,8 +77,9 @@ ExitCode convert(const Settings& settings) {
     const fs::path parent = fs::path(settings.output).parent_path();
     if (!parent.empty() && !fs::is_directory(parent, ec) && !fs::create_directories(parent, ec) &&
         ec) {
-        std::cerr << tool_error("cannot write '" + settings.output + "': cannot create directory '" +
-                                parent.string() + "': " + ec.message())
+        std::cerr << tool_error("cannot write '" + settings.output +
+                                "': cannot create directory '" + parent.string() +
+                                "': " + ec.message())
                   << "\n";
         return ExitCode::OutputFailed;
     }

@@ -50,8 +50,9 @@ std::string content_key(const ExportMaterial& m) {
     put(m.specular.data(), sizeof(float) * 3);
     put(m.ambient.data(), sizeof(float) * 3);
     put(&m.shininess, sizeof(float));
-    const int ints[] = {m.image, int(m.texenv), m.vertex_colors, m.blend, int(m.shading),
-                        int(m.min_filter), int(m.mag_filter), int(m.wrap_s), int(m.wrap_t)};
+    const int ints[] = {m.image,           int(m.texenv),  m.vertex_colors,
+                        m.blend,           int(m.shading), int(m.min_filter),
+                        int(m.mag_filter), int(m.wrap_s),  int(m.wrap_t)};
     put(ints, sizeof ints);
     return k;
 }
@@ -104,8 +105,7 @@ private:
         if (!d.file.empty() && d.line > 0) {
             std::ifstream in(d.file);
             std::string text;
-            for (std::uint32_t i = 0; i < d.line && std::getline(in, text); ++i) {
-            }
+            for (std::uint32_t i = 0; i < d.line && std::getline(in, text); ++i) {}
             if (in && text.size() <= 200) {
                 d.source_line = text;
                 d.caret = d.column;
@@ -138,8 +138,7 @@ private:
         // Without vertex colours the material depends on the state alone: a
         // model of millions of polygons asks for one state again and again.
         const bool by_state = !p.has_colors;
-        if (by_state && p.state < material_of_state_.size() &&
-            material_of_state_[p.state] != kNone)
+        if (by_state && p.state < material_of_state_.size() && material_of_state_[p.state] != kNone)
             return material_of_state_[p.state];
         const std::uint32_t m = material_for_key(p, node);
         if (by_state) {
@@ -166,8 +165,9 @@ private:
         }
         if (state.textured() && state.texgen.mode == TexGenMode::SphereMap &&
             warned_spheremap_.insert(p.state).second)
-            warn(p.loc, "texgen spheremap depends on the view; exported for a viewer "
-                        "looking down -Z (an approximation)");
+            warn(p.loc,
+                 "texgen spheremap depends on the view; exported for a viewer "
+                 "looking down -Z (an approximation)");
         auto it = material_of_key_.find(key);
         if (it != material_of_key_.end()) return it->second;
         const std::uint32_t index = add_material(key, p.loc);
@@ -215,14 +215,16 @@ private:
                     e.base_color.head<3>().setOnes();
                 } else {
                     e.base_color.head<3>().setOnes();
-                    warn(loc, "texture environment DECAL over a texture with alpha has "
-                              "no glTF equivalent; exported as the texture, lit");
+                    warn(loc,
+                         "texture environment DECAL over a texture with alpha has "
+                         "no glTF equivalent; exported as the texture, lit");
                 }
                 break;
             case TexEnvMode::Blend:
                 translucent_texture = img.translucent;
-                warn(loc, "texture environment BLEND has no glTF equivalent; exported "
-                          "as MODULATE");
+                warn(loc,
+                     "texture environment BLEND has no glTF equivalent; exported "
+                     "as MODULATE");
                 break;
             }
         }
@@ -507,8 +509,8 @@ private:
     std::set<std::uint32_t> warned_spheremap_;
     std::vector<std::uint32_t> material_of_state_;  // kNone: not asked yet
     bool private_vertices_ = false;
-    std::vector<std::uint32_t> owner_, remap_;       // without private vertices
-    std::vector<std::uint32_t> local_;               // with: the primitive's own
+    std::vector<std::uint32_t> owner_, remap_;  // without private vertices
+    std::vector<std::uint32_t> local_;          // with: the primitive's own
     std::uint32_t local_base_ = 0;
     std::uint32_t next_bucket_id_ = 0;
 };

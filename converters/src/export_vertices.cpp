@@ -25,7 +25,9 @@ struct VertexSource {
     bool has_normals, has_texcoords, has_colors;
 
     VertexSource(const Scene& scene, const ExportNode& n, const ExportPrimitive& prim, float s)
-        : node(scene.nodes[n.node]), p(prim), scale(s),
+        : node(scene.nodes[n.node]),
+          p(prim),
+          scale(s),
           has_normals(node.normals.size() == node.positions.size()),
           has_texcoords(node.texcoords.size() == node.positions.size()),
           has_colors(node.colors.size() == node.positions.size()) {}
@@ -87,8 +89,7 @@ Vec3f ExportModel::normal(const ExportNode& n, const ExportPrimitive& p, std::si
     return VertexSource(*scene, n, p, scale).normal(i);
 }
 
-Vec3f ExportModel::position(const ExportNode& n, const ExportPrimitive& p,
-                            std::size_t i) const {
+Vec3f ExportModel::position(const ExportNode& n, const ExportPrimitive& p, std::size_t i) const {
     return VertexSource(*scene, n, p, scale).position(i);
 }
 

@@ -29,8 +29,8 @@ struct GltfPose {
 
 struct GltfAnimation {
     std::string name;
-    std::vector<std::vector<float>> times;  // seconds, strictly increasing
-    std::vector<GltfTrack> tracks;          // one sampler and one channel each, LINEAR
+    std::vector<std::vector<float>> times;    // seconds, strictly increasing
+    std::vector<GltfTrack> tracks;            // one sampler and one channel each, LINEAR
     std::map<std::uint32_t, GltfPose> poses;  // every animated node: its pose at rest
 };
 

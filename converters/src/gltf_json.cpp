@@ -75,8 +75,8 @@ std::size_t GltfDocument::add_buffer_view(std::size_t offset, std::size_t length
 
 std::size_t GltfDocument::add_accessor(std::size_t view, int component_type, std::size_t count,
                                        const char* type, const Vec3f* min, const Vec3f* max) {
-    json a = {{"bufferView", view}, {"componentType", component_type}, {"count", count},
-              {"type", type}};
+    json a = {
+        {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", type}};
     if (min && max) {
         // Exact float values (not short_float): the validator compares them
         // with the buffer's floats bit for bit.
@@ -89,8 +89,12 @@ std::size_t GltfDocument::add_accessor(std::size_t view, int component_type, std
 
 std::size_t GltfDocument::add_scalar_accessor(std::size_t view, std::size_t count, float min,
                                               float max) {
-    accessors_.push_back({{"bufferView", view}, {"componentType", 5126}, {"count", count},
-                          {"type", "SCALAR"}, {"min", {double(min)}}, {"max", {double(max)}}});
+    accessors_.push_back({{"bufferView", view},
+                          {"componentType", 5126},
+                          {"count", count},
+                          {"type", "SCALAR"},
+                          {"min", {double(min)}},
+                          {"max", {double(max)}}});
     return accessors_.size() - 1;
 }
 
@@ -115,8 +119,10 @@ std::size_t GltfDocument::texture_for(const ExportMaterial& m) {
     const ExportImage& img = model_.images[image];
     used_images_.push_back(image);
     json i = {{"name", img.name}};
-    if (binary_) i["mimeType"] = "image/png";  // bufferView set in set_image_view
-    else i["uri"] = uri_escape(base_name(image_path(used_images_.size() - 1)));
+    if (binary_)
+        i["mimeType"] = "image/png";  // bufferView set in set_image_view
+    else
+        i["uri"] = uri_escape(base_name(image_path(used_images_.size() - 1)));
     images_.push_back(std::move(i));
     textures_.push_back({{"sampler", sampler_for(m)}, {"source", images_.size() - 1}});
     return texture_of_image_[image] = textures_.size() - 1;
@@ -186,7 +192,8 @@ void GltfDocument::add_light_nodes(std::uint32_t n, json& node) {
         const Light& l = scene.lights.at(std::size_t(li));
         auto found = light_index_.find(li);
         if (found == light_index_.end()) {
-            json light = {{"name", l.name}, {"color", vec(l.color.cwiseMin(1.f).cwiseMax(0.f).eval().data(), 3)},
+            json light = {{"name", l.name},
+                          {"color", vec(l.color.cwiseMin(1.f).cwiseMax(0.f).eval().data(), 3)},
                           {"intensity", 1.0}};
             const bool directional = l.position.w() == 0;
             // Without spotdirection a cone points down -Z, GL's default.
@@ -200,8 +207,9 @@ void GltfDocument::add_light_nodes(std::uint32_t n, json& node) {
             }
             // What KHR_lights_punctual cannot say: GL's spot exponent.
             if (!directional && (l.spot_exponent != 0.f || l.spot_spread < 180.f))
-                light["extras"] = {{"gdl", {{"spot_exponent", short_float(l.spot_exponent)},
-                                            {"spot_spread", short_float(l.spot_spread)}}}};
+                light["extras"] = {{"gdl",
+                                    {{"spot_exponent", short_float(l.spot_exponent)},
+                                     {"spot_spread", short_float(l.spot_spread)}}}};
             lights_.push_back(std::move(light));
             found = light_index_.emplace(li, lights_.size() - 1).first;
         }
@@ -250,10 +258,13 @@ json GltfDocument::node_json(std::uint32_t n) {
     if (src.origin) gdl["origin"] = vec(*src.origin * model_.scale);
     if (src.light_model >= 0) {
         const LightModel& lm = model_.scene->light_models.at(std::size_t(src.light_model));
-        gdl["light_model"] = {{"name", lm.name}, {"ambient", vec(lm.ambient.data(), 3)},
-                              {"local_viewer", lm.local_viewer}, {"two_side", lm.two_side},
-                              {"attenuation", {short_float(lm.attenuation_constant),
-                                               short_float(lm.attenuation_linear)}}};
+        gdl["light_model"] = {
+            {"name", lm.name},
+            {"ambient", vec(lm.ambient.data(), 3)},
+            {"local_viewer", lm.local_viewer},
+            {"two_side", lm.two_side},
+            {"attenuation",
+             {short_float(lm.attenuation_constant), short_float(lm.attenuation_linear)}}};
     }
     node["extras"] = {{"gdl", std::move(gdl)}};
     return node;

@@ -32,9 +32,7 @@ int index_type(std::size_t vertex_count) {
     return kUInt;
 }
 
-std::size_t component_size(int type) {
-    return type == kUByte ? 1 : type == kUShort ? 2 : 4;
-}
+std::size_t component_size(int type) { return type == kUByte ? 1 : type == kUShort ? 2 : 4; }
 
 std::size_t pad4(std::size_t n) { return (n + 3) & ~std::size_t(3); }
 
@@ -45,7 +43,7 @@ struct Block {
     Attribute what;
     std::uint32_t node = 0, primitive = 0;
     std::size_t offset = 0, length = 0;
-    int image = -1;  // for image blocks (glb)
+    int image = -1;                              // for image blocks (glb)
     const std::vector<float>* floats = nullptr;  // Floats: animation keys, as they are
 };
 
@@ -77,8 +75,8 @@ public:
     }
 
 private:
-    std::size_t add_block(GltfDocument& doc, Attribute what, std::uint32_t node,
-                          std::uint32_t prim, std::size_t length, int target) {
+    std::size_t add_block(GltfDocument& doc, Attribute what, std::uint32_t node, std::uint32_t prim,
+                          std::size_t length, int target) {
         Block b{what, node, prim, bin_length_, length, -1, nullptr};
         blocks_.push_back(b);
         bin_length_ = pad4(bin_length_ + length);
@@ -126,7 +124,7 @@ private:
             // Images go after the meshes and the animation, inside the same BIN chunk.
             for (std::size_t i = 0; i < doc.used_images().size(); ++i) {
                 const ExportImage& img = model_.images[doc.used_images()[i]];
-                Block b{Attribute::Indices, 0, 0, bin_length_, img.png.size(),
+                Block b{Attribute::Indices,        0,      0, bin_length_, img.png.size(),
                         int(doc.used_images()[i]), nullptr};
                 blocks_.push_back(b);
                 bin_length_ = pad4(bin_length_ + img.png.size());
@@ -154,25 +152,26 @@ private:
         for (const GltfTrack& track : a.tracks) {
             const bool rotation = track.path == AnimatedPath::Rotation;
             const std::size_t keys = a.times[track.times].size();
-            const std::size_t output = doc.add_accessor(add_floats(doc, track.values), kFloat,
-                                                        keys, rotation ? "VEC4" : "VEC3");
+            const std::size_t output = doc.add_accessor(add_floats(doc, track.values), kFloat, keys,
+                                                        rotation ? "VEC4" : "VEC3");
             samplers.push_back({{"input", time_accessor[track.times]},
                                 {"interpolation", "LINEAR"},
                                 {"output", output}});
-            channels.push_back({{"sampler", samplers.size() - 1},
-                                {"target", {{"node", track.node},
-                                            {"path", rotation ? "rotation" : "translation"}}}});
+            channels.push_back(
+                {{"sampler", samplers.size() - 1},
+                 {"target",
+                  {{"node", track.node}, {"path", rotation ? "rotation" : "translation"}}}});
         }
         for (const auto& [node, pose] : a.poses) doc.set_pose(node, pose);
         if (!channels.empty())
-            doc.add_animation({{"name", a.name}, {"channels", std::move(channels)},
+            doc.add_animation({{"name", a.name},
+                               {"channels", std::move(channels)},
                                {"samplers", std::move(samplers)}});
     }
 
     void write_glb(OutputFile& out, std::string text) {
         text.resize(pad4(text.size()), ' ');  // the spec pads JSON with spaces
-        const std::uint64_t total =
-            12 + 8 + text.size() + (bin_length_ > 0 ? 8 + bin_length_ : 0);
+        const std::uint64_t total = 12 + 8 + text.size() + (bin_length_ > 0 ? 8 + bin_length_ : 0);
         if (total > 0xFFFFFFFFull)
             throw OutputError("cannot write '" + path_ + "': over 4 GiB, too big for .glb");
         const std::uint32_t header[] = {0x46546C67u, 2u, std::uint32_t(total),
@@ -221,7 +220,8 @@ private:
         for (const Block& b : blocks_) {
             const std::size_t size = element_size(b);
             const std::size_t count = b.length / size;
-            const std::size_t step = b.image >= 0 ? count : std::max<std::size_t>(1, kPieceBytes / size);
+            const std::size_t step =
+                b.image >= 0 ? count : std::max<std::size_t>(1, kPieceBytes / size);
             for (std::size_t first = 0; first < count; first += step)
                 pieces.push_back({&b, first, std::min(step, count - first)});
         }
@@ -232,7 +232,8 @@ private:
             Staging staging;
             std::size_t written = 0;
             for (const Piece& piece : pieces) {
-                const std::size_t at = piece.block->offset + piece.first * element_size(*piece.block);
+                const std::size_t at =
+                    piece.block->offset + piece.first * element_size(*piece.block);
                 out.write(zeros, at - written);
                 const auto [data, size] = bytes_of(piece, staging);
                 out.write(data, size);

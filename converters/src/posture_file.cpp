@@ -16,19 +16,22 @@ using json = nlohmann::json;
 
 // nlohmann reports a syntax error by byte offset: the diagnostic wants the
 // line, column and the line's text.
-[[noreturn]] void syntax_error(const std::string& path, const std::string& text,
-                               std::size_t byte, const std::string& what) {
+[[noreturn]] void syntax_error(const std::string& path, const std::string& text, std::size_t byte,
+                               const std::string& what) {
     Diagnostic d;
     d.file = path;
     const std::size_t at = std::min(byte > 0 ? byte - 1 : 0, text.size());
     const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
     const std::size_t begin = line_start == std::string::npos || at == 0 ? 0 : line_start + 1;
-    d.line = std::uint32_t(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(begin), '\n'));
+    d.line =
+        std::uint32_t(1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(begin), '\n'));
     d.column = std::uint32_t(at - begin + 1);
     const std::size_t end = text.find('\n', begin);
     d.source_line = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    if (d.source_line.size() > 200) d.source_line.clear();
-    else d.caret = d.column;
+    if (d.source_line.size() > 200)
+        d.source_line.clear();
+    else
+        d.caret = d.column;
     // "[json.exception.parse_error.101] parse error at line 1, column 2: x": keep x.
     const std::size_t colon = what.find(": ");
     d.message = colon == std::string::npos ? what : what.substr(colon + 2);
@@ -130,7 +133,8 @@ std::vector<PostureSample> read_posture_samples(const Assembly& a, const std::st
         throw Error(path + ": a posture file is an object with a \"samples\" array");
     std::vector<PostureSample> samples;
     SampleReader reader(a, path);
-    for (std::size_t i = 0; i < j["samples"].size(); ++i) samples.push_back(reader.read(j["samples"][i], i));
+    for (std::size_t i = 0; i < j["samples"].size(); ++i)
+        samples.push_back(reader.read(j["samples"][i], i));
     return samples;
 }
 

@@ -37,13 +37,13 @@ Image resample(const Image& src, int width, int height) {
     const int c = src.components;
     for (int y = 0; y < height; ++y) {
         // Pixel centres map onto pixel centres, so a uniform image stays uniform.
-        const double fy = std::clamp((y + 0.5) * src.height / height - 0.5, 0.0,
-                                     double(src.height - 1));
+        const double fy =
+            std::clamp((y + 0.5) * src.height / height - 0.5, 0.0, double(src.height - 1));
         const int y0 = int(fy), y1 = std::min(y0 + 1, src.height - 1);
         const double wy = fy - y0;
         for (int x = 0; x < width; ++x) {
-            const double fx = std::clamp((x + 0.5) * src.width / width - 0.5, 0.0,
-                                         double(src.width - 1));
+            const double fx =
+                std::clamp((x + 0.5) * src.width / width - 0.5, 0.0, double(src.width - 1));
             const int x0 = int(fx), x1 = std::min(x0 + 1, src.width - 1);
             const double wx = fx - x0;
             auto at = [&](int px, int py, int k) {
@@ -80,8 +80,7 @@ ExportImage make_export_image(const Scene& scene, int texture, const ImageReader
     out.height = image.height;
     out.components = image.components;
     if (image.components == 2 || image.components == 4) {
-        for (std::size_t i = image.components - 1; i < image.pixels.size();
-             i += image.components)
+        for (std::size_t i = image.components - 1; i < image.pixels.size(); i += image.components)
             if (image.pixels[i] != 255) {
                 out.translucent = true;
                 break;

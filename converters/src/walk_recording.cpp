@@ -25,7 +25,8 @@ bool binary_output(const std::string& path) {
     std::string ext = base_name(path);
     const auto dot = ext.find_last_of('.');
     ext = dot == std::string::npos ? "" : ext.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     if (ext == "glb") return true;
     if (ext == "gltf") return false;
     throw Error("cannot record to '" + path + "': a recording is a .glb or .gltf file");
@@ -38,7 +39,8 @@ void check_samples(const Assembly& a, const std::vector<PostureSample>& samples)
         const std::string which = "posture sample " + std::to_string(i);
         if (!std::isfinite(s.time)) throw Error(which + ": the time is not a finite number");
         // glTF stores key times as floats: they must still increase as floats.
-        if (i > 0 && !(float(s.time - samples[0].time) > float(samples[i - 1].time - samples[0].time)))
+        if (i > 0 &&
+            !(float(s.time - samples[0].time) > float(samples[i - 1].time - samples[0].time)))
             throw Error(which + ": time " + std::to_string(s.time) +
                         " s does not come after the previous sample's " +
                         std::to_string(samples[i - 1].time) + " s");
@@ -53,7 +55,7 @@ void check_samples(const Assembly& a, const std::vector<PostureSample>& samples)
 
 // One animated frame's samples, split into glTF's translation and rotation.
 struct FrameTrack {
-    std::uint32_t node = 0;  // ExportModel node
+    std::uint32_t node = 0;   // ExportModel node
     bool translates = false;  // free frames; a joint only turns
     std::vector<Vec3d> translation;
     std::vector<Eigen::Quaterniond> rotation;
@@ -65,8 +67,9 @@ FrameTrack sample_frame(const Assembly& a, int frame, const std::vector<PostureS
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const Mat4d m = local_transform(a, samples[i].posture, frame);
         const Eigen::Matrix3d r = m.block<3, 3>(0, 0);
-        const bool rigid = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
-                           r.determinant() > 0 && m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
+        const bool rigid =
+            (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+            r.determinant() > 0 && m.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1));
         if (!rigid)
             throw Error("posture sample " + std::to_string(i) + ": the placement of '" +
                         a.frames[std::size_t(frame)].name +
@@ -126,7 +129,8 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
     export_options.decal_extent = scene.bounding_box();
     if (options.world) {
         for (const Scene* w : options.world->scenes) append_scene(scene, *w);
-        for (const TriangleSurface& s : options.world->surfaces) append_scene(scene, surface_scene(s));
+        for (const TriangleSurface& s : options.world->surfaces)
+            append_scene(scene, surface_scene(s));
     }
     const ExportModel model = build_export_model(scene, export_options, diag);
 
@@ -169,13 +173,14 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
             const ReducedKeys keys =
                 reduce_translation_keys(times, t.translation, options.reduction.position_tolerance);
             report.max_position_error = std::max(report.max_position_error, keys.max_error);
-            add_track(node, AnimatedPath::Translation, keys, [&](std::size_t k, std::vector<float>& v) {
-                for (int c = 0; c < 3; ++c) v.push_back(float(t.translation[k][c] * scale));
-            });
+            add_track(node, AnimatedPath::Translation, keys,
+                      [&](std::size_t k, std::vector<float>& v) {
+                          for (int c = 0; c < 3; ++c)
+                              v.push_back(float(t.translation[k][c] * scale));
+                      });
         }
-        const ReducedKeys keys = reduce_rotation_keys(times, t.rotation,
-                                                      options.reduction.angle_tolerance_deg,
-                                                      kMaxKeyGapDegrees);
+        const ReducedKeys keys = reduce_rotation_keys(
+            times, t.rotation, options.reduction.angle_tolerance_deg, kMaxKeyGapDegrees);
         report.max_angle_error_deg = std::max(report.max_angle_error_deg, keys.max_error);
         add_track(node, AnimatedPath::Rotation, keys, [&](std::size_t k, std::vector<float>& v) {
             const Eigen::Quaterniond& q = t.rotation[k];

@@ -61,8 +61,7 @@ Scene surface_scene(const TriangleSurface& surface) {
     for (std::uint32_t i : surface.indices)
         if (i >= surface.vertices.size())
             throw Error("world surface '" + surface.name + "': index " + std::to_string(i) +
-                        " out of range (" + std::to_string(surface.vertices.size()) +
-                        " vertices)");
+                        " out of range (" + std::to_string(surface.vertices.size()) + " vertices)");
     Scene scene;
     scene.files.push_back(surface.name);
     Material m;

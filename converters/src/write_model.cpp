@@ -12,10 +12,9 @@ struct FormatName {
     OutputFormat format;
 };
 const FormatName kFormats[] = {
-    {"glb", OutputFormat::Glb},     {"gltf", OutputFormat::Gltf}, {"obj", OutputFormat::Obj},
-    {"fbx", OutputFormat::Fbx},     {"dae", OutputFormat::Collada},
-    {"stl", OutputFormat::Stl},     {"ply", OutputFormat::Ply},
-    {"3mf", OutputFormat::ThreeMf}, {"x3d", OutputFormat::X3d},
+    {"glb", OutputFormat::Glb}, {"gltf", OutputFormat::Gltf},   {"obj", OutputFormat::Obj},
+    {"fbx", OutputFormat::Fbx}, {"dae", OutputFormat::Collada}, {"stl", OutputFormat::Stl},
+    {"ply", OutputFormat::Ply}, {"3mf", OutputFormat::ThreeMf}, {"x3d", OutputFormat::X3d},
 };
 
 std::string lower(std::string s) {

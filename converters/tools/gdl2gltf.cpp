@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
         "model whose node tree is its frame tree (a node per joint); it names its own\n"
         "libraries. Batch mode converts every .gdl and .assembly file it finds.\n",
         "gdl2gltf"};
-    app.add_option("inputs", s.inputs, "NPSGDL2 or .assembly files, or directories to convert whole")
+    app.add_option("inputs", s.inputs,
+                   "NPSGDL2 or .assembly files, or directories to convert whole")
         ->required();
     app.add_option("-o,--output", s.output,
                    "output file (format from its extension), or a directory (batch mode)")

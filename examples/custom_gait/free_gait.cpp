@@ -20,7 +20,8 @@ std::optional<StepPlan> FreeGait::plan(const GaitView& v) {
     double worst = 1e300;
     for (int l = 0; l < 6; ++l) {
         auto rest = to_world(v.body, v.neutral[std::size_t(l)]);
-        double ahead = (v.feet[std::size_t(l)].x() - rest[0]) * ux + (v.feet[std::size_t(l)].z() - rest[1]) * uz;
+        double ahead = (v.feet[std::size_t(l)].x() - rest[0]) * ux +
+                       (v.feet[std::size_t(l)].z() - rest[1]) * uz;
         if (ahead < worst) worst = ahead, behind = l;
     }
     StepPlan p;

@@ -9,7 +9,9 @@
 
 using namespace gdl::sim;
 
-TEST_CASE("a gait written outside sim/ walks the robot: every leg steps, five feet stay down, no IK failure") {
+TEST_CASE(
+    "a gait written outside sim/ walks the robot: every leg steps, five feet stay down, no IK "
+    "failure") {
     SimSettings s;
     s.world = WorldFiles{{"tests/sim/data/flat.gdl"}, {}, {}, {}};
     Simulation sim(s);

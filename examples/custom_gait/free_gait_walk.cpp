@@ -13,9 +13,10 @@ int main() {
         sim.set_gait(std::make_unique<example::FreeGait>());
         for (int i = 0; i < 600 && !sim.stopped(); ++i) sim.step();
         const auto& f = sim.frame();
-        std::printf("free gait: %.1f s, body at (%.1f, %.1f, %.1f) cm, %ld touchdowns, %ld IK failures\n",
-                    sim.time(), f.body_pos.x(), f.body_pos.y(), f.body_pos.z(), sim.counters().touchdowns,
-                    sim.counters().ik_failures);
+        std::printf(
+            "free gait: %.1f s, body at (%.1f, %.1f, %.1f) cm, %ld touchdowns, %ld IK failures\n",
+            sim.time(), f.body_pos.x(), f.body_pos.y(), f.body_pos.z(), sim.counters().touchdowns,
+            sim.counters().ik_failures);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "free_gait_walk: %s\n", e.what());

@@ -45,13 +45,19 @@ enum class Axis : char { X = 'x', Y = 'y', Z = 'z' };
 struct PushMatrix : Tagged {};
 struct PopMatrix : Tagged {};
 struct LocalMatrix : Tagged {};
-struct Translate : Tagged { double x = 0, y = 0, z = 0; };
-struct Scale : Tagged { double x = 1, y = 1, z = 1; };
+struct Translate : Tagged {
+    double x = 0, y = 0, z = 0;
+};
+struct Scale : Tagged {
+    double x = 1, y = 1, z = 1;
+};
 struct Rotate : Tagged {
     double angle = 0;
     Axis axis = Axis::X;
 };
-struct LoadMatrix : Tagged { std::vector<double> m; };  // 16, row by row
+struct LoadMatrix : Tagged {
+    std::vector<double> m;
+};  // 16, row by row
 
 struct SetColor : Tagged {
     double r = 0, g = 0, b = 0;
@@ -67,7 +73,9 @@ struct DefMaterial : Tagged {
     Name name;
     std::vector<MaterialProp> props;
 };
-struct SetMaterial : Tagged { Name name; };
+struct SetMaterial : Tagged {
+    Name name;
+};
 
 enum class TextureKey { MinFilter, MagFilter, Wrap, WrapS, WrapT };
 struct TextureProp : Tagged {
@@ -79,14 +87,18 @@ struct DefTexture : Tagged {
     FileName file;
     std::vector<TextureProp> props;
 };
-struct SetTexture : Tagged { Name name; };  // "off" turns texturing off
+struct SetTexture : Tagged {
+    Name name;
+};  // "off" turns texturing off
 
 struct DefTexEnv : Tagged {
     Name name;
-    std::string mode;  // modulate | decal | blend
+    std::string mode;           // modulate | decal | blend
     std::vector<double> color;  // empty, or R G B A
 };
-struct SetTexEnv : Tagged { Name name; };
+struct SetTexEnv : Tagged {
+    Name name;
+};
 
 enum class TexGenKind { Linear, Contour, SphereMap, Off };
 struct TexGen : Tagged {
@@ -98,12 +110,14 @@ enum class PrimitiveKind { Polygon, TMesh, QStrip, Line, ClosedLine };
 
 }  // namespace gdl::ast
 namespace gdl {
-enum class PrimitiveKind;                 // gdl/scene.hpp: the same kinds, in the same order
-const char* to_string(PrimitiveKind);     // their keywords
+enum class PrimitiveKind;              // gdl/scene.hpp: the same kinds, in the same order
+const char* to_string(PrimitiveKind);  // their keywords
 }  // namespace gdl
 namespace gdl::ast {
 // The keyword of a primitive kind, as written in a file.
-inline const char* kind_word(PrimitiveKind k) { return to_string(static_cast<gdl::PrimitiveKind>(k)); }
+inline const char* kind_word(PrimitiveKind k) {
+    return to_string(static_cast<gdl::PrimitiveKind>(k));
+}
 struct Primitive : Tagged {
     // User-provided, so that value-initialization (X3 makes each attribute
     // as `Primitive()`) runs the member initializers only, without first
@@ -125,9 +139,15 @@ struct Primitive : Tagged {
     }
 };
 
-struct LoadUnit : Tagged { FileName file; };
-struct Bounds : Tagged { double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0; };
-struct Origin : Tagged { double x = 0, y = 0, z = 0; };
+struct LoadUnit : Tagged {
+    FileName file;
+};
+struct Bounds : Tagged {
+    double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+};
+struct Origin : Tagged {
+    double x = 0, y = 0, z = 0;
+};
 
 enum class LightKey { LColor, Position, SpotDirection, SpotLight };
 struct LightProp : Tagged {
@@ -138,7 +158,9 @@ struct DefLight : Tagged {
     Name name;
     std::vector<LightProp> props;
 };
-struct SetLight : Tagged { Name name; };
+struct SetLight : Tagged {
+    Name name;
+};
 
 enum class LModelKey { Ambient, LocalViewer, TwoSide, Attenuation };
 struct LModelProp : Tagged {
@@ -149,15 +171,16 @@ struct DefLModel : Tagged {
     Name name;
     std::vector<LModelProp> props;
 };
-struct SetLModel : Tagged { Name name; };
+struct SetLModel : Tagged {
+    Name name;
+};
 
 struct BeginDecal : Tagged {};
 struct EndDecal : Tagged {};
 
-using Command =
-    std::variant<Primitive, PushMatrix, PopMatrix, LocalMatrix, Translate, Scale, Rotate,
-                 LoadMatrix, SetColor, DefMaterial, SetMaterial, DefTexture, SetTexture,
-                 DefTexEnv, SetTexEnv, TexGen, LoadUnit, Bounds, Origin, DefLight, SetLight,
-                 DefLModel, SetLModel, BeginDecal, EndDecal>;
+using Command = std::variant<Primitive, PushMatrix, PopMatrix, LocalMatrix, Translate, Scale,
+                             Rotate, LoadMatrix, SetColor, DefMaterial, SetMaterial, DefTexture,
+                             SetTexture, DefTexEnv, SetTexEnv, TexGen, LoadUnit, Bounds, Origin,
+                             DefLight, SetLight, DefLModel, SetLModel, BeginDecal, EndDecal>;
 
 }  // namespace gdl::ast

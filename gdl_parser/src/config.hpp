@@ -13,7 +13,6 @@ namespace gdl::parser {
 using iterator_type = const char*;
 using skipper_type = skipper_parser;
 using phrase_context_type = x3::phrase_parse_context<skipper_type>::type;
-using context_type =
-    x3::context<source_tag, const GrammarSource, phrase_context_type>;
+using context_type = x3::context<source_tag, const GrammarSource, phrase_context_type>;
 
 }  // namespace gdl::parser

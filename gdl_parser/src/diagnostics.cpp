@@ -24,8 +24,8 @@ std::string format(const Diagnostic& d) {
         out += "\n  ";
         // Tabs stay tabs under the caret so it lines up in any tab width.
         std::string caret;
-        std::uint32_t upto = std::min<std::uint32_t>(d.caret ? d.caret - 1 : 0,
-                                                     std::uint32_t(d.source_line.size()));
+        std::uint32_t upto =
+            std::min<std::uint32_t>(d.caret ? d.caret - 1 : 0, std::uint32_t(d.source_line.size()));
         for (std::uint32_t i = 0; i < upto; ++i) {
             char c = d.source_line[i];
             out += (static_cast<unsigned char>(c) < 0x20 && c != '\t') ? ' ' : c;
@@ -43,8 +43,10 @@ std::string format(const Diagnostic& d) {
 void Diagnostics::report(Diagnostic d) {
     if (d.severity == Severity::Warning) ++warnings_;
     if (on_report) on_report(d);
-    if (list_.size() < kKept) list_.push_back(std::move(d));
-    else ++dropped_;
+    if (list_.size() < kKept)
+        list_.push_back(std::move(d));
+    else
+        ++dropped_;
 }
 
 void DiagnosticPrinter::operator()(const Diagnostic& d) {
@@ -58,8 +60,8 @@ void DiagnosticPrinter::operator()(const Diagnostic& d) {
 
 std::string DiagnosticPrinter::summary(const std::string& tool) const {
     if (held_back_ == 0) return {};
-    return tool + ": " + std::to_string(held_back_) + " more warning" + (held_back_ == 1 ? "" : "s") +
-           " not shown (--max-warnings 0 shows all)";
+    return tool + ": " + std::to_string(held_back_) + " more warning" +
+           (held_back_ == 1 ? "" : "s") + " not shown (--max-warnings 0 shows all)";
 }
 
 }  // namespace gdl

@@ -26,11 +26,10 @@ struct annotate_offsets {
 
 struct report_expectation {
     template <typename It, typename Exception, typename Ctx>
-    x3::error_handler_result on_error(It&, It const& last, Exception const& x,
-                                      Ctx const&) const {
+    x3::error_handler_result on_error(It&, It const& last, Exception const& x, Ctx const&) const {
         const char* at = skipper_parser::skip(x.where(), last);
-        throw SyntaxError{at, "expected " + x.which() + ", found " +
-                                  detail::describe_token(at, last)};
+        throw SyntaxError{at,
+                          "expected " + x.which() + ", found " + detail::describe_token(at, last)};
     }
 };
 

@@ -14,8 +14,7 @@ namespace {
 void say(std::ostream& err, std::string_view tool, const char* kind, const char* what) {
     try {
         err << tool << ": " << kind << ": " << what << std::endl;
-    } catch (...) {
-    }
+    } catch (...) {}
 }
 
 }  // namespace
@@ -27,8 +26,7 @@ int run_tool(std::string_view tool, const std::function<ExitCode()>& work,
     } catch (const ParseError& e) {
         try {
             err << e.what() << std::endl;  // `path:line:col: error: ...`, the line and a caret
-        } catch (...) {
-        }
+        } catch (...) {}
         return int(ExitCode::BadInput);
     } catch (const OutputError& e) {
         say(err, tool, "error", e.what());

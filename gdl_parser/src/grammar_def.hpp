@@ -138,9 +138,10 @@ auto const defmaterial_cmd_def = kw("defmaterial") > name > *material_prop > end
 auto const setmaterial_cmd_def = kw("setmaterial") > name;
 
 using TK = ast::TextureKey;
-auto const min_filter = word_choice_parser{{}, {"point", "bilinear", "trilinear"},
-                                           "a filter (point, bilinear or trilinear)"};
-auto const mag_filter = word_choice_parser{{}, {"point", "bilinear"}, "a filter (point or bilinear)"};
+auto const min_filter = word_choice_parser{
+    {}, {"point", "bilinear", "trilinear"}, "a filter (point, bilinear or trilinear)"};
+auto const mag_filter =
+    word_choice_parser{{}, {"point", "bilinear"}, "a filter (point or bilinear)"};
 auto const wrap_mode = word_choice_parser{{}, {"repeat", "clamp"}, "a wrap mode (repeat or clamp)"};
 auto const texture_prop_def = (attr(TK::MinFilter) >> kw("minfilter") > min_filter) |
                               (attr(TK::MagFilter) >> kw("magfilter") > mag_filter) |
@@ -148,8 +149,7 @@ auto const texture_prop_def = (attr(TK::MinFilter) >> kw("minfilter") > min_filt
                               (attr(TK::WrapS) >> kw("wraps") > wrap_mode) |
                               (attr(TK::WrapT) >> kw("wrapt") > wrap_mode);
 auto const end_texture_def = kw("defend");
-auto const deftexture_cmd_def =
-    kw("deftexture") > name > filename > *texture_prop > end_texture;
+auto const deftexture_cmd_def = kw("deftexture") > name > filename > *texture_prop > end_texture;
 auto const settexture_cmd_def = kw("settexture") > name;
 
 auto const texenv_mode_def =
@@ -167,8 +167,7 @@ auto const texgen_mode_def = (attr(TG::Linear) >> kw("linear") > numbers(8)) |
 auto const texgen_cmd_def = kw("texgen") > texgen_mode;
 
 auto const loadunit_cmd_def = kw("loadunit") > filename;
-auto const bounds_cmd_def =
-    kw("bounds") > number > number > number > number > number > number;
+auto const bounds_cmd_def = kw("bounds") > number > number > number > number > number > number;
 auto const origin_cmd_def = kw("origin") > number > number > number;
 
 using LK = ast::LightKey;
@@ -196,21 +195,19 @@ auto const enddecal_cmd_def = kw("enddecal") >> attr(ast::EndDecal{});
 auto const to_val = [](auto& ctx) { x3::_val(ctx) = std::move(x3::_attr(ctx)); };
 auto const command_def =
     primitive_cmd[to_val] | setcolor_cmd[to_val] | setmaterial_cmd[to_val] |
-    pushmatrix_cmd[to_val] | popmatrix_cmd[to_val] | translate_cmd[to_val] |
-    rotate_cmd[to_val] | scale_cmd[to_val] | loadmatrix_cmd[to_val] |
-    localmatrix_cmd[to_val] | settexture_cmd[to_val] | settexenv_cmd[to_val] |
-    texgen_cmd[to_val] | defmaterial_cmd[to_val] | deftexture_cmd[to_val] |
+    pushmatrix_cmd[to_val] | popmatrix_cmd[to_val] | translate_cmd[to_val] | rotate_cmd[to_val] |
+    scale_cmd[to_val] | loadmatrix_cmd[to_val] | localmatrix_cmd[to_val] | settexture_cmd[to_val] |
+    settexenv_cmd[to_val] | texgen_cmd[to_val] | defmaterial_cmd[to_val] | deftexture_cmd[to_val] |
     deftexenv_cmd[to_val] | loadunit_cmd[to_val] | bounds_cmd[to_val] | origin_cmd[to_val] |
-    deflight_cmd[to_val] | setlight_cmd[to_val] | deflmodel_cmd[to_val] |
-    setlmodel_cmd[to_val] | begindecal_cmd[to_val] | enddecal_cmd[to_val];
+    deflight_cmd[to_val] | setlight_cmd[to_val] | deflmodel_cmd[to_val] | setlmodel_cmd[to_val] |
+    begindecal_cmd[to_val] | enddecal_cmd[to_val];
 
-BOOST_SPIRIT_DEFINE(primitive_cmd, pushmatrix_cmd, popmatrix_cmd, localmatrix_cmd,
-                    translate_cmd, scale_cmd, rotate_cmd, loadmatrix_cmd, setcolor_cmd,
-                    material_prop, defmaterial_cmd, setmaterial_cmd, texture_prop,
-                    deftexture_cmd, settexture_cmd, deftexenv_cmd, settexenv_cmd, texgen_cmd,
-                    loadunit_cmd, bounds_cmd, origin_cmd, light_prop, deflight_cmd,
-                    setlight_cmd, lmodel_prop, deflmodel_cmd, setlmodel_cmd, begindecal_cmd,
-                    enddecal_cmd, command, end_material, end_texture, end_texenv, end_light,
-                    end_lmodel, texgen_mode, texenv_mode)
+BOOST_SPIRIT_DEFINE(primitive_cmd, pushmatrix_cmd, popmatrix_cmd, localmatrix_cmd, translate_cmd,
+                    scale_cmd, rotate_cmd, loadmatrix_cmd, setcolor_cmd, material_prop,
+                    defmaterial_cmd, setmaterial_cmd, texture_prop, deftexture_cmd, settexture_cmd,
+                    deftexenv_cmd, settexenv_cmd, texgen_cmd, loadunit_cmd, bounds_cmd, origin_cmd,
+                    light_prop, deflight_cmd, setlight_cmd, lmodel_prop, deflmodel_cmd,
+                    setlmodel_cmd, begindecal_cmd, enddecal_cmd, command, end_material, end_texture,
+                    end_texenv, end_light, end_lmodel, texgen_mode, texenv_mode)
 
 }  // namespace gdl::parser

@@ -56,7 +56,8 @@ SceneInfo summarize(const Scene& scene) {
     return info;
 }
 
-std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings, std::size_t not_listed) {
+std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings,
+                    std::size_t not_listed) {
     std::ostringstream o;
     o << "files:       " << i.files.size() << "\n";
     o << "primitives:  " << i.primitive_total << " (polygon " << i.primitives[0] << ", tmesh "
@@ -70,27 +71,32 @@ std::string to_text(const SceneInfo& i, const std::vector<Diagnostic>& warnings,
       << i.groups_merged << " merged\n";
     o << "materials:   " << i.materials_used.size();
     for (std::size_t k = 0; k < i.materials_used.size(); ++k)
-        o << (k ? ", " : " (") << i.materials_used[k] << (k + 1 == i.materials_used.size() ? ")" : "");
+        o << (k ? ", " : " (") << i.materials_used[k]
+          << (k + 1 == i.materials_used.size() ? ")" : "");
     o << "\ntextures:    " << i.textures_used.size();
     for (std::size_t k = 0; k < i.textures_used.size(); ++k)
-        o << (k ? ", " : " (") << i.textures_used[k] << (k + 1 == i.textures_used.size() ? ")" : "");
+        o << (k ? ", " : " (") << i.textures_used[k]
+          << (k + 1 == i.textures_used.size() ? ")" : "");
     o << "\nlights:      " << i.lights << "\n";
     o << "bounds:      ";
-    if (i.bounds.empty()) o << "empty\n";
+    if (i.bounds.empty())
+        o << "empty\n";
     else {
         char buf[256];
         std::snprintf(buf, sizeof buf, "%g %g %g .. %g %g %g", i.bounds.min.x(), i.bounds.min.y(),
                       i.bounds.min.z(), i.bounds.max.x(), i.bounds.max.y(), i.bounds.max.z());
         o << buf << "\n";
     }
-    std::size_t nw = std::size_t(std::count_if(warnings.begin(), warnings.end(), [](const Diagnostic& d) {
-        return d.severity == Severity::Warning;
-    }));
+    std::size_t nw =
+        std::size_t(std::count_if(warnings.begin(), warnings.end(), [](const Diagnostic& d) {
+            return d.severity == Severity::Warning;
+        }));
     o << "warnings:    " << nw + not_listed << "\n";
     return o.str();
 }
 
-std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings, std::size_t not_listed) {
+std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings,
+                    std::size_t not_listed) {
     nlohmann::ordered_json j;
     j["files"] = i.files;
     nlohmann::ordered_json prims;
@@ -107,14 +113,16 @@ std::string to_json(const SceneInfo& i, const std::vector<Diagnostic>& warnings,
     j["materials"] = i.materials_used;
     j["textures"] = i.textures_used;
     j["lights"] = i.lights;
-    if (i.bounds.empty()) j["bounds"] = nullptr;
+    if (i.bounds.empty())
+        j["bounds"] = nullptr;
     else
         j["bounds"] = {{"min", {i.bounds.min.x(), i.bounds.min.y(), i.bounds.min.z()}},
                        {"max", {i.bounds.max.x(), i.bounds.max.y(), i.bounds.max.z()}}};
     auto arr = nlohmann::ordered_json::array();
     for (const auto& d : warnings) {
         if (d.severity != Severity::Warning) continue;
-        arr.push_back({{"file", d.file}, {"line", d.line}, {"column", d.column}, {"message", d.message}});
+        arr.push_back(
+            {{"file", d.file}, {"line", d.line}, {"column", d.column}, {"message", d.message}});
     }
     j["warning_count"] = arr.size() + not_listed;
     j["warnings"] = arr;  // the first Diagnostics::kKept

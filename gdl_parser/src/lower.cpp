@@ -14,7 +14,8 @@ std::string number_text(double v) {
     return buf;
 }
 const char* material_key_word(ast::MaterialKey k) {
-    static const char* words[] = {"emission", "ambient", "diffuse", "specular", "shininess", "alpha"};
+    static const char* words[] = {"emission", "ambient",   "diffuse",
+                                  "specular", "shininess", "alpha"};
     return words[int(k)];
 }
 Vec3f vec3f(const std::vector<double>& v) { return {float(v[0]), float(v[1]), float(v[2])}; }
@@ -39,8 +40,8 @@ std::string shown(const std::string& name) {
 }
 }  // namespace
 
-Lowerer::Lowerer(Session::Impl& session, SourceText& src, std::string base_dir,
-                 std::uint32_t node, const RowMat4& outer, const CurrentState& state)
+Lowerer::Lowerer(Session::Impl& session, SourceText& src, std::string base_dir, std::uint32_t node,
+                 const RowMat4& outer, const CurrentState& state)
     : s_(session), src_(src), base_dir_(std::move(base_dir)), node_(node), state_(state) {
     stack_.set_outer(outer);
     // Room for the vertices a file of this size likely holds (a vertex takes
@@ -104,8 +105,9 @@ void Lowerer::define(Table& table, std::unordered_map<std::string, int>& names,
     auto it = names.find(name.text);
     if (it != names.end()) {
         const SourceLoc& old = table[std::size_t(it->second)].defined_at;
-        warning(name.offset(), std::string(kind) + " '" + name.text + "' redefined (first defined at " +
-                                   s_.scene.files[old.file] + ":" + std::to_string(old.line) +
+        warning(name.offset(), std::string(kind) + " '" + name.text +
+                                   "' redefined (first defined at " + s_.scene.files[old.file] +
+                                   ":" + std::to_string(old.line) +
                                    "); the new definition replaces it");
     }
     names[name.text] = int(table.size());
@@ -158,10 +160,13 @@ void Lowerer::lower(const ast::DefMaterial& c) {
     for (const auto& p : c.props) {
         const char* word = material_key_word(p.key);
         if (seen[int(p.key)])
-            error(p.offset(), std::string("'") + word + "' given twice in material '" + m.name + "'");
+            error(p.offset(),
+                  std::string("'") + word + "' given twice in material '" + m.name + "'");
         seen[int(p.key)] = true;
         switch (p.key) {
-        case ast::MaterialKey::Shininess: check_range(p.values, p.offset(), 1, 0, 128, "shininess"); break;
+        case ast::MaterialKey::Shininess:
+            check_range(p.values, p.offset(), 1, 0, 128, "shininess");
+            break;
         case ast::MaterialKey::Alpha: check_range(p.values, p.offset(), 1, 0, 1, "alpha"); break;
         default: check_range(p.values, p.offset(), 1, 0, 1, "colour components"); break;
         }
@@ -190,8 +195,8 @@ void Lowerer::lower(const ast::DefTexture& c) {
     if (t.path.empty()) {
         std::string where;
         for (const auto& d : tried) where += (where.empty() ? "" : ", ") + d;
-        error(c.file.offset(), "cannot find texture image '" + shown(c.file.text) +
-                                   "' (looked for " + where + ")");
+        error(c.file.offset(),
+              "cannot find texture image '" + shown(c.file.text) + "' (looked for " + where + ")");
     }
     if (s_.options.images) {
         try {
@@ -222,7 +227,7 @@ void Lowerer::lower(const ast::DefTexture& c) {
         const Wrap w = p.value == "clamp" ? Wrap::Clamp : Wrap::Repeat;
         switch (p.key) {
         case ast::TextureKey::MinFilter:
-            t.min_filter = p.value == "point"      ? MinFilter::Point
+            t.min_filter = p.value == "point"       ? MinFilter::Point
                            : p.value == "trilinear" ? MinFilter::Trilinear
                                                     : MinFilter::Bilinear;
             break;
@@ -240,14 +245,16 @@ void Lowerer::lower(const ast::DefTexture& c) {
 void Lowerer::lower(const ast::SetTexture& c) {
     // `off` is an enumerated word, so case-insensitive like every keyword
     // (NPSGDL2.md §1): `settexture Off` turns texturing off.
-    if (is_off(c.name.text)) state_.texture = -1;
-    else state_.texture = lookup(s_.textures, c.name, "texture");
+    if (is_off(c.name.text))
+        state_.texture = -1;
+    else
+        state_.texture = lookup(s_.textures, c.name, "texture");
 }
 
 void Lowerer::lower(const ast::DefTexEnv& c) {
     TexEnv e;
     e.name = c.name.text;
-    e.mode = c.mode == "decal" ? TexEnvMode::Decal
+    e.mode = c.mode == "decal"   ? TexEnvMode::Decal
              : c.mode == "blend" ? TexEnvMode::Blend
                                  : TexEnvMode::Modulate;
     if (!c.color.empty()) {
@@ -259,8 +266,10 @@ void Lowerer::lower(const ast::DefTexEnv& c) {
 }
 
 void Lowerer::lower(const ast::SetTexEnv& c) {
-    if (is_off(c.name.text)) state_.texenv = -1;
-    else state_.texenv = lookup(s_.texenvs, c.name, "texture environment");
+    if (is_off(c.name.text))
+        state_.texenv = -1;
+    else
+        state_.texenv = lookup(s_.texenvs, c.name, "texture environment");
 }
 
 void Lowerer::lower(const ast::TexGen& c) {
@@ -296,13 +305,13 @@ void Lowerer::lower(const ast::Bounds& c) {
         if (lo[a] > hi[a]) {
             const std::string axis(1, "xyz"[a]);
             error(token_offset(c.offset(), 1 + a),  // at the minimum
-                  "bounds: the " + axis + " minimum " + number_text(lo[a]) +
-                      " exceeds the " + axis + " maximum " + number_text(hi[a]));
+                  "bounds: the " + axis + " minimum " + number_text(lo[a]) + " exceeds the " +
+                      axis + " maximum " + number_text(hi[a]));
         }
     Box box;
     for (int i = 0; i < 8; ++i)
-        box.extend(transform_point(stack_.current(), {i & 1 ? c.x1 : c.x0, i & 2 ? c.y1 : c.y0,
-                                                       i & 4 ? c.z1 : c.z0}));
+        box.extend(transform_point(
+            stack_.current(), {i & 1 ? c.x1 : c.x0, i & 2 ? c.y1 : c.y0, i & 4 ? c.z1 : c.z0}));
     node().bounds = std::make_pair(box.min, box.max);
     bounds_at_ = c.offset();
 }
@@ -321,16 +330,19 @@ void Lowerer::lower(const ast::BeginDecal& c) {
 
 void Lowerer::lower(const ast::EndDecal& c) {
     if (!in_decal_) error(c.offset(), "enddecal without begindecal");
-    if (decal_layer_ == 0) warning(c.offset(), "empty decal: no primitive between begindecal and enddecal");
-    else if (decal_layer_ == 1) warning(c.offset(), "decal has a base but no primitive drawn over it");
+    if (decal_layer_ == 0)
+        warning(c.offset(), "empty decal: no primitive between begindecal and enddecal");
+    else if (decal_layer_ == 1)
+        warning(c.offset(), "decal has a base but no primitive drawn over it");
     in_decal_ = false;
 }
 
 void Lowerer::finish() {
     if (in_decal_) error(decal_at_, "begindecal is never closed by enddecal");
     if (!pushes_.empty())
-        warning(pushes_.back(), "file ends with " + std::to_string(pushes_.size()) +
-                                    " matrix level(s) still pushed; this pushmatrix is never popped");
+        warning(pushes_.back(),
+                "file ends with " + std::to_string(pushes_.size()) +
+                    " matrix level(s) still pushed; this pushmatrix is never popped");
     const Node& n = s_.scene.nodes[node_];
     if (n.bounds) {
         const auto& [lo, hi] = *n.bounds;

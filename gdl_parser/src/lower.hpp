@@ -83,8 +83,8 @@ private:
     void warning(std::size_t offset, std::string message) const;
     // The offset of the k-th token after the one at `offset` (k = 0: itself).
     std::size_t token_offset(std::size_t offset, int k) const;
-    void check_range(const std::vector<double>& v, std::size_t offset, int first_token,
-                     double lo, double hi, const char* what) const;
+    void check_range(const std::vector<double>& v, std::size_t offset, int first_token, double lo,
+                     double hi, const char* what) const;
     int lookup(const std::unordered_map<std::string, int>& table, const ast::Name& name,
                const char* kind) const;
     template <typename Table>

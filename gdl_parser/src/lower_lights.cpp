@@ -10,8 +10,8 @@ void Lowerer::lower(const ast::DefLight& c) {
     static const char* words[] = {"lcolor", "position", "spotdirection", "spotlight"};
     for (const auto& p : c.props) {
         if (seen[int(p.key)])
-            error(p.offset(), std::string("'") + words[int(p.key)] + "' given twice in light '" +
-                                  l.name + "'");
+            error(p.offset(),
+                  std::string("'") + words[int(p.key)] + "' given twice in light '" + l.name + "'");
         seen[int(p.key)] = true;
         const auto& v = p.values;
         switch (p.key) {
@@ -61,8 +61,8 @@ void Lowerer::lower(const ast::DefLModel& c) {
     static const char* words[] = {"ambient", "localviewer", "twoside", "attenuation"};
     for (const auto& p : c.props) {
         if (seen[int(p.key)])
-            error(p.offset(), std::string("'") + words[int(p.key)] + "' given twice in light model '" +
-                                  lm.name + "'");
+            error(p.offset(), std::string("'") + words[int(p.key)] +
+                                  "' given twice in light model '" + lm.name + "'");
         seen[int(p.key)] = true;
         const auto& v = p.values;
         switch (p.key) {

@@ -15,13 +15,12 @@ namespace gdl::detail {
 namespace {
 
 struct VertexIn {
-    Eigen::Vector3d raw;   // as written (texgen linear reads this)
-    Eigen::Vector3d pos;   // transformed
+    Eigen::Vector3d raw;  // as written (texgen linear reads this)
+    Eigen::Vector3d pos;  // transformed
     Eigen::Vector3d normal{0, 0, 0};
     Eigen::Vector2d tc{0, 0};
     Eigen::Vector4d color{1, 1, 1, 1};
 };
-
 
 Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
     double n = v.norm();
@@ -65,7 +64,8 @@ public:
             n_.texcoords.push_back(sphere_ ? sphere_map(normal)
                                    : tc_   ? Vec2f(v.tc.cast<float>())
                                            : Vec2f::Zero());
-        if (col_ || !n_.colors.empty()) n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
+        if (col_ || !n_.colors.empty())
+            n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
         return i;
     }
     // Room for `verts` more, growing geometrically: reserving the exact size
@@ -101,15 +101,25 @@ void Lowerer::lower(ast::Primitive& p) {
     const std::uint32_t n = p.count.value;
     const char* word = ast::kind_word(p.kind);
     auto too_few = [&](const char* need) {
-        error(p.count.offset(), std::string("a ") + word + " needs " + need + ", found " +
-                                    std::to_string(n));
+        error(p.count.offset(),
+              std::string("a ") + word + " needs " + need + ", found " + std::to_string(n));
     };
     switch (p.kind) {
-    case K::Polygon: if (n < 3) too_few("at least 3 vertices"); break;
-    case K::TMesh: if (n < 3) too_few("at least 3 vertices"); break;
-    case K::QStrip: if (n < 4 || n % 2) too_few("an even vertex count of at least 4"); break;
-    case K::Line: if (n < 2) too_few("at least 2 vertices"); break;
-    case K::ClosedLine: if (n < 3) too_few("at least 3 vertices"); break;
+    case K::Polygon:
+        if (n < 3) too_few("at least 3 vertices");
+        break;
+    case K::TMesh:
+        if (n < 3) too_few("at least 3 vertices");
+        break;
+    case K::QStrip:
+        if (n < 4 || n % 2) too_few("an even vertex count of at least 4");
+        break;
+    case K::Line:
+        if (n < 2) too_few("at least 2 vertices");
+        break;
+    case K::ClosedLine:
+        if (n < 3) too_few("at least 3 vertices");
+        break;
     }
 
     // Read and transform the vertices.
@@ -127,7 +137,8 @@ void Lowerer::lower(ast::Primitive& p) {
     const bool given_normals = p.vertex_normals || p.normal;
     Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
     if (p.normal && !p.vertex_normals)
-        shared_normal = unit_or_zero((Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
+        shared_normal = unit_or_zero(
+            (Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
     for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         VertexIn& o = v[i];
@@ -154,8 +165,7 @@ void Lowerer::lower(ast::Primitive& p) {
             char where[96];
             std::snprintf(where, sizeof where, "%g %g %g", o.pos.x(), o.pos.y(), o.pos.z());
             error(p.offset(), "vertex " + std::to_string(i + 1) + " of the " + word + " (at " +
-                                  where + " after the matrix stack" +
-                                  (gen ? ", texgen" : "") +
+                                  where + " after the matrix stack" + (gen ? ", texgen" : "") +
                                   ") has a value beyond single precision (about 3.4e38)");
         }
     }
@@ -203,8 +213,11 @@ void Lowerer::lower(ast::Primitive& p) {
         out.topology = Topology::TriangleStrip;
         // A non-degenerate triangle is convex.
         if (n > 3 && !is_convex(pos.data(), n, face)) {
-            if (ear_clip(pos.data(), n, face, local)) out.topology = Topology::Triangles;
-            else warning(p.offset(), "polygon is self-intersecting; kept as the 1994 loader's strip");
+            if (ear_clip(pos.data(), n, face, local))
+                out.topology = Topology::Triangles;
+            else
+                warning(p.offset(),
+                        "polygon is self-intersecting; kept as the 1994 loader's strip");
         }
         if (out.topology == Topology::TriangleStrip) strip_order(n, local);
         for (auto i : local) idx.push_back(base + i);
@@ -241,13 +254,14 @@ void Lowerer::lower(ast::Primitive& p) {
             // A swap before the first vertex exchanges two empty registers
             // (and one after the last precedes no vertex): IRIS GL draws the
             // same mesh without it.
-            const auto leading = std::size_t(
-                std::upper_bound(p.swaps.begin(), p.swaps.end(), 0u) - p.swaps.begin());
-            const auto trailing = std::size_t(
-                p.swaps.end() - std::lower_bound(p.swaps.begin(), p.swaps.end(), n));
+            const auto leading =
+                std::size_t(std::upper_bound(p.swaps.begin(), p.swaps.end(), 0u) - p.swaps.begin());
+            const auto trailing =
+                std::size_t(p.swaps.end() - std::lower_bound(p.swaps.begin(), p.swaps.end(), n));
             if (leading > 0)
-                warning(p.offset(), "'swap' before the first vertex of a tmesh has no effect "
-                                    "(it exchanges two empty registers)");
+                warning(p.offset(),
+                        "'swap' before the first vertex of a tmesh has no effect "
+                        "(it exchanges two empty registers)");
             if (trailing > 0)
                 warning(p.offset(), "'swap' after the last vertex of a tmesh has no effect");
             s = leading;
@@ -260,7 +274,8 @@ void Lowerer::lower(ast::Primitive& p) {
                 } else {
                     bool forward = false;  // does prev hold the edge older -> newer?
                     for (int k = 0; k < 3; ++k)
-                        if (prev[std::size_t(k)] == older && prev[std::size_t((k + 1) % 3)] == newer)
+                        if (prev[std::size_t(k)] == older &&
+                            prev[std::size_t((k + 1) % 3)] == newer)
                             forward = true;
                     t = forward ? std::array<std::uint32_t, 3>{newer, older, i}
                                 : std::array<std::uint32_t, 3>{older, newer, i};

@@ -78,7 +78,8 @@ void MatrixStack::update() const {
     double det = a.determinant();
     // A singular matrix (a zero scale) has no inverse; its cofactor matrix
     // still maps normals of the surviving directions.
-    if (std::abs(det) > 1e-300) normal_ = a.inverse().transpose();
+    if (std::abs(det) > 1e-300)
+        normal_ = a.inverse().transpose();
     else {
         Eigen::Matrix3d cof;
         for (int i = 0; i < 3; ++i)

@@ -112,8 +112,7 @@ bool ear_clip(const Eigen::Vector3d* v, std::size_t n, const Eigen::Vector3d& un
         if (turn(i) <= eps) return true;  // a collinear vertex clips away for free
         for (std::uint32_t j : reflex) {
             if (removed[j] || !is_reflex[j] || j == a || j == c) continue;
-            if ((p[j] - p[a]).squaredNorm() <= eps || (p[j] - p[c]).squaredNorm() <= eps)
-                continue;
+            if ((p[j] - p[a]).squaredNorm() <= eps || (p[j] - p[c]).squaredNorm() <= eps) continue;
             if (inside(p[j], p[a], p[i], p[c])) return false;
         }
         return true;

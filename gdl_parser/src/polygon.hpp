@@ -16,8 +16,7 @@ Eigen::Vector3d newell_normal(const Eigen::Vector3d* v, std::size_t n);
 
 // The largest distance of a vertex from the plane through the centroid with
 // normal `unit_normal`.
-double planarity_error(const Eigen::Vector3d* v, std::size_t n,
-                       const Eigen::Vector3d& unit_normal);
+double planarity_error(const Eigen::Vector3d* v, std::size_t n, const Eigen::Vector3d& unit_normal);
 
 // True when the polygon, seen along `unit_normal`, is convex and simple
 // (turns one way only, once around).

@@ -36,14 +36,16 @@ public:
             if (*p == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*')) {
                 if (newlines >= 2 && !leading && !out.empty()) out += '\n';
                 newlines = 0;
-                const char* q = p[1] == '/' ? static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)))
-                                            : std::strstr(p + 2, "*/");
+                const char* q =
+                    p[1] == '/'
+                        ? static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)))
+                        : std::strstr(p + 2, "*/");
                 const char* stop = !q ? end : p[1] == '/' ? q : q + 2;
                 std::string c(p, stop);
                 while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
                 // A comment on the line where the previous command ended stays there.
-                if (!leading && newlines == 0 && no_newline_yet(src_.begin() + from, p) && !out.empty() &&
-                    out.back() == '\n') {
+                if (!leading && newlines == 0 && no_newline_yet(src_.begin() + from, p) &&
+                    !out.empty() && out.back() == '\n') {
                     out.pop_back();
                     out += "  ";
                 } else {
@@ -55,7 +57,8 @@ public:
                 continue;
             }
             if (*p == '"') {  // a quoted file name may hold "//"
-                const char* q = static_cast<const char*>(std::memchr(p + 1, '"', std::size_t(end - p - 1)));
+                const char* q =
+                    static_cast<const char*>(std::memchr(p + 1, '"', std::size_t(end - p - 1)));
                 p = q ? q + 1 : end;
                 continue;
             }
@@ -94,8 +97,10 @@ private:
     void file(const FileName& f) {
         out += ' ';
         // A bare name may hold a '"'; a quoted one cannot.
-        if (f.text.find('"') == std::string::npos) out += '"' + f.text + '"';
-        else out += f.text;
+        if (f.text.find('"') == std::string::npos)
+            out += '"' + f.text + '"';
+        else
+            out += f.text;
     }
 
     void print(const Primitive& p) {
@@ -121,8 +126,9 @@ private:
             if (v == p.count.value) break;
             indent(1);
             for (std::uint32_t k = 0; k < stride; ++k) {
-                if (k == 3 || (k > 3 && (k == 3 + (p.vertex_normals ? 3u : 0u) ||
-                                         k == 3 + (p.vertex_normals ? 3u : 0u) + (p.texcoords ? 2u : 0u))))
+                if (k == 3 ||
+                    (k > 3 && (k == 3 + (p.vertex_normals ? 3u : 0u) ||
+                               k == 3 + (p.vertex_normals ? 3u : 0u) + (p.texcoords ? 2u : 0u))))
                     out += ' ';  // a wider gap between a vertex's fields
                 char buf[32];
                 auto r = std::to_chars(buf, buf + sizeof buf, p.data[std::size_t(v) * stride + k]);
@@ -172,16 +178,19 @@ private:
         end_line();
     }
     void print(const DefMaterial& d) {
-        static const char* words[] = {"emission", "ambient", "diffuse", "specular", "shininess", "alpha"};
+        static const char* words[] = {"emission", "ambient",   "diffuse",
+                                      "specular", "shininess", "alpha"};
         line("defmaterial"), name(d.name), end_line();
-        for (const auto& p : d.props) indent(1), out += words[int(p.key)], nums(p.values), end_line();
+        for (const auto& p : d.props)
+            indent(1), out += words[int(p.key)], nums(p.values), end_line();
         line("defend"), end_line();
     }
     void print(const SetMaterial& s) { line("setmaterial"), name(s.name), end_line(); }
     void print(const DefTexture& d) {
         static const char* words[] = {"minfilter", "magfilter", "wrap", "wraps", "wrapt"};
         line("deftexture"), name(d.name), file(d.file), end_line();
-        for (const auto& p : d.props) indent(1), out += std::string(words[int(p.key)]) + ' ' + p.value, end_line();
+        for (const auto& p : d.props)
+            indent(1), out += std::string(words[int(p.key)]) + ' ' + p.value, end_line();
         line("defend"), end_line();
     }
     void print(const SetTexture& s) { line("settexture"), name(s.name), end_line(); }
@@ -204,21 +213,24 @@ private:
     }
     void print(const LoadUnit& u) { line("loadunit"), file(u.file), end_line(); }
     void print(const Bounds& b) {
-        line("bounds"), num(b.x0), num(b.y0), num(b.z0), out += ' ', num(b.x1), num(b.y1), num(b.z1);
+        line("bounds"), num(b.x0), num(b.y0), num(b.z0), out += ' ', num(b.x1), num(b.y1),
+            num(b.z1);
         end_line();
     }
     void print(const Origin& o) { line("origin"), num(o.x), num(o.y), num(o.z), end_line(); }
     void print(const DefLight& d) {
         static const char* words[] = {"lcolor", "position", "spotdirection", "spotlight"};
         line("deflight"), name(d.name), end_line();
-        for (const auto& p : d.props) indent(1), out += words[int(p.key)], nums(p.values), end_line();
+        for (const auto& p : d.props)
+            indent(1), out += words[int(p.key)], nums(p.values), end_line();
         line("defend"), end_line();
     }
     void print(const SetLight& s) { line("setlight"), name(s.name), end_line(); }
     void print(const DefLModel& d) {
         static const char* words[] = {"ambient", "localviewer", "twoside", "attenuation"};
         line("deflmodel"), name(d.name), end_line();
-        for (const auto& p : d.props) indent(1), out += words[int(p.key)], nums(p.values), end_line();
+        for (const auto& p : d.props)
+            indent(1), out += words[int(p.key)], nums(p.values), end_line();
         line("defend"), end_line();
     }
     void print(const SetLModel& s) { line("setlmodel"), name(s.name), end_line(); }
@@ -246,7 +258,8 @@ std::string format_source(detail::SourceText& src) {
         first = false;
     });
     pr.gap(last, src.size(), false);
-    while (pr.out.size() >= 2 && pr.out[pr.out.size() - 1] == '\n' && pr.out[pr.out.size() - 2] == '\n')
+    while (pr.out.size() >= 2 && pr.out[pr.out.size() - 1] == '\n' &&
+           pr.out[pr.out.size() - 2] == '\n')
         pr.out.pop_back();
     return pr.out;
 }

@@ -29,7 +29,8 @@ std::uint32_t Primitive::triangle_count() const {
 std::vector<Group> Node::faithful_groups() const {
     std::vector<Group> out;
     for (std::uint32_t i = 0; i < primitives.size(); ++i) {
-        if (out.empty() || out.back().state != primitives[i].state) out.push_back({primitives[i].state, {}});
+        if (out.empty() || out.back().state != primitives[i].state)
+            out.push_back({primitives[i].state, {}});
         out.back().primitives.push_back(i);
     }
     return out;

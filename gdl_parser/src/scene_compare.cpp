@@ -48,7 +48,8 @@ bool same(const Primitive& a, const Primitive& b) {
 template <typename T>
 std::string compare_list(const char* what, const std::vector<T>& a, const std::vector<T>& b) {
     if (a.size() != b.size())
-        return std::string(what) + ": " + std::to_string(a.size()) + " vs " + std::to_string(b.size());
+        return std::string(what) + ": " + std::to_string(a.size()) + " vs " +
+               std::to_string(b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         if (!same(a[i], b[i])) return std::string(what) + " " + std::to_string(i) + " differs";
     return {};
@@ -82,7 +83,8 @@ std::string compare_scenes(const Scene& a, const Scene& b) {
         if (!(d = compare_list("primitives", x.primitives, y.primitives)).empty()) return n + d;
         if (x.lights != y.lights || x.light_model != y.light_model) return n + "lights differ";
         if (x.bounds != y.bounds || x.origin != y.origin) return n + "bounds or origin differ";
-        if (!(x.placement == y.placement) || !(x.transform == y.transform)) return n + "transforms differ";
+        if (!(x.placement == y.placement) || !(x.transform == y.transform))
+            return n + "transforms differ";
     }
     return {};
 }

@@ -8,10 +8,14 @@ Mat4d rotation(int axis, double degrees) {
     double r = std::fmod(degrees, 360.0);
     if (r < 0) r += 360.0;
     double c, s;
-    if (r == 0) c = 1, s = 0;
-    else if (r == 90) c = 0, s = 1;
-    else if (r == 180) c = -1, s = 0;
-    else if (r == 270) c = 0, s = -1;
+    if (r == 0)
+        c = 1, s = 0;
+    else if (r == 90)
+        c = 0, s = 1;
+    else if (r == 180)
+        c = -1, s = 0;
+    else if (r == 270)
+        c = 0, s = -1;
     else {
         const double rad = degrees * M_PI / 180.0;
         c = std::cos(rad);
@@ -80,13 +84,15 @@ private:
         for (std::uint32_t i : n.indices) check(i < nv, "index below the vertex count");
         for (std::uint32_t c : n.children) {
             check(c < s_.nodes.size(), "child in range");
-            if (c < s_.nodes.size()) check(s_.nodes[c].parent == int(k), "child's parent is the node");
+            if (c < s_.nodes.size())
+                check(s_.nodes[c].parent == int(k), "child's parent is the node");
         }
         check(n.parent < int(s_.nodes.size()), "parent in range");
         // A chain longer than the node count has a cycle, where every walk
         // up or down the tree would never end.
         std::size_t steps = 0;
-        for (int p = n.parent; p >= 0 && std::size_t(p) < s_.nodes.size() && steps <= s_.nodes.size();
+        for (int p = n.parent;
+             p >= 0 && std::size_t(p) < s_.nodes.size() && steps <= s_.nodes.size();
              p = s_.nodes[std::size_t(p)].parent)
             ++steps;
         check(steps <= s_.nodes.size(), "the node tree has no cycle");
@@ -95,7 +101,8 @@ private:
         for (const Primitive& p : n.primitives) primitive(n, p);
         if (n.instance_of >= 0) instance(n);
         if (!n.lod_ranges.empty()) {
-            check(n.lod_ranges.size() == n.children.size() + 1, "a switch has a range more than levels");
+            check(n.lod_ranges.size() == n.children.size() + 1,
+                  "a switch has a range more than levels");
             for (std::size_t i = 1; i < n.lod_ranges.size(); ++i)
                 check(n.lod_ranges[i - 1] < n.lod_ranges[i], "a switch's ranges ascend");
             check(n.fixed_level >= -1 && n.fixed_level < int(n.children.size()),

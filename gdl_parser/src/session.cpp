@@ -56,7 +56,8 @@ std::string Session::Impl::resolve(const std::string& name, const std::string& b
     }
     fs::path p(name);
     std::vector<fs::path> candidates;
-    if (p.is_absolute()) candidates.push_back(p);
+    if (p.is_absolute())
+        candidates.push_back(p);
     else {
         candidates.push_back(fs::path(base_dir) / p);
         for (const auto& d : options.include_dirs) candidates.push_back(fs::path(d) / p);
@@ -76,7 +77,8 @@ bool same_state(const CurrentState& a, const CurrentState& b) {
         a.texgen.mode != b.texgen.mode)
         return false;
     const bool planes = a.texgen.mode == TexGenMode::Linear || a.texgen.mode == TexGenMode::Contour;
-    return !planes || (a.texgen.s_plane == b.texgen.s_plane && a.texgen.t_plane == b.texgen.t_plane);
+    return !planes ||
+           (a.texgen.s_plane == b.texgen.s_plane && a.texgen.t_plane == b.texgen.t_plane);
 }
 }  // namespace
 
@@ -158,8 +160,10 @@ std::uint32_t Session::Impl::load_source(detail::SourceText& src, const std::str
     node.parent = parent;
     node.placement = outer.transpose();  // column-vector form
     scene.nodes.push_back(std::move(node));
-    if (parent < 0) scene.roots.push_back(index);
-    else scene.nodes[std::size_t(parent)].children.push_back(index);
+    if (parent < 0)
+        scene.roots.push_back(index);
+    else
+        scene.nodes[std::size_t(parent)].children.push_back(index);
 
     detail::Lowerer lowerer(*this, src, base_dir, index, outer, state);
     detail::parse_commands(src, [&](ast::Command& c) { lowerer(c); });

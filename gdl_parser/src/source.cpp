@@ -89,9 +89,15 @@ SourceText SourceText::from_memory(std::string_view text, std::string name) {
 }
 
 SourceText::SourceText(SourceText&& o) noexcept
-    : file_index(o.file_index), data_(o.data_), size_(o.size_), mapped_(o.mapped_),
-      released_(o.released_), owned_(std::move(o.owned_)), name_(std::move(o.name_)),
-      cursor_offset_(o.cursor_offset_), cursor_line_(o.cursor_line_),
+    : file_index(o.file_index),
+      data_(o.data_),
+      size_(o.size_),
+      mapped_(o.mapped_),
+      released_(o.released_),
+      owned_(std::move(o.owned_)),
+      name_(std::move(o.name_)),
+      cursor_offset_(o.cursor_offset_),
+      cursor_line_(o.cursor_line_),
       cursor_line_start_(o.cursor_line_start_) {
     if (!mapped_) data_ = owned_.data();
     o.data_ = nullptr;

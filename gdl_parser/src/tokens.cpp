@@ -97,8 +97,8 @@ bool count_parser::read(const char*& p, const char* end, std::uint32_t& out) {
         if (v > 0xffffffffu) {
             const char* e = q;
             while (e < end && *e >= '0' && *e <= '9') ++e;
-            throw SyntaxError{p, "vertex count " + std::string(p, e) +
-                                     " is too large (at most 4294967295)"};
+            throw SyntaxError{
+                p, "vertex count " + std::string(p, e) + " is too large (at most 4294967295)"};
         }
         ++q;
     }

@@ -37,16 +37,15 @@ struct SyntaxError {
 
 // True for the characters that may continue a name ([A-Za-z0-9_.-]).
 inline bool is_name_char(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '_' || c == '.' || c == '-';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == '-';
 }
 inline bool is_space(char c) {
     return c == ' ' || unsigned(c - '\t') <= unsigned('\r' - '\t');  // \t \n \v \f \r
 }
 // A token ends at white space, the end of the text, or a comment.
 inline bool at_token_end(const char* p, const char* end) {
-    return p == end || is_space(*p) ||
-           (*p == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*'));
+    return p == end || is_space(*p) || (*p == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*'));
 }
 
 struct skipper_parser : x3::parser<skipper_parser> {
@@ -127,7 +126,7 @@ struct number_parser : x3::parser<number_parser> {
     // gives. Anything else (an exponent, more digits, a malformed token)
     // returns false, consuming nothing.
     static bool read_plain(const char*& p, const char* end, double& out) {
-        static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6, 1e7,
+        static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                             1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
         const char* q = p;
         if (q == end) return false;
@@ -247,8 +246,6 @@ struct get_info<gdl::parser::keyword_parser> {
 template <>
 struct get_info<gdl::parser::word_choice_parser> {
     using result_type = std::string;
-    std::string operator()(gdl::parser::word_choice_parser const& p) const {
-        return p.description;
-    }
+    std::string operator()(gdl::parser::word_choice_parser const& p) const { return p.description; }
 };
 }  // namespace boost::spirit::x3

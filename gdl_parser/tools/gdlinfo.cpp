@@ -7,11 +7,12 @@
 int main(int argc, char** argv) {
     gdl::InfoSettings s;
     s.images = &gdl::osg_image_reader();
-    CLI::App app{"gdlinfo: summarize NPSGDL2 model files (primitives, vertices, triangles,\n"
-                 "groups, materials, textures, bounds, warnings).\n\n"
-                 "Exit status: 0 success, 1 usage error, 2 the input has an error\n"
-                 "(or warnings, with --werror), 4 internal error. Diagnostics go to\n"
-                 "standard error as path:line:column: error: message."};
+    CLI::App app{
+        "gdlinfo: summarize NPSGDL2 model files (primitives, vertices, triangles,\n"
+        "groups, materials, textures, bounds, warnings).\n\n"
+        "Exit status: 0 success, 1 usage error, 2 the input has an error\n"
+        "(or warnings, with --werror), 4 internal error. Diagnostics go to\n"
+        "standard error as path:line:column: error: message."};
     app.add_option("files", s.inputs,
                    "NPSGDL2 files, loaded in one session; or one .assembly file (its rest posture)")
         ->required();

@@ -15,8 +15,8 @@ namespace {
 
 [[noreturn]] void fail_embree(RTCDevice device, const std::string& what) {
     const RTCError code = device ? rtcGetDeviceError(device) : RTC_ERROR_UNKNOWN;
-    throw gdl::Error("terrain: Embree could not " + what + " (error " +
-                     std::to_string(int(code)) + ")");
+    throw gdl::Error("terrain: Embree could not " + what + " (error " + std::to_string(int(code)) +
+                     ")");
 }
 
 }  // namespace
@@ -48,10 +48,12 @@ EmbreeTerrain::EmbreeTerrain(const std::vector<Surface>& surfaces) {
         RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.vertices.size()));
-        auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), s.triangles.size()));
-        if (!v || !t) fail_embree(device_, "allocate " + std::to_string(s.triangles.size()) +
-                                               " triangles of " + s.file);
+        auto* t = static_cast<unsigned*>(
+            rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                    3 * sizeof(unsigned), s.triangles.size()));
+        if (!v || !t)
+            fail_embree(device_, "allocate " + std::to_string(s.triangles.size()) +
+                                     " triangles of " + s.file);
         for (std::size_t i = 0; i < s.vertices.size(); ++i)
             for (int k = 0; k < 3; ++k) v[3 * i + k] = float(s.vertices[i][k] - origin_[k]);
         for (std::size_t i = 0; i < s.triangles.size(); ++i)

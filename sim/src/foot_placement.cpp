@@ -16,8 +16,7 @@ std::vector<std::string> placement_names() { return {"1994", "improved"}; }
 std::unique_ptr<FootPlacement> make_placement(std::string_view name, const PadGeometry& pad) {
     if (name == "1994") return detail::make_placement_1994(pad);
     if (name == "improved") return detail::make_placement_improved(pad);
-    throw gdl::Error("unknown foot placement '" + std::string(name) +
-                     "' (known: 1994, improved)");
+    throw gdl::Error("unknown foot placement '" + std::string(name) + "' (known: 1994, improved)");
 }
 
 namespace detail {

@@ -15,7 +15,9 @@ constexpr double kDeg = kPi / 180.0;
 // A foot within this of its rest place counts as at rest (cm).
 constexpr double kRestTolerance = 0.5;
 
-double distance(const std::array<double, 2>& a, double x, double z) { return std::hypot(a[0] - x, a[1] - z); }
+double distance(const std::array<double, 2>& a, double x, double z) {
+    return std::hypot(a[0] - x, a[1] - z);
+}
 
 bool at_neutral(const GaitView& v, const PlanarPose& pose, int leg) {
     std::array<double, 2> n = to_world(pose, v.neutral[std::size_t(leg)]);
@@ -76,7 +78,8 @@ GroupGait::GroupGait(std::string name, std::vector<std::vector<int>> groups)
     if (groups_.size() < 2) throw Error("gait '" + name_ + "': needs at least two groups of legs");
 }
 
-PlanarPose GroupGait::moving_body_goal(const GaitView& v, const std::vector<int>& group, double step_s) const {
+PlanarPose GroupGait::moving_body_goal(const GaitView& v, const std::vector<int>& group,
+                                       double step_s) const {
     if (groups_.size() == 2) {
         // walk.C's plan_motion: the body's goal is half a stride past the
         // standing tripod's centre.
@@ -106,14 +109,17 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
         // no foot moves faster than in the gait's steady walk.
         double travel = 0;
         for (int l : group)
-            travel = std::max(travel, distance(p.foot_goal[std::size_t(l)], v.feet[std::size_t(l)].x(),
-                                               v.feet[std::size_t(l)].z()));
+            travel =
+                std::max(travel, distance(p.foot_goal[std::size_t(l)], v.feet[std::size_t(l)].x(),
+                                          v.feet[std::size_t(l)].z()));
         double own = p.speed_cm_s * step_s * groups;  // a steady swing's travel
         if (own > 0 && travel > 1.1 * own) {
             p.min_duration_s = std::max(p.min_duration_s, step_s * travel / own);
-            double path = std::hypot(p.body_goal.x - v.body.x, p.body_goal.z - v.body.z) +
-                          kFootRadius * std::abs(p.body_goal.heading_deg - v.body.heading_deg) * kDeg;
-            p.speed_cm_s = std::min(p.speed_cm_s, std::max(path / p.min_duration_s, 0.1 * p.speed_cm_s));
+            double path =
+                std::hypot(p.body_goal.x - v.body.x, p.body_goal.z - v.body.z) +
+                kFootRadius * std::abs(p.body_goal.heading_deg - v.body.heading_deg) * kDeg;
+            p.speed_cm_s =
+                std::min(p.speed_cm_s, std::max(path / p.min_duration_s, 0.1 * p.speed_cm_s));
         }
         return p;
     }
@@ -134,7 +140,8 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
         next_ = 1 - next_;
         p.legs = group;
         p.body_goal = group_centre(v, standing);
-        for (int l : group) p.foot_goal[std::size_t(l)] = to_world(p.body_goal, v.neutral[std::size_t(l)]);
+        for (int l : group)
+            p.foot_goal[std::size_t(l)] = to_world(p.body_goal, v.neutral[std::size_t(l)]);
         return p;
     }
     // More groups: the body stays; the groups not at rest step home in turn.
@@ -146,7 +153,8 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
         for (int l : group) home = home && at_neutral(v, v.body, l);
         if (home) continue;
         p.legs = group;
-        for (int l : group) p.foot_goal[std::size_t(l)] = to_world(v.body, v.neutral[std::size_t(l)]);
+        for (int l : group)
+            p.foot_goal[std::size_t(l)] = to_world(v.body, v.neutral[std::size_t(l)]);
         return p;
     }
     return std::nullopt;
@@ -155,11 +163,15 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
 std::vector<std::string> gait_names() { return {"tripod", "wave", "ripple"}; }
 
 std::unique_ptr<Gait> make_gait(std::string_view name) {
-    if (name == "tripod") return std::make_unique<GroupGait>("tripod", std::vector<std::vector<int>>{{0, 2, 4}, {1, 3, 5}});
+    if (name == "tripod")
+        return std::make_unique<GroupGait>("tripod",
+                                           std::vector<std::vector<int>>{{0, 2, 4}, {1, 3, 5}});
     if (name == "ripple")
-        return std::make_unique<GroupGait>("ripple", std::vector<std::vector<int>>{{0, 3}, {2, 5}, {4, 1}});
+        return std::make_unique<GroupGait>("ripple",
+                                           std::vector<std::vector<int>>{{0, 3}, {2, 5}, {4, 1}});
     if (name == "wave")
-        return std::make_unique<GroupGait>("wave", std::vector<std::vector<int>>{{3}, {2}, {1}, {0}, {5}, {4}});
+        return std::make_unique<GroupGait>(
+            "wave", std::vector<std::vector<int>>{{3}, {2}, {1}, {0}, {5}, {4}});
     throw Error("unknown gait '" + std::string(name) + "' (known: tripod, wave, ripple)");
 }
 

@@ -46,12 +46,17 @@ PlotSample plot_sample(const FrameRecord& f) {
 
 std::string check_headless_settings(const HeadlessSettings& h) {
     const SimSettings& s = h.sim;
-    if (!std::isfinite(h.duration_s) || h.duration_s <= 0) return "--duration must be a positive number of seconds";
-    if (!std::isfinite(s.dt) || s.dt <= 0 || s.dt > 1) return "--dt must be a number of seconds in (0, 1]";
-    if (!std::isfinite(s.speed) || s.speed < 0 || s.speed > 1) return "--speed must be a fraction of MAX_SPEED in 0..1";
+    if (!std::isfinite(h.duration_s) || h.duration_s <= 0)
+        return "--duration must be a positive number of seconds";
+    if (!std::isfinite(s.dt) || s.dt <= 0 || s.dt > 1)
+        return "--dt must be a number of seconds in (0, 1]";
+    if (!std::isfinite(s.speed) || s.speed < 0 || s.speed > 1)
+        return "--speed must be a fraction of MAX_SPEED in 0..1";
     if (!std::isfinite(s.heading_deg)) return "--heading must be a finite number of degrees";
-    if (!std::isfinite(s.turn_deg_per_s)) return "--turn must be a finite number of degrees per second";
-    if (!known(gait_names(), s.gait)) return "unknown gait '" + s.gait + "' (known: " + joined(gait_names()) + ")";
+    if (!std::isfinite(s.turn_deg_per_s))
+        return "--turn must be a finite number of degrees per second";
+    if (!known(gait_names(), s.gait))
+        return "unknown gait '" + s.gait + "' (known: " + joined(gait_names()) + ")";
     if (!known(placement_names(), s.placement))
         return "unknown placement '" + s.placement + "' (known: " + joined(placement_names()) + ")";
     if (h.duration_s / s.dt > 1e9) return "--duration / --dt makes more than a billion frames";
@@ -64,7 +69,8 @@ std::string check_headless_settings(const HeadlessSettings& h) {
 namespace {
 
 // Written before the other outputs are committed: if it fails, none appears.
-void write_recording(const WalkRecorder& recorder, const Simulation& sim, const HeadlessSettings& h) {
+void write_recording(const WalkRecorder& recorder, const Simulation& sim,
+                     const HeadlessSettings& h) {
     RecordingOptions options;
     options.reduction = {h.record_angle_tolerance, h.record_position_tolerance};
     std::optional<RecordedWorldFiles> world;
@@ -75,8 +81,9 @@ void write_recording(const WalkRecorder& recorder, const Simulation& sim, const 
     options.load.include_dirs = h.sim.world.include_dirs;
     const RecordingReport r = recorder.write(h.record_path, options);
     if (!h.quiet)
-        std::fprintf(stderr, "aquasim: recorded %s: %zu frames over %.2f s, %zu channels, %zu keys "
-                             "(max error %.3g deg, %.3g cm), %zu triangles\n",
+        std::fprintf(stderr,
+                     "aquasim: recorded %s: %zu frames over %.2f s, %zu channels, %zu keys "
+                     "(max error %.3g deg, %.3g cm), %zu triangles\n",
                      h.record_path.c_str(), r.samples, r.duration, r.channels, r.keys,
                      r.max_angle_error_deg, r.max_position_error, r.triangles);
 }
@@ -92,7 +99,9 @@ int run_headless(const HeadlessSettings& h) {
     try {
         sim = std::make_unique<Simulation>(h.sim);
     } catch (const ParseError& e) {
-        std::cerr << e.what() << (std::string(e.what()).empty() || std::string(e.what()).back() == '\n' ? "" : "\n");
+        std::cerr << e.what()
+                  << (std::string(e.what()).empty() || std::string(e.what()).back() == '\n' ? ""
+                                                                                            : "\n");
         return int(ExitCode::BadInput);
     } catch (const Error& e) {
         std::cerr << "aquasim: error: " << e.what() << "\n";
@@ -136,8 +145,9 @@ int run_headless(const HeadlessSettings& h) {
             if (recorder) recorder->add(sim->time(), sim->posture());
             if (!h.quiet && std::chrono::duration<double>(b - last_report).count() >= 2.0) {
                 last_report = b;
-                std::fprintf(stderr, "aquasim: t = %.1f of %.1f s (%.0f%%), %.0f frames/s\n", sim->time(),
-                             h.duration_s, 100.0 * double(i + 1) / double(frames), double(i + 1) / busy);
+                std::fprintf(stderr, "aquasim: t = %.1f of %.1f s (%.0f%%), %.0f frames/s\n",
+                             sim->time(), h.duration_s, 100.0 * double(i + 1) / double(frames),
+                             double(i + 1) / busy);
             }
         }
         if (csv && !rows.empty()) csv->write(rows);
@@ -148,15 +158,16 @@ int run_headless(const HeadlessSettings& h) {
         if (summary) summary->write(summary_json(*sim, h, distance, fps, reason));
         if (plot) {
             char title[256];
-            std::snprintf(title, sizeof title, "aquasim: %s gait, %s placement, %.0f%% of MAX_SPEED, %.1f s",
-                          h.sim.gait.c_str(), h.sim.placement.c_str(), h.sim.speed * 100, sim->time());
+            std::snprintf(
+                title, sizeof title, "aquasim: %s gait, %s placement, %.0f%% of MAX_SPEED, %.1f s",
+                h.sim.gait.c_str(), h.sim.placement.c_str(), h.sim.speed * 100, sim->time());
             plot->write(svg_plot(samples, title));
         }
         if (recorder) write_recording(*recorder, *sim, h);
         outputs.commit();
         if (!h.quiet) {
-            std::fprintf(stderr, "aquasim: %.1f s, %ld frames (%.0f frames/s), %.1f cm; %s\n", sim->time(),
-                         sim->counters().frames, fps, distance, reason.c_str());
+            std::fprintf(stderr, "aquasim: %.1f s, %ld frames (%.0f frames/s), %.1f cm; %s\n",
+                         sim->time(), sim->counters().frames, fps, distance, reason.c_str());
             (void)t0;
         }
         return int(ExitCode::Ok);

@@ -57,7 +57,8 @@ LegKinematics::LegKinematics(const Assembly& a) : assembly_(&a) {
 
 LegAngles LegKinematics::angles(const Posture& p, int leg) const {
     const auto& j = joints_.at(std::size_t(leg));
-    return {p.angles.at(std::size_t(j[0])), p.angles.at(std::size_t(j[1])), p.angles.at(std::size_t(j[2]))};
+    return {p.angles.at(std::size_t(j[0])), p.angles.at(std::size_t(j[1])),
+            p.angles.at(std::size_t(j[2]))};
 }
 
 void LegKinematics::set_angles(Posture& p, int leg, const LegAngles& q) const {
@@ -95,19 +96,22 @@ Vec3d LegKinematics::lower_leg_axis(const Posture& p, int leg) const {
 }
 
 Vec3d LegKinematics::joint_position(const Posture& p, int leg, int joint) const {
-    return world_transforms(*assembly_, p)[std::size_t(joints_.at(std::size_t(leg)).at(std::size_t(joint)))]
+    return world_transforms(*assembly_,
+                            p)[std::size_t(joints_.at(std::size_t(leg)).at(std::size_t(joint)))]
         .block<3, 1>(0, 3);
 }
 
 Vec3d LegKinematics::ankle_position(const Posture& p, int leg) const {
-    return world_transforms(*assembly_, p)[std::size_t(ankle_.at(std::size_t(leg)))].block<3, 1>(0, 3);
+    return world_transforms(*assembly_, p)[std::size_t(ankle_.at(std::size_t(leg)))].block<3, 1>(0,
+                                                                                                 3);
 }
 
 std::optional<LegAngles> LegKinematics::solve(const Posture& p, int leg, const Vec3d& ankle) const {
     return solve_in(world_transforms(*assembly_, p), leg, ankle);
 }
 
-std::optional<LegAngles> LegKinematics::solve_in(const std::vector<Mat4d>& w, int leg, const Vec3d& ankle) const {
+std::optional<LegAngles> LegKinematics::solve_in(const std::vector<Mat4d>& w, int leg,
+                                                 const Vec3d& ankle) const {
     const Assembly& a = *assembly_;
     const auto& j = joints_.at(std::size_t(leg));
     const AssemblyFrame& sh = a.frames[std::size_t(j[0])];
@@ -124,13 +128,15 @@ std::optional<LegAngles> LegKinematics::solve_in(const std::vector<Mat4d>& w, in
 
     // Joints 2 and 3: the triangle joint 2, joint 3, ankle by the law of
     // cosines, in the plane of the hip's mount frame.
-    Mat4d hip_mount = mount * rotation(2, sh.angle_offset + r.yaw) * a.frames[std::size_t(hip.parent)].offset;
+    Mat4d hip_mount =
+        mount * rotation(2, sh.angle_offset + r.yaw) * a.frames[std::size_t(hip.parent)].offset;
     Vec3d t = apply(hip_mount.inverse(), ankle);
     double l2 = links_[2], l3 = links_[3];
     double c = (t.x() * t.x() + t.y() * t.y() - l2 * l2 - l3 * l3) / (2 * l2 * l3);
     if (c < -1 - 1e-12 || c > 1 + 1e-12) return std::nullopt;
     double psi = -std::acos(std::clamp(c, -1.0, 1.0));  // the lower leg turned down from the upper
-    double alpha = std::atan2(t.y(), t.x()) - std::atan2(l3 * std::sin(psi), l2 + l3 * std::cos(psi));
+    double alpha =
+        std::atan2(t.y(), t.x()) - std::atan2(l3 * std::sin(psi), l2 + l3 * std::cos(psi));
     r.pitch = wrap180(alpha / kDeg - hip.angle_offset);
     r.knee = wrap180(psi / kDeg - knee.angle_offset);
     return r;
@@ -162,7 +168,8 @@ LegSolution LegKinematics::solve_limited(const Posture& p, int leg, const Vec3d&
     return solve_limited(world_transforms(*assembly_, p), leg, ankle);
 }
 
-LegSolution LegKinematics::solve_limited(const std::vector<Mat4d>& w, int leg, const Vec3d& ankle) const {
+LegSolution LegKinematics::solve_limited(const std::vector<Mat4d>& w, int leg,
+                                         const Vec3d& ankle) const {
     LegSolution s;
     std::optional<LegAngles> q = solve_in(w, leg, ankle);
     if (!q) {
@@ -201,8 +208,8 @@ void LegKinematics::place_foot(const std::vector<Mat4d>& w, Posture& p, int leg,
     // up onto the ground normal.
     Mat4d world = Mat4d::Identity();
     Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Vec3d(0, 1, 0), up.normalized());
-    world.block<3, 3>(0, 0) =
-        tilt.toRotationMatrix() * parent.block<3, 3>(0, 0) * rotation(2, heading_deg).block<3, 3>(0, 0);
+    world.block<3, 3>(0, 0) = tilt.toRotationMatrix() * parent.block<3, 3>(0, 0) *
+                              rotation(2, heading_deg).block<3, 3>(0, 0);
     world.block<3, 1>(0, 3) = ankle;
     p.placements.at(std::size_t(foot)) = parent.inverse() * world;
 }

@@ -24,7 +24,8 @@ struct GroundPlane {
     Vec3d point = Vec3d::Zero();
     Vec3d normal = Vec3d::UnitY();
     double height_at(double x, double z) const {
-        return point.y() - (normal.x() * (x - point.x()) + normal.z() * (z - point.z())) / normal.y();
+        return point.y() -
+               (normal.x() * (x - point.x()) + normal.z() * (z - point.z())) / normal.y();
     }
 };
 

@@ -12,9 +12,9 @@ namespace {
 constexpr int kSectors = 3;
 constexpr int kRaysPerSector = 10;  // RAYS_PER_SECTOR: one near the centre, nine on the rim
 constexpr double kInnerRadius = 3.0;
-constexpr double kAboveAnkle = 5.0;     // segments start 5 cm above the ball joint...
-constexpr double kSegmentLength = 20.0; // ...and look 20 cm down
-constexpr double kCorrection = 2.5;     // terrain this far through the pad moves the plane
+constexpr double kAboveAnkle = 5.0;      // segments start 5 cm above the ball joint...
+constexpr double kSegmentLength = 20.0;  // ...and look 20 cm down
+constexpr double kCorrection = 2.5;      // terrain this far through the pad moves the plane
 // ground_contact() orients a foot once the ball joint is less than 9 cm
 // above the first segment's hit (the sole within 6 cm of the ground).
 constexpr double kContactReach = 9.0;
@@ -39,7 +39,8 @@ public:
         const double step = 120.0 / (kRaysPerSector - 1);
         for (int s = 0; s < kSectors; ++s) {
             for (int k = 0; k < kRaysPerSector; ++k) {
-                const double angle = k == 0 ? 120.0 * s + 60.0 : step * (k - 1) + step / 2 + 120.0 * s;
+                const double angle =
+                    k == 0 ? 120.0 * s + 60.0 : step * (k - 1) + step / 2 + 120.0 * s;
                 const double r = k == 0 ? kInnerRadius : pad_.radius;
                 Vec3d from = sole + r * pad_direction(probe.heading_deg, angle);
                 from.y() = ankle + kAboveAnkle;

@@ -28,11 +28,12 @@ namespace {
 // Rings of the pattern: radius as a fraction of the pad's, and samples on it
 // (49 in all; neighbours at most 6 cm apart, against the 1994 pattern's 20 cm
 // blind spots). Each ring is turned half a step against the one inside it.
-constexpr std::array<std::pair<double, int>, 4> kRings{{{0.0, 1}, {1.0 / 3, 8}, {2.0 / 3, 16}, {1.0, 24}}};
+constexpr std::array<std::pair<double, int>, 4> kRings{
+    {{0.0, 1}, {1.0 / 3, 8}, {2.0 / 3, 16}, {1.0, 24}}};
 constexpr int kSamples = 1 + 8 + 16 + 24;
-constexpr double kAbove = 30.0;   // segments start this far above the sole (a 45-degree slope's rim)
-constexpr double kLength = 60.0;  // and reach as far below it
-constexpr double kTouch = 1.0;    // the sole this close above the plane touches down
+constexpr double kAbove = 30.0;  // segments start this far above the sole (a 45-degree slope's rim)
+constexpr double kLength = 60.0;     // and reach as far below it
+constexpr double kTouch = 1.0;       // the sole this close above the plane touches down
 constexpr double kTolerance = 1e-7;  // cm: a sample this little above the plane is on it
 constexpr int kMaxPivots = 200;
 
@@ -65,8 +66,9 @@ public:
             const auto [fraction, count] = kRings[ring];
             const double offset = ring % 2 ? 180.0 / count : 0.0;
             for (int k = 0; k < count; ++k) {
-                Vec3d from = sole + fraction * pad_.radius *
-                                        pad_direction(probe.heading_deg, offset + 360.0 * k / count);
+                Vec3d from =
+                    sole + fraction * pad_.radius *
+                               pad_direction(probe.heading_deg, offset + 360.0 * k / count);
                 from.y() = sole.y() + kAbove;
                 segs[n++] = Segment{from, from - Vec3d(0, kLength, 0)};
             }
@@ -109,7 +111,8 @@ private:
             std::size_t enter = s.size();
             double most = kTolerance;
             for (std::size_t i = 0; i < s.size(); ++i) {
-                const double above = s[i].point.y() - plane.height_at(s[i].point.x(), s[i].point.z());
+                const double above =
+                    s[i].point.y() - plane.height_at(s[i].point.x(), s[i].point.z());
                 if (above > most) {
                     most = above;
                     enter = i;

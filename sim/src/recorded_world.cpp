@@ -10,7 +10,8 @@ namespace {
 
 bool is_gdl(const std::string& path) {
     std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext == ".gdl";
 }
 
@@ -24,7 +25,8 @@ void add_surfaces(const World& world, const std::string& file, gdl::RecordedWorl
         t.vertices.reserve(s.vertices.size());
         for (const Vec3d& v : s.vertices) t.vertices.push_back(v.cast<float>());
         t.indices.reserve(3 * s.triangles.size());
-        for (const auto& tri : s.triangles) t.indices.insert(t.indices.end(), tri.begin(), tri.end());
+        for (const auto& tri : s.triangles)
+            t.indices.insert(t.indices.end(), tri.begin(), tri.end());
         out.surfaces.push_back(std::move(t));
     }
 }
@@ -38,7 +40,8 @@ RecordedWorldFiles::RecordedWorldFiles(const Simulation& sim) {
     // No image reader: the recording decodes the textures when it writes them.
     for (const std::string& f : files.terrain) {
         if (is_gdl(f)) {
-            scenes_.push_back(std::make_unique<gdl::Scene>(gdl::load_scene(f, files.libraries, load)));
+            scenes_.push_back(
+                std::make_unique<gdl::Scene>(gdl::load_scene(f, files.libraries, load)));
             world_.scenes.push_back(scenes_.back().get());
         } else {
             add_surfaces(sim.world(), f, world_);

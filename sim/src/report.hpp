@@ -14,7 +14,7 @@ namespace gdl::sim::report {
 struct Table {
     std::vector<std::string> columns;
     std::vector<std::vector<std::string>> rows;
-    int column(const std::string& name) const;  // -1 when absent
+    int column(const std::string& name) const;                              // -1 when absent
     const std::string& at(std::size_t row, const std::string& name) const;  // "" when absent
     std::optional<double> number(std::size_t row, const std::string& name) const;
 };

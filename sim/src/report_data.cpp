@@ -51,8 +51,8 @@ Table read_csv(const std::string& path) {
         if (t.columns.empty()) {
             t.columns = record;
         } else if (record.size() != t.columns.size()) {
-            throw Error(path + ":" + std::to_string(record_line) + ": error: " +
-                        std::to_string(record.size()) + " fields, the header has " +
+            throw Error(path + ":" + std::to_string(record_line) +
+                        ": error: " + std::to_string(record.size()) + " fields, the header has " +
                         std::to_string(t.columns.size()));
         } else {
             t.rows.push_back(record);
@@ -90,7 +90,8 @@ Table read_csv(const std::string& path) {
             any = true;
         }
     }
-    if (quoted) throw Error(path + ":" + std::to_string(record_line) + ": error: an unclosed quote");
+    if (quoted)
+        throw Error(path + ":" + std::to_string(record_line) + ": error: an unclosed quote");
     if (any) end_record();
     if (t.columns.empty()) throw Error(path + ": error: empty (no header row)");
     return t;

@@ -86,13 +86,15 @@ Figure box(const Table& t, const std::string& name, const std::string& column,
         return f;
     }
     f.svg = box_plot(title, unit, group(t, column));
-    f.caption = "Each dot is one run (`" + column + "`); boxes span the quartiles, the thick line is "
+    f.caption = "Each dot is one run (`" + column +
+                "`); boxes span the quartiles, the thick line is "
                 "the median, whiskers reach the extremes.";
     return f;
 }
 
 // Median of each column per world (or gait) and placement, modes side by side.
-std::string side_by_side(const Table& t, const std::vector<std::pair<std::string, std::string>>& cols,
+std::string side_by_side(const Table& t,
+                         const std::vector<std::pair<std::string, std::string>>& cols,
                          const std::string& by = "world") {
     std::vector<std::string> series = series_of(t);
     std::string md = "| " + by + " |";
@@ -109,9 +111,11 @@ std::string side_by_side(const Table& t, const std::vector<std::pair<std::string
             Grouped g = group(t, col, by);
             for (const std::string& s : series) {
                 auto it = g.values.find({w, s});
-                md += " " + (it == g.values.end() || it->second.empty()
-                                 ? std::string("–")
-                                 : fmt(quartiles(it->second).median)) + " |";
+                md += " " +
+                      (it == g.values.end() || it->second.empty()
+                           ? std::string("–")
+                           : fmt(quartiles(it->second).median)) +
+                      " |";
             }
         }
         md += "\n";
@@ -151,11 +155,13 @@ Figure distance(const Table& t) {
         auto commanded = commanded_cm(t, r);
         if (got && commanded) pts.push_back({*commanded, *got, placement(t, r)});
     }
-    f.svg = scatter_plot(f.title + " (cm)", "commanded: speed x MAX_SPEED (33.33 cm/s) x duration, cm",
-                         "achieved distance_cm", pts, series_of(t));
-    f.caption = "A dot per run, the modes moved a few pixels apart where they share a commanded "
-                "distance; the robot starts at rest and accelerates, so short runs fall below the "
-                "diagonal.";
+    f.svg =
+        scatter_plot(f.title + " (cm)", "commanded: speed x MAX_SPEED (33.33 cm/s) x duration, cm",
+                     "achieved distance_cm", pts, series_of(t));
+    f.caption =
+        "A dot per run, the modes moved a few pixels apart where they share a commanded "
+        "distance; the robot starts at rest and accelerates, so short runs fall below the "
+        "diagonal.";
     return f;
 }
 
@@ -206,7 +212,8 @@ int write_report(const ReportOptions& o) {
     add_distance_ratio(t);
     for (const char* c : {"world", "status", "id", "index"})
         if (t.column(c) < 0)
-            throw Error(o.dir + "/results.csv: error: no column '" + c + "' (not a sweep's results)");
+            throw Error(o.dir + "/results.csv: error: no column '" + c +
+                        "' (not a sweep's results)");
     std::size_t ok = 0;
     for (std::size_t r = 0; r < t.rows.size(); ++r) ok += t.at(r, "status") == "ok";
     std::string name;
@@ -219,16 +226,20 @@ int write_report(const ReportOptions& o) {
     std::vector<Figure> figs = {
         box(t, "penetration", "penetration_cm_p95", "p95 penetration by placement mode", "cm"),
         box(t, "gap", "gap_cm_p95", "p95 gap by placement mode", "cm"),
-        box(t, "orientation", "orientation_error_deg_p95", "p95 orientation error by placement mode", "degrees"),
+        box(t, "orientation", "orientation_error_deg_p95",
+            "p95 orientation error by placement mode", "degrees"),
         distance(t),
         box(t, "ik", "ik_failures", "IK failures per run", "count"),
         box(t, "fps", "frames_per_second", "Simulated frames per second of wall time", "frames/s")};
     const std::vector<std::pair<std::string, std::string>> p95 = {
-        {"penetration_cm_p95", "pen."}, {"gap_cm_p95", "gap"}, {"orientation_error_deg_p95", "orient."}};
+        {"penetration_cm_p95", "pen."},
+        {"gap_cm_p95", "gap"},
+        {"orientation_error_deg_p95", "orient."}};
     std::string placement_table = side_by_side(t, p95);
     std::string fail = failures(t);
-    std::string intro = std::to_string(t.rows.size()) + " runs over " + std::to_string(values_of(t).size()) +
-                        " worlds, " + std::to_string(ok) + " ok, " + std::to_string(t.rows.size() - ok) +
+    std::string intro = std::to_string(t.rows.size()) + " runs over " +
+                        std::to_string(values_of(t).size()) + " worlds, " + std::to_string(ok) +
+                        " ok, " + std::to_string(t.rows.size() - ok) +
                         " failed or missing. Figures from `" + o.dir + "/results.csv`.";
 
     bool html = o.output.size() > 5 && o.output.compare(o.output.size() - 5, 5, ".html") == 0;
@@ -242,18 +253,24 @@ int write_report(const ReportOptions& o) {
         std::string html_text, e = xml_escape(p);
         bool open = false;
         for (char c : e) {
-            if (c != '`') { html_text += c; continue; }
+            if (c != '`') {
+                html_text += c;
+                continue;
+            }
             html_text += open ? "</code>" : "<code>";
             open = !open;
         }
         return html_text;
     };
-    auto para = [&](const std::string& p) { doc += html ? "<p>" + inline_html(p) + "</p>\n" : p + "\n\n"; };
+    auto para = [&](const std::string& p) {
+        doc += html ? "<p>" + inline_html(p) + "</p>\n" : p + "\n\n";
+    };
     auto table = [&](const std::string& md) { doc += html ? html_table(md) : md + "\n"; };
     auto figure = [&](const Figure& f) {
         if (f.svg.empty()) return para(f.title + ": " + f.caption);
         if (html) {
-            doc += "<figure>\n" + f.svg + "<figcaption>" + inline_html(f.caption) + "</figcaption></figure>\n";
+            doc += "<figure>\n" + f.svg + "<figcaption>" + inline_html(f.caption) +
+                   "</figcaption></figure>\n";
         } else {
             std::string file = out.stem().string() + "-" + f.name + ".svg";
             sweep::write_atomic((out.parent_path() / file).string(), f.svg);
@@ -262,18 +279,22 @@ int write_report(const ReportOptions& o) {
     };
     std::string title = "Sweep report: " + name;
     if (html)
-        doc = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + xml_escape(title) +
-              "</title>\n<style>body{font-family:DejaVu Sans,Arial,sans-serif;max-width:800px;margin:2em auto;"
-              "color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
-              "padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}"
-              "figure{margin:1em 0}figcaption{color:#555;font-size:90%}</style></head><body>\n<h1>" +
-              xml_escape(title) + "</h1>\n";
+        doc =
+            "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
+            xml_escape(title) +
+            "</title>\n<style>body{font-family:DejaVu "
+            "Sans,Arial,sans-serif;max-width:800px;margin:2em auto;"
+            "color:#222}table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
+            "padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}"
+            "figure{margin:1em 0}figcaption{color:#555;font-size:90%}</style></head><body>\n<h1>" +
+            xml_escape(title) + "</h1>\n";
     else
         doc = "# " + title + "\n\n";
     para(intro);
     section("Foot placement: 1994 against improved");
-    para("Medians over each world's runs of the per-run p95 figures (cm, cm, degrees); "
-         "lower is better.");
+    para(
+        "Medians over each world's runs of the per-run p95 figures (cm, cm, degrees); "
+        "lower is better.");
     table(placement_table);
     for (std::size_t i = 0; i < 3; ++i) figure(figs[i]);
     if (t.column("gait") >= 0) {

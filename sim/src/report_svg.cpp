@@ -46,7 +46,9 @@ double nice_step(double span) {
 
 struct Axis {
     double lo = 0, hi = 1, step = 1;
-    double to_y(double v) const { return kTop + (kHeight - kTop - kBottom) * (1 - (v - lo) / (hi - lo)); }
+    double to_y(double v) const {
+        return kTop + (kHeight - kTop - kBottom) * (1 - (v - lo) / (hi - lo));
+    }
     double to_x(double v) const { return kLeft + (kWidth - kLeft - kRight) * (v - lo) / (hi - lo); }
 };
 
@@ -65,8 +67,9 @@ std::string header(const std::string& title) {
            num(kHeight) + "\" viewBox=\"0 0 " + num(kWidth) + " " + num(kHeight) +
            "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n"
            "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-           "<text x=\"" + num(kLeft) + "\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" +
-           xml_escape(title) + "</text>\n";
+           "<text x=\"" +
+           num(kLeft) + "\" y=\"20\" font-size=\"15\" font-weight=\"bold\">" + xml_escape(title) +
+           "</text>\n";
 }
 
 std::string y_axis(const Axis& a, const std::string& label) {
@@ -81,8 +84,8 @@ std::string y_axis(const Axis& a, const std::string& label) {
     double mid = (kTop + kHeight - kBottom) / 2;
     s += "<text transform=\"translate(16," + num(mid) + ") rotate(-90)\" text-anchor=\"middle\">" +
          xml_escape(label) + "</text>\n";
-    s += "<line x1=\"" + num(kLeft) + "\" x2=\"" + num(kLeft) + "\" y1=\"" + num(kTop) + "\" y2=\"" +
-         num(kHeight - kBottom) + "\" stroke=\"#444\"/>\n";
+    s += "<line x1=\"" + num(kLeft) + "\" x2=\"" + num(kLeft) + "\" y1=\"" + num(kTop) +
+         "\" y2=\"" + num(kHeight - kBottom) + "\" stroke=\"#444\"/>\n";
     return s;
 }
 
@@ -111,11 +114,11 @@ std::string xml_escape(const std::string& s) {
     std::string out;
     for (char c : s) {
         switch (c) {
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '&': out += "&amp;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += c;
         }
     }
     return out;
@@ -143,7 +146,8 @@ std::string box_plot(const std::string& title, const std::string& y_label, const
     std::string s = header(title) + legend(g.series) + y_axis(a, y_label);
     double plot_w = kWidth - kLeft - kRight;
     double group_w = plot_w / static_cast<double>(std::max<std::size_t>(1, g.groups.size()));
-    double box_w = std::min(60.0, group_w * 0.7 / static_cast<double>(std::max<std::size_t>(1, g.series.size())));
+    double box_w = std::min(
+        60.0, group_w * 0.7 / static_cast<double>(std::max<std::size_t>(1, g.series.size())));
     for (std::size_t gi = 0; gi < g.groups.size(); ++gi) {
         double centre = kLeft + group_w * (static_cast<double>(gi) + 0.5);
         s += "<text x=\"" + num(centre) + "\" y=\"" + num(kHeight - kBottom + 18) +
@@ -151,8 +155,10 @@ std::string box_plot(const std::string& title, const std::string& y_label, const
         for (std::size_t si = 0; si < g.series.size(); ++si) {
             auto it = g.values.find({g.groups[gi], g.series[si]});
             if (it == g.values.end() || it->second.empty()) continue;
-            double x = centre + box_w * (static_cast<double>(si) -
-                                         0.5 * static_cast<double>(g.series.size() - 1)) * 1.15;
+            double x =
+                centre +
+                box_w * (static_cast<double>(si) - 0.5 * static_cast<double>(g.series.size() - 1)) *
+                    1.15;
             std::string c = colour(g.series[si], si);
             Quartiles q = quartiles(it->second);
             s += "<line x1=\"" + num(x) + "\" x2=\"" + num(x) + "\" y1=\"" + num(a.to_y(q.min)) +
@@ -197,8 +203,9 @@ std::string scatter_plot(const std::string& title, const std::string& x_label,
     for (const Point& p : points) {
         std::size_t si = static_cast<std::size_t>(
             std::find(series.begin(), series.end(), p.series) - series.begin());
-        double dodge = 6.0 * (static_cast<double>(si) - 0.5 * static_cast<double>(series.size() - 1)) +
-                       4.0 * jitter(count[si]++);
+        double dodge =
+            6.0 * (static_cast<double>(si) - 0.5 * static_cast<double>(series.size() - 1)) +
+            4.0 * jitter(count[si]++);
         s += "<circle cx=\"" + num(a.to_x(p.x) + dodge) + "\" cy=\"" + num(a.to_y(p.y)) +
              "\" r=\"3.5\" fill=\"" + colour(p.series, si) + "\" fill-opacity=\"0.75\"/>\n";
     }

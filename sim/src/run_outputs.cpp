@@ -46,7 +46,8 @@ double round3(double x) { return std::round(x * 1e3) / 1e3; }
 std::string csv_header() {
     std::string h = "t,body_x,body_y,body_z,body_roll_deg,body_pitch_deg,body_yaw_deg";
     for (int n = 1; n <= 6; ++n)
-        for (const char* c : {"_yaw_deg", "_pitch_deg", "_knee_deg"}) h += ",leg" + std::to_string(n) + c;
+        for (const char* c : {"_yaw_deg", "_pitch_deg", "_knee_deg"})
+            h += ",leg" + std::to_string(n) + c;
     for (int n = 1; n <= 6; ++n)
         for (const char* c : {"_x", "_y", "_z", "_nx", "_ny", "_nz", "_contact", "_water"})
             h += ",foot" + std::to_string(n) + c;
@@ -98,8 +99,9 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
     j["touchdowns"] = c.touchdowns;
     j["water_touchdowns"] = c.water_touchdowns;
     j["ik_failures"] = c.ik_failures;
-    j["min_stability_margin_cm"] =
-        std::isfinite(c.min_stability_margin_cm) ? nlohmann::ordered_json(round3(c.min_stability_margin_cm)) : nullptr;
+    j["min_stability_margin_cm"] = std::isfinite(c.min_stability_margin_cm)
+                                       ? nlohmann::ordered_json(round3(c.min_stability_margin_cm))
+                                       : nullptr;
     j["stop_reason"] = stop_reason;
     j["stopped"] = sim.stopped();
     j["penetration_cm"] = stats(pen);
@@ -110,7 +112,9 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
     j["ball_joint_limits"] = c.ball_joint_limits;
     j["footholds_moved"] = c.footholds_moved;
     const FrameRecord& f = sim.frame();
-    j["final_body"] = {{"x", round3(f.body_pos.x())}, {"y", round3(f.body_pos.y())}, {"z", round3(f.body_pos.z())},
+    j["final_body"] = {{"x", round3(f.body_pos.x())},
+                       {"y", round3(f.body_pos.y())},
+                       {"z", round3(f.body_pos.z())},
                        {"yaw_deg", round3(f.body_rpy_deg.z())}};
     const SimSettings& s = sim.settings();
     j["settings"] = {{"gait", s.gait},

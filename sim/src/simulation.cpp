@@ -20,9 +20,12 @@ void check_settings(const SimSettings& s) {
     if (!std::isfinite(s.dt) || s.dt <= 0 || s.dt > 1)
         throw Error("the time step must be a number in (0, 1] s, not " + std::to_string(s.dt));
     if (!std::isfinite(s.speed) || s.speed < 0 || s.speed > 1)
-        throw Error("the speed must be a fraction of MAX_SPEED in 0..1, not " + std::to_string(s.speed));
-    if (!std::isfinite(s.heading_deg)) throw Error("the heading must be a finite number of degrees");
-    if (!std::isfinite(s.turn_deg_per_s)) throw Error("the turn rate must be a finite number of degrees per second");
+        throw Error("the speed must be a fraction of MAX_SPEED in 0..1, not " +
+                    std::to_string(s.speed));
+    if (!std::isfinite(s.heading_deg))
+        throw Error("the heading must be a finite number of degrees");
+    if (!std::isfinite(s.turn_deg_per_s))
+        throw Error("the turn rate must be a finite number of degrees per second");
 }
 
 std::shared_ptr<const World> load_world(const SimSettings& s) {
@@ -78,13 +81,15 @@ void Simulation::reset() {
     // on the terrain under its rest place, as the thesis dropped the robot
     // onto its terrain at the start.
     if (!s.world->ground_below(0, 0))
-        throw Error("no ground under the robot's start (x = 0, z = 0): the world must hold terrain there");
+        throw Error(
+            "no ground under the robot's start (x = 0, z = 0): the world must hold terrain there");
     for (int leg = 0; leg < 6; ++leg) {
         auto [x, z] = s.neutral[std::size_t(leg)];
         auto g = s.world->ground_below(x, z);
         if (!g)
             throw Error("no ground under leg " + std::to_string(leg + 1) + "'s rest place at (" +
-                        std::to_string(x) + ", " + std::to_string(z) + "): the world must hold terrain there");
+                        std::to_string(x) + ", " + std::to_string(z) +
+                        "): the world must hold terrain there");
         FootProbe probe{g->point, 0, true, false};
         std::optional<PadContact> c = s.placement->place(s.world->query(), probe, nullptr);
         FootState& f = s.feet[std::size_t(leg)];
@@ -130,7 +135,9 @@ bool Simulation::stopped() const { return s_->stopped; }
 std::string Simulation::stop_reason() const { return s_->stop_reason; }
 const Gait& Simulation::gait() const { return s_->next_gait ? *s_->next_gait : *s_->gait; }
 const FootPlacement& Simulation::placement() const { return *s_->placement; }
-const std::vector<Segment>& Simulation::cast_segments(int leg) const { return s_->cast.at(std::size_t(leg)); }
+const std::vector<Segment>& Simulation::cast_segments(int leg) const {
+    return s_->cast.at(std::size_t(leg));
+}
 const std::vector<Touchdown>& Simulation::touchdowns() const { return s_->touchdowns; }
 const SimCounters& Simulation::counters() const { return s_->counters; }
 
@@ -148,7 +155,8 @@ void Simulation::set_heading(double deg) {
 }
 
 void Simulation::set_turn(double deg_per_s) {
-    if (!std::isfinite(deg_per_s)) throw Error("the turn rate must be a finite number of degrees per second");
+    if (!std::isfinite(deg_per_s))
+        throw Error("the turn rate must be a finite number of degrees per second");
     s_->settings.turn_deg_per_s = deg_per_s;
     s_->command.turn_deg_s = deg_per_s;
 }

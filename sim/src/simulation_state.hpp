@@ -12,12 +12,12 @@ namespace gdl::sim {
 
 // One swinging foot's path for the current step.
 struct Swing {
-    Vec3d start = Vec3d::Zero();  // sole at lift-off
+    Vec3d start = Vec3d::Zero();                // sole at lift-off
     double goal_x = 0, goal_z = 0, goal_y = 0;  // goal_y: highest terrain under the pad there
-    double travel = 0;            // horizontal, cm
-    bool high = false;            // terrain ahead rises above the 1994 arc: lift first, then carry
-    double top_y = 0;             // the carry height of a high swing
-    double last_y = 0;            // sole height last frame (for the moving-down flag)
+    double travel = 0;                          // horizontal, cm
+    bool high = false;  // terrain ahead rises above the 1994 arc: lift first, then carry
+    double top_y = 0;   // the carry height of a high swing
+    double last_y = 0;  // sole height last frame (for the moving-down flag)
 };
 
 struct Simulation::State {
@@ -51,7 +51,7 @@ struct Simulation::State {
     double path_length = 0, path_done = 0, step_time = 0;
     std::array<Swing, 6> swing;
 
-    std::array<FootState, 6> feet;           // as they are (after the ball-joint limit)
+    std::array<FootState, 6> feet;  // as they are (after the ball-joint limit)
     std::array<Vec3d, 6> target_sole{}, target_normal{};  // as the ground or the swing wants them
     std::array<double, 6> foot_heading{};  // the pad's heading (robotics yaw), degrees
     std::array<LegAngles, 6> angles{};
@@ -70,7 +70,8 @@ void finish_frame(Simulation::State& s);
 // Signed distance (cm) from `point` to the nearest edge of the convex hull of
 // `points` (x, z): positive inside, negative outside (also with fewer than
 // three points, measured to the segment or point they make).
-double support_margin(const std::array<double, 2>& point, std::vector<std::array<double, 2>> points);
+double support_margin(const std::array<double, 2>& point,
+                      std::vector<std::array<double, 2>> points);
 // The least-squares plane y = a x + b z + c through the points; false with
 // fewer than three or when they are collinear on the ground plane.
 bool fit_ground_plane(const std::vector<Vec3d>& points, double& a, double& b, double& c);

@@ -13,10 +13,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-constexpr double kClearance = 4.0;      // cm a high swing keeps above the terrain ahead
-constexpr double kPathSamples = 16;     // terrain probes along a swing path
-constexpr double kHighLift = 0.25;      // share of a high swing spent lifting (and lowering)
-constexpr double kDescentSpeed = 40.0;  // cm/s: a foot still in the air after its arc keeps going down
+constexpr double kClearance = 4.0;   // cm a high swing keeps above the terrain ahead
+constexpr double kPathSamples = 16;  // terrain probes along a swing path
+constexpr double kHighLift = 0.25;   // share of a high swing spent lifting (and lowering)
+constexpr double kDescentSpeed =
+    40.0;  // cm/s: a foot still in the air after its arc keeps going down
 constexpr double kMaxOvershoot = 30.0;  // cm below the planned foothold: the ground is not there
 constexpr double kAttitudeTime = 0.3;   // s, the body's time constant following the ground
 const PadGeometry kPad;
@@ -43,7 +44,8 @@ std::string cm(double v) {
 // safe over a TerrainQuery of another make.)
 std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
     if (auto g = world.ground_below(x, z)) return g;
-    for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07}, std::pair{0.07, -0.1}})
+    for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07},
+                          std::pair{0.07, -0.1}})
         if (auto g = world.ground_below(x + dx, z + dz)) return g;
     return std::nullopt;
 }
@@ -68,7 +70,8 @@ Vec3d swing_point(const Swing& w, double s, bool* horizontal_done = nullptr) {
     double h, y;
     if (!w.high) {
         h = s;
-        y = w.start.y() + (w.goal_y - w.start.y()) * s + std::min(kMaxFootLift, w.travel / 2 * std::sin(kPi * s));
+        y = w.start.y() + (w.goal_y - w.start.y()) * s +
+            std::min(kMaxFootLift, w.travel / 2 * std::sin(kPi * s));
     } else if (s < kHighLift) {
         h = 0;
         y = w.start.y() + (w.top_y - w.start.y()) * smooth(s / kHighLift);
@@ -80,7 +83,8 @@ Vec3d swing_point(const Swing& w, double s, bool* horizontal_done = nullptr) {
         y = w.top_y + (w.goal_y - w.top_y) * smooth((s - (1 - kHighLift)) / kHighLift);
     }
     if (horizontal_done) *horizontal_done = h >= 1;
-    return Vec3d(w.start.x() + (w.goal_x - w.start.x()) * h, y, w.start.z() + (w.goal_z - w.start.z()) * h);
+    return Vec3d(w.start.x() + (w.goal_x - w.start.x()) * h, y,
+                 w.start.z() + (w.goal_z - w.start.z()) * h);
 }
 
 void start_swing(Simulation::State& s, int leg, double gx, double gz) {
@@ -127,21 +131,24 @@ double foothold_roughness(const World& world, double x, double z) {
     probe(x, z);
     for (int i = 0; i < 8; ++i) {
         double a = i * kPi / 4;
-        probe(x + kPad.radius / 2 * std::cos(a + kPi / 8), z + kPad.radius / 2 * std::sin(a + kPi / 8));
+        probe(x + kPad.radius / 2 * std::cos(a + kPi / 8),
+              z + kPad.radius / 2 * std::sin(a + kPi / 8));
         probe(x + kPad.radius * std::cos(a), z + kPad.radius * std::sin(a));
     }
     if (pts.size() < 17) return std::numeric_limits<double>::infinity();
     double a, b, c;
     if (!fit_ground_plane(pts, a, b, c)) return std::numeric_limits<double>::infinity();
     double worst = 0;
-    for (const Vec3d& p : pts) worst = std::max(worst, std::abs(p.y() - (a * p.x() + b * p.z() + c)));
+    for (const Vec3d& p : pts)
+        worst = std::max(worst, std::abs(p.y() - (a * p.x() + b * p.z() + c)));
     return worst;
 }
 
 // The gait's foothold, or the nearest one around it (up to a pad radius and
 // a bit, along the swing and across it) whose terrain is close to a plane:
 // a pad does not land astride a step's edge. Returns whether it moved.
-bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz, double heading_deg) {
+bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz,
+                     double heading_deg) {
     constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
     double best = foothold_roughness(world, gx, gz);
     if (best <= kFlatEnough) return false;
@@ -153,10 +160,12 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
     // foothold then shortens the coming stance rather than lengthening it
     // past the leg's limits), short of it, then to either side.
     for (double step = 4; step <= kPad.radius + 8; step += 4) {
-        for (auto [along, across] : {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
-                                     std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
-                                     std::pair{0.7071, 0.7071}}) {
-            double x = gx + step * (along * dx - across * dz), z = gz + step * (along * dz + across * dx);
+        for (auto [along, across] :
+             {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
+              std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
+              std::pair{0.7071, 0.7071}}) {
+            double x = gx + step * (along * dx - across * dz),
+                   z = gz + step * (along * dz + across * dx);
             double r = foothold_roughness(world, x, z);
             if (r < best) best = r, bx = x, bz = z;
         }
@@ -207,8 +216,8 @@ void begin_frame_step(Simulation::State& s) {
     for (int leg : plan->legs) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
         if (!ground_at(*s.world, gx, gz)) {
-            stop(s, "no terrain under leg " + std::to_string(leg + 1) + "'s planned foothold at (" + cm(gx) +
-                        ", " + cm(gz) + ") cm: the step was not taken");
+            stop(s, "no terrain under leg " + std::to_string(leg + 1) + "'s planned foothold at (" +
+                        cm(gx) + ", " + cm(gz) + ") cm: the step was not taken");
             return;
         }
     }
@@ -216,7 +225,8 @@ void begin_frame_step(Simulation::State& s) {
     s.in_step = true;
     s.step_start = s.body;
     double dx = plan->body_goal.x - s.body.x, dz = plan->body_goal.z - s.body.z;
-    s.path_length = std::hypot(dx, dz) + kFootRadius * std::abs(plan->body_goal.heading_deg - s.body.heading_deg) * kDeg;
+    s.path_length = std::hypot(dx, dz) +
+                    kFootRadius * std::abs(plan->body_goal.heading_deg - s.body.heading_deg) * kDeg;
     s.path_done = 0;
     s.step_time = 0;
     std::vector<int> moving;
@@ -270,7 +280,8 @@ void advance_swings(Simulation::State& s, double dt) {
         if (f.contact) continue;
         Swing& w = s.swing[std::size_t(leg)];
         Vec3d p = swing_point(w, u);
-        if (u >= 1 && p.y() >= w.last_y - 1e-9) p.y() = w.last_y - kDescentSpeed * dt;  // keep going down
+        if (u >= 1 && p.y() >= w.last_y - 1e-9)
+            p.y() = w.last_y - kDescentSpeed * dt;  // keep going down
         f.moving_down = p.y() < w.last_y - 1e-9;
         w.last_y = p.y();
         f.sole = p;
@@ -280,18 +291,21 @@ void advance_swings(Simulation::State& s, double dt) {
         auto g = ground_at(*s.world, p.x(), p.z());
         f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
         f.in_water = false;
-        if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask)) f.in_water = wsurf->point.y() > p.y();
+        if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask))
+            f.in_water = wsurf->point.y() > p.y();
         if (f.moving_down) {
             // The thesis' two flags: only a descending foot not in contact casts.
             FootProbe probe{p, -s.body.heading_deg, true, false};
-            std::optional<PadContact> c = s.placement->place(s.world->query(), probe, &s.cast[std::size_t(leg)]);
+            std::optional<PadContact> c =
+                s.placement->place(s.world->query(), probe, &s.cast[std::size_t(leg)]);
             if (c && c->contact) touch_down(s, leg, *c);
         }
         if (!f.contact) {
             all_down = false;
             if (u >= 1 && p.y() < w.goal_y - kMaxOvershoot) {
-                stop(s, "leg " + std::to_string(leg + 1) + " found no ground within " + cm(kMaxOvershoot) +
-                            " cm below its foothold at (" + cm(w.goal_x) + ", " + cm(w.goal_z) + ") cm");
+                stop(s, "leg " + std::to_string(leg + 1) + " found no ground within " +
+                            cm(kMaxOvershoot) + " cm below its foothold at (" + cm(w.goal_x) +
+                            ", " + cm(w.goal_z) + ") cm");
                 return;
             }
         }
@@ -310,8 +324,10 @@ void settle_body(Simulation::State& s, double dt, bool immediate) {
     std::vector<Vec3d> standing;
     for (std::size_t l = 0; l < 6; ++l) {
         const FootState& f = s.feet[l];
-        if (f.contact) standing.push_back(f.sole);
-        else if (f.swinging) standing.push_back(Vec3d(s.swing[l].goal_x, s.swing[l].goal_y, s.swing[l].goal_z));
+        if (f.contact)
+            standing.push_back(f.sole);
+        else if (f.swinging)
+            standing.push_back(Vec3d(s.swing[l].goal_x, s.swing[l].goal_y, s.swing[l].goal_z));
     }
     double a, b, c;
     if (!fit_ground_plane(standing, a, b, c)) return;  // hold the last attitude
@@ -327,15 +343,19 @@ void settle_body(Simulation::State& s, double dt, bool immediate) {
 
 void solve_legs(Simulation::State& s) {
     const LegKinematics& kin = *s.kin;
-    kin.set_body_pose(s.posture, Vec3d(s.body.x, s.body_y, s.body.z), s.body.heading_deg, s.pitch, s.roll);
+    kin.set_body_pose(s.posture, Vec3d(s.body.x, s.body_y, s.body.z), s.body.heading_deg, s.pitch,
+                      s.roll);
     s.world_tf = world_transforms(s.assembly, s.posture);
     for (int leg = 0; leg < 6; ++leg) {
         FootState& f = s.feet[std::size_t(leg)];
-        Vec3d ankle = s.target_sole[std::size_t(leg)] + kPad.ankle_height * s.target_normal[std::size_t(leg)];
+        Vec3d ankle =
+            s.target_sole[std::size_t(leg)] + kPad.ankle_height * s.target_normal[std::size_t(leg)];
         LegSolution sol = kin.solve_limited(s.world_tf, leg, ankle);
         f.ik_failed = !sol.ok();
-        if (sol.ok()) s.angles[std::size_t(leg)] = sol.angles;
-        else ++s.counters.ik_failures;  // never clamped: the leg holds its last angles
+        if (sol.ok())
+            s.angles[std::size_t(leg)] = sol.angles;
+        else
+            ++s.counters.ik_failures;  // never clamped: the leg holds its last angles
         kin.set_angles(s.posture, leg, s.angles[std::size_t(leg)]);
     }
     s.world_tf = world_transforms(s.assembly, s.posture);
@@ -373,7 +393,8 @@ void finish_frame(Simulation::State& s) {
     r.feet_in_contact = int(support.size());
     // The torso's centre stands for the centre of mass (see sim/README.md).
     r.stability_margin_cm = support_margin({s.body.x, s.body.z}, std::move(support));
-    s.counters.min_stability_margin_cm = std::min(s.counters.min_stability_margin_cm, r.stability_margin_cm);
+    s.counters.min_stability_margin_cm =
+        std::min(s.counters.min_stability_margin_cm, r.stability_margin_cm);
 }
 
 }  // namespace gdl::sim

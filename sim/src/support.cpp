@@ -20,7 +20,8 @@ double cross(const P2& o, const P2& a, const P2& b) {
 double segment_distance(const P2& p, const P2& a, const P2& b) {
     double dx = b[0] - a[0], dz = b[1] - a[1];
     double len2 = dx * dx + dz * dz;
-    double t = len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / len2, 0.0, 1.0) : 0.0;
+    double t =
+        len2 > 0 ? std::clamp(((p[0] - a[0]) * dx + (p[1] - a[1]) * dz) / len2, 0.0, 1.0) : 0.0;
     return std::hypot(p[0] - (a[0] + t * dx), p[1] - (a[1] + t * dz));
 }
 
@@ -81,7 +82,8 @@ bool fit_ground_plane(const std::vector<Vec3d>& pts, double& a, double& b, doubl
     return true;
 }
 
-void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg, double& pitch_deg) {
+void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg,
+                          double& pitch_deg) {
     constexpr double kDeg = 3.14159265358979323846 / 180.0;
     // The up vector in the robotics frame (X north = world X, Y east = world
     // Z, Z down = -world Y), then in the body's heading.
@@ -97,7 +99,8 @@ void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg,
 double terrain_top(const World& world, double x, double z, double radius) {
     double top = std::numeric_limits<double>::quiet_NaN();
     auto probe = [&](double px, double pz) {
-        if (auto h = world.ground_below(px, pz)) top = std::isnan(top) ? h->point.y() : std::max(top, h->point.y());
+        if (auto h = world.ground_below(px, pz))
+            top = std::isnan(top) ? h->point.y() : std::max(top, h->point.y());
     };
     probe(x, z);
     for (int i = 0; i < 8; ++i) {

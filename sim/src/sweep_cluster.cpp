@@ -104,13 +104,15 @@ int submit_slurm(const Plan& plan, const std::vector<const SweepRun*>& todo,
     std::string name = "aquasim-" + (plan.name.empty() ? std::string("sweep") : plan.name);
     // The job's name and output go on sbatch's command line, not in #SBATCH
     // lines, where a directory with a space in it could not be quoted.
-    write_atomic(script, "#!/bin/sh\n"
-                         "# One run of the sweep per array task (the run's index in plan.json);\n"
-                         "# written and submitted by aquasim sweep --slurm.\n"
-                         "#SBATCH --ntasks=1\n"
-                         "#SBATCH --cpus-per-task=1\n"
-                         "exec " + shell_quote(plan.aquasim) +
-                         " sweep --task \"$SLURM_ARRAY_TASK_ID\" -o " + shell_quote(plan.dir) + "\n");
+    write_atomic(script,
+                 "#!/bin/sh\n"
+                 "# One run of the sweep per array task (the run's index in plan.json);\n"
+                 "# written and submitted by aquasim sweep --slurm.\n"
+                 "#SBATCH --ntasks=1\n"
+                 "#SBATCH --cpus-per-task=1\n"
+                 "exec " +
+                     shell_quote(plan.aquasim) + " sweep --task \"$SLURM_ARRAY_TASK_ID\" -o " +
+                     shell_quote(plan.dir) + "\n");
     fs::permissions(script, fs::perms::owner_exec, fs::perm_options::add, ec);
 
     std::vector<std::string> array = {"sbatch", "--parsable", "--array=" + array_ranges(todo),

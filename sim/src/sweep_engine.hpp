@@ -30,10 +30,10 @@ public:
 };
 
 struct Plan {
-    std::string dir;      // absolute
-    std::string spec;     // the spec it came from, absolute
+    std::string dir;   // absolute
+    std::string spec;  // the spec it came from, absolute
     std::string name;
-    std::string aquasim;  // the binary every run executes, absolute
+    std::string aquasim;            // the binary every run executes, absolute
     std::vector<std::string> axes;  // option columns, in order
     bool csv = false, plot = false, record = false, record_world = false;
     std::vector<SweepRun> runs;
@@ -76,8 +76,7 @@ std::size_t collect(const Plan& plan);
 
 // One line per run in `todo`, each `aquasim sweep --task ID -o DIR` (by id,
 // so a line still means its run after the plan is rewritten).
-void emit_jobs(const Plan& plan, const std::vector<const SweepRun*>& todo,
-               const std::string& file);
+void emit_jobs(const Plan& plan, const std::vector<const SweepRun*>& todo, const std::string& file);
 // Writes slurm/array.sbatch, submits it as an array over `todo`, and a
 // collection job after it. Returns the exit status to give.
 int submit_slurm(const Plan& plan, const std::vector<const SweepRun*>& todo,

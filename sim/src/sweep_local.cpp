@@ -102,8 +102,8 @@ public:
         std::string bar(static_cast<std::size_t>(filled), '#');
         bar.resize(width, '.');
         std::fprintf(stderr, "%ssweep [%s] %zu/%zu done, %zu failed, %zu running, %s%s",
-                     tty_ ? "\r" : "", bar.c_str(), done, total_, failed, running,
-                     eta.c_str(), tty_ ? "\033[K" : "\n");
+                     tty_ ? "\r" : "", bar.c_str(), done, total_, failed, running, eta.c_str(),
+                     tty_ ? "\033[K" : "\n");
         std::fflush(stderr);
     }
     void note(const std::string& line) {
@@ -140,8 +140,7 @@ int start_run(const Plan& plan, const SweepRun& run) {
     pid_t pid = 0;
     int rc = posix_spawn(&pid, plan.aquasim.c_str(), &files, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&files);
-    if (rc != 0)
-        throw Error(plan.aquasim + ": error: cannot start a run: " + std::strerror(rc));
+    if (rc != 0) throw Error(plan.aquasim + ": error: cannot start a run: " + std::strerror(rc));
     return pid;
 }
 
@@ -180,8 +179,9 @@ std::string finish_run(const Plan& plan, const SweepRun& run, int status) {
     if (WIFSIGNALED(status)) e["signal"] = WTERMSIG(status);
     std::string tail = log_tail(log_path(plan, run), 20);
     if (failure.empty()) {
-        failure = WIFSIGNALED(status) ? std::string("killed by signal ") + strsignal(WTERMSIG(status))
-                                      : "exit " + std::to_string(WEXITSTATUS(status));
+        failure = WIFSIGNALED(status)
+                      ? std::string("killed by signal ") + strsignal(WTERMSIG(status))
+                      : "exit " + std::to_string(WEXITSTATUS(status));
         std::string why = first_error_line(tail);
         if (!why.empty()) failure += ": " + why;
     }
@@ -205,7 +205,8 @@ int run_local(const Plan& plan, const std::vector<const SweepRun*>& todo, unsign
                 running[start_run(plan, *run)] = run;
             } catch (const OutputError&) {
                 throw;
-            } catch (const Error& e) {  // the binary vanished (a rebuild): this run fails, the sweep goes on
+            } catch (const Error&
+                         e) {  // the binary vanished (a rebuild): this run fails, the sweep goes on
                 record_failure(plan, *run, e.what());
                 ++done;
                 ++failed;

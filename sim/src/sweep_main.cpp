@@ -39,7 +39,8 @@ int run_task(const SweepOptions& o) {
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     std::string why = finish_run(plan, run, status);
     if (why.empty()) return kOk;
-    std::cerr << "aquasim sweep: run " << run.index << " (" << run.id << ") failed: " << why << "\n";
+    std::cerr << "aquasim sweep: run " << run.index << " (" << run.id << ") failed: " << why
+              << "\n";
     return kRunsFailed;
 }
 
@@ -55,7 +56,8 @@ int run_collect(const SweepOptions& o) {
 std::string shape(const SweepSpec& spec) {
     std::string s = std::to_string(spec.worlds.size()) + " worlds";
     for (const SweepAxis& a : spec.axes)
-        if (a.values.size() > 1) s += " x " + std::to_string(a.values.size()) + " " + a.option + "s";
+        if (a.values.size() > 1)
+            s += " x " + std::to_string(a.values.size()) + " " + a.option + "s";
     return s;
 }
 
@@ -126,7 +128,8 @@ int sweep_main(int argc, char** argv) {
         ->allow_extra_args(false);
     app.add_flag("--resume", o.resume, "skip the runs whose summaries are complete in DIR");
     app.add_flag("--collect", o.collect, "only write DIR/results.csv from the runs there");
-    app.add_option("--task", o.task, "run one run of DIR's plan, by index or id (job lists call this)");
+    app.add_option("--task", o.task,
+                   "run one run of DIR's plan, by index or id (job lists call this)");
     app.add_flag("-q,--quiet", o.quiet, "no progress, errors only");
     app.footer(
         "Exit codes:\n"
@@ -141,9 +144,9 @@ int sweep_main(int argc, char** argv) {
         app.parse(argc, argv);
         int modes = !o.task.empty() + o.collect + (!o.emit_jobs.empty()) + o.slurm;
         if (modes > 1)
-            throw CLI::ValidationError("--task, --collect, --emit-jobs and --slurm exclude each other");
-        if (o.task.empty() && !o.collect && o.spec.empty())
-            throw CLI::RequiredError("SPEC");
+            throw CLI::ValidationError(
+                "--task, --collect, --emit-jobs and --slurm exclude each other");
+        if (o.task.empty() && !o.collect && o.spec.empty()) throw CLI::RequiredError("SPEC");
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? kOk : kUsage;

@@ -56,7 +56,9 @@ void write_plan(const Plan& plan) {
     for (const char* sub : {"", "/runs", "/logs"}) {
         std::error_code ec;
         fs::create_directories(plan.dir + sub, ec);
-        if (ec) throw OutputError(plan.dir + sub + ": error: cannot create the directory: " + ec.message());
+        if (ec)
+            throw OutputError(plan.dir + sub +
+                              ": error: cannot create the directory: " + ec.message());
     }
     ordered_json j;
     j["format"] = "aquasim-sweep-plan/1";
@@ -64,14 +66,20 @@ void write_plan(const Plan& plan) {
     j["spec"] = plan.spec;
     j["aquasim"] = plan.aquasim;
     j["axes"] = plan.axes;
-    j["outputs"] = {{"csv", plan.csv}, {"plot", plan.plot}, {"record", plan.record},
+    j["outputs"] = {{"csv", plan.csv},
+                    {"plot", plan.plot},
+                    {"record", plan.record},
                     {"record_world", plan.record_world}};
     ordered_json runs = ordered_json::array();
     for (const SweepRun& r : plan.runs) {
         ordered_json params = ordered_json::object();
         for (const auto& [k, v] : r.params) params[k] = v;
-        runs.push_back({{"index", r.index}, {"id", r.id}, {"world", r.world},
-                        {"params", params}, {"seed", r.seed}, {"args", r.args}});
+        runs.push_back({{"index", r.index},
+                        {"id", r.id},
+                        {"world", r.world},
+                        {"params", params},
+                        {"seed", r.seed},
+                        {"args", r.args}});
     }
     j["runs"] = std::move(runs);
     write_atomic(plan.dir + "/plan.json", j.dump(1) + "\n");
@@ -84,7 +92,9 @@ Plan read_plan(const std::string& dir) {
     std::string path = p.dir + "/plan.json";
     std::error_code ec;
     if (!fs::exists(path, ec))
-        throw Error(path + ": error: no sweep here (plan.json is missing; start one with aquasim sweep SPEC -o DIR)");
+        throw Error(path +
+                    ": error: no sweep here (plan.json is missing; start one with aquasim sweep "
+                    "SPEC -o DIR)");
     try {
         ordered_json j = ordered_json::parse(read_text(path));
         if (j.value("format", "") != "aquasim-sweep-plan/1")

@@ -60,13 +60,15 @@ std::size_t collect(const Plan& plan) {
     std::size_t not_ok = 0;
     for (const SweepRun& run : plan.runs) {
         Row row{&run, "missing", "", {}};
-        ordered_json summary = run_complete(plan, run) ? read_json(summary_path(plan, run)) : ordered_json();
+        ordered_json summary =
+            run_complete(plan, run) ? read_json(summary_path(plan, run)) : ordered_json();
         if (summary.is_object()) {
             row.status = "ok";
             std::vector<std::pair<std::string, std::string>> flat;
             flatten(summary, "", flat);
             for (auto& [k, v] : flat) {
-                if (std::find(figure_columns.begin(), figure_columns.end(), k) == figure_columns.end())
+                if (std::find(figure_columns.begin(), figure_columns.end(), k) ==
+                    figure_columns.end())
                     figure_columns.push_back(k);
                 row.figures[k] = v;
             }

@@ -12,8 +12,8 @@
 
 namespace gdl::sim {
 
-const std::vector<std::string> kSweepOptions = {"duration", "dt",        "speed", "heading",
-                                                "turn",     "gait",      "placement", "seed"};
+const std::vector<std::string> kSweepOptions = {"duration", "dt",   "speed",     "heading",
+                                                "turn",     "gait", "placement", "seed"};
 
 namespace {
 
@@ -23,9 +23,11 @@ using spec::Node;
 
 class SpecReader {
 public:
-    SpecReader(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
+    SpecReader(std::string path, std::string text)
+        : path_(std::move(path)), text_(std::move(text)) {}
 
-    [[noreturn]] void fail(std::uint32_t line, std::uint32_t column, const std::string& message) const {
+    [[noreturn]] void fail(std::uint32_t line, std::uint32_t column,
+                           const std::string& message) const {
         Diagnostic d;
         d.file = path_;
         d.line = line;
@@ -93,7 +95,8 @@ public:
             return w;
         };
         const double inf = HUGE_VAL;
-        if (o == "duration" || o == "dt") return number(std::nextafter(0.0, 1.0), inf, "more than 0");
+        if (o == "duration" || o == "dt")
+            return number(std::nextafter(0.0, 1.0), inf, "more than 0");
         if (o == "speed") return number(0, 1, "0 to 1, a fraction of MAX_SPEED");
         if (o == "heading" || o == "turn") return number(-inf, inf, "a finite number");
         if (o == "gait") return word({"tripod", "wave", "ripple"});
@@ -124,7 +127,8 @@ public:
         return out;
     }
 
-    std::vector<std::string> files(const Member& m, const fs::path& base, std::string& given) const {
+    std::vector<std::string> files(const Member& m, const fs::path& base,
+                                   std::string& given) const {
         std::vector<std::string> out;
         for (const Node* v : values(m, true)) {
             given += m.key + "=" + v->text + "\n";
@@ -142,7 +146,8 @@ public:
 
     std::vector<SweepWorld> worlds(const Member& m, const fs::path& base) const {
         expect(m.value, Node::Kind::array, "'worlds'");
-        if (m.value.items.empty()) fail(m, "'worlds' is an empty list: the sweep would have no runs");
+        if (m.value.items.empty())
+            fail(m, "'worlds' is an empty list: the sweep would have no runs");
         std::vector<SweepWorld> out;
         for (const Node& w : m.value.items) {
             expect(w, Node::Kind::table, "each world");
@@ -157,9 +162,11 @@ public:
                       });
             if (!ok) fail(*name, "a world's name is made of letters, digits, '_', '.' and '-'");
             for (const SweepWorld& other : out)
-                if (other.name == name->text) fail(*name, "two worlds are named '" + name->text + "'");
+                if (other.name == name->text)
+                    fail(*name, "two worlds are named '" + name->text + "'");
             world.name = name->text;
-            for (const char* kind : {"terrain", "water", "library"}) {  // a fixed order for the hash
+            for (const char* kind :
+                 {"terrain", "water", "library"}) {  // a fixed order for the hash
                 for (const Member& f : w.members) {
                     if (f.key != kind) continue;
                     std::vector<std::string> found = files(f, base, world.files_as_given);
@@ -211,7 +218,9 @@ public:
             }
         }
         if (!have_worlds)
-            fail(1, 0, "the spec names no worlds (add [[worlds]] with name = \"bundled\" for the bundled one)");
+            fail(1, 0,
+                 "the spec names no worlds (add [[worlds]] with name = \"bundled\" for the bundled "
+                 "one)");
         if (!have_options) fail(1, 0, "the spec has no [options] table");
         if (s.name.empty()) s.name = fs::path(path_).stem().string();
         return s;
@@ -263,11 +272,13 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
             SweepRun r;
             r.index = runs.size();
             r.world = world.name;
-            std::string key = "aquasim-sweep/1\nseed=" + std::to_string(spec.seed) + "\nworld=" +
-                              world.name + "\n" + world.files_as_given;
-            for (const std::string& f : world.terrain) r.args.insert(r.args.end(), {"--terrain", f});
+            std::string key = "aquasim-sweep/1\nseed=" + std::to_string(spec.seed) +
+                              "\nworld=" + world.name + "\n" + world.files_as_given;
+            for (const std::string& f : world.terrain)
+                r.args.insert(r.args.end(), {"--terrain", f});
             for (const std::string& f : world.water) r.args.insert(r.args.end(), {"--water", f});
-            for (const std::string& f : world.libraries) r.args.insert(r.args.end(), {"--library", f});
+            for (const std::string& f : world.libraries)
+                r.args.insert(r.args.end(), {"--library", f});
             for (std::size_t a = 0; a < spec.axes.size(); ++a) {
                 const std::string& v = spec.axes[a].values[pick[a]];
                 r.params.emplace_back(spec.axes[a].option, v);

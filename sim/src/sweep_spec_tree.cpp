@@ -20,13 +20,13 @@ const Node* Node::find(const std::string& key) const {
 
 std::string Node::name_of(Kind k) {
     switch (k) {
-        case Kind::table: return "a table";
-        case Kind::array: return "a list";
-        case Kind::string: return "a string";
-        case Kind::integer: return "an integer";
-        case Kind::real: return "a number";
-        case Kind::boolean: return "a boolean";
-        default: return "a date or time";
+    case Kind::table: return "a table";
+    case Kind::array: return "a list";
+    case Kind::string: return "a string";
+    case Kind::integer: return "an integer";
+    case Kind::real: return "a number";
+    case Kind::boolean: return "a boolean";
+    default: return "a date or time";
     }
 }
 
@@ -172,7 +172,8 @@ public:
         Member m;
         m.key = k;
         m.line = at.line;
-        m.column = at.column >= k.size() + 2 ? at.column - static_cast<std::uint32_t>(k.size()) - 1 : 0;
+        m.column =
+            at.column >= k.size() + 2 ? at.column - static_cast<std::uint32_t>(k.size()) - 1 : 0;
         stack_.back()->members.push_back(std::move(m));
         return true;
     }

@@ -16,9 +16,9 @@ struct Node {
     enum class Kind { table, array, string, integer, real, boolean, other };
     Kind kind = Kind::other;
     std::uint32_t line = 0, column = 0;  // 1-based; column 0 when unknown
-    std::string text;           // a string's value; a number's canonical text
-    double number = 0;          // integer and real
-    std::int64_t integer = 0;   // integer
+    std::string text;                    // a string's value; a number's canonical text
+    double number = 0;                   // integer and real
+    std::int64_t integer = 0;            // integer
     bool boolean = false;
     std::vector<Member> members;  // table, in the file's order
     std::vector<Node> items;      // array

@@ -54,8 +54,10 @@ void add_node_triangles(const Scene& scene, std::uint32_t index, FileTriangles& 
         switch (p.topology) {
         case Topology::TriangleStrip:
             for (std::uint32_t i = 0; i + 2 < n; ++i) {
-                if (i % 2 == 0) tri(idx[i], idx[i + 1], idx[i + 2]);
-                else tri(idx[i + 1], idx[i], idx[i + 2]);  // GL's odd triangles wind back
+                if (i % 2 == 0)
+                    tri(idx[i], idx[i + 1], idx[i + 2]);
+                else
+                    tri(idx[i + 1], idx[i], idx[i + 2]);  // GL's odd triangles wind back
             }
             break;
         case Topology::Triangles:
@@ -77,8 +79,9 @@ void add_ai_node(const aiScene& scene, const aiNode& node, const Mat4d& parent,
     const Mat4d world = parent * local;
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
         const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
-        const aiMaterial* mat =
-            mesh.mMaterialIndex < scene.mNumMaterials ? scene.mMaterials[mesh.mMaterialIndex] : nullptr;
+        const aiMaterial* mat = mesh.mMaterialIndex < scene.mNumMaterials
+                                    ? scene.mMaterials[mesh.mMaterialIndex]
+                                    : nullptr;
         const bool water = mat && is_water_material(mat->GetName().C_Str());
         std::vector<Triangle>& dst = water ? out.water : out.terrain;
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -138,8 +141,8 @@ FileTriangles read_asset_file(const std::string& path) {
     // converted world differ from its source.
     const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
     if (!scene || !scene->mRootNode)
-        throw gdl::Error(path + ": error: cannot read the world file: " +
-                         importer.GetErrorString());
+        throw gdl::Error(path +
+                         ": error: cannot read the world file: " + importer.GetErrorString());
     FileTriangles out;
     add_ai_node(*scene, *scene->mRootNode, Mat4d::Identity(), out);
     return out;

@@ -21,9 +21,11 @@
 int main(int argc, char** argv) {
     if (argc > 1 && (std::strcmp(argv[1], "sweep") == 0 || std::strcmp(argv[1], "report") == 0)) {
 #ifdef AQUASIM_HAS_SWEEP
-        return std::strcmp(argv[1], "sweep") == 0 ? gdl::sim::sweep_main(argc, argv) : gdl::sim::report_main(argc, argv);
+        return std::strcmp(argv[1], "sweep") == 0 ? gdl::sim::sweep_main(argc, argv)
+                                                  : gdl::sim::report_main(argc, argv);
 #else
-        std::cerr << "aquasim: error: '" << argv[1] << "' is not built in this aquasim (no gdl/sim/sweep.hpp)\n";
+        std::cerr << "aquasim: error: '" << argv[1]
+                  << "' is not built in this aquasim (no gdl/sim/sweep.hpp)\n";
         return int(gdl::ExitCode::Usage);
 #endif
     }
@@ -44,30 +46,38 @@ int main(int argc, char** argv) {
         "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used.\n"
         "The robot starts at rest on the ground beneath the origin, heading +X.\n",
         "aquasim"};
-    app.add_flag("--headless", headless, "run without a window (the window needs the viewer build)");
-    app.add_option("--terrain", terrain, "terrain file (terrain mask; material 'water' is water)")->allow_extra_args(false);
+    app.add_flag("--headless", headless,
+                 "run without a window (the window needs the viewer build)");
+    app.add_option("--terrain", terrain, "terrain file (terrain mask; material 'water' is water)")
+        ->allow_extra_args(false);
     app.add_option("--water", water, "water file (every triangle water)")->allow_extra_args(false);
     app.add_option("--library", libraries, "NPSGDL2 definitions loaded before each .gdl world file")
         ->allow_extra_args(false);
     app.add_option("--duration", h.duration_s, "simulated seconds (default 60)");
     app.add_option("--dt", s.dt, "fixed time step, s (default 1/30, the thesis' frame rate)");
     app.add_option("--speed", s.speed, "fraction of MAX_SPEED (33.33 cm/s), 0..1 (default 0.6)");
-    app.add_option("--heading", s.heading_deg,
-                   "direction of travel, degrees from +X toward +Z, relative to the body (default 0)");
-    app.add_option("--turn", s.turn_deg_per_s, "turn rate, degrees per second, positive from +X toward +Z");
+    app.add_option(
+        "--heading", s.heading_deg,
+        "direction of travel, degrees from +X toward +Z, relative to the body (default 0)");
+    app.add_option("--turn", s.turn_deg_per_s,
+                   "turn rate, degrees per second, positive from +X toward +Z");
     app.add_option("--gait", s.gait, "tripod (walk.C), wave or ripple (default tripod)");
-    app.add_option("--placement", s.placement, "foot placement: 1994 (the thesis') or improved (default)");
+    app.add_option("--placement", s.placement,
+                   "foot placement: 1994 (the thesis') or improved (default)");
     app.add_option("--csv", h.csv_path, "per-frame log (CSV, header row)");
     app.add_option("--summary", h.summary_path, "run summary (JSON)");
     app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");
-    app.add_option("--record", h.record_path,
-                   "the walk as an animated glTF (.glb or .gltf), a key per frame (docs/recording.md)");
-    app.add_flag("--record-world", h.record_world, "with --record: the terrain and water in the same file");
+    app.add_option(
+        "--record", h.record_path,
+        "the walk as an animated glTF (.glb or .gltf), a key per frame (docs/recording.md)");
+    app.add_flag("--record-world", h.record_world,
+                 "with --record: the terrain and water in the same file");
     app.add_option("--record-angle-tolerance", h.record_angle_tolerance,
                    "with --record: drop rotation keys interpolation reproduces within DEG degrees");
     app.add_option("--record-position-tolerance", h.record_position_tolerance,
                    "with --record: drop translation keys interpolation reproduces within CM");
-    app.add_option("--seed", s.seed, "recorded in the summary (the simulation draws no random numbers)");
+    app.add_option("--seed", s.seed,
+                   "recorded in the summary (the simulation draws no random numbers)");
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
 #ifdef AQUASIM_WINDOW
     std::string screenshot, size;
@@ -76,9 +86,11 @@ int main(int argc, char** argv) {
                    "without a window: run --duration seconds, render one frame to this PNG, exit");
     app.add_option("--size", size, "window or screenshot size WxH (default 1280x720)");
     app.add_flag("--fog", fog, "start with fog on (the underwater look, F3)");
-    app.add_flag("--show-feet", show_feet, "start with the feet's segments and contact points shown");
+    app.add_flag("--show-feet", show_feet,
+                 "start with the feet's segments and contact points shown");
     int frames = 0;
-    app.add_option("--frames", frames, "window: draw N frames after the first, print the frame rate, exit")
+    app.add_option("--frames", frames,
+                   "window: draw N frames after the first, print the frame rate, exit")
         ->check(CLI::PositiveNumber);
 #endif
     app.footer(
@@ -110,9 +122,8 @@ int main(int argc, char** argv) {
         w.show_feet = show_feet;
         w.frames = frames;
         w.quiet = h.quiet;
-        if (!size.empty() &&
-            (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 || w.width < 16 ||
-             w.height < 16 || w.width > 16384 || w.height > 16384))
+        if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 ||
+                              w.width < 16 || w.height < 16 || w.width > 16384 || w.height > 16384))
             throw gdl::UsageError("--size wants WxH, e.g. 1280x720, got '" + size + "'");
         return gdl::ExitCode(gdl::viewer::run_sim_window(w));
 #else

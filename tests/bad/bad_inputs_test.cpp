@@ -37,10 +37,10 @@ const std::string kCorpus = std::string(GDL_SOURCE_DIR) + "/tests/bad";
 
 // One line of expected.txt.
 struct Expected {
-    std::string input;    // the file given to load, relative to tests/bad
-    bool ok = false;      // loads without errors or warnings
-    std::string text;     // the diagnostic's first line, as printed
-    std::string file;     // the diagnostic's file
+    std::string input;  // the file given to load, relative to tests/bad
+    bool ok = false;    // loads without errors or warnings
+    std::string text;   // the diagnostic's first line, as printed
+    std::string file;   // the diagnostic's file
     std::uint32_t line = 0, column = 0;
     std::string message;
 };
@@ -162,11 +162,11 @@ bool unprivileged_prefix(std::string& prefix, const std::string& dir) {
     }
     prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
     // nobody must be able to run the programs and reach `dir`.
-    const RunResult probe = run_in(dir, prefix + gdlinfo("--help") + " >/dev/null && " + prefix +
-                                      "test -x " + quote(dir));
+    const RunResult probe = run_in(
+        dir, prefix + gdlinfo("--help") + " >/dev/null && " + prefix + "test -x " + quote(dir));
     if (probe.exit_code != 0) {
-        WARN("running as root without a usable setpriv: permission checks skipped ("
-             << probe.output << ")");
+        WARN("running as root without a usable setpriv: permission checks skipped (" << probe.output
+                                                                                     << ")");
         return false;
     }
     return true;
@@ -192,15 +192,16 @@ TEST_CASE("the corpus has the files the issue asks for, each with a line in expe
     for (const char* name :
          {"truncated_in_vertices.gdl", "truncated_in_definition.gdl", "truncated_mid_keyword.gdl",
           "truncated_mid_number.gdl", "binary_garbage.gdl", "zero_bytes.gdl", "a_directory.gdl",
-          "missing_unit.gdl", "texture_not_an_image.gdl", "huge_count.gdl",
-          "non_utf8_name.gdl", "non_utf8_in_number.gdl", "long_line.gdl"}) {
+          "missing_unit.gdl", "texture_not_an_image.gdl", "huge_count.gdl", "non_utf8_name.gdl",
+          "non_utf8_in_number.gdl", "long_line.gdl"}) {
         INFO(name);
         CHECK(files.count(name) == 1);
     }
     CHECK(fs::is_directory(kCorpus + "/a_directory.gdl"));
     CHECK(fs::file_size(kCorpus + "/zero_bytes.gdl") == 0);
     CHECK(fs::file_size(kCorpus + "/long_line.gdl") > 100000);
-    CHECK(read_file(kCorpus + "/long_line.gdl").find('\n') == fs::file_size(kCorpus + "/long_line.gdl") - 1);
+    CHECK(read_file(kCorpus + "/long_line.gdl").find('\n') ==
+          fs::file_size(kCorpus + "/long_line.gdl") - 1);
 }
 
 TEST_CASE("every corpus file gives its expected diagnostic through the library", "[bad]") {
@@ -230,14 +231,28 @@ TEST_CASE("every corpus file gives its expected diagnostic through gdlinfo, exit
 TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[bad][cli]") {
     const auto want = manifest();
     const std::string out = scratch_dir("bad/gdl2gltf-corpus");
-    for (const char* name :
-         {"binary_garbage.gdl", "utf16.gdl", "nul_byte.gdl", "non_utf8_name.gdl",
-          "truncated_in_vertices.gdl", "truncated_in_definition.gdl", "unterminated_comment.gdl",
-          "huge_count.gdl", "count_beyond_32_bits.gdl", "long_line.gdl", "missing_unit.gdl",
-          "include_cycle_a.gdl", "include_too_deep.gdl", "unit_with_error.gdl", "unit_is_device.gdl",
-          "texture_not_an_image.gdl", "texture_truncated_sgi.gdl", "texture_is_device.gdl",
-          "texture_huge_jpeg.gdl", "texture_huge_png.gdl",
-          "degenerate_polygon.gdl", "vertex_beyond_float.gdl"}) {
+    for (const char* name : {"binary_garbage.gdl",
+                             "utf16.gdl",
+                             "nul_byte.gdl",
+                             "non_utf8_name.gdl",
+                             "truncated_in_vertices.gdl",
+                             "truncated_in_definition.gdl",
+                             "unterminated_comment.gdl",
+                             "huge_count.gdl",
+                             "count_beyond_32_bits.gdl",
+                             "long_line.gdl",
+                             "missing_unit.gdl",
+                             "include_cycle_a.gdl",
+                             "include_too_deep.gdl",
+                             "unit_with_error.gdl",
+                             "unit_is_device.gdl",
+                             "texture_not_an_image.gdl",
+                             "texture_truncated_sgi.gdl",
+                             "texture_is_device.gdl",
+                             "texture_huge_jpeg.gdl",
+                             "texture_huge_png.gdl",
+                             "degenerate_polygon.gdl",
+                             "vertex_beyond_float.gdl"}) {
         REQUIRE(want.count(name) == 1);
         for (const char* ext : {"glb", "gltf", "obj"}) {
             DYNAMIC_SECTION(name << " to ." << ext) {
@@ -255,7 +270,8 @@ TEST_CASE("gdl2gltf on corpus files: the diagnostic, exit 2, no output file", "[
 TEST_CASE("gdl2gltf on a zero-byte file writes an empty scene; on a directory finds nothing",
           "[bad][cli]") {
     const std::string out = scratch_dir("bad/gdl2gltf-empty");
-    const RunResult empty = run_in(kCorpus, gdl2gltf("zero_bytes.gdl -o " + quote(out + "/empty.glb")));
+    const RunResult empty =
+        run_in(kCorpus, gdl2gltf("zero_bytes.gdl -o " + quote(out + "/empty.glb")));
     INFO(empty.output);
     CHECK(empty.exit_code == 0);
     CHECK_THAT(empty.output, Catch::Contains("no geometry"));
@@ -279,7 +295,8 @@ TEST_CASE("a missing input and a missing unit name the file", "[bad]") {
     CHECK(missing.what == "absent.gdl: error: cannot open 'absent.gdl': No such file or directory");
     const Outcome unit = load("includer.gdl");
     REQUIRE(unit.threw);
-    CHECK(unit.what == "includer.gdl:2:10: error: cannot find unit 'absent.gdl' (looked for absent.gdl)");
+    CHECK(unit.what ==
+          "includer.gdl:2:10: error: cannot find unit 'absent.gdl' (looked for absent.gdl)");
 }
 
 TEST_CASE("an unreadable file and an unreadable unit: the file named, exit 2, no output",
@@ -324,14 +341,14 @@ TEST_CASE("an endless stream of bytes no command starts with (/dev/zero) fails a
           "[bad][cli]") {
     // Not read on to the 2 GiB limit: the first token is already the error.
     const std::string dir = scratch_dir("bad/endless");
-    for (const std::string& cmd :
-         {gdlinfo("/dev/zero"), gdl2gltf("/dev/zero -o out.glb"),
-          "cat /dev/zero | " + gdlinfo("/dev/stdin")}) {
+    for (const std::string& cmd : {gdlinfo("/dev/zero"), gdl2gltf("/dev/zero -o out.glb"),
+                                   "cat /dev/zero | " + gdlinfo("/dev/stdin")}) {
         INFO(cmd);
         const RunResult r = run_in(dir, "timeout 20 " + cmd);
         INFO(r.output);
         CHECK(r.exit_code == 2);
-        CHECK_THAT(first_line(r.output), Catch::Contains(":1:1: error: expected a command, found '"));
+        CHECK_THAT(first_line(r.output),
+                   Catch::Contains(":1:1: error: expected a command, found '"));
     }
     CHECK(listing(dir).empty());
 }
@@ -379,10 +396,14 @@ TEST_CASE("an unwritable output directory: exit 3, a clear error, nothing left b
         const char* message;  // a .gltf's .bin and an .obj's .mtl are opened first
     };
     for (const Case& c :
-         {Case{"locked/out.glb", "gdl2gltf: error: cannot write 'locked/out.glb': Permission denied"},
-          Case{"locked/out.gltf", "gdl2gltf: error: cannot write 'locked/out.bin': Permission denied"},
-          Case{"locked/out.obj", "gdl2gltf: error: cannot write 'locked/out.mtl': Permission denied"},
-          Case{"locked/out.stl", "gdl2gltf: error: cannot write 'locked/out.stl': Permission denied"},
+         {Case{"locked/out.glb",
+               "gdl2gltf: error: cannot write 'locked/out.glb': Permission denied"},
+          Case{"locked/out.gltf",
+               "gdl2gltf: error: cannot write 'locked/out.bin': Permission denied"},
+          Case{"locked/out.obj",
+               "gdl2gltf: error: cannot write 'locked/out.mtl': Permission denied"},
+          Case{"locked/out.stl",
+               "gdl2gltf: error: cannot write 'locked/out.stl': Permission denied"},
           Case{"locked/sub/out.glb",
                "gdl2gltf: error: cannot write 'locked/sub/out.glb': cannot create directory "
                "'locked/sub': Permission denied"}}) {
@@ -416,7 +437,8 @@ TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the devic
     REQUIRE(S_ISCHR(before.st_mode));
     for (const char* format : {"glb", "gltf", "obj", "fbx", "stl"}) {
         INFO(format);
-        const RunResult r = run_in(dir, gdl2gltf("in.gdl -o /dev/full --format " + std::string(format)));
+        const RunResult r =
+            run_in(dir, gdl2gltf("in.gdl -o /dev/full --format " + std::string(format)));
         INFO(r.output);
         CHECK(r.exit_code == 3);
         // glTF and OBJ are written to the device and fail on it; assimp's
@@ -426,7 +448,8 @@ TEST_CASE("a full disk (/dev/full): exit 3, 'No space left on device', the devic
         // user that fails first, with EACCES.)
         CHECK_THAT(r.output, Catch::Contains("gdl2gltf: error: cannot write '/dev/full"));
         if (std::string(format) == "glb")
-            CHECK_THAT(r.output, Catch::Contains("cannot write '/dev/full': No space left on device"));
+            CHECK_THAT(r.output,
+                       Catch::Contains("cannot write '/dev/full': No space left on device"));
         struct stat after {};
         REQUIRE(::stat("/dev/full", &after) == 0);
         CHECK(S_ISCHR(after.st_mode));
@@ -447,13 +470,14 @@ TEST_CASE("a disk that fills while two threads write a large .glb: exit 3, nothi
     std::string text;
     for (int i = 0; i < 150000; ++i) {
         const std::string x = std::to_string(i % 1000), z = std::to_string(i / 1000);
-        text += "polygon 3 " + x + " 0 " + z + "  " + x + " 0 " + z + ".5  " + x + ".5 0 " + z +
-                "\n";
+        text +=
+            "polygon 3 " + x + " 0 " + z + "  " + x + " 0 " + z + ".5  " + x + ".5 0 " + z + "\n";
     }
     write_file(dir + "/big.gdl", text);
     fs::create_directories(dir + "/small");
-    const RunResult probe = run_in(dir, "unshare -rm sh -c 'mount -t tmpfs -o size=2m tmpfs small' || "
-                                  "unshare -m sh -c 'mount -t tmpfs -o size=2m tmpfs small'");
+    const RunResult probe = run_in(dir,
+                                   "unshare -rm sh -c 'mount -t tmpfs -o size=2m tmpfs small' || "
+                                   "unshare -m sh -c 'mount -t tmpfs -o size=2m tmpfs small'");
     if (probe.exit_code != 0) {
         WARN("skipped: cannot mount a small tmpfs in a mount namespace here: " << probe.output);
         return;
@@ -486,7 +510,8 @@ TEST_CASE("an output that is the input: a clear error, no output, the input unto
     };
     for (const Case& c : {
              Case{"in.gdl -o in.gdl --format glb", 3,
-                  "gdl2gltf: error: cannot write 'in.gdl': it is the input file 'in.gdl'; nothing written"},
+                  "gdl2gltf: error: cannot write 'in.gdl': it is the input file 'in.gdl'; nothing "
+                  "written"},
              Case{"in.gdl -o ./in.gdl --format obj", 3, "it is the input file 'in.gdl'"},
              Case{"model.obj -o model.obj", 3, "it is the input file 'model.obj'"},
              Case{"in.gdl -o link.glb", 3,
@@ -506,8 +531,7 @@ TEST_CASE("an output that is the input: a clear error, no output, the input unto
     CHECK(read_file(dir + "/model.obj") == kGood);
     CHECK(read_file(dir + "/lib.gdl") == "defmaterial m diffuse 1 1 1 defend\n");
     CHECK(fs::is_symlink(dir + "/link.glb"));
-    CHECK(listing(dir) ==
-          (std::vector<std::string>{"in.gdl", "lib.gdl", "link.glb", "model.obj"}));
+    CHECK(listing(dir) == (std::vector<std::string>{"in.gdl", "lib.gdl", "link.glb", "model.obj"}));
 }
 
 TEST_CASE("batch mode converts past bad corpus files and its summary names each one",
@@ -517,8 +541,8 @@ TEST_CASE("batch mode converts past bad corpus files and its summary names each 
     const std::string in = dir + "/in";
     write_file(in + "/a_good.gdl", kGood);
     write_file(in + "/sub/z_good.gdl", kGood);
-    for (const char* bad : {"binary_garbage.gdl", "huge_count.gdl", "truncated_in_vertices.gdl",
-                            "utf16.gdl"})
+    for (const char* bad :
+         {"binary_garbage.gdl", "huge_count.gdl", "truncated_in_vertices.gdl", "utf16.gdl"})
         fs::copy_file(kCorpus + "/" + bad, in + "/" + bad);
     for (const char* jobs : {"1", "2"}) {
         DYNAMIC_SECTION("--jobs " << jobs) {
@@ -555,9 +579,10 @@ TEST_CASE("batch mode: one output that cannot be written does not stop the other
     CHECK(fs::is_empty(dir + "/out/b.glb"));
 }
 
-TEST_CASE("a file name that is not UTF-8 (Latin-1): gdlinfo --json and glTF carry U+FFFD, "
-          "a batch goes on",
-          "[bad][output][cli]") {
+TEST_CASE(
+    "a file name that is not UTF-8 (Latin-1): gdlinfo --json and glTF carry U+FFFD, "
+    "a batch goes on",
+    "[bad][output][cli]") {
     // Old archives hold Latin-1 names; JSON and glTF are UTF-8. Such a name
     // once threw out of the JSON writer: gdlinfo --json failed and a batch
     // ended at the file (fuzz_parse found it through a NUL in a file name).

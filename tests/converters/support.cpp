@@ -20,8 +20,7 @@ namespace fs = std::filesystem;
 std::string data(const std::string& name) { return "tests/converters/data/" + name; }
 
 ExportModel load_and_flatten(const std::string& input, const std::vector<std::string>& libraries,
-                             const ExportOptions& options, Scene& scene,
-                             Diagnostics* diagnostics) {
+                             const ExportOptions& options, Scene& scene, Diagnostics* diagnostics) {
     LoadOptions load;
     load.images = &osg_image_reader();
     Diagnostics local;
@@ -44,14 +43,18 @@ void convert_to(const std::string& input, const std::string& output,
 
 std::vector<ValidatorReport> validate(const std::vector<std::string>& files) {
     const std::string script = std::string(GDL_SOURCE_DIR) + "/tools/validator/validate.mjs";
-    const fs::path modules = fs::path(GDL_SOURCE_DIR) / "tools/validator/node_modules/gltf-validator";
-    INFO("the Khronos validator is missing: run tools/setup-deps.sh (npm install in tools/validator)");
+    const fs::path modules =
+        fs::path(GDL_SOURCE_DIR) / "tools/validator/node_modules/gltf-validator";
+    INFO(
+        "the Khronos validator is missing: run tools/setup-deps.sh (npm install in "
+        "tools/validator)");
     REQUIRE(fs::exists(modules));
     // Tests run in parallel: each validator run gets its own directory.
     static int runs = 0;
-    const std::string json_path = scratch_dir("converters/validator-run-" + std::to_string(::getpid()) + "-" +
-                                              std::to_string(++runs)) +
-                                  "/reports.json";
+    const std::string json_path =
+        scratch_dir("converters/validator-run-" + std::to_string(::getpid()) + "-" +
+                    std::to_string(++runs)) +
+        "/reports.json";
     std::string cmd = "node " + quote(script) + " --json";
     for (const std::string& f : files) cmd += " " + quote(f);
     const RunResult r = run(cmd + " > " + quote(json_path));
@@ -132,8 +135,8 @@ GltfFile::GltfFile(const std::string& path) {
     } else {
         json_ = nlohmann::json::parse(bytes.begin(), bytes.end());
         if (json_.contains("buffers")) {
-            const fs::path bin = fs::path(path).parent_path() /
-                                 json_["buffers"][0]["uri"].get<std::string>();
+            const fs::path bin =
+                fs::path(path).parent_path() / json_["buffers"][0]["uri"].get<std::string>();
             std::ifstream b(bin, std::ios::binary);
             REQUIRE(b);
             bin_.assign(std::istreambuf_iterator<char>(b), std::istreambuf_iterator<char>());
@@ -192,7 +195,8 @@ std::vector<nlohmann::json> GltfFile::primitives() const {
 int GltfFile::triangle_count() const {
     int n = 0;
     for (const auto& p : primitives())
-        if (p.value("mode", 4) == 4) n += int(json_["accessors"][std::size_t(p["indices"])]["count"]) / 3;
+        if (p.value("mode", 4) == 4)
+            n += int(json_["accessors"][std::size_t(p["indices"])]["count"]) / 3;
     return n;
 }
 

@@ -49,7 +49,7 @@ class GltfFile {
 public:
     explicit GltfFile(const std::string& path);  // .glb or .gltf (+ .bin)
     const nlohmann::json& json() const { return json_; }
-    std::vector<float> floats(int accessor) const;        // components flattened
+    std::vector<float> floats(int accessor) const;  // components flattened
     std::vector<std::uint32_t> indices(int accessor) const;
     std::vector<std::uint8_t> view_bytes(int buffer_view) const;
     // Every primitive of every mesh, as (mesh, primitive) JSON pairs.

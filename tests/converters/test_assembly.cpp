@@ -54,7 +54,8 @@ gdl::Mat4d local_matrix(const nlohmann::json& node) {
 TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its frames",
           "[assembly][validator][cli]") {
     const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
-    const std::vector<gdl::Mat4d> world = gdl::world_transforms(assembly, gdl::rest_posture(assembly));
+    const std::vector<gdl::Mat4d> world =
+        gdl::world_transforms(assembly, gdl::rest_posture(assembly));
 
     const std::string dir = scratch_dir("converters/assembly");
     const std::string out = dir + "/aquarobot.glb";
@@ -97,7 +98,8 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
         for (std::size_t f = 0; f < assembly.frames.size(); ++f) {
             INFO("frame " << assembly.frames[f].name);
             const int n = by_name.at(assembly.frames[f].name);
-            const gdl::Mat4d got = gdl::compose_to_root(local_of(n), parent_of(n), parent_of, local_of);
+            const gdl::Mat4d got =
+                gdl::compose_to_root(local_of(n), parent_of(n), parent_of, local_of);
             CHECK((got - world[f]).cwiseAbs().maxCoeff() < 1e-3);  // cm
         }
     }
@@ -137,7 +139,9 @@ std::pair<aiVector3D, aiVector3D> assimp_bounds(const std::string& path) {
     REQUIRE(s != nullptr);
     aiVector3D lo(1e30f, 1e30f, 1e30f), hi(-1e30f, -1e30f, -1e30f);
     for (unsigned m = 0; m < s->mNumMeshes; ++m)
-        for (unsigned v = 0; !(s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_LINE) && v < s->mMeshes[m]->mNumVertices; ++v) {
+        for (unsigned v = 0; !(s->mMeshes[m]->mPrimitiveTypes & aiPrimitiveType_LINE) &&
+                             v < s->mMeshes[m]->mNumVertices;
+             ++v) {
             const aiVector3D& p = s->mMeshes[m]->mVertices[v];
             lo = aiVector3D(std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z));
             hi = aiVector3D(std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z));

@@ -68,8 +68,7 @@ TEST_CASE("an output that cannot be written exits 3 and leaves nothing behind") 
     write_file(dir + "/a_file", "not a directory");
     for (const char* ext : {"glb", "gltf", "obj", "dae"}) {
         INFO(ext);
-        const RunResult r =
-            gdl2gltf(data("textures.gdl") + " -o " + dir + "/a_file/out." + ext);
+        const RunResult r = gdl2gltf(data("textures.gdl") + " -o " + dir + "/a_file/out." + ext);
         CHECK(r.exit_code == 3);
         CHECK_THAT(r.output, Catch::Contains("cannot write"));
     }
@@ -90,7 +89,8 @@ TEST_CASE("warnings are printed and keep exit 0; --werror makes them exit 2 with
     const std::string dir = scratch_dir("converters/cli-werror");
     const RunResult ok = gdl2gltf(data("texenv_blend.gdl") + " -o " + dir + "/ok.glb");
     CHECK(ok.exit_code == 0);
-    CHECK_THAT(ok.output, Catch::Contains("texenv_blend.gdl:7:1: warning: texture environment BLEND"));
+    CHECK_THAT(ok.output,
+               Catch::Contains("texenv_blend.gdl:7:1: warning: texture environment BLEND"));
     CHECK(fs::exists(dir + "/ok.glb"));
     const RunResult strict =
         gdl2gltf(data("texenv_blend.gdl") + " -o " + dir + "/strict.glb --werror");
@@ -129,9 +129,9 @@ TEST_CASE("repeated --library and -I take one value each, so inputs may follow t
     write_file(dir + "/lib/materials.gdl", "defmaterial paint diffuse 0.1 0.5 0.9 defend\n");
     write_file(dir + "/lib/more.gdl", "defmaterial rubber diffuse 0.1 0.1 0.1 defend\n");
     write_file(dir + "/model.gdl", "setmaterial paint\npolygon 3 0 0 0 1 0 0 0 1 0\n");
-    const RunResult r = gdl2gltf("--library " + dir + "/lib/materials.gdl --library " + dir +
-                                 "/lib/more.gdl -I " + dir + " -I " + dir + "/lib " + dir +
-                                 "/model.gdl -o " + dir + "/out/model.glb");
+    const RunResult r =
+        gdl2gltf("--library " + dir + "/lib/materials.gdl --library " + dir + "/lib/more.gdl -I " +
+                 dir + " -I " + dir + "/lib " + dir + "/model.gdl -o " + dir + "/out/model.glb");
     INFO(r.output);
     CHECK(r.exit_code == 0);
     CHECK(fs::exists(dir + "/out/model.glb"));
@@ -152,17 +152,17 @@ TEST_CASE("batch mode mirrors the tree, continues past a bad file and exits 2 wi
     CHECK_THAT(r.output, Catch::Contains("broken.gdl:1:"));
     CHECK_THAT(r.output, Catch::Contains("4 of 6 files converted"));
     CHECK_THAT(r.output, Catch::Contains("1 without geometry skipped, 1 failed"));
-    CHECK(listing(dir + "/out") ==
-          std::vector<std::string>{"decals.glb", "materials.glb", "primitives.glb", "sub",
-                                   "sub/deeper", "sub/deeper/decals_copy.glb"});
+    CHECK(listing(dir + "/out") == std::vector<std::string>{"decals.glb", "materials.glb",
+                                                            "primitives.glb", "sub", "sub/deeper",
+                                                            "sub/deeper/decals_copy.glb"});
 }
 
 TEST_CASE("batch mode takes --format, and a clean batch exits 0") {
     const std::string dir = scratch_dir("converters/cli-batch-obj");
-    const RunResult r = gdl2gltf(data("materials.gdl") + " " + data("decals.gdl") + " -o " +
-                                 dir + "/ --format obj -j 1");
+    const RunResult r = gdl2gltf(data("materials.gdl") + " " + data("decals.gdl") + " -o " + dir +
+                                 "/ --format obj -j 1");
     INFO(r.output);
     CHECK(r.exit_code == 0);
-    CHECK(listing(dir) == std::vector<std::string>{"decals.mtl", "decals.obj", "materials.mtl",
-                                                   "materials.obj"});
+    CHECK(listing(dir) ==
+          std::vector<std::string>{"decals.mtl", "decals.obj", "materials.mtl", "materials.obj"});
 }

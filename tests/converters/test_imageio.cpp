@@ -67,7 +67,8 @@ TEST_CASE("bad image files are gdl::Error with a reason, never a crash") {
     for (const char* f : {"textures/stripes.rgb", "textures/stripes_verbatim.sgi",
                           "textures/glass.rgba", "textures/stripes.png", "textures/stripes.jpg"}) {
         std::ifstream in(data(f), std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
         for (std::size_t cut : {std::size_t(3), std::size_t(60), std::size_t(100), std::size_t(511),
                                 bytes.size() - 20, bytes.size() - 1}) {
             if (cut >= bytes.size()) continue;

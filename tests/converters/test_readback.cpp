@@ -154,7 +154,9 @@ TEST_CASE("samplers follow the filters and wraps; alpha textures blend; RGB deca
     GltfFile g(out);
     auto sampler_of = [&](const std::string& material) {
         const json m = material_named(g, material);
-        const auto& tex = g.json()["textures"][std::size_t(m["pbrMetallicRoughness"]["baseColorTexture"]["index"])];
+        const auto& tex =
+            g.json()["textures"]
+                    [std::size_t(m["pbrMetallicRoughness"]["baseColorTexture"]["index"])];
         return g.json()["samplers"][std::size_t(tex["sampler"])];
     };
     CHECK(sampler_of("color_1_1_1+stripes_sgi") ==
@@ -187,7 +189,8 @@ TEST_CASE("embedded PNGs hold the source images with the top row first") {
                 const auto bytes = g.view_bytes(img["bufferView"]);
                 const std::string path = dir + "/" + name + ".png";
                 std::ofstream(path, std::ios::binary)
-                    .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+                    .write(reinterpret_cast<const char*>(bytes.data()),
+                           std::streamsize(bytes.size()));
                 return gdl::osg_image_reader().read(path);
             }
         FAIL("no image " << name);
@@ -239,7 +242,8 @@ TEST_CASE("every primitive kind gives the triangles and lines its source defines
             const float* b = &pos[3 * idx[t + 1]];
             const float* c = &pos[3 * idx[t + 2]];
             // Signed area in the XY plane: counter-clockwise triangles are positive.
-            const double area = 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+            const double area =
+                0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
             if (a[0] >= 4 && a[0] <= 7 && a[1] <= 2) {
                 l_area += area;
                 CHECK(area > 0);
@@ -274,7 +278,7 @@ TEST_CASE("flat facets leave NORMAL out; their triangles face as the source's no
     std::size_t seen = 0;
     for (const auto& p : g.primitives()) {
         const json& c = g.json()["materials"][std::size_t(p["material"])]["pbrMetallicRoughness"]
-                                 ["baseColorFactor"];
+                                ["baseColorFactor"];
         const std::array<double, 3> rgb{double(c[0]), double(c[1]), double(c[2])};
         INFO("case of colour " << rgb[0] << " " << rgb[1] << " " << rgb[2]);
         REQUIRE(cases.count(rgb) == 1);
@@ -292,8 +296,10 @@ TEST_CASE("flat facets leave NORMAL out; their triangles face as the source's no
                 return Eigen::Vector3d(pos[3 * idx[k]], pos[3 * idx[k] + 1], pos[3 * idx[k] + 2]);
             };
             const Eigen::Vector3d n = (at(t + 1) - at(t)).cross(at(t + 2) - at(t)).normalized();
-            if (want.facing.isZero()) CHECK(n.z() > 0);  // the tmesh keeps its first winding
-            else CHECK((n - want.facing).norm() < 1e-6);
+            if (want.facing.isZero())
+                CHECK(n.z() > 0);  // the tmesh keeps its first winding
+            else
+                CHECK((n - want.facing).norm() < 1e-6);
         }
     }
     CHECK(seen == cases.size());
@@ -423,7 +429,8 @@ TEST_CASE("OBJ materials carry Kd, Ks, Ns, d and map_Kd with the PNG beside the 
     CHECK(text.find("map_Kd t_stripes.png") != std::string::npos);
     CHECK(fs::exists(dir + "/t_stripes.png"));
     std::ifstream glass_d(dir + "/m.mtl");
-    const std::string m((std::istreambuf_iterator<char>(glass_d)), std::istreambuf_iterator<char>());
+    const std::string m((std::istreambuf_iterator<char>(glass_d)),
+                        std::istreambuf_iterator<char>());
     CHECK(m.find("d 0.25") != std::string::npos);
 }
 

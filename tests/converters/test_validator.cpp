@@ -14,9 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const kFeatureFiles[] = {"materials.gdl", "textures.gdl", "texgen_spheremap.gdl",
+const char* const kFeatureFiles[] = {"materials.gdl",    "textures.gdl",   "texgen_spheremap.gdl",
                                      "texenv_blend.gdl", "primitives.gdl", "structure.gdl",
-                                     "decals.gdl", "state_runs.gdl", "normals.gdl"};
+                                     "decals.gdl",       "state_runs.gdl", "normals.gdl"};
 
 void require_clean(const std::vector<std::string>& outputs) {
     for (const ValidatorReport& r : validate(outputs)) {
@@ -36,8 +36,8 @@ TEST_CASE("every model in models/ converts to glb and gltf with no validator mes
     const std::string dir = scratch_dir("converters/validator-models");
     std::vector<std::string> outputs;
     for (const std::string& m : models) {
-        const std::string stem = fs::path(m).parent_path().filename().string() + "_" +
-                                 fs::path(m).stem().string();
+        const std::string stem =
+            fs::path(m).parent_path().filename().string() + "_" + fs::path(m).stem().string();
         const auto libs = model_libraries(fs::path(m).parent_path().string());
         for (const char* ext : {".glb", ".gltf"}) {
             const std::string out = dir + "/" + stem + ext;
@@ -116,9 +116,7 @@ TEST_CASE("a large model, whose BIN two threads write in pieces, reads back whol
             }
         }
     }
-    {
-        std::ofstream(dir + "/grid.gdl") << text;
-    }
+    { std::ofstream(dir + "/grid.gdl") << text; }
     std::vector<std::string> outputs;
     for (const char* out : {"/grid.glb", "/grid.gltf"}) {
         REQUIRE_NOTHROW(convert_to(dir + "/grid.gdl", dir + out));

@@ -77,31 +77,42 @@ TEST_CASE("the Aquarobot's assembly reads: six legs, a boom, a tether, four lods
     int joints = 0;
     for (const auto& f : a.frames) joints += f.kind == gdl::FrameKind::Joint;
     CHECK(joints == 6 * 3 + 3);
-    CHECK(a.frames[a.frame("leg6.foot")].parent == a.frame("robotics"));  // feet hang from the world
+    CHECK(a.frames[a.frame("leg6.foot")].parent ==
+          a.frame("robotics"));  // feet hang from the world
 }
 
 TEST_CASE("assembly errors are reported at their line and column") {
-    CHECK(error_of("root world\n") == "1:1: the file must begin with 'assembly NAME', found 'root'");
+    CHECK(error_of("root world\n") ==
+          "1:1: the file must begin with 'assembly NAME', found 'root'");
     CHECK(error_of("assembly a\n") == "1:1: the assembly has no 'root' frame");
     CHECK(error_of(kHead + "scs m nowhere\n") == "3:7: unknown frame 'nowhere'");
     CHECK(error_of(kHead + "scs m world translate 1 x 3\n") == "3:25: expected y, found 'x'");
-    CHECK(error_of(kHead + "scs m world translate 1 2\n") == "3:26: expected z at the end of the line");
-    CHECK(error_of(kHead + "scs m world rotate w 3\n") == "3:20: expected an axis x, y or z, found 'w'");
+    CHECK(error_of(kHead + "scs m world translate 1 2\n") ==
+          "3:26: expected z at the end of the line");
+    CHECK(error_of(kHead + "scs m world rotate w 3\n") ==
+          "3:20: expected an axis x, y or z, found 'w'");
     CHECK(error_of(kHead + "scs m world\nscs m world\n") == "4:5: frame 'm' is already defined");
     CHECK(error_of(kHead + "part p missing.gdl\n") == "3:8: cannot find file 'missing.gdl'");
     CHECK(error_of(kHead + "attach world nothing\n") == "3:14: unknown part or lod 'nothing'");
-    CHECK(error_of(kHead + "joint j world rest nan\n") == "3:20: expected an angle in degrees, found 'nan'");
-    CHECK(error_of(kHead + "joint j world limits 0 10 rest 20\n") == "3:7: the rest angle of 'j' is outside its limits");
-    CHECK(error_of(kHead + "joint j world spin 3\n") == "3:15: expected 'offset', 'limits' or 'rest', found 'spin'");
-    CHECK(error_of(kHead + "part p foot_pad.gdl\nlod d 1 5 : p p\n") == "4:1: a lod of 2 parts needs 3 ranges, found 2");
-    CHECK(error_of(kHead + "part p foot_pad.gdl\nlod d 5 1 : p\n") == "4:9: lod ranges must ascend");
+    CHECK(error_of(kHead + "joint j world rest nan\n") ==
+          "3:20: expected an angle in degrees, found 'nan'");
+    CHECK(error_of(kHead + "joint j world limits 0 10 rest 20\n") ==
+          "3:7: the rest angle of 'j' is outside its limits");
+    CHECK(error_of(kHead + "joint j world spin 3\n") ==
+          "3:15: expected 'offset', 'limits' or 'rest', found 'spin'");
+    CHECK(error_of(kHead + "part p foot_pad.gdl\nlod d 1 5 : p p\n") ==
+          "4:1: a lod of 2 parts needs 3 ranges, found 2");
+    CHECK(error_of(kHead + "part p foot_pad.gdl\nlod d 5 1 : p\n") ==
+          "4:9: lod ranges must ascend");
     CHECK(error_of(kHead + "scs m world rotate z $A\n") == "3:22: '$' outside a template");
     CHECK(error_of(kHead + "template t A\n  scs m world rotate z $B\nend\ninstance i t 1\n") ==
           "4:24: unknown template parameter '$B' (in instance i)");
     CHECK(error_of(kHead + "template t A\n  scs m world\n") == "3:1: template 't' has no 'end'");
-    CHECK(error_of(kHead + "template t A\nend\ninstance i t\n") == "5:1: template 't' takes 1 arguments, found 0");
+    CHECK(error_of(kHead + "template t A\nend\ninstance i t\n") ==
+          "5:1: template 't' takes 1 arguments, found 0");
     CHECK(error_of(kHead + "frobnicate\n") == "3:1: unknown statement 'frobnicate'");
-    CHECK(error_of(kHead + "scs m world translate 1 2 3 extra\n") == "3:29: expected 'translate' or 'rotate', found 'extra'");
+    CHECK(error_of(kHead + "scs m world translate 1 2 3 extra\n") ==
+          "3:29: expected 'translate' or 'rotate', found 'extra'");
     CHECK(error_of(kHead + "library \"unterminated\n") == "3:9: unterminated string");
 }
 
@@ -121,7 +132,8 @@ TEST_CASE("a statement cut short is an error at the end of its line, never a cra
     CHECK(error_of(kHead + "part\n") == "3:5: expected a part name at the end of the line");
     CHECK(error_of(kHead + "attach\n") == "3:7: expected a frame name at the end of the line");
     CHECK(error_of(kHead + "lod\n") == "3:4: expected a lod name at the end of the line");
-    CHECK(error_of(kHead + "instance\n") == "3:9: expected an instance name at the end of the line");
+    CHECK(error_of(kHead + "instance\n") ==
+          "3:9: expected an instance name at the end of the line");
     CHECK(error_of(kHead + "scs a\n") ==
           "3:6: expected the parent frame's name at the end of the line");
     CHECK(error_of(kHead + "joint j\n") ==

@@ -35,7 +35,8 @@ void scan(const std::string& path, Scan& s) {
             i = e == std::string::npos ? t.size() : e;
         } else if (std::isalpha(static_cast<unsigned char>(t[i]))) {
             std::size_t j = i;
-            while (j < t.size() && (std::isalnum(static_cast<unsigned char>(t[j])) || t[j] == '_')) ++j;
+            while (j < t.size() && (std::isalnum(static_cast<unsigned char>(t[j])) || t[j] == '_'))
+                ++j;
             std::string w = t.substr(i, j - i);
             for (char& c : w) c = char(std::tolower(static_cast<unsigned char>(c)));
             ++s.words[w];
@@ -51,10 +52,10 @@ void scan(const std::string& path, Scan& s) {
 TEST_CASE("the models together use every command issue 4 lists, and both comment kinds") {
     Scan s;
     for (const std::string& f : all_model_files()) scan(f, s);
-    for (const char* w : {"loadunit", "pushmatrix", "popmatrix", "translate", "rotate", "scale",
-                          "loadmatrix", "polygon", "tmesh", "swap", "qstrip", "line", "setcolor",
-                          "setmaterial", "settexture", "settexenv", "texgen", "vertexnormals",
-                          "begindecal", "bounds"}) {
+    for (const char* w : {"loadunit",  "pushmatrix", "popmatrix",     "translate",   "rotate",
+                          "scale",     "loadmatrix", "polygon",       "tmesh",       "swap",
+                          "qstrip",    "line",       "setcolor",      "setmaterial", "settexture",
+                          "settexenv", "texgen",     "vertexnormals", "begindecal",  "bounds"}) {
         INFO(w);
         CHECK(s.words[w] > 0);
     }
@@ -76,8 +77,10 @@ TEST_CASE("the models hold concave polygons (triangulated to their own area) and
                 double area = primitive_area(n, p), hull = primitive_hull_area(n, p);
                 // Ear clipping covers exactly the polygon: never more than its hull.
                 CHECK(area <= hull * (1 + 1e-6) + 1e-9);
-                if (area < hull * 0.98) ++concave;
-                else ++convex;
+                if (area < hull * 0.98)
+                    ++concave;
+                else
+                    ++convex;
             }
     }
     CHECK(concave >= 6);  // the numerals, the terraced block, the pond's shore

@@ -85,7 +85,8 @@ TEST_CASE("the foot pad's sole, one tmesh fan with swaps, covers the 22.5 cm dis
         if (p.kind != gdl::PrimitiveKind::TMesh) continue;
         bool at_sole = true;
         for (std::uint32_t i = 0; i < p.index_count; ++i)
-            at_sole = at_sole && std::abs(n.positions[n.indices[p.first_index + i]].z() - 3.0f) < 1e-4f;
+            at_sole =
+                at_sole && std::abs(n.positions[n.indices[p.first_index + i]].z() - 3.0f) < 1e-4f;
         if (at_sole) sole = &p;
     }
     REQUIRE(sole != nullptr);
@@ -100,7 +101,8 @@ TEST_CASE("the foot pad's sole, one tmesh fan with swaps, covers the 22.5 cm dis
     });
 }
 
-TEST_CASE("the test floor stays within the foot's 0-20 cm reach and has rocks on both sides of 20 cm") {
+TEST_CASE(
+    "the test floor stays within the foot's 0-20 cm reach and has rocks on both sides of 20 cm") {
     Loaded l = load("models/terrain/test_floor.gdl");
     int small = 0, large = 0;
     float top = -1e9f;
@@ -135,6 +137,7 @@ TEST_CASE("water is the pond_water node, and only it uses the material water") {
         }
     }
     // The surface lies below the floor level and above the pond's bottom.
-    for (const gdl::Vec3f& p : l.scene.nodes[std::size_t(water_node)].positions) CHECK(p.y() == Approx(-3.0f));
+    for (const gdl::Vec3f& p : l.scene.nodes[std::size_t(water_node)].positions)
+        CHECK(p.y() == Approx(-3.0f));
     CHECK(l.scene.bounding_box().min.y() >= -15.0);
 }

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 std::vector<std::string> all_model_files() {
     std::vector<std::string> out;
     for (const auto& e : fs::recursive_directory_iterator("models"))
-        if (e.is_regular_file() && e.path().extension() == ".gdl") out.push_back(e.path().generic_string());
+        if (e.is_regular_file() && e.path().extension() == ".gdl")
+            out.push_back(e.path().generic_string());
     std::sort(out.begin(), out.end());
     return out;
 }
@@ -79,7 +80,8 @@ double primitive_hull_area(const gdl::Node& n, const gdl::Primitive& p) {
     gdl::Vec3d u = (b - a).normalized(), v = normal.cross(u);
     std::vector<Eigen::Vector2d> q;
     for (const auto& x : pts) q.emplace_back((x - a).dot(u), (x - a).dot(v));
-    std::sort(q.begin(), q.end(), [](auto& l, auto& r) { return l.x() < r.x() || (l.x() == r.x() && l.y() < r.y()); });
+    std::sort(q.begin(), q.end(),
+              [](auto& l, auto& r) { return l.x() < r.x() || (l.x() == r.x() && l.y() < r.y()); });
     auto turn = [](const Eigen::Vector2d& o, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
         return (p1 - o).x() * (p2 - o).y() - (p1 - o).y() * (p2 - o).x();
     };
@@ -94,7 +96,8 @@ double primitive_hull_area(const gdl::Node& n, const gdl::Primitive& p) {
         h[k++] = q[i];
     }
     double area = 0;
-    for (std::size_t i = 0; i + 1 < k; ++i) area += h[i].x() * h[i + 1].y() - h[i + 1].x() * h[i].y();
+    for (std::size_t i = 0; i + 1 < k; ++i)
+        area += h[i].x() * h[i + 1].y() - h[i + 1].x() * h[i].y();
     return std::abs(area) / 2;
 }
 

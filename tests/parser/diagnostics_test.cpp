@@ -33,8 +33,7 @@ std::vector<std::string> cases_in(const std::string& dir) {
 
 }  // namespace
 
-TEST_CASE("every golden warning file loads with exactly its expected warnings",
-          "[diagnostics]") {
+TEST_CASE("every golden warning file loads with exactly its expected warnings", "[diagnostics]") {
     const auto names = cases_in("tests/data/warnings");
     REQUIRE(names.size() >= 4);
     for (const auto& name : names) {

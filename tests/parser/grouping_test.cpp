@@ -16,8 +16,7 @@ std::vector<std::vector<std::uint32_t>> members(const std::vector<gdl::Group>& g
 }
 }  // namespace
 
-TEST_CASE("red, white, red, white gives four faithful groups and two merged",
-          "[grouping]") {
+TEST_CASE("red, white, red, white gives four faithful groups and two merged", "[grouping]") {
     auto l = load(kRed + kTri + kWhite + kTri + kRed + kTri + kWhite + kTri);
     const auto faithful = l.node().faithful_groups();
     const auto merged = l.node().merged_groups();
@@ -45,15 +44,16 @@ TEST_CASE("setting the state current again does not start a group", "[grouping]"
 }
 
 TEST_CASE("every part of the state separates groups", "[grouping]") {
-    auto l = load("deftexture t \"tests/data/textures/checker.rgb\" defend\n"
-                  "deftexenv e modulate defend\n" +
-                  kTri +                                             // 0: nothing
-                  "setcolor 0.5 0.5 0.5\n" + kTri +                  // 1: material
-                  "settexture t\n" + kTri +                          // 2: + texture
-                  "settexenv e\n" + kTri +                           // 3: + environment
-                  "texgen linear 1 0 0 0  0 1 0 0\n" + kTri +        // 4: + texgen
-                  "texgen linear 1 0 0 0  0 2 0 0\n" + kTri +        // 5: new plane
-                  "texgen off\n" + kTri);                            // 6: as 3
+    auto l = load(
+        "deftexture t \"tests/data/textures/checker.rgb\" defend\n"
+        "deftexenv e modulate defend\n" +
+        kTri +                                       // 0: nothing
+        "setcolor 0.5 0.5 0.5\n" + kTri +            // 1: material
+        "settexture t\n" + kTri +                    // 2: + texture
+        "settexenv e\n" + kTri +                     // 3: + environment
+        "texgen linear 1 0 0 0  0 1 0 0\n" + kTri +  // 4: + texgen
+        "texgen linear 1 0 0 0  0 2 0 0\n" + kTri +  // 5: new plane
+        "texgen off\n" + kTri);                      // 6: as 3
     const auto faithful = l.node().faithful_groups();
     CHECK(faithful.size() == 7);
     CHECK(l.node().merged_groups().size() == 6);
@@ -68,7 +68,8 @@ TEST_CASE("groups are per node: a unit's primitives are grouped in the unit", "[
 }
 
 TEST_CASE("every primitive keeps its file and line", "[grouping][source]") {
-    auto l = load("// header\n" + kTri + "\n  line 2\n 0 0 0\n 1 1 1\n"
+    auto l = load("// header\n" + kTri +
+                  "\n  line 2\n 0 0 0\n 1 1 1\n"
                   "tmesh 3 0 0 0 1 0 0 0 1 0 qstrip 4 0 0 0 1 0 0 0 1 0 1 1 0\n"
                   "\tclosedline 3 0 0 0 1 0 0 0 1 0\n");
     const auto& ps = l.node().primitives;

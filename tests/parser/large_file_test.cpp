@@ -10,8 +10,9 @@ namespace {
 // `n` triangles, one per polygon (5 lines each after a first comment line),
 // with a material change after the first half: well over 4 MB for n = 100000.
 std::string big_text(std::size_t n, std::string_view after_half = {}) {
-    std::string t = "// a large file\ndefmaterial red diffuse 1 0 0 defend\n"
-                    "defmaterial blue diffuse 0 0 1 defend\nsetmaterial red\n";
+    std::string t =
+        "// a large file\ndefmaterial red diffuse 1 0 0 defend\n"
+        "defmaterial blue diffuse 0 0 1 defend\nsetmaterial red\n";
     char buf[160];
     for (std::size_t i = 0; i < n; ++i) {
         if (i == n / 2) {
@@ -69,5 +70,6 @@ TEST_CASE("in a large file a syntax error is found at its line, with its hint", 
     CHECK(e.line() == lines + 1);
     CHECK(e.column() == 29);
     CHECK(e.message() == "expected a command, found the number '7'; the polygon at line " +
-                             std::to_string(lines + 1) + " has more numbers than its count of 3 vertices");
+                             std::to_string(lines + 1) +
+                             " has more numbers than its count of 3 vertices");
 }

@@ -8,8 +8,9 @@ const char* kTri = "polygon 3  0 0 0  1 0 0  0 1 0\n";
 }
 
 TEST_CASE("keywords are case-insensitive", "[lexical]") {
-    auto l = load("PushMatrix\nTRANSLATE 1 2 3\nPolygon 3  0 0 0  1 0 0  0 1 0\nPOPMATRIX\n"
-                  "pOLYGON 3 NoRmAl 0 0 1  0 0 0  1 0 0  0 1 0\n");
+    auto l = load(
+        "PushMatrix\nTRANSLATE 1 2 3\nPolygon 3  0 0 0  1 0 0  0 1 0\nPOPMATRIX\n"
+        "pOLYGON 3 NoRmAl 0 0 1  0 0 0  1 0 0  0 1 0\n");
     REQUIRE(l.node().primitives.size() == 2);
     CHECK_VEC3(l.node().positions[0], 1, 2, 3);
     CHECK(l.prim(1).kind == gdl::PrimitiveKind::Polygon);
@@ -43,16 +44,17 @@ TEST_CASE("enumerated words are case-insensitive", "[lexical]") {
 TEST_CASE("names are case-sensitive", "[lexical]") {
     auto e = error_in("defmaterial Red defend\nsetmaterial red\n");
     CHECK_ERROR_AT(e, 2, 13, "undefined material 'red'");
-    auto l = load("defmaterial Red diffuse 1 0 0 defend\ndefmaterial red defend\nsetmaterial Red\n" +
-                  std::string(kTri));
+    auto l =
+        load("defmaterial Red diffuse 1 0 0 defend\ndefmaterial red defend\nsetmaterial Red\n" +
+             std::string(kTri));
     CHECK(l.material_of(l.prim(0)).name == "Red");
     CHECK(l.material_of(l.prim(0)).diffuse.x() == Approx(1));
 }
 
 TEST_CASE("names may contain digits, underscores, dots and dashes after the first letter",
           "[lexical]") {
-    auto l = load("defmaterial _hull.v2-final defend\nsetmaterial _hull.v2-final\n" +
-                  std::string(kTri));
+    auto l =
+        load("defmaterial _hull.v2-final defend\nsetmaterial _hull.v2-final\n" + std::string(kTri));
     CHECK(l.material_of(l.prim(0)).name == "_hull.v2-final");
 }
 
@@ -61,13 +63,14 @@ TEST_CASE("a name that starts with a digit is an error at the name", "[lexical]"
 }
 
 TEST_CASE("block and line comments are skipped anywhere between tokens", "[lexical]") {
-    auto l = load("/* a header\n   over two lines */\n"
-                  "polygon 3 // the count\n"
-                  "  0 0 /* z */ 0\n"
-                  "  1 0 0 // second\n"
-                  "  0 1 0/*no space*/\n"
-                  "// polygon 3 0 0 0 1 0 0 0 1 0 is commented out\n"
-                  "/**/ // the last line has no line break");
+    auto l = load(
+        "/* a header\n   over two lines */\n"
+        "polygon 3 // the count\n"
+        "  0 0 /* z */ 0\n"
+        "  1 0 0 // second\n"
+        "  0 1 0/*no space*/\n"
+        "// polygon 3 0 0 0 1 0 0 0 1 0 is commented out\n"
+        "/**/ // the last line has no line break");
     REQUIRE(l.node().primitives.size() == 1);
     CHECK_VEC3(l.node().positions[2], 0, 1, 0);
 }

@@ -11,8 +11,8 @@ namespace {
 // is appended and its first vertex read back.
 Eigen::Vector3d transformed(const std::string& commands, double x, double y, double z) {
     std::ostringstream s;
-    s << commands << "\nline 2  " << x << ' ' << y << ' ' << z << "  " << x << ' ' << y << ' '
-      << z << "\n";
+    s << commands << "\nline 2  " << x << ' ' << y << ' ' << z << "  " << x << ' ' << y << ' ' << z
+      << "\n";
     auto l = load(s.str());
     const auto& p = l.node().positions;
     REQUIRE(p.size() >= 2);
@@ -63,8 +63,7 @@ TEST_CASE("a second scale, rotate or translate at one level replaces the first",
     CHECK_VEC3(transformed("translate 5 5 5 translate 1 0 0", 0, 0, 0), 1, 0, 0);
 }
 
-TEST_CASE("a level scales, then rotates, then translates whatever the command order",
-          "[matrix]") {
+TEST_CASE("a level scales, then rotates, then translates whatever the command order", "[matrix]") {
     // L = S·R·T on row vectors: (1,0,0) -> (2,0,0) -> (0,2,0) -> (10,2,0).
     CHECK_VEC3(transformed("translate 10 0 0 rotate 90 z scale 2 1 1", 1, 0, 0), 10, 2, 0);
     CHECK_VEC3(transformed("scale 2 1 1 rotate 90 z translate 10 0 0", 1, 0, 0), 10, 2, 0);
@@ -76,9 +75,9 @@ TEST_CASE("inner levels act first: M = L_k ... L_0", "[matrix]") {
     // Level 1 rotates, then level 0 translates.
     CHECK_VEC3(transformed("translate 1 0 0 pushmatrix rotate 90 z", 1, 0, 0), 1, 1, 0);
     // Three levels: scale (level 2), then rotate (1), then translate (0).
-    CHECK_VEC3(transformed("translate 0 0 5 pushmatrix rotate 90 z pushmatrix scale 3 1 1", 1, 0,
-                           0),
-               0, 3, 5);
+    CHECK_VEC3(
+        transformed("translate 0 0 5 pushmatrix rotate 90 z pushmatrix scale 3 1 1", 1, 0, 0), 0, 3,
+        5);
 }
 
 TEST_CASE("pushmatrix opens a level with identity S, R and T", "[matrix]") {
@@ -89,9 +88,9 @@ TEST_CASE("pushmatrix opens a level with identity S, R and T", "[matrix]") {
 }
 
 TEST_CASE("popmatrix discards the current level", "[matrix]") {
-    CHECK_VEC3(transformed("translate 1 0 0 pushmatrix translate 0 7 0 scale 3 3 3 popmatrix", 1,
-                           1, 1),
-               2, 1, 1);
+    CHECK_VEC3(
+        transformed("translate 1 0 0 pushmatrix translate 0 7 0 scale 3 3 3 popmatrix", 1, 1, 1), 2,
+        1, 1);
     // A level pushed again after a pop starts from identity, not from what was popped.
     CHECK_VEC3(transformed("pushmatrix translate 0 7 0 popmatrix pushmatrix", 0, 0, 0), 0, 0, 0);
 }
@@ -106,8 +105,8 @@ TEST_CASE("loadmatrix takes 16 numbers row by row with the translation in the la
 
 TEST_CASE("loadmatrix replaces R, between the level's S and T", "[matrix]") {
     const char* rot90z = "loadmatrix 0 1 0 0  -1 0 0 0  0 0 1 0  0 0 0 1";
-    CHECK_VEC3(transformed(std::string("translate 10 0 0 scale 2 1 1 ") + rot90z, 1, 0, 0), 10,
-               2, 0);
+    CHECK_VEC3(transformed(std::string("translate 10 0 0 scale 2 1 1 ") + rot90z, 1, 0, 0), 10, 2,
+               0);
     // loadmatrix replaces an earlier rotate; a later rotate replaces loadmatrix.
     CHECK_VEC3(transformed(std::string("rotate 90 x ") + rot90z, 1, 0, 0), 0, 1, 0);
     CHECK_VEC3(transformed(std::string(rot90z) + " rotate 90 x", 1, 0, 0), 1, 0, 0);
@@ -127,8 +126,7 @@ TEST_CASE("vertices are transformed by the matrix current when they are read", "
     CHECK_VEC3(l.node().positions[2], 1, 0, 4);
 }
 
-TEST_CASE("normals are transformed by the inverse transpose under non-uniform scale",
-          "[matrix]") {
+TEST_CASE("normals are transformed by the inverse transpose under non-uniform scale", "[matrix]") {
     // The plane x + y = 0 scaled by 2 in x becomes x/2 + y = 0: normal (0.5, 1, 0).
     const Eigen::Vector3d n = transformed_normal("scale 2 1 1", 1, 1, 0);
     const Eigen::Vector3d want = Eigen::Vector3d(0.5, 1, 0).normalized();
@@ -186,8 +184,7 @@ TEST_CASE("each file starts with a fresh stack", "[matrix]") {
     CHECK_VEC3(s.scene().nodes[b].positions[0], 1, 0, 0);
 }
 
-TEST_CASE("matrix commands with a word where a number belongs are errors at the word",
-          "[matrix]") {
+TEST_CASE("matrix commands with a word where a number belongs are errors at the word", "[matrix]") {
     CHECK_ERROR_AT(error_in("translate 1 2 polygon\n"), 1, 15, "expected a number");
     CHECK_ERROR_AT(error_in("scale 1 1\n"), 2, 1, "expected a number");
     CHECK_ERROR_AT(error_in("rotate 90 w\n"), 1, 11, "expected an axis");

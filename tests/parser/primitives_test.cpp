@@ -52,8 +52,10 @@ std::vector<std::uint32_t> local_indices(const gdl::Node& n, const gdl::Primitiv
     std::vector<std::uint32_t> out;
     const std::uint32_t base = n.indices[p.first_index];
     std::uint32_t lo = base;
-    for (std::uint32_t i = 0; i < p.index_count; ++i) lo = std::min(lo, n.indices[p.first_index + i]);
-    for (std::uint32_t i = 0; i < p.index_count; ++i) out.push_back(n.indices[p.first_index + i] - lo);
+    for (std::uint32_t i = 0; i < p.index_count; ++i)
+        lo = std::min(lo, n.indices[p.first_index + i]);
+    for (std::uint32_t i = 0; i < p.index_count; ++i)
+        out.push_back(n.indices[p.first_index + i] - lo);
     return out;
 }
 
@@ -64,12 +66,9 @@ std::vector<std::uint32_t> local_indices(const gdl::Node& n, const gdl::Primitiv
 TEST_CASE("a convex polygon is one strip in the thesis order 1, 2, N, 3, N-1, ...",
           "[primitive][polygon]") {
     using Idx = std::vector<std::uint32_t>;
-    const std::pair<int, Idx> cases[] = {{3, {0, 1, 2}},
-                                         {4, {0, 1, 3, 2}},
-                                         {5, {0, 1, 4, 2, 3}},
-                                         {6, {0, 1, 5, 2, 4, 3}},
-                                         {7, {0, 1, 6, 2, 5, 3, 4}},
-                                         {8, {0, 1, 7, 2, 6, 3, 5, 4}}};
+    const std::pair<int, Idx> cases[] = {
+        {3, {0, 1, 2}},          {4, {0, 1, 3, 2}},          {5, {0, 1, 4, 2, 3}},
+        {6, {0, 1, 5, 2, 4, 3}}, {7, {0, 1, 6, 2, 5, 3, 4}}, {8, {0, 1, 7, 2, 6, 3, 5, 4}}};
     for (const auto& [n, want] : cases) {
         DYNAMIC_SECTION(n << " vertices") {
             auto l = load(primitive("polygon", circle(n)));
@@ -113,8 +112,9 @@ TEST_CASE("a polygon's normal applies to all its vertices", "[primitive][polygon
 }
 
 TEST_CASE("vertex normals take precedence over the polygon's normal", "[primitive][polygon]") {
-    auto l = load("polygon 3 normal 0 1 0 vertexnormals\n"
-                  "  0 0 0  1 0 0\n  1 0 0  0 0 1\n  0 1 0  0 0 -1\n");
+    auto l = load(
+        "polygon 3 normal 0 1 0 vertexnormals\n"
+        "  0 0 0  1 0 0\n  1 0 0  0 0 1\n  0 1 0  0 0 -1\n");
     const auto& n = l.node().normals;
     CHECK_VEC3(n[0], 1, 0, 0);
     CHECK_VEC3(n[1], 0, 0, 1);
@@ -123,10 +123,11 @@ TEST_CASE("vertex normals take precedence over the polygon's normal", "[primitiv
 
 TEST_CASE("layout words may come in any order; fields keep the fixed order", "[primitive]") {
     // Fields: X Y Z [NX NY NZ] [S T] [R G B A], whatever order the words are in.
-    auto l = load("polygon 3 colors texcoords vertexnormals\n"
-                  "  0 0 0   0 0 1   0.0 0.5   1 0 0 1\n"
-                  "  1 0 0   0 0 1   1.0 0.5   0 1 0 1\n"
-                  "  0 1 0   0 0 1   0.5 1.0   0 0 1 0.5\n");
+    auto l = load(
+        "polygon 3 colors texcoords vertexnormals\n"
+        "  0 0 0   0 0 1   0.0 0.5   1 0 0 1\n"
+        "  1 0 0   0 0 1   1.0 0.5   0 1 0 1\n"
+        "  0 1 0   0 0 1   0.5 1.0   0 0 1 0.5\n");
     const auto& n = l.node();
     REQUIRE(n.texcoords.size() == 3);
     REQUIRE(n.colors.size() == 3);
@@ -143,7 +144,8 @@ TEST_CASE("layout words may come in any order; fields keep the fixed order", "[p
 TEST_CASE("a layout word given twice is an error at the second", "[primitive]") {
     CHECK_ERROR_AT(error_in("polygon 3 texcoords colors texcoords\n"), 1, 28,
                    "'texcoords' given twice");
-    CHECK_ERROR_AT(error_in("polygon 3 normal 0 0 1 normal 0 0 1\n"), 1, 24, "'normal' given twice");
+    CHECK_ERROR_AT(error_in("polygon 3 normal 0 0 1 normal 0 0 1\n"), 1, 24,
+                   "'normal' given twice");
 }
 
 TEST_CASE("a concave polygon triangulates to its own area", "[primitive][polygon]") {
@@ -151,8 +153,18 @@ TEST_CASE("a concave polygon triangulates to its own area", "[primitive][polygon
     const std::vector<std::vector<V3>> shapes = {
         {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}},
         {{0, 0, 0}, {2, 1, 0}, {0, 2, 0}, {0.5, 1, 0}},
-        {{0, 0, 0}, {5, 0, 0}, {5, 3, 0}, {4, 3, 0}, {4, 1, 0}, {3, 1, 0}, {3, 3, 0},
-         {2, 3, 0}, {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}},
+        {{0, 0, 0},
+         {5, 0, 0},
+         {5, 3, 0},
+         {4, 3, 0},
+         {4, 1, 0},
+         {3, 1, 0},
+         {3, 3, 0},
+         {2, 3, 0},
+         {2, 1, 0},
+         {1, 1, 0},
+         {1, 3, 0},
+         {0, 3, 0}},
     };
     for (std::size_t k = 0; k < shapes.size(); ++k) {
         DYNAMIC_SECTION("shape " << k) {
@@ -251,8 +263,7 @@ TEST_CASE("a tmesh without swaps is a triangle strip keeping the first triangle'
 TEST_CASE("tmesh swap exchanges the registers: a fan about one vertex", "[primitive][tmesh]") {
     // c p1 swap p2 swap p3 swap p4: each new vertex pairs with c.
     std::vector<V3> pts = {{0, 0, 0}};
-    for (int i = 0; i < 4; ++i)
-        pts.emplace_back(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0);
+    for (int i = 0; i < 4; ++i) pts.emplace_back(std::cos(M_PI * i / 4), std::sin(M_PI * i / 4), 0);
     std::string text = "tmesh 5\n" + vertices({pts[0], pts[1]}) + "swap\n" + vertices({pts[2]}) +
                        "swap\n" + vertices({pts[3]}) + " SWAP " + vertices({pts[4]});
     auto l = load(text);
@@ -268,9 +279,9 @@ TEST_CASE("a swap before the first or after the last tmesh vertex: no effect, a 
           "[primitive][tmesh]") {
     const std::vector<V3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 2, 0}};
     const auto plain = load("tmesh 5\n" + vertices(pts));
-    for (const std::string& text : {"tmesh 5\nswap " + vertices(pts),
-                                    "tmesh 5\n" + vertices(pts) + " swap\n",
-                                    "tmesh 5 swap swap\n" + vertices(pts) + " swap swap\n"}) {
+    for (const std::string& text :
+         {"tmesh 5\nswap " + vertices(pts), "tmesh 5\n" + vertices(pts) + " swap\n",
+          "tmesh 5 swap swap\n" + vertices(pts) + " swap swap\n"}) {
         INFO(text);
         auto l = load(text);
         CHECK(triangles(l.node(), l.prim(0)) == triangles(plain.node(), plain.prim(0)));
@@ -287,8 +298,8 @@ TEST_CASE("tmesh swap follows IRIS GL register semantics", "[primitive][tmesh]")
     // v0 v1 v2 swap v3 v4: after v2 the registers hold (v1 older, v2 newer); the
     // swap makes v2 the older, so v3 replaces v2 and v4 pairs with v1 and v3.
     const std::vector<V3> pts = {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}, {3, 1, 0}};
-    std::string text = "tmesh 5\n" + vertices({pts[0], pts[1], pts[2]}) + "swap\n" +
-                       vertices({pts[3], pts[4]});
+    std::string text =
+        "tmesh 5\n" + vertices({pts[0], pts[1], pts[2]}) + "swap\n" + vertices({pts[3], pts[4]});
     auto l = load(text);
     auto tris = source_triangles(l.node(), l.prim(0), pts);
     REQUIRE(tris.size() == 3);
@@ -324,8 +335,9 @@ TEST_CASE("every triangle of a planar tmesh with swaps faces the way of the firs
 
 TEST_CASE("a tmesh with vertex normals and no swaps stays a strip of its vertices",
           "[primitive][tmesh]") {
-    auto l = load("tmesh 4 vertexnormals\n  0 0 0 0 0 1\n  1 0 0 0 0 1\n  0 1 0 0 0 1\n"
-                  "  1 1 0 0 0 1\n");
+    auto l = load(
+        "tmesh 4 vertexnormals\n  0 0 0 0 0 1\n  1 0 0 0 0 1\n  0 1 0 0 0 1\n"
+        "  1 1 0 0 0 1\n");
     const auto& p = l.prim(0);
     CHECK(p.topology == gdl::Topology::TriangleStrip);
     CHECK(local_indices(l.node(), p) == std::vector<std::uint32_t>{0, 1, 2, 3});
@@ -392,8 +404,9 @@ TEST_CASE("a qstrip's quad normal is its Newell normal", "[primitive][qstrip]") 
 }
 
 TEST_CASE("a qstrip with vertex normals is a strip of its vertices", "[primitive][qstrip]") {
-    auto l = load("qstrip 4 vertexnormals\n  0 0 0 0 0 1\n  1 0 0 0 0 1\n  0 1 0 0 0 1\n"
-                  "  1 1 0 0 0 1\n");
+    auto l = load(
+        "qstrip 4 vertexnormals\n  0 0 0 0 0 1\n  1 0 0 0 0 1\n  0 1 0 0 0 1\n"
+        "  1 1 0 0 0 1\n");
     const auto& p = l.prim(0);
     CHECK(p.topology == gdl::Topology::TriangleStrip);
     CHECK(local_indices(l.node(), p) == std::vector<std::uint32_t>{0, 1, 2, 3});

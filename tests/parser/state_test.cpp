@@ -43,9 +43,11 @@ TEST_CASE("a material without properties has the reference's defaults", "[state]
 }
 
 TEST_CASE("material properties may come in any order", "[state][material]") {
-    auto l = load("defmaterial brass\n  alpha 0.5 shininess 27.9\n  specular 0.99 0.94 0.81\n"
-                  "  diffuse 0.78 0.57 0.11 ambient 0.33 0.22 0.03 emission 0.1 0 0\ndefend\n"
-                  "setmaterial brass\n" + kTri);
+    auto l = load(
+        "defmaterial brass\n  alpha 0.5 shininess 27.9\n  specular 0.99 0.94 0.81\n"
+        "  diffuse 0.78 0.57 0.11 ambient 0.33 0.22 0.03 emission 0.1 0 0\ndefend\n"
+        "setmaterial brass\n" +
+        kTri);
     const auto& m = l.material_of(l.prim(0));
     CHECK_VEC3(m.emission, 0.1, 0, 0);
     CHECK_VEC3(m.ambient, 0.33, 0.22, 0.03);
@@ -56,12 +58,14 @@ TEST_CASE("material properties may come in any order", "[state][material]") {
 }
 
 TEST_CASE("a material property given twice is an error at the second", "[state][material]") {
-    CHECK_ERROR_AT(error_in("defmaterial m\n  ambient 0 0 0\n  diffuse 1 1 1 ambient 1 1 1\ndefend\n"),
-                   3, 17, "'ambient' given twice");
+    CHECK_ERROR_AT(
+        error_in("defmaterial m\n  ambient 0 0 0\n  diffuse 1 1 1 ambient 1 1 1\ndefend\n"), 3, 17,
+        "'ambient' given twice");
 }
 
 TEST_CASE("material values at the ends of their ranges are accepted", "[state][material]") {
-    auto l = load("defmaterial m ambient 0 0 1 shininess 128 alpha 0 defend setmaterial m\n" + kTri);
+    auto l =
+        load("defmaterial m ambient 0 0 1 shininess 128 alpha 0 defend setmaterial m\n" + kTri);
     CHECK(l.material_of(l.prim(0)).shininess == 128);
     CHECK(l.material_of(l.prim(0)).alpha == 0);
 }
@@ -79,8 +83,7 @@ TEST_CASE("material values out of range are errors at the value", "[state][mater
 TEST_CASE("a misspelt material property is an error at the word", "[state][material]") {
     CHECK_ERROR_AT(error_in("defmaterial m\n  ambiant 0 0 0\ndefend\n"), 2, 3,
                    "expected a material property");
-    CHECK_ERROR_AT(error_in("defmaterial m ambient 1 1 1 0.5 defend\n"), 1, 29,
-                   "found '0.5'");
+    CHECK_ERROR_AT(error_in("defmaterial m ambient 1 1 1 0.5 defend\n"), 1, 29, "found '0.5'");
     CHECK_ERROR_AT(error_in("defmaterial m ambient 1 1 defend\n"), 1, 27, "expected a number");
 }
 
@@ -107,8 +110,10 @@ TEST_CASE("redefining a material replaces it from then on, with a warning", "[st
 
 TEST_CASE("setmaterial binds a material only after it is re-set", "[state][material]") {
     // A redefinition does not change the material already current.
-    auto l = load("defmaterial m diffuse 1 0 0 defend\nsetmaterial m\n"
-                  "defmaterial m diffuse 0 0 1 defend\n" + kTri);
+    auto l = load(
+        "defmaterial m diffuse 1 0 0 defend\nsetmaterial m\n"
+        "defmaterial m diffuse 0 0 1 defend\n" +
+        kTri);
     CHECK_VEC3(l.material_of(l.prim(0)).diffuse, 1, 0, 0);
 }
 
@@ -128,7 +133,8 @@ TEST_CASE("setcolor makes an anonymous lit material current", "[state][setcolor]
 }
 
 TEST_CASE("setcolor materials of equal colour are one material", "[state][setcolor]") {
-    auto l = load("setcolor 1 0 0\n" + kTri + "setcolor 0 0 1\n" + kTri + "setcolor 1 0 0 1\n" + kTri);
+    auto l =
+        load("setcolor 1 0 0\n" + kTri + "setcolor 0 0 1\n" + kTri + "setcolor 1 0 0 1\n" + kTri);
     CHECK(l.state_of(l.prim(0)).material == l.state_of(l.prim(2)).material);
     CHECK(l.state_of(l.prim(0)).material != l.state_of(l.prim(1)).material);
     CHECK(l.scene().materials.size() == 2);
@@ -165,11 +171,12 @@ TEST_CASE("a texture without properties filters bilinear and repeats", "[state][
 }
 
 TEST_CASE("texture properties set filters and wrap modes", "[state][texture]") {
-    auto l = load("deftexture a tests/data/textures/checker.rgb minfilter trilinear magfilter point "
-                  "wrap clamp defend\n"
-                  "deftexture b \"tests/data/textures/checker.rgb\" wrapt clamp minfilter point "
-                  "defend\n"
-                  "deftexture c \"tests/data/textures/checker.rgb\" wraps clamp defend\n");
+    auto l = load(
+        "deftexture a tests/data/textures/checker.rgb minfilter trilinear magfilter point "
+        "wrap clamp defend\n"
+        "deftexture b \"tests/data/textures/checker.rgb\" wrapt clamp minfilter point "
+        "defend\n"
+        "deftexture c \"tests/data/textures/checker.rgb\" wraps clamp defend\n");
     const auto& t = l.scene().textures;
     CHECK(t[0].min_filter == gdl::MinFilter::Trilinear);
     CHECK(t[0].mag_filter == gdl::MagFilter::Point);
@@ -198,8 +205,8 @@ TEST_CASE("a texture property outside its choices is an error at the value", "[s
 // caret at the file name it could not use.
 TEST_CASE("a texture image that cannot be found is an error at the deftexture",
           "[state][texture]") {
-    CHECK_ERROR_AT(error_in("\n  deftexture sand \"tests/data/textures/missing.rgb\" defend\n"), 2, 19,
-                   "cannot find texture image 'tests/data/textures/missing.rgb'");
+    CHECK_ERROR_AT(error_in("\n  deftexture sand \"tests/data/textures/missing.rgb\" defend\n"), 2,
+                   19, "cannot find texture image 'tests/data/textures/missing.rgb'");
 }
 
 TEST_CASE("a texture image that cannot be decoded is an error at the deftexture",
@@ -229,8 +236,10 @@ TEST_CASE("settexture of an undefined name is an error at the name", "[state][te
 }
 
 TEST_CASE("redefining a texture warns and replaces it", "[state][texture]") {
-    auto l = load(kTexture + "deftexture sand \"tests/data/textures/checker.rgb\" wrap clamp defend\n"
-                  "deftexenv e modulate defend settexture sand settexenv e\n" + kTri);
+    auto l = load(kTexture +
+                  "deftexture sand \"tests/data/textures/checker.rgb\" wrap clamp defend\n"
+                  "deftexenv e modulate defend settexture sand settexenv e\n" +
+                  kTri);
     REQUIRE(l.warnings().size() == 1);
     CHECK(l.warnings()[0].line == 2);
     CHECK(l.scene().textures.at(std::size_t(l.state_of(l.prim(0)).texture)).wrap_s ==
@@ -240,8 +249,9 @@ TEST_CASE("redefining a texture warns and replaces it", "[state][texture]") {
 // ---- texture environments -----------------------------------------------------
 
 TEST_CASE("texture environments keep their mode and colour", "[state][texenv]") {
-    auto l = load("deftexenv m modulate defend\ndeftexenv d decal defend\n"
-                  "deftexenv b blend color 1 0.5 0 1 defend\n");
+    auto l = load(
+        "deftexenv m modulate defend\ndeftexenv d decal defend\n"
+        "deftexenv b blend color 1 0.5 0 1 defend\n");
     const auto& e = l.scene().texenvs;
     REQUIRE(e.size() == 3);
     CHECK(e[0].mode == gdl::TexEnvMode::Modulate);
@@ -264,11 +274,13 @@ TEST_CASE("settexenv of an undefined name is an error at the name", "[state][tex
 
 TEST_CASE("texturing is on only while both a texture and a texture environment are current",
           "[state][texenv]") {
-    auto l = load(kTexture + "deftexenv e modulate defend\n"
-                  "settexture sand\n" + kTri +          // 0: texture only
-                  "settexenv e\n" + kTri +              // 1: both
-                  "settexture off\n" + kTri +           // 2: environment only
-                  "settexture sand\n" + kTri);          // 3: both again
+    auto l = load(kTexture +
+                  "deftexenv e modulate defend\n"
+                  "settexture sand\n" +
+                  kTri +                        // 0: texture only
+                  "settexenv e\n" + kTri +      // 1: both
+                  "settexture off\n" + kTri +   // 2: environment only
+                  "settexture sand\n" + kTri);  // 3: both again
     CHECK_FALSE(l.state_of(l.prim(0)).textured());
     CHECK(l.state_of(l.prim(1)).textured());
     CHECK_FALSE(l.state_of(l.prim(2)).textured());
@@ -281,8 +293,9 @@ TEST_CASE("texturing is on only while both a texture and a texture environment a
 
 TEST_CASE("texgen linear evaluates its planes on positions before transformation",
           "[state][texgen]") {
-    auto l = load("translate 10 20 0 scale 2 2 2\ntexgen linear 1 0 0 0.5  0 0.5 0 1\n"
-                  "polygon 3  1 2 0  3 2 0  1 4 0\n");
+    auto l = load(
+        "translate 10 20 0 scale 2 2 2\ntexgen linear 1 0 0 0.5  0 0.5 0 1\n"
+        "polygon 3  1 2 0  3 2 0  1 4 0\n");
     const auto& n = l.node();
     REQUIRE(n.texcoords.size() == n.positions.size());
     CHECK(l.prim(0).has_texcoords);
@@ -297,8 +310,9 @@ TEST_CASE("texgen linear evaluates its planes on positions before transformation
 }
 
 TEST_CASE("texgen contour evaluates its planes on transformed positions", "[state][texgen]") {
-    auto l = load("translate 10 20 0 scale 2 2 2\ntexgen contour 1 0 0 0.5  0 0.5 0 1\n"
-                  "polygon 3  1 2 0  3 2 0  1 4 0\n");
+    auto l = load(
+        "translate 10 20 0 scale 2 2 2\ntexgen contour 1 0 0 0.5  0 0.5 0 1\n"
+        "polygon 3  1 2 0  3 2 0  1 4 0\n");
     const auto& n = l.node();
     CHECK_VEC3(n.positions[0], 12, 24, 0);
     CHECK(n.texcoords[0].x() == Approx(12.5));
@@ -307,11 +321,12 @@ TEST_CASE("texgen contour evaluates its planes on transformed positions", "[stat
 }
 
 TEST_CASE("generated texture coordinates replace those given per vertex", "[state][texgen]") {
-    auto l = load("texgen linear 0 0 0 0.25  0 0 0 0.75\n"
-                  "polygon 3 texcoords  0 0 0 9 9  1 0 0 9 9  0 1 0 9 9\n"
-                  "texgen off\n"
-                  "polygon 3 texcoords  0 0 0 0.1 0.2  1 0 0 0.3 0.4  0 1 0 0.5 0.6\n"
-                  "polygon 3  0 0 0  1 0 0  0 1 0\n");
+    auto l = load(
+        "texgen linear 0 0 0 0.25  0 0 0 0.75\n"
+        "polygon 3 texcoords  0 0 0 9 9  1 0 0 9 9  0 1 0 9 9\n"
+        "texgen off\n"
+        "polygon 3 texcoords  0 0 0 0.1 0.2  1 0 0 0.3 0.4  0 1 0 0.5 0.6\n"
+        "polygon 3  0 0 0  1 0 0  0 1 0\n");
     const auto& tc = l.node().texcoords;
     for (int i = 0; i < 3; ++i) {
         CHECK(tc[std::size_t(i)].x() == Approx(0.25));

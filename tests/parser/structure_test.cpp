@@ -16,8 +16,9 @@ const std::string kTri = "polygon 3  0 0 0  1 0 0  0 1 0\n";
 
 TEST_CASE("loadunit reads the unit into a child node placed by the includer's matrix",
           "[structure][loadunit]") {
-    auto l = load("pushmatrix\n  translate 10 0 0 rotate 90 z\n  loadunit \"tests/data/units/tri.gdl\"\n"
-                  "popmatrix\nloadunit tests/data/units/tri.gdl\n");
+    auto l = load(
+        "pushmatrix\n  translate 10 0 0 rotate 90 z\n  loadunit \"tests/data/units/tri.gdl\"\n"
+        "popmatrix\nloadunit tests/data/units/tri.gdl\n");
     REQUIRE(l.node().children.size() == 2);
     const auto& placed = l.child(0);
     CHECK(placed.parent == int(l.root));
@@ -45,9 +46,10 @@ TEST_CASE("a unit's normals follow the includer's matrix by the inverse transpos
 TEST_CASE("a unit has its own ten fresh stack levels", "[structure][loadunit]") {
     // Five levels pushed here, nine more in the unit: no overflow; and the
     // unit's level-0 translate does not reach the includer.
-    auto l = load("pushmatrix pushmatrix pushmatrix pushmatrix pushmatrix\n"
-                  "loadunit tests/data/units/deep.gdl\n"
-                  "line 2  0 0 0  0 0 0\n");
+    auto l = load(
+        "pushmatrix pushmatrix pushmatrix pushmatrix pushmatrix\n"
+        "loadunit tests/data/units/deep.gdl\n"
+        "line 2  0 0 0  0 0 0\n");
     CHECK_VEC3(l.child(0).positions[0], 100, 0, 0);
     CHECK_VEC3(l.node().positions[0], 0, 0, 0);
 }
@@ -92,8 +94,10 @@ TEST_CASE("a unit inherits the includer's state and its own state ends with it",
 }
 
 TEST_CASE("definitions made in a unit are shared with the includer", "[structure][loadunit]") {
-    auto l = load("loadunit tests/data/units/stateful.gdl\n"
-                  "setmaterial unit_blue settexture unit_tex settexenv unit_env\n" + kTri);
+    auto l = load(
+        "loadunit tests/data/units/stateful.gdl\n"
+        "setmaterial unit_blue settexture unit_tex settexenv unit_env\n" +
+        kTri);
     CHECK(l.material_of(l.prim(0)).name == "unit_blue");
     CHECK(l.state_of(l.prim(0)).textured());
     // The unit's texture resolved against the unit's own directory.
@@ -206,9 +210,9 @@ TEST_CASE("definitions are shared by the files of one session", "[structure][lib
 }
 
 TEST_CASE("load_scene preloads library files before the model", "[structure][library]") {
-    gdl::Scene scene = gdl::load_scene(
-        "tests/data/library/model.gdl",
-        {"tests/data/library/materials.gdl", "tests/data/library/textures.gdl"});
+    gdl::Scene scene =
+        gdl::load_scene("tests/data/library/model.gdl",
+                        {"tests/data/library/materials.gdl", "tests/data/library/textures.gdl"});
     const auto& model = scene.nodes[scene.roots.back()];
     CHECK(model.primitives.size() == 2);
     CHECK(scene.materials[std::size_t(scene.states[model.primitives[0].state].material)].name ==
@@ -275,10 +279,11 @@ TEST_CASE("bounds and origin need all their numbers", "[structure][bounds]") {
 // ---- lights and light models ---------------------------------------------------------
 
 TEST_CASE("deflight and setlight place a light in the model", "[structure][light]") {
-    auto l = load("deflight sun lcolor 1 0.9 0.8 position 0 1 0 0 defend\n"
-                  "deflight lamp position 1 2 3 1 lcolor 1 1 1 spotdirection 0 -1 0 "
-                  "spotlight 2 45 defend\n"
-                  "setlight sun\ntranslate 10 0 0\nsetlight lamp\n");
+    auto l = load(
+        "deflight sun lcolor 1 0.9 0.8 position 0 1 0 0 defend\n"
+        "deflight lamp position 1 2 3 1 lcolor 1 1 1 spotdirection 0 -1 0 "
+        "spotlight 2 45 defend\n"
+        "setlight sun\ntranslate 10 0 0\nsetlight lamp\n");
     const auto& n = l.node();
     REQUIRE(n.lights.size() == 2);
     const auto& sun = l.scene().lights.at(std::size_t(n.lights[0]));
@@ -309,9 +314,10 @@ TEST_CASE("setlight of an undefined light is an error at the name", "[structure]
 }
 
 TEST_CASE("deflmodel keeps its properties and setlmodel binds it", "[structure][light]") {
-    auto l = load("deflmodel plain defend\n"
-                  "deflmodel sea ambient 0 0.1 0.3 localviewer 1 twoside 1 attenuation 1 0.5 defend\n"
-                  "setlmodel sea\n");
+    auto l = load(
+        "deflmodel plain defend\n"
+        "deflmodel sea ambient 0 0.1 0.3 localviewer 1 twoside 1 attenuation 1 0.5 defend\n"
+        "setlmodel sea\n");
     const auto& plain = l.scene().light_models.at(0);
     CHECK_VEC3(plain.ambient, 0.2, 0.2, 0.2);
     CHECK_FALSE(plain.local_viewer);
@@ -334,8 +340,8 @@ TEST_CASE("light model flags take 0 or 1 and names must be defined", "[structure
 // ---- decals ---------------------------------------------------------------------
 
 TEST_CASE("a decal's first primitive is its base and the rest lie on it", "[structure][decal]") {
-    auto l = load(kTri + "begindecal\n" + kTri + kTri + kTri + "enddecal\n" + kTri +
-                  "begindecal " + kTri + kTri + "enddecal\n");
+    auto l = load(kTri + "begindecal\n" + kTri + kTri + kTri + "enddecal\n" + kTri + "begindecal " +
+                  kTri + kTri + "enddecal\n");
     const auto& ps = l.node().primitives;
     REQUIRE(ps.size() == 7);
     CHECK(ps[0].decal_set == 0);
@@ -368,7 +374,8 @@ TEST_CASE("a decal left open at the end of the file is an error at its begindeca
 // ---- unknown commands ------------------------------------------------------------
 
 TEST_CASE("any other word where a command should be is an error, not skipped", "[structure]") {
-    CHECK_ERROR_AT(error_in(kTri + "   frobnicate 1 2 3\n" + kTri), 2, 4, "unknown command 'frobnicate'");
+    CHECK_ERROR_AT(error_in(kTri + "   frobnicate 1 2 3\n" + kTri), 2, 4,
+                   "unknown command 'frobnicate'");
     // Words of older dialects the thesis loader did not know either.
     CHECK_ERROR_AT(error_in("defline l defend\n"), 1, 1, "unknown command 'defline'");
     CHECK_ERROR_AT(error_in("polygons 3 0 0 0 1 0 0 0 1 0\n"), 1, 1, "unknown command 'polygons'");

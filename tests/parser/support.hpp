@@ -35,9 +35,7 @@ struct Loaded {
 
     const gdl::Scene& scene() const { return session->scene(); }
     const gdl::Node& node() const { return scene().nodes.at(root); }
-    const gdl::Node& child(std::size_t i) const {
-        return scene().nodes.at(node().children.at(i));
-    }
+    const gdl::Node& child(std::size_t i) const { return scene().nodes.at(node().children.at(i)); }
     const gdl::Primitive& prim(std::size_t i) const { return node().primitives.at(i); }
     const gdl::State& state_of(const gdl::Primitive& p) const { return scene().states.at(p.state); }
     const gdl::Material& material_of(const gdl::Primitive& p) const {
@@ -141,20 +139,20 @@ using gdl::test::read_file;
 }  // namespace gdltest
 
 // Component-wise approximate comparison with the failing component shown.
-#define CHECK_VEC3(v, X, Y, Z)                                 \
-    do {                                                       \
+#define CHECK_VEC3(v, X, Y, Z)                                            \
+    do {                                                                  \
         const Eigen::Vector3d check_vec3_v = (v).template cast<double>(); \
-        CHECK(check_vec3_v.x() == Approx(X).margin(1e-5));     \
-        CHECK(check_vec3_v.y() == Approx(Y).margin(1e-5));     \
-        CHECK(check_vec3_v.z() == Approx(Z).margin(1e-5));     \
+        CHECK(check_vec3_v.x() == Approx(X).margin(1e-5));                \
+        CHECK(check_vec3_v.y() == Approx(Y).margin(1e-5));                \
+        CHECK(check_vec3_v.z() == Approx(Z).margin(1e-5));                \
     } while (0)
 
 // An error at an exact line and column whose message contains `text`.
-#define CHECK_ERROR_AT(err, LINE, COL, text)                   \
-    do {                                                       \
-        const gdl::ParseError& check_err = (err);              \
-        INFO(check_err.what());                                \
-        CHECK(check_err.line() == (LINE));                     \
-        CHECK(check_err.column() == (COL));                    \
+#define CHECK_ERROR_AT(err, LINE, COL, text)                              \
+    do {                                                                  \
+        const gdl::ParseError& check_err = (err);                         \
+        INFO(check_err.what());                                           \
+        CHECK(check_err.line() == (LINE));                                \
+        CHECK(check_err.column() == (COL));                               \
         CHECK_THAT(check_err.message(), Catch::Matchers::Contains(text)); \
     } while (0)

@@ -27,7 +27,7 @@ TEST_CASE("every command: --help is 0, an unknown option is 1", "[plumbing][cli]
         CHECK_THAT(help.output, Catch::Contains("xit"));  // each documents its exit codes
         CHECK(run(cmd(exe, "--no-such-option")).exit_code == 1);
     }
-    CHECK(run(cmd(GDLINFO_EXE, "")).exit_code == 1);  // no input
+    CHECK(run(cmd(GDLINFO_EXE, "")).exit_code == 1);              // no input
     CHECK(run(cmd(GDL_TERRAIN_GEN_EXE, "-c 3")).exit_code == 1);  // no output asked for
 }
 
@@ -82,7 +82,8 @@ TEST_CASE("gdlfmt -i rewrites a file whole and leaves no temporary; 3 when it ca
     INFO(denied.output);
     fs::permissions(locked, fs::perms::owner_all, fs::perm_options::add);
     CHECK(denied.exit_code == 3);
-    CHECK_THAT(denied.output, Catch::StartsWith("gdlfmt: error: cannot write 'loose.gdl': Permission denied"));
+    CHECK_THAT(denied.output,
+               Catch::StartsWith("gdlfmt: error: cannot write 'loose.gdl': Permission denied"));
     CHECK(read_file(locked + "/loose.gdl") == kLoose);
     CHECK(listing(locked) == std::vector<std::string>{"loose.gdl"});
 }

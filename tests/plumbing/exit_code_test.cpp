@@ -30,9 +30,9 @@ Ran run_work(const std::function<gdl::ExitCode()>& work) {
 }  // namespace
 
 TEST_CASE("run_tool returns the work's own exit code", "[plumbing][exit]") {
-    for (gdl::ExitCode c : {gdl::ExitCode::Ok, gdl::ExitCode::Usage, gdl::ExitCode::BadInput,
-                            gdl::ExitCode::OutputFailed, gdl::ExitCode::Internal,
-                            gdl::ExitCode::NotCanonical}) {
+    for (gdl::ExitCode c :
+         {gdl::ExitCode::Ok, gdl::ExitCode::Usage, gdl::ExitCode::BadInput,
+          gdl::ExitCode::OutputFailed, gdl::ExitCode::Internal, gdl::ExitCode::NotCanonical}) {
         const Ran r = run_work([c] { return c; });
         CHECK(r.code == int(c));
         CHECK(r.err.empty());
@@ -66,8 +66,9 @@ TEST_CASE("an OutputError exits 3 as 'TOOL: error: ...'", "[plumbing][exit]") {
         return gdl::ExitCode::Ok;
     });
     CHECK(r.code == 3);
-    CHECK(r.err ==
-          "tool: error: cannot write '/nonexistent-directory/out.glb': No such file or directory\n");
+    CHECK(
+        r.err ==
+        "tool: error: cannot write '/nonexistent-directory/out.glb': No such file or directory\n");
 }
 
 TEST_CASE("a UsageError exits 1 as 'TOOL: error: ...'", "[plumbing][exit]") {
@@ -86,11 +87,13 @@ TEST_CASE("another gdl::Error (an input that cannot be read) exits 2", "[plumbin
         return gdl::ExitCode::Ok;
     });
     CHECK(r.code == 2);
-    CHECK_THAT(r.err, Catch::StartsWith("tool: error: cannot open assembly file 'tests/no_such.assembly'"));
+    CHECK_THAT(r.err, Catch::StartsWith(
+                          "tool: error: cannot open assembly file 'tests/no_such.assembly'"));
 }
 
 TEST_CASE("anything else is a bug: exit 4, 'TOOL: internal error: ...'", "[plumbing][exit]") {
-    const Ran logic = run_work([]() -> gdl::ExitCode { throw std::logic_error("a broken invariant"); });
+    const Ran logic =
+        run_work([]() -> gdl::ExitCode { throw std::logic_error("a broken invariant"); });
     CHECK(logic.code == 4);
     CHECK(logic.err == "tool: internal error: a broken invariant\n");
     const Ran vec = run_work([] {

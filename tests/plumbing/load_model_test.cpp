@@ -73,7 +73,8 @@ TEST_CASE("bad paths: a missing model or unit is a ParseError, a missing assembl
     } catch (const gdl::ParseError&) {
         FAIL("an assembly that cannot be opened is not a ParseError");
     } catch (const gdl::Error& e) {
-        CHECK_THAT(e.what(), Catch::StartsWith("cannot open assembly file 'tests/no_such.assembly'"));
+        CHECK_THAT(e.what(),
+                   Catch::StartsWith("cannot open assembly file 'tests/no_such.assembly'"));
     }
     // An error inside the model: its file, line and column.
     const std::string dir = scratch_dir("plumbing/load_model");

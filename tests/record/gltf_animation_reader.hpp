@@ -44,7 +44,9 @@ public:
         return it == parent_.end() ? -1 : it->second;
     }
     bool animated(int n, bool rotation) const { return channels_.count({n, rotation}) > 0; }
-    std::size_t keys(int n, bool rotation) const { return channels_.at({n, rotation}).times.size(); }
+    std::size_t keys(int n, bool rotation) const {
+        return channels_.at({n, rotation}).times.size();
+    }
 
     Mat4d local(int n, double t) const {
         const auto& node = file_.json()["nodes"][std::size_t(n)];
@@ -95,7 +97,9 @@ private:
             if (t <= times.front() || times.size() == 1) return {0, 0.0};
             if (t >= times.back()) return {times.size() - 1, 0.0};
             const std::size_t i =
-                std::size_t(std::upper_bound(times.begin(), times.end(), float(t)) - times.begin()) - 1;
+                std::size_t(std::upper_bound(times.begin(), times.end(), float(t)) -
+                            times.begin()) -
+                1;
             if (i + 1 >= times.size()) return {i, 0.0};
             return {i, (t - times[i]) / (double(times[i + 1]) - times[i])};
         }

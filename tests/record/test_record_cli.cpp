@@ -42,13 +42,14 @@ TEST_CASE("a job list run through GNU parallel writes the batch's files byte for
     const std::string libs =
         " --library models/aquarobot/materials.gdl --library models/aquarobot/textures.gdl";
     const std::string inputs = " models tests/converters/data";
-    const RunResult direct = run(kExe + inputs + " -o " + quote(dir + "/direct/") + libs + " --no-progress");
+    const RunResult direct =
+        run(kExe + inputs + " -o " + quote(dir + "/direct/") + libs + " --no-progress");
     INFO(direct.output);
     CHECK(direct.exit_code == 2);  // tests/converters/data has files that fail on purpose
 
     const std::string jobs = dir + "/jobs.txt";
-    const RunResult emit = run(kExe + inputs + " -o " + quote(dir + "/jobs/") + libs +
-                               " --emit-jobs " + quote(jobs));
+    const RunResult emit =
+        run(kExe + inputs + " -o " + quote(dir + "/jobs/") + libs + " --emit-jobs " + quote(jobs));
     INFO(emit.output);
     REQUIRE(emit.exit_code == 0);
     CHECK_FALSE(fs::exists(dir + "/jobs"));  // nothing converted yet
@@ -81,11 +82,12 @@ TEST_CASE("--emit-jobs outside batch mode or to an unwritable file is refused", 
                                  " --emit-jobs " + quote(dir + "/jobs.txt"));
     CHECK(single.exit_code == 1);
     CHECK(single.output.find("--emit-jobs needs batch mode") != std::string::npos);
-    const RunResult nowhere = run(kExe + " models/terrain -o " + quote(dir + "/out/") +
-                                  " --emit-jobs /proc/no/jobs.txt");
+    const RunResult nowhere =
+        run(kExe + " models/terrain -o " + quote(dir + "/out/") + " --emit-jobs /proc/no/jobs.txt");
     CHECK(nowhere.exit_code == 3);
     CHECK(fs::is_empty(dir));
-    const RunResult to_stdout = run(kExe + " models/terrain -o " + quote(dir + "/out/") + " --emit-jobs -");
+    const RunResult to_stdout =
+        run(kExe + " models/terrain -o " + quote(dir + "/out/") + " --emit-jobs -");
     CHECK(to_stdout.exit_code == 0);
     CHECK(to_stdout.output.find("'models/terrain/rock.gdl' -o ") != std::string::npos);
 }
@@ -100,8 +102,8 @@ TEST_CASE("gdl2gltf --animate records a posture file; bad ones fail at their lin
                                                              "rotation": [0, 0, 0.0871557, 0.9961947]}}}
 ]})");
     const std::string out = dir + "/walk.gltf";
-    const RunResult ok = run(kExe + " models/aquarobot/aquarobot.assembly --animate " + quote(walk) +
-                             " -o " + quote(out));
+    const RunResult ok = run(kExe + " models/aquarobot/aquarobot.assembly --animate " +
+                             quote(walk) + " -o " + quote(out));
     INFO(ok.output);
     REQUIRE(ok.exit_code == 0);
     CHECK(ok.output.find("2 samples over 0.500 s, 35 channels, 70 keys") != std::string::npos);
@@ -112,7 +114,8 @@ TEST_CASE("gdl2gltf --animate records a posture file; bad ones fail at their lin
     for (const auto& ch : j["animations"][0]["channels"]) {
         const std::string name = j["nodes"][ch["target"]["node"].get<std::size_t>()]["name"];
         if (name != "leg1.knee") continue;
-        const auto values = file.floats(j["animations"][0]["samplers"][ch["sampler"].get<std::size_t>()]["output"]);
+        const auto values =
+            file.floats(j["animations"][0]["samplers"][ch["sampler"].get<std::size_t>()]["output"]);
         REQUIRE(values.size() == 8);
         CHECK(std::abs(values[6]) == Approx(std::sin(280 * 3.14159265358979 / 360)).margin(1e-6));
     }
@@ -129,19 +132,21 @@ TEST_CASE("gdl2gltf --animate records a posture file; bad ones fail at their lin
         {"{\"samples\": [\n  {\"t\": 0,, }\n]}", "walk_bad.json:2:11: error: syntax error"},
         {R"({"samples": [{"t": 0, "joints": {"leg9.knee": 1}}]})",
          "sample 0: 'leg9.knee' is not a frame of the assembly 'aquarobot'"},
-        {R"({"samples": [{"t": 0, "joints": {"body": 1}}]})", "'body' is a free frame, not a joint frame"},
+        {R"({"samples": [{"t": 0, "joints": {"body": 1}}]})",
+         "'body' is a free frame, not a joint frame"},
         {R"({"samples": [{"t": 0, "free": {"body": {"rotation": [0, 0, 0, 2]}}}]})",
          "'body.rotation' is not a unit quaternion"},
         {R"({"samples": [{"joints": {}}]})", "sample 0: 't' is missing"},
-        {R"({"samples": [{"t": 1}, {"t": 0.5}]})", "posture sample 1: time 0.500000 s does not come after"},
+        {R"({"samples": [{"t": 1}, {"t": 0.5}]})",
+         "posture sample 1: time 0.500000 s does not come after"},
         {R"([1, 2])", "a posture file is an object with a \"samples\" array"},
     };
     for (const Bad& b : bad) {
         INFO(b.text);
         const std::string bad_file = dir + "/walk_bad.json";
         write_text(bad_file, b.text);
-        const RunResult r = run(kExe + " models/aquarobot/aquarobot.assembly --animate " + quote(bad_file) +
-                                " -o " + quote(dir + "/bad/walk.glb"));
+        const RunResult r = run(kExe + " models/aquarobot/aquarobot.assembly --animate " +
+                                quote(bad_file) + " -o " + quote(dir + "/bad/walk.glb"));
         INFO(r.output);
         CHECK(r.exit_code == 2);
         CHECK(r.output.find(b.message) != std::string::npos);

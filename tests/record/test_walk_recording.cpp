@@ -47,7 +47,8 @@ std::pair<double, double> playback_error(const Assembly& a, const std::vector<Po
             if (n < 0) continue;
             const Mat4d got = file.world(n, s.time - walk.front().time);
             angle = std::max(angle, angle_deg(got, expected[f]));
-            distance = std::max(distance, (got.block<3, 1>(0, 3) - expected[f].block<3, 1>(0, 3)).norm());
+            distance =
+                std::max(distance, (got.block<3, 1>(0, 3) - expected[f].block<3, 1>(0, 3)).norm());
         }
     }
     return {angle, distance};
@@ -107,7 +108,8 @@ TEST_CASE("a recording keeps gdl2gltf's node tree: the same nodes, parents and m
     const Assembly a = read_assembly(kAssembly);
     const std::string dir = scratch_dir("record-tree");
     write_walk_recording(a, synthetic_walk(a, 1.0, 10), dir + "/walk.glb");
-    const RunResult conv = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(dir + "/rest.glb"));
+    const RunResult conv =
+        run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(dir + "/rest.glb"));
     REQUIRE(conv.exit_code == 0);
     const auto rec = read_gltf_json(dir + "/walk.glb"), rest = read_gltf_json(dir + "/rest.glb");
     REQUIRE(rec["nodes"].size() == rest["nodes"].size());
@@ -159,7 +161,8 @@ TEST_CASE("key reduction keeps every sample within its tolerance with fewer keys
         // end of a 102 cm shank turns with them).
         const auto [angle, distance] = playback_error(a, walk, out);
         CHECK(angle <= 4 * k.angle_tolerance_deg + 1e-3);
-        CHECK(distance <= k.position_tolerance + 250 * 4 * k.angle_tolerance_deg * 3.1416 / 180 + 1e-3);
+        CHECK(distance <=
+              k.position_tolerance + 250 * 4 * k.angle_tolerance_deg * 3.1416 / 180 + 1e-3);
         // A joint that never moves keeps its first and last keys only.
         const AnimatedGltf file(out);
         CHECK(file.keys(file.node("boom_base"), true) == 2);
@@ -172,8 +175,9 @@ TEST_CASE("a recording with a world holds the terrain and water beside the robot
     const auto walk = synthetic_walk(a, 1.0, 30);
     const std::string dir = scratch_dir("record-world");
     LoadOptions load;
-    const Scene floor = load_scene("models/terrain/test_floor.gdl",
-                                   {"models/aquarobot/materials.gdl", "models/aquarobot/textures.gdl"});
+    const Scene floor =
+        load_scene("models/terrain/test_floor.gdl",
+                   {"models/aquarobot/materials.gdl", "models/aquarobot/textures.gdl"});
     RecordedWorld world;
     world.scenes.push_back(&floor);
     TriangleSurface pool;
@@ -197,8 +201,11 @@ TEST_CASE("a recording with a world holds the terrain and water beside the robot
     const int plate = without.node("leg2.plate:numplate2");
     REQUIRE(plate >= 0);
     REQUIRE(with.node("leg2.plate:numplate2") == plate);
-    const auto& mesh_with = with.file().json()["meshes"][with.file().json()["nodes"][plate]["mesh"].get<std::size_t>()];
-    const auto& mesh_without = without.file().json()["meshes"][without.file().json()["nodes"][plate]["mesh"].get<std::size_t>()];
+    const auto& mesh_with =
+        with.file().json()["meshes"][with.file().json()["nodes"][plate]["mesh"].get<std::size_t>()];
+    const auto& mesh_without =
+        without.file()
+            .json()["meshes"][without.file().json()["nodes"][plate]["mesh"].get<std::size_t>()];
     CHECK(with.file().floats(mesh_with["primitives"][0]["attributes"]["POSITION"]) ==
           without.file().floats(mesh_without["primitives"][0]["attributes"]["POSITION"]));
 }
@@ -212,8 +219,9 @@ TEST_CASE("bad recordings are refused with a clear error and leave no file", "[r
                       Catch::Contains("at least one posture sample"));
     auto backwards = walk;
     backwards[5].time = backwards[4].time;
-    CHECK_THROWS_WITH(write_walk_recording(a, backwards, out),
-                      Catch::Contains("posture sample 5: time") && Catch::Contains("does not come after"));
+    CHECK_THROWS_WITH(
+        write_walk_recording(a, backwards, out),
+        Catch::Contains("posture sample 5: time") && Catch::Contains("does not come after"));
     auto short_posture = walk;
     short_posture[2].posture.angles.pop_back();
     CHECK_THROWS_WITH(write_walk_recording(a, short_posture, out),
@@ -243,7 +251,8 @@ TEST_CASE("a recording's scale applies to the animated translations as to the ge
         for (const char* name : {"body", "leg4.ankle", "leg2.foot"}) {
             const std::size_t f = std::size_t(a.frame(name));
             const Mat4d got = file.world(file.node(name), s.time);
-            distance = std::max(distance, (got.block<3, 1>(0, 3) - 0.01 * expected[f].block<3, 1>(0, 3)).norm());
+            distance = std::max(
+                distance, (got.block<3, 1>(0, 3) - 0.01 * expected[f].block<3, 1>(0, 3)).norm());
             angle = std::max(angle, angle_deg(got, expected[f]));
         }
     }

@@ -54,7 +54,8 @@ TEST_CASE("a part hung on six legs is stored once and shown six times") {
     CHECK(shown == 6);
 }
 
-TEST_CASE("each lod keeps its ranges and all its levels; a converter's level is fixed by the options") {
+TEST_CASE(
+    "each lod keeps its ranges and all its levels; a converter's level is fixed by the options") {
     const gdl::Assembly a = gdl::read_assembly(kAssembly);
     gdl::AssemblySceneOptions o;
     o.lod_level = 7;  // clamped to each lod's last level
@@ -96,7 +97,8 @@ TEST_CASE("set_posture moves the frames as forward kinematics does, and only the
     for (std::size_t f = 0; f < a.frames.size(); ++f) {
         INFO(a.frames[f].name);
         CHECK(live.world_transform(int(f)) == expect[f]);
-        const gdl::Mat4d in_scene = gdl::world_transform(s, std::uint32_t(live.node_of_frame(int(f))));
+        const gdl::Mat4d in_scene =
+            gdl::world_transform(s, std::uint32_t(live.node_of_frame(int(f))));
         CHECK((in_scene - expect[f]).cwiseAbs().maxCoeff() < 1e-9);
     }
     CHECK(live.posture().angle(a, "leg5.knee") == -40);

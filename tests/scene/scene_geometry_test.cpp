@@ -69,7 +69,8 @@ gdl::Node triangle_node(const std::string& name) {
     return n;
 }
 
-gdl::Node instance_of(std::uint32_t prototype, const std::string& name, const gdl::Mat4d& transform) {
+gdl::Node instance_of(std::uint32_t prototype, const std::string& name,
+                      const gdl::Mat4d& transform) {
     gdl::Node n;
     n.name = name;
     n.instance_of = int(prototype);
@@ -223,13 +224,15 @@ TEST_CASE("validate names each broken invariant and passes a sound scene") {
     }
     SECTION("a switch with a range missing") {
         s.nodes[0].lod_ranges = {0};
-        CHECK(gdl::validate(s) == std::vector<std::string>{"a switch has a range more than levels"});
+        CHECK(gdl::validate(s) ==
+              std::vector<std::string>{"a switch has a range more than levels"});
     }
     SECTION("a cycle of parents") {
         s.nodes[0].parent = int(t);
         s.nodes[t].children.push_back(0);
         s.roots.clear();
         const auto broken = gdl::validate(s);
-        CHECK(std::find(broken.begin(), broken.end(), "the node tree has no cycle") != broken.end());
+        CHECK(std::find(broken.begin(), broken.end(), "the node tree has no cycle") !=
+              broken.end());
     }
 }

@@ -56,23 +56,27 @@ int outputs_in(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("aquasim --headless writes the CSV with the issue's columns first, the summary and the plot") {
+TEST_CASE(
+    "aquasim --headless writes the CSV with the issue's columns first, the summary and the plot") {
     fs::path d = scratch("outputs");
-    std::string out = " --csv '" + (d / "run.csv").string() + "' --summary '" + (d / "run.json").string() +
-                      "' --plot '" + (d / "run.svg").string() + "'";
+    std::string out = " --csv '" + (d / "run.csv").string() + "' --summary '" +
+                      (d / "run.json").string() + "' --plot '" + (d / "run.svg").string() + "'";
     Result r = aquasim("--headless --duration 6 -q" + out, d);
     REQUIRE(r.status == 0);
     std::string csv = slurp(d / "run.csv");
     std::string header = csv.substr(0, csv.find('\n'));
-    CHECK_THAT(header, Catch::StartsWith("t,body_x,body_y,body_z,body_roll_deg,body_pitch_deg,body_yaw_deg,"
-                                         "leg1_yaw_deg,leg1_pitch_deg,leg1_knee_deg,leg2_yaw_deg"));
-    CHECK(header.find("leg6_knee_deg,foot1_x,foot1_y,foot1_z,foot1_nx,foot1_ny,foot1_nz,foot1_contact,foot1_water,"
+    CHECK_THAT(header,
+               Catch::StartsWith("t,body_x,body_y,body_z,body_roll_deg,body_pitch_deg,body_yaw_deg,"
+                                 "leg1_yaw_deg,leg1_pitch_deg,leg1_knee_deg,leg2_yaw_deg"));
+    CHECK(header.find("leg6_knee_deg,foot1_x,foot1_y,foot1_z,foot1_nx,foot1_ny,foot1_nz,foot1_"
+                      "contact,foot1_water,"
                       "foot2_x") != std::string::npos);
     CHECK(header.find("foot6_water,stability_margin_cm") != std::string::npos);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 180);  // 6 s at 1/30 s
     auto j = nlohmann::json::parse(slurp(d / "run.json"));
-    for (const char* k : {"distance_cm", "duration_s", "frames", "frames_per_second", "touchdowns", "water_touchdowns",
-                          "ik_failures", "min_stability_margin_cm", "stop_reason"})
+    for (const char* k :
+         {"distance_cm", "duration_s", "frames", "frames_per_second", "touchdowns",
+          "water_touchdowns", "ik_failures", "min_stability_margin_cm", "stop_reason"})
         CHECK(j.contains(k));
     for (const char* k : {"penetration_cm", "gap_cm", "orientation_error_deg"})
         for (const char* p : {"p50", "p95", "max"}) CHECK(j[k][p].is_number());
@@ -85,12 +89,14 @@ TEST_CASE("aquasim --headless writes the CSV with the issue's columns first, the
     CHECK(svg.find("Static stability margin") != std::string::npos);
 }
 
-TEST_CASE("the same inputs and seed give byte-identical CSV and summary (but for frames_per_second)") {
+TEST_CASE(
+    "the same inputs and seed give byte-identical CSV and summary (but for frames_per_second)") {
     fs::path d = scratch("repro");
     for (int i : {1, 2}) {
         std::string n = std::to_string(i);
-        REQUIRE(aquasim("--headless --duration 8 --gait ripple --turn 3 --seed 7 -q --csv '" + (d / ("a" + n + ".csv")).string() +
-                            "' --summary '" + (d / ("a" + n + ".json")).string() + "'",
+        REQUIRE(aquasim("--headless --duration 8 --gait ripple --turn 3 --seed 7 -q --csv '" +
+                            (d / ("a" + n + ".csv")).string() + "' --summary '" +
+                            (d / ("a" + n + ".json")).string() + "'",
                         d)
                     .status == 0);
     }
@@ -122,16 +128,18 @@ TEST_CASE("bad input: a clear error, the README's exit code, and nothing written
         {"--placement 2024", 1, "unknown placement '2024' (known: 1994, improved)"},
         {"--bogus", 1, "--bogus"},
         {"--terrain tests/sim/data/missing.gdl", 2, "tests/sim/data/missing.gdl"},
-        {"--terrain tests/sim/data/broken.gdl", 2, "tests/sim/data/broken.gdl:6:1: error: expected a number"},
+        {"--terrain tests/sim/data/broken.gdl", 2,
+         "tests/sim/data/broken.gdl:6:1: error: expected a number"},
         {"--terrain tests/sim/data/offside.gdl", 2, "no ground under the robot's start"},
     };
     for (const Case& c : cases) {
         INFO(c.args);
         fs::path d = scratch("bad");
-        std::string out = " --csv '" + (d / "x.csv").string() + "' --summary '" + (d / "x.json").string() +
-                          "' --plot '" + (d / "x.svg").string() + "'";
+        std::string out = " --csv '" + (d / "x.csv").string() + "' --summary '" +
+                          (d / "x.json").string() + "' --plot '" + (d / "x.svg").string() + "'";
         std::string args = c.args;
-        std::string base = args.find("--duration") == std::string::npos ? "--headless --duration 2 " : "--headless ";
+        std::string base = args.find("--duration") == std::string::npos ? "--headless --duration 2 "
+                                                                        : "--headless ";
         Result r = aquasim(base + args + out, d);
         CHECK(r.status == c.status);
         CHECK_THAT(r.err, Catch::Contains(c.message));
@@ -148,7 +156,9 @@ TEST_CASE("an output that cannot be written is exit 3, and the others are not le
     CHECK(outputs_in(d) == 0);
 }
 
-TEST_CASE("without --headless and without a display aquasim says why there is no window; --help lists the exit codes") {
+TEST_CASE(
+    "without --headless and without a display aquasim says why there is no window; --help lists "
+    "the exit codes") {
     fs::path d = scratch("window");
     ::unsetenv("DISPLAY");  // never open a window in a test
     Result r = aquasim("", d);
@@ -162,23 +172,31 @@ TEST_CASE("without --headless and without a display aquasim says why there is no
 
 TEST_CASE("where the world ends the summary's stop_reason says why") {
     fs::path d = scratch("edge");
-    REQUIRE(aquasim("--headless -q --terrain tests/sim/data/island.gdl --summary '" + (d / "s.json").string() + "'", d)
+    REQUIRE(aquasim("--headless -q --terrain tests/sim/data/island.gdl --summary '" +
+                        (d / "s.json").string() + "'",
+                    d)
                 .status == 0);
     auto j = nlohmann::json::parse(slurp(d / "s.json"));
-    CHECK_THAT(j["stop_reason"].get<std::string>(), Catch::StartsWith("no terrain under leg 1's planned foothold"));
+    CHECK_THAT(j["stop_reason"].get<std::string>(),
+               Catch::StartsWith("no terrain under leg 1's planned foothold"));
     CHECK(j["stopped"] == true);
     CHECK(j["duration_s"].get<double>() < 60);
 }
 
 #ifdef GDL2GLTF_BIN
-TEST_CASE("a world converted by gdl2gltf walks exactly as its source: the two summaries are equal") {
+TEST_CASE(
+    "a world converted by gdl2gltf walks exactly as its source: the two summaries are equal") {
     fs::path d = scratch("converted");
     const std::string glb = (d / "world.glb").string();
     std::string convert = std::string(GDL2GLTF_BIN) +
                           " models/terrain/world.gdl --library models/aquarobot/materials.gdl"
-                          " --library models/aquarobot/textures.gdl -q -o '" + glb + "'";
+                          " --library models/aquarobot/textures.gdl -q -o '" +
+                          glb + "'";
     REQUIRE(std::system(convert.c_str()) == 0);
-    REQUIRE(aquasim("--headless -q --duration 40 --heading 47 --summary '" + (d / "gdl.json").string() + "'", d).status == 0);
+    REQUIRE(aquasim("--headless -q --duration 40 --heading 47 --summary '" +
+                        (d / "gdl.json").string() + "'",
+                    d)
+                .status == 0);
     REQUIRE(aquasim("--headless -q --duration 40 --heading 47 --terrain '" + glb + "' --summary '" +
                         (d / "glb.json").string() + "'",
                     d)

@@ -17,7 +17,8 @@ GaitView at_rest(double speed_fraction) {
     for (int l = 0; l < 6; ++l) {
         double a = l * M_PI / 3;
         v.neutral[std::size_t(l)] = {kFootRadius * std::cos(a), kFootRadius * std::sin(a)};
-        v.feet[std::size_t(l)] = gdl::Vec3d(v.neutral[std::size_t(l)][0], 0, v.neutral[std::size_t(l)][1]);
+        v.feet[std::size_t(l)] =
+            gdl::Vec3d(v.neutral[std::size_t(l)][0], 0, v.neutral[std::size_t(l)][1]);
         v.contact[std::size_t(l)] = true;
     }
     v.command.speed_cm_s = speed_fraction * kMaxSpeed;
@@ -28,7 +29,8 @@ GaitView at_rest(double speed_fraction) {
 void take(GaitView& v, const StepPlan& p) {
     v.body = p.body_goal;
     for (int l : p.legs)
-        v.feet[std::size_t(l)] = gdl::Vec3d(p.foot_goal[std::size_t(l)][0], 0, p.foot_goal[std::size_t(l)][1]);
+        v.feet[std::size_t(l)] =
+            gdl::Vec3d(p.foot_goal[std::size_t(l)][0], 0, p.foot_goal[std::size_t(l)][1]);
 }
 
 double centre_x(const GaitView& v, std::initializer_list<int> legs) {
@@ -39,7 +41,9 @@ double centre_x(const GaitView& v, std::initializer_list<int> legs) {
 
 }  // namespace
 
-TEST_CASE("tripod: each step puts the moving tripod STRIDE_TIME x velocity past the standing one, the body half-way") {
+TEST_CASE(
+    "tripod: each step puts the moving tripod STRIDE_TIME x velocity past the standing one, the "
+    "body half-way") {
     auto gait = make_gait("tripod");
     GaitView v = at_rest(0.6);
     const double D = kStrideTime * 0.6 * kMaxSpeed;  // 30 cm
@@ -80,7 +84,8 @@ TEST_CASE("tripod: a stop walks back to the rest posture at half speed, then sta
     CHECK_FALSE(gait->plan(v));
 }
 
-TEST_CASE("wave and ripple swing one leg and two opposite legs at a time, every leg once per cycle") {
+TEST_CASE(
+    "wave and ripple swing one leg and two opposite legs at a time, every leg once per cycle") {
     for (auto [name, per_step] : {std::pair{"wave", 1}, std::pair{"ripple", 2}}) {
         INFO(name);
         auto gait = make_gait(name);

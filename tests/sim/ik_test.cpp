@@ -7,26 +7,29 @@
 #include <cmath>
 #include <random>
 
+using gdl::Vec3d;
 using gdl::sim::LegAngles;
 using gdl::sim::LegFault;
 using gdl::sim::LegKinematics;
-using gdl::Vec3d;
 
 namespace {
 const char* kAssembly = "models/aquarobot/aquarobot.assembly";
 }
 
-TEST_CASE("the inverse solution returns to over 10,000 random reachable ball-joint positions within a micrometre") {
+TEST_CASE(
+    "the inverse solution returns to over 10,000 random reachable ball-joint positions within a "
+    "micrometre") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
     LegKinematics k(a);
     std::mt19937_64 rng(1994);
-    std::uniform_real_distribution<double> yaw(-45, 45), pitch(-45, 75), knee(5, 179), body(-200, 200),
-        att(-15, 15), height(60, 140);
+    std::uniform_real_distribution<double> yaw(-45, 45), pitch(-45, 75), knee(5, 179),
+        body(-200, 200), att(-15, 15), height(60, 140);
     double worst = 0;
     int solved = 0;
     for (int i = 0; i < 14000; ++i) {
         gdl::Posture p = gdl::rest_posture(a);
-        k.set_body_pose(p, Vec3d(body(rng), height(rng), body(rng)), 4 * body(rng), att(rng), att(rng));
+        k.set_body_pose(p, Vec3d(body(rng), height(rng), body(rng)), 4 * body(rng), att(rng),
+                        att(rng));
         int leg = i % 6;
         LegAngles q{yaw(rng), pitch(rng), knee(rng)};
         k.set_angles(p, leg, q);
@@ -46,7 +49,7 @@ TEST_CASE("the inverse solution returns to over 10,000 random reachable ball-joi
     }
     CHECK(solved >= 10000);
     CHECK(worst < 1e-4);  // cm: one micrometre
-    CHECK(worst > 0);      // measured, not skipped
+    CHECK(worst > 0);     // measured, not skipped
 }
 
 TEST_CASE("a target past a joint's limit is named, not clamped; one out of reach is out of reach") {
@@ -63,7 +66,9 @@ TEST_CASE("a target past a joint's limit is named, not clamped; one out of reach
     CHECK(k.solve_limited(p, 0, k.ankle_position(p, 0)).ok());
 }
 
-TEST_CASE("the assembly's balljoint statement gives each pad a 30-degree limit, and a tilt past it is turned back") {
+TEST_CASE(
+    "the assembly's balljoint statement gives each pad a 30-degree limit, and a tilt past it is "
+    "turned back") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
     LegKinematics k(a);
     for (int leg = 0; leg < 6; ++leg) CHECK(k.ball_joint_limit(leg) == 30);
@@ -78,11 +83,16 @@ TEST_CASE("the assembly's balljoint statement gives each pad a 30-degree limit, 
 }
 
 TEST_CASE("a balljoint on a frame that is not free is an error at its name") {
-    auto parse = [](const char* text) { return gdl::parse_assembly(text, "t.assembly", "models/aquarobot"); };
-    CHECK_THROWS_WITH(parse("assembly t\nroot w\nscs a w\nballjoint a 30\n"),
-                      Catch::Contains("t.assembly:4:11: error: the ball joint's frame 'a' is not a free frame"));
-    CHECK_THROWS_WITH(parse("assembly t\nroot w\nfree f w\nballjoint f 95\n"),
-                      Catch::Contains("t.assembly:4:13: error: a ball-joint limit must lie between 0 and 90 degrees"));
+    auto parse = [](const char* text) {
+        return gdl::parse_assembly(text, "t.assembly", "models/aquarobot");
+    };
+    CHECK_THROWS_WITH(
+        parse("assembly t\nroot w\nscs a w\nballjoint a 30\n"),
+        Catch::Contains("t.assembly:4:11: error: the ball joint's frame 'a' is not a free frame"));
+    CHECK_THROWS_WITH(
+        parse("assembly t\nroot w\nfree f w\nballjoint f 95\n"),
+        Catch::Contains(
+            "t.assembly:4:13: error: a ball-joint limit must lie between 0 and 90 degrees"));
     gdl::Assembly ok = parse("assembly t\nroot w\nfree f w\nballjoint f 25\n");
     CHECK(ok.frames[std::size_t(ok.frame("f"))].tilt_limit == 25);
 }

@@ -28,7 +28,9 @@ gdl::Vec3d leg_direction(int leg) {
 
 }  // namespace
 
-TEST_CASE("at rest the joints lie at the link lengths, and the ball joints 3 cm above the floor at 109 cm") {
+TEST_CASE(
+    "at rest the joints lie at the link lengths, and the ball joints 3 cm above the floor at 109 "
+    "cm") {
     gdl::Assembly a = gdl::read_assembly(kAssembly);
     gdl::sim::LegKinematics k(a);
     gdl::Posture p = gdl::rest_posture(a);
@@ -46,7 +48,8 @@ TEST_CASE("at rest the joints lie at the link lengths, and the ball joints 3 cm 
         CHECK((ball - j3).norm() == Approx(102).margin(kMm));
         CHECK((ball - gdl::Vec3d(0, 3, 0) - 109 * leg_direction(leg)).norm() < kMm);
         // The foot pad frame (hung from the world) sits on the ball joint.
-        gdl::Vec3d pad = gdl::world_transforms(a, p)[std::size_t(k.foot_frame(leg))].block<3, 1>(0, 3);
+        gdl::Vec3d pad =
+            gdl::world_transforms(a, p)[std::size_t(k.foot_frame(leg))].block<3, 1>(0, 3);
         CHECK((pad - ball).norm() < kMm);
     }
 }
@@ -104,7 +107,8 @@ TEST_CASE("the built scene's geometry sits at the joints: pins on the axes, pads
         INFO(L);
         // The pin in the shoulder link's clevis is joint 2's axis; the one in
         // the upper leg's, joint 3's: their centres are the joints.
-        for (auto [frame, part, joint] : {std::tuple{".shoulder", "shoulder_h", 1}, std::tuple{".hip", "upper_leg_h", 2}}) {
+        for (auto [frame, part, joint] :
+             {std::tuple{".shoulder", "shoulder_h", 1}, std::tuple{".hip", "upper_leg_h", 2}}) {
             int n = find_node(s, L + frame + ":" + part);
             REQUIRE(n >= 0);
             int pin = -1;
@@ -135,13 +139,15 @@ TEST_CASE("the built scene's geometry sits at the joints: pins on the axes, pads
         REQUIRE(lower >= 0);
         gdl::Vec3d knee = k.joint_position(p, leg, 2), axis = (ball - knee).normalized();
         double reach = 0;
-        for (const auto& q : world_positions(s, std::uint32_t(lower), false)) reach = std::max(reach, (q - knee).dot(axis));
+        for (const auto& q : world_positions(s, std::uint32_t(lower), false))
+            reach = std::max(reach, (q - knee).dot(axis));
         CHECK(reach == Approx(102 - 2.2).margin(kMm));
     }
     // The camera boom's base stands 87 cm above the torso origin (189 cm up).
     int boom = find_node(s, "boom_base");
     REQUIRE(boom >= 0);
-    CHECK((gdl::world_transform(s, std::uint32_t(boom)).block<3, 1>(0, 3) - gdl::Vec3d(0, 189, 0)).norm() < kMm);
+    CHECK((gdl::world_transform(s, std::uint32_t(boom)).block<3, 1>(0, 3) - gdl::Vec3d(0, 189, 0))
+              .norm() < kMm);
 }
 
 TEST_CASE("the built scene is the part tree: a node per frame, transforms relative to the parent") {
@@ -159,7 +165,8 @@ TEST_CASE("the built scene is the part tree: a node per frame, transforms relati
         REQUIRE(n >= 0);
         CHECK((gdl::world_transform(s, std::uint32_t(n)) - w[f]).norm() < 1e-9);
         if (a.frames[f].parent >= 0)
-            CHECK(s.nodes[std::size_t(s.nodes[std::size_t(n)].parent)].name == a.frames[std::size_t(a.frames[f].parent)].name);
+            CHECK(s.nodes[std::size_t(s.nodes[std::size_t(n)].parent)].name ==
+                  a.frames[std::size_t(a.frames[f].parent)].name);
     }
     // lod_level 1: a converter shows the medium parts, not the detailed ones.
     std::set<std::string> shown;
@@ -167,6 +174,7 @@ TEST_CASE("the built scene is the part tree: a node per frame, transforms relati
     CHECK(shown.count("leg4.knee:lower_leg_m") == 1);
     CHECK(shown.count("leg4.knee:lower_leg_h") == 0);
     int pads = 0;
-    for (const auto& n : s.nodes) pads += n.name.size() > 9 && n.name.compare(n.name.size() - 9, 9, ":foot_pad") == 0;
+    for (const auto& n : s.nodes)
+        pads += n.name.size() > 9 && n.name.compare(n.name.size() - 9, 9, ":foot_pad") == 0;
     CHECK(pads == 6);
 }

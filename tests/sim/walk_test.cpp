@@ -33,13 +33,15 @@ Run walk(Simulation& sim, double seconds) {
     for (long i = 0; i < frames && !sim.stopped(); ++i) {
         sim.step();
         const FrameRecord& f = sim.frame();
-        r.finite = r.finite && f.body_pos.allFinite() && f.body_rpy_deg.allFinite() && std::isfinite(f.stability_margin_cm);
+        r.finite = r.finite && f.body_pos.allFinite() && f.body_rpy_deg.allFinite() &&
+                   std::isfinite(f.stability_margin_cm);
         for (std::size_t l = 0; l < 6; ++l) {
             r.finite = r.finite && f.feet[l].sole.allFinite() && f.feet[l].normal.allFinite() &&
                        std::isfinite(f.legs[l].yaw + f.legs[l].pitch + f.legs[l].knee);
             double moved = (f.feet[l].sole - last.feet[l].sole).norm();
             r.max_foot_step = std::max(r.max_foot_step, moved);
-            if (f.feet[l].contact && last.feet[l].contact) r.max_stance_step = std::max(r.max_stance_step, moved);
+            if (f.feet[l].contact && last.feet[l].contact)
+                r.max_stance_step = std::max(r.max_stance_step, moved);
         }
         last = f;
     }
@@ -59,7 +61,9 @@ double p95(const Simulation& sim, double PadTruth::*field) {
 
 }  // namespace
 
-TEST_CASE("40 s from the origin on the bundled world at 60% speed advance 800 cm within 5%, no IK failure, no NaN") {
+TEST_CASE(
+    "40 s from the origin on the bundled world at 60% speed advance 800 cm within 5%, no IK "
+    "failure, no NaN") {
     Simulation sim(SimSettings{});
     Run r = walk(sim, 40);
     INFO("stop reason: " << sim.stop_reason());
@@ -70,7 +74,9 @@ TEST_CASE("40 s from the origin on the bundled world at 60% speed advance 800 cm
     CHECK(sim.counters().touchdowns > 60);
 }
 
-TEST_CASE("on flat ground the touchdowns sit flat: p95 orientation error under 0.5 degree, penetration and gap under 0.2 cm") {
+TEST_CASE(
+    "on flat ground the touchdowns sit flat: p95 orientation error under 0.5 degree, penetration "
+    "and gap under 0.2 cm") {
     for (const char* placement : {"1994", "improved"}) {
         INFO(placement);
         SimSettings s = on("tests/sim/data/flat.gdl");
@@ -89,32 +95,35 @@ TEST_CASE("on flat ground the touchdowns sit flat: p95 orientation error under 0
 }
 
 TEST_CASE("the robot climbs onto a 40 cm ledge and walks on along its top, in every gait") {
-  for (const char* gait : {"tripod", "ripple", "wave"}) {
-    INFO(gait);
-    SimSettings s = on("tests/sim/data/ledge.gdl");
-    s.gait = gait;
-    Simulation sim(s);
-    Run r = walk(sim, 40);
-    INFO("stop reason: " << sim.stop_reason());
-    CHECK_FALSE(sim.stopped());
-    CHECK(r.finite);
-    CHECK(sim.counters().ik_failures == 0);
-    const FrameRecord& f = sim.frame();
-    CHECK(f.body_pos.x() > 600);  // well past the face at x = 250
-    CHECK(f.body_pos.y() == Approx(40 + kRobotHeight).margin(1.0));
-    for (const FootState& foot : f.feet) {
-        CHECK(foot.sole.x() > 260);
-        if (foot.contact) CHECK(foot.sole.y() == Approx(40).margin(0.2));
+    for (const char* gait : {"tripod", "ripple", "wave"}) {
+        INFO(gait);
+        SimSettings s = on("tests/sim/data/ledge.gdl");
+        s.gait = gait;
+        Simulation sim(s);
+        Run r = walk(sim, 40);
+        INFO("stop reason: " << sim.stop_reason());
+        CHECK_FALSE(sim.stopped());
+        CHECK(r.finite);
+        CHECK(sim.counters().ik_failures == 0);
+        const FrameRecord& f = sim.frame();
+        CHECK(f.body_pos.x() > 600);  // well past the face at x = 250
+        CHECK(f.body_pos.y() == Approx(40 + kRobotHeight).margin(1.0));
+        for (const FootState& foot : f.feet) {
+            CHECK(foot.sole.x() > 260);
+            if (foot.contact) CHECK(foot.sole.y() == Approx(40).margin(0.2));
+        }
+        CHECK(sim.counters().min_stability_margin_cm > 0);
     }
-    CHECK(sim.counters().min_stability_margin_cm > 0);
-  }
 }
 
-TEST_CASE("where the world ends under a planned foothold the step is not taken and the robot stops, saying why") {
+TEST_CASE(
+    "where the world ends under a planned foothold the step is not taken and the robot stops, "
+    "saying why") {
     Simulation sim(on("tests/sim/data/island.gdl"));  // ground to x = 300
     Run r = walk(sim, 60);
     REQUIRE(sim.stopped());
-    CHECK_THAT(sim.stop_reason(), Catch::StartsWith("no terrain under leg 1's planned foothold at ("));
+    CHECK_THAT(sim.stop_reason(),
+               Catch::StartsWith("no terrain under leg 1's planned foothold at ("));
     CHECK_THAT(sim.stop_reason(), Catch::EndsWith("the step was not taken"));
     CHECK(r.distance > 100);
     CHECK(sim.frame().body_pos.x() < 300 - kFootRadius);
@@ -129,10 +138,13 @@ TEST_CASE("where the world ends under a planned foothold the step is not taken a
 }
 
 TEST_CASE("no ground under the start is an error naming it") {
-    CHECK_THROWS_WITH(Simulation(on("tests/sim/data/offside.gdl")), Catch::Contains("no ground under the robot's start"));
+    CHECK_THROWS_WITH(Simulation(on("tests/sim/data/offside.gdl")),
+                      Catch::Contains("no ground under the robot's start"));
 }
 
-TEST_CASE("switching gait while walking moves no foot faster than the new gait's own swings, no standing foot at all") {
+TEST_CASE(
+    "switching gait while walking moves no foot faster than the new gait's own swings, no standing "
+    "foot at all") {
     for (const char* to : {"wave", "ripple", "tripod"}) {
         INFO("tripod to " << to);
         // The new gait's own fastest sole, walking from the start.
@@ -199,7 +211,8 @@ TEST_CASE("a stop walks back to the rest posture and the robot stands") {
     const FrameRecord& f = sim.frame();
     for (int l = 0; l < 6; ++l) {
         double a = l * M_PI / 3;
-        gdl::Vec3d rest = f.body_pos + gdl::Vec3d(kFootRadius * std::cos(a), -f.body_pos.y(), kFootRadius * std::sin(a));
+        gdl::Vec3d rest = f.body_pos + gdl::Vec3d(kFootRadius * std::cos(a), -f.body_pos.y(),
+                                                  kFootRadius * std::sin(a));
         CHECK((f.feet[std::size_t(l)].sole - rest).norm() < 1.0);
         CHECK(f.feet[std::size_t(l)].contact);
     }
@@ -208,7 +221,9 @@ TEST_CASE("a stop walks back to the rest posture and the robot stands") {
     CHECK((sim.frame().body_pos - at).norm() < 1e-9);
 }
 
-TEST_CASE("on the bundled world the improved placement beats the 1994 one at p95 penetration and orientation, and is no worse at gap") {
+TEST_CASE(
+    "on the bundled world the improved placement beats the 1994 one at p95 penetration and "
+    "orientation, and is no worse at gap") {
     auto run = [](const char* placement) {
         SimSettings s;
         s.placement = placement;
@@ -218,7 +233,8 @@ TEST_CASE("on the bundled world the improved placement beats the 1994 one at p95
     };
     auto old = run("1994"), improved = run("improved");
     CHECK(p95(*improved, &PadTruth::penetration_cm) < p95(*old, &PadTruth::penetration_cm));
-    CHECK(p95(*improved, &PadTruth::orientation_error_deg) < p95(*old, &PadTruth::orientation_error_deg));
+    CHECK(p95(*improved, &PadTruth::orientation_error_deg) <
+          p95(*old, &PadTruth::orientation_error_deg));
     // The 1994 pads sink into the terrain, so they have no gap; the improved
     // ones touch it at the segments' hits, between the dense samples: a gap
     // of micrometres to a tenth of a millimetre.
@@ -230,12 +246,16 @@ namespace {
 class ListeningTripod : public GroupGait {
 public:
     ListeningTripod() : GroupGait("listening tripod", {{0, 2, 4}, {1, 3, 5}}) {}
-    void ball_joint_limited(int leg, const gdl::Vec3d& sole) override { told.push_back({leg, sole}); }
+    void ball_joint_limited(int leg, const gdl::Vec3d& sole) override {
+        told.push_back({leg, sole});
+    }
     std::vector<std::pair<int, gdl::Vec3d>> told;
 };
 }  // namespace
 
-TEST_CASE("a pad the terrain would tilt past the ball joint's limit tilts with the leg, and the gait is told") {
+TEST_CASE(
+    "a pad the terrain would tilt past the ball joint's limit tilts with the leg, and the gait is "
+    "told") {
     Simulation sim(on("tests/sim/data/wedge.gdl"));
     auto gait = std::make_unique<ListeningTripod>();
     ListeningTripod* listening = gait.get();
@@ -251,12 +271,15 @@ TEST_CASE("a pad the terrain would tilt past the ball joint's limit tilts with t
     // The pad's tilt from the lower leg is the limit, 30 degrees, not the wedge's 45.
     const LegKinematics& k = sim.kinematics();
     const gdl::Vec3d axis = k.lower_leg_axis(sim.posture(), 0);
-    CHECK(std::acos(pad.normal.dot(axis)) * 180 / M_PI == Approx(k.ball_joint_limit(0)).margin(1e-6));
+    CHECK(std::acos(pad.normal.dot(axis)) * 180 / M_PI ==
+          Approx(k.ball_joint_limit(0)).margin(1e-6));
     // The other pads stand level.
     for (int l = 1; l < 6; ++l) CHECK_FALSE(sim.frame().feet[std::size_t(l)].ball_joint_limited);
 }
 
-TEST_CASE("walking into the bundled world's pond, the feet stand on its bottom and are flagged in water") {
+TEST_CASE(
+    "walking into the bundled world's pond, the feet stand on its bottom and are flagged in "
+    "water") {
     SimSettings s;
     s.heading_deg = 47;  // toward the pond in the north-east cell
     Simulation sim(s);

@@ -25,19 +25,20 @@ const std::string kSlope = std::string(GDL_SOURCE_DIR) + "/sim/sweeps/worlds/slo
 std::string spec_text(int seed, const std::string& gaits, const std::string& extra_world) {
     return "seed = " + std::to_string(seed) + "\n[options]\nduration = 2\ngait = [" + gaits +
            "]\nplacement = [\"1994\", \"improved\"]\nspeed = [0.3, 0.60]\n"
-           "[[worlds]]\nname = \"bundled\"\n[[worlds]]\nname = \"slope\"\nterrain = [\"" + kSlope +
-           "\"]\n" + extra_world;
+           "[[worlds]]\nname = \"bundled\"\n[[worlds]]\nname = \"slope\"\nterrain = [\"" +
+           kSlope + "\"]\n" + extra_world;
 }
 
-const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs, const std::string& world,
-                               const std::string& gait, const std::string& placement,
-                               const std::string& speed) {
+const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs,
+                               const std::string& world, const std::string& gait,
+                               const std::string& placement, const std::string& speed) {
     for (const auto& r : runs) {
         auto has = [&](const char* k, const std::string& v) {
             return std::find(r.params.begin(), r.params.end(), std::make_pair(std::string(k), v)) !=
                    r.params.end();
         };
-        if (r.world == world && has("gait", gait) && has("placement", placement) && has("speed", speed))
+        if (r.world == world && has("gait", gait) && has("placement", placement) &&
+            has("speed", speed))
             return &r;
     }
     return nullptr;
@@ -46,15 +47,17 @@ const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs, cons
 }  // namespace
 
 TEST_CASE("every combination of worlds and option values is one run, worlds outermost") {
-    auto spec = gdl::sim::load_sweep_spec(write_spec("a.toml", spec_text(1, "\"tripod\", \"wave\", \"ripple\"", "")));
+    auto spec = gdl::sim::load_sweep_spec(
+        write_spec("a.toml", spec_text(1, "\"tripod\", \"wave\", \"ripple\"", "")));
     auto runs = gdl::sim::expand_sweep(spec);
     REQUIRE(runs.size() == 2 * 3 * 2 * 2);
     CHECK(runs.front().world == "bundled");
     CHECK(runs.back().world == "slope");
     for (std::size_t i = 0; i < runs.size(); ++i) CHECK(runs[i].index == i);
     // The last option in kSweepOptions order turns fastest: speed before gait and placement.
-    CHECK(runs[0].params == std::vector<std::pair<std::string, std::string>>{
-                                {"duration", "2"}, {"speed", "0.3"}, {"gait", "tripod"}, {"placement", "1994"}});
+    CHECK(runs[0].params ==
+          std::vector<std::pair<std::string, std::string>>{
+              {"duration", "2"}, {"speed", "0.3"}, {"gait", "tripod"}, {"placement", "1994"}});
     CHECK(runs[1].params[3].second == "improved");
     // Numbers in their canonical text: 0.60 is 0.6.
     CHECK(find(runs, "slope", "wave", "1994", "0.6") != nullptr);
@@ -69,17 +72,20 @@ TEST_CASE("a run's seed and id depend on the spec's seed, its world and its valu
     std::string text = spec_text(1, "\"tripod\"", "");
     std::string moved = text;
     moved.replace(moved.find(kSlope), kSlope.size(), other);  // "slope" now names other files
-    auto as_given = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("given.toml", text)));
-    auto renamed = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("moved.toml", moved)));
+    auto as_given =
+        gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("given.toml", text)));
+    auto renamed =
+        gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("moved.toml", moved)));
     CHECK(as_given[0].id == renamed[0].id);          // bundled: unchanged
     CHECK(as_given.back().id != renamed.back().id);  // slope: other files, other runs
 
     auto small = gdl::sim::expand_sweep(
         gdl::sim::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
     auto big = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
-        "big.toml", spec_text(1, "\"wave\", \"tripod\"",
-                              "[[worlds]]\nname = \"steps\"\nterrain = [\"" + std::string(GDL_SOURCE_DIR) +
-                                  "/sim/sweeps/worlds/steps.gdl\"]\n"))));
+        "big.toml",
+        spec_text(1, "\"wave\", \"tripod\"",
+                  "[[worlds]]\nname = \"steps\"\nterrain = [\"" + std::string(GDL_SOURCE_DIR) +
+                      "/sim/sweeps/worlds/steps.gdl\"]\n"))));
     auto reseeded = gdl::sim::expand_sweep(
         gdl::sim::load_sweep_spec(write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
     for (const auto& r : small) {
@@ -97,9 +103,13 @@ TEST_CASE("a run's arguments are aquasim's options, the world's files absolute")
         gdl::sim::load_sweep_spec(write_spec("args.toml", spec_text(3, "\"wave\"", ""))));
     const auto* r = find(runs, "slope", "wave", "improved", "0.3");
     REQUIRE(r != nullptr);
-    std::vector<std::string> expected = {"--terrain", fs::path(kSlope).lexically_normal().string(),
-                                         "--duration", "2", "--speed", "0.3", "--gait", "wave",
-                                         "--placement", "improved", "--seed", std::to_string(r->seed)};
+    std::vector<std::string> expected = {
+        "--terrain",   fs::path(kSlope).lexically_normal().string(),
+        "--duration",  "2",
+        "--speed",     "0.3",
+        "--gait",      "wave",
+        "--placement", "improved",
+        "--seed",      std::to_string(r->seed)};
     CHECK(r->args == expected);
     CHECK(r->seed <= 0xffffffffull);
     const auto* bundled = find(runs, "bundled", "wave", "improved", "0.3");
@@ -108,13 +118,14 @@ TEST_CASE("a run's arguments are aquasim's options, the world's files absolute")
 }
 
 TEST_CASE("a JSON spec gives the runs of the same TOML spec") {
-    auto toml = gdl::sim::expand_sweep(
-        gdl::sim::load_sweep_spec(write_spec("same.toml", spec_text(9, "\"tripod\", \"ripple\"", ""))));
+    auto toml = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(
+        write_spec("same.toml", spec_text(9, "\"tripod\", \"ripple\"", ""))));
     auto json = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
-        "same.json", "{\"seed\": 9, \"options\": {\"duration\": 2.0, \"gait\": [\"tripod\", \"ripple\"],\n"
-                     "\"placement\": [\"1994\", \"improved\"], \"speed\": [0.3, 0.6]},\n"
-                     "\"worlds\": [{\"name\": \"bundled\"}, {\"name\": \"slope\", \"terrain\": [\"" +
-                         kSlope + "\"]}]}\n")));
+        "same.json",
+        "{\"seed\": 9, \"options\": {\"duration\": 2.0, \"gait\": [\"tripod\", \"ripple\"],\n"
+        "\"placement\": [\"1994\", \"improved\"], \"speed\": [0.3, 0.6]},\n"
+        "\"worlds\": [{\"name\": \"bundled\"}, {\"name\": \"slope\", \"terrain\": [\"" +
+            kSlope + "\"]}]}\n")));
     REQUIRE(json.size() == toml.size());
     for (std::size_t i = 0; i < json.size(); ++i) {
         CHECK(json[i].id == toml[i].id);
@@ -123,8 +134,9 @@ TEST_CASE("a JSON spec gives the runs of the same TOML spec") {
 }
 
 TEST_CASE("a spec naming a world file that is not there is an error at that name's line") {
-    std::string path = write_spec("gone.toml", "seed = 1\n[options]\nspeed = 0.5\n[[worlds]]\nname = \"w\"\n"
-                                                "water = [\"gone.gdl\"]\n");
+    std::string path = write_spec("gone.toml",
+                                  "seed = 1\n[options]\nspeed = 0.5\n[[worlds]]\nname = \"w\"\n"
+                                  "water = [\"gone.gdl\"]\n");
     try {
         gdl::sim::load_sweep_spec(path);
         FAIL("no error");
@@ -136,7 +148,8 @@ TEST_CASE("a spec naming a world file that is not there is an error at that name
 }
 
 TEST_CASE("the example specs in sim/sweeps load, each world's files found") {
-    auto example = gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/example.toml");
+    auto example =
+        gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/example.toml");
     CHECK(gdl::sim::expand_sweep(example).size() == 5 * 3 * 2 * 2);
     CHECK(example.worlds.back().water.size() == 1);
     auto quick = gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/quick.json");

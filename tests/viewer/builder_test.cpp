@@ -17,7 +17,8 @@ namespace gv = gdl::viewer;
 
 namespace {
 
-std::shared_ptr<gdl::Scene> load_text(const std::string& text, const std::string& base = "tests/converters/data") {
+std::shared_ptr<gdl::Scene> load_text(const std::string& text,
+                                      const std::string& base = "tests/converters/data") {
     gdl::LoadOptions o;
     o.images = &gdl::osg_image_reader();
     gdl::Session s(o);
@@ -75,13 +76,16 @@ TEST_CASE("each decal layer is its own Geometry, offset towards the eye more tha
 }
 
 TEST_CASE("texture environments become OSG's modulate and decal, with the image and its filters") {
-    auto scene = std::make_shared<gdl::Scene>(gdl::load_scene("tests/converters/data/textures.gdl"));
+    auto scene =
+        std::make_shared<gdl::Scene>(gdl::load_scene("tests/converters/data/textures.gdl"));
     gv::SceneGraph g = gv::build_scene_graph(scene);
     std::set<int> modes;
     for (osg::Geometry* geom : geometries(g.root.get())) {
         osg::StateSet* ss = geom->getStateSet();
-        auto* env = dynamic_cast<osg::TexEnv*>(ss->getTextureAttribute(0, osg::StateAttribute::TEXENV));
-        auto* tex = dynamic_cast<osg::Texture2D*>(ss->getTextureAttribute(0, osg::StateAttribute::TEXTURE));
+        auto* env =
+            dynamic_cast<osg::TexEnv*>(ss->getTextureAttribute(0, osg::StateAttribute::TEXENV));
+        auto* tex =
+            dynamic_cast<osg::Texture2D*>(ss->getTextureAttribute(0, osg::StateAttribute::TEXTURE));
         if (!env) continue;
         REQUIRE(tex != nullptr);
         CHECK(tex->getImage() != nullptr);
@@ -92,11 +96,13 @@ TEST_CASE("texture environments become OSG's modulate and decal, with the image 
 }
 
 TEST_CASE("texgen spheremap is OSG TexGen state, texgen linear keeps the baked coordinates") {
-    auto scene = std::make_shared<gdl::Scene>(gdl::load_scene("tests/converters/data/texgen_spheremap.gdl"));
+    auto scene =
+        std::make_shared<gdl::Scene>(gdl::load_scene("tests/converters/data/texgen_spheremap.gdl"));
     gv::SceneGraph g = gv::build_scene_graph(scene);
     bool sphere = false;
     for (osg::Geometry* geom : geometries(g.root.get()))
-        if (auto* tg = dynamic_cast<osg::TexGen*>(geom->getStateSet()->getTextureAttribute(0, osg::StateAttribute::TEXGEN)))
+        if (auto* tg = dynamic_cast<osg::TexGen*>(
+                geom->getStateSet()->getTextureAttribute(0, osg::StateAttribute::TEXGEN)))
             sphere |= tg->getMode() == osg::TexGen::SPHERE_MAP;
     CHECK(sphere);
     gv::BuildOptions baked;
@@ -127,7 +133,8 @@ TEST_CASE("every triangle maps back to the primitive and source line that made i
 }
 
 TEST_CASE("lines are their own unlit Geometry in the material's colour") {
-    auto scene = load_text("setcolor 0 1 0\nline 3 0 0 0 1 0 0 1 1 0\npolygon 3 0 0 0 1 0 0 0 1 0\n");
+    auto scene =
+        load_text("setcolor 0 1 0\nline 3 0 0 0 1 0 0 1 1 0\npolygon 3 0 0 0 1 0 0 0 1 0\n");
     gv::SceneGraph g = gv::build_scene_graph(scene);
     CHECK(g.stats.line_segments == 2);
     CHECK(g.stats.triangles == 1);

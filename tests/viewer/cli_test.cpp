@@ -37,7 +37,8 @@ std::size_t triangles(osg::Node* node) {
         Count() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
         void apply(osg::Geometry& g) override {
             for (unsigned i = 0; i < g.getNumPrimitiveSets(); ++i)
-                if (g.getPrimitiveSet(i)->getMode() == GL_TRIANGLES) n += g.getPrimitiveSet(i)->getNumIndices() / 3;
+                if (g.getPrimitiveSet(i)->getMode() == GL_TRIANGLES)
+                    n += g.getPrimitiveSet(i)->getNumIndices() / 3;
         }
         std::size_t n = 0;
     } c;
@@ -51,8 +52,11 @@ TEST_CASE("gdlview --screenshot writes the PNG it was asked for, and nothing els
     ensure_display();
     const std::string dir = scratch_dir("shot");
     const std::string out = dir + "/pad.png";
-    REQUIRE(run(gdlview() + " models/aquarobot/foot_pad.gdl --library models/aquarobot/materials.gdl --size 200x150"
-                " --screenshot " + quote(out)) == 0);
+    REQUIRE(
+        run(gdlview() +
+            " models/aquarobot/foot_pad.gdl --library models/aquarobot/materials.gdl --size 200x150"
+            " --screenshot " +
+            quote(out)) == 0);
     const gdl::Image png = gdl::osg_image_reader().read(out);
     CHECK(png.width == 200);
     CHECK(png.height == 150);
@@ -66,10 +70,10 @@ TEST_CASE("gdlview exit codes: usage 1, bad input 2 with file:line:col, unwritab
     CHECK(run(gdlview() + " models/aquarobot/foot_pad.gdl --size 12 > /dev/null 2>&1") == 1);
     CHECK(run(gdlview() + " --help > /dev/null") == 0);
     // foot_pad.gdl names materials of materials.gdl: without it, an error at its line.
-    CHECK(run(gdlview() + " models/aquarobot/foot_pad.gdl --screenshot " + quote(dir + "/x.png") + " 2> " +
-              quote(dir + "/err.txt")) == 2);
-    CHECK_THAT(slurp(dir + "/err.txt"),
-               Catch::Contains("models/aquarobot/foot_pad.gdl:") && Catch::Contains("error: undefined material"));
+    CHECK(run(gdlview() + " models/aquarobot/foot_pad.gdl --screenshot " + quote(dir + "/x.png") +
+              " 2> " + quote(dir + "/err.txt")) == 2);
+    CHECK_THAT(slurp(dir + "/err.txt"), Catch::Contains("models/aquarobot/foot_pad.gdl:") &&
+                                            Catch::Contains("error: undefined material"));
     CHECK(run(gdlview() + " no/such/file.glb 2> /dev/null") == 2);
     CHECK(run(gdlview() + " models/aquarobot/aquarobot.assembly --size 64x64 --screenshot " +
               quote(dir + "/missing_dir/x.png") + " 2> /dev/null") == 3);
@@ -81,12 +85,14 @@ TEST_CASE("gdlview --help lists the keys") {
     const std::string dir = scratch_dir("help");
     REQUIRE(run(gdlview() + " --help > " + quote(dir + "/help.txt")) == 0);
     const std::string help = slurp(dir + "/help.txt");
-    for (const char* key : {"statistics", "wireframe", "normals", "bounding boxes", "texturing", "lighting", "fog",
-                            "level of detail", "screenshot", "pick a face"})
+    for (const char* key : {"statistics", "wireframe", "normals", "bounding boxes", "texturing",
+                            "lighting", "fog", "level of detail", "screenshot", "pick a face"})
         CHECK_THAT(help, Catch::Contains(key));
 }
 
-TEST_CASE("clicking the hull picks a primitive of the torso level on screen and names its line and material") {
+TEST_CASE(
+    "clicking the hull picks a primitive of the torso level on screen and names its line and "
+    "material") {
     ensure_display();
     gv::LoadedModel robot = gv::load_model("models/aquarobot/aquarobot.assembly", {});
     osgViewer::Viewer viewer;
@@ -121,10 +127,11 @@ TEST_CASE("clicking the hull picks a primitive of the torso level on screen and 
 TEST_CASE("osgconv converts a .gdl and an .assembly through the osgdb_gdl plugin") {
     const std::string dir = scratch_dir("osgconv");
     const std::string env = "OSG_LIBRARY_PATH=" + quote(std::string(GDL_BINARY_DIR) + "/lib") + " ";
-    REQUIRE(run(env + "osgconv -O " + quote("library=models/aquarobot/materials.gdl;models/aquarobot/textures.gdl") +
+    REQUIRE(run(env + "osgconv -O " +
+                quote("library=models/aquarobot/materials.gdl;models/aquarobot/textures.gdl") +
                 " models/terrain/world.gdl " + quote(dir + "/world.osgt") + " > /dev/null") == 0);
-    REQUIRE(run(env + "osgconv models/aquarobot/aquarobot.assembly " + quote(dir + "/robot.osgb") + " > /dev/null") ==
-            0);
+    REQUIRE(run(env + "osgconv models/aquarobot/aquarobot.assembly " + quote(dir + "/robot.osgb") +
+                " > /dev/null") == 0);
     // Read back by OSG's own serializer: the triangles the builder made.
     gv::ModelSources libs;
     libs.libraries = {"models/aquarobot/materials.gdl", "models/aquarobot/textures.gdl"};
@@ -136,7 +143,8 @@ TEST_CASE("osgconv converts a .gdl and an .assembly through the osgdb_gdl plugin
     REQUIRE(robot);
     CHECK(triangles(robot.get()) > 13000);  // both levels of detail are kept
     // A bad model fails osgconv with the parser's diagnostic.
-    CHECK(run(env + "osgconv models/terrain/world.gdl " + quote(dir + "/bad.osgt") + " > " + quote(dir + "/err.txt") +
-              " 2>&1") != 0);
-    CHECK_THAT(slurp(dir + "/err.txt"), Catch::Contains("test_floor.gdl:8:13: error: undefined material 'sand'"));
+    CHECK(run(env + "osgconv models/terrain/world.gdl " + quote(dir + "/bad.osgt") + " > " +
+              quote(dir + "/err.txt") + " 2>&1") != 0);
+    CHECK_THAT(slurp(dir + "/err.txt"),
+               Catch::Contains("test_floor.gdl:8:13: error: undefined material 'sand'"));
 }

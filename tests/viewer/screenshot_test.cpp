@@ -32,7 +32,8 @@ gdl::Image render(osg::Node* node) {
 
 gdl::Image render_robot(const std::string& hide_frame = {}) {
     gv::LoadedModel robot = gv::load_model("models/aquarobot/aquarobot.assembly", {});
-    if (!hide_frame.empty()) robot.assembly->frame(robot.assembly->assembly().frame(hide_frame))->setNodeMask(0);
+    if (!hide_frame.empty())
+        robot.assembly->frame(robot.assembly->assembly().frame(hide_frame))->setNodeMask(0);
     return render(robot.node.get());
 }
 

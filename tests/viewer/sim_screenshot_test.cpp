@@ -14,8 +14,9 @@ constexpr std::size_t kAllowed = 40;
 
 gdl::Image walk_picture(const std::string& dir, const std::string& name, const std::string& extra) {
     const std::string out = dir + "/" + name + ".png";
-    REQUIRE(run(quote(std::string(GDL_BINARY_DIR) + "/sim/tools/aquasim") + " -q --duration 8 --size 480x270" +
-                " --screenshot " + quote(out) + " " + extra) == 0);
+    REQUIRE(run(quote(std::string(GDL_BINARY_DIR) + "/sim/tools/aquasim") +
+                " -q --duration 8 --size 480x270" + " --screenshot " + quote(out) + " " + extra) ==
+            0);
     return gdl::osg_image_reader().read(out);
 }
 

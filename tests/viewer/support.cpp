@@ -39,22 +39,25 @@ void start_xvfb() {
     if (pid == 0) {
         ::close(fds[0]);
         const std::string fd = std::to_string(fds[1]);
-        ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x720x24", "-nolisten", "tcp",
-                 static_cast<char*>(nullptr));
+        ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x720x24",
+                 "-nolisten", "tcp", static_cast<char*>(nullptr));
         std::_Exit(127);
     }
     ::close(fds[1]);
     if (pid < 0) skip("fork() failed");
     char buf[32] = {};
     ssize_t got = 0, n;
-    while (got < ssize_t(sizeof buf) - 1 && (n = ::read(fds[0], buf + got, sizeof buf - 1 - size_t(got))) > 0) {
+    while (got < ssize_t(sizeof buf) - 1 &&
+           (n = ::read(fds[0], buf + got, sizeof buf - 1 - size_t(got))) > 0) {
         got += n;
         if (buf[got - 1] == '\n') break;
     }
     ::close(fds[0]);
     if (got <= 0) {
         ::waitpid(pid, nullptr, 0);
-        skip("Xvfb could not be started (is the xvfb package installed? tools/setup-deps.sh installs it)");
+        skip(
+            "Xvfb could not be started (is the xvfb package installed? tools/setup-deps.sh "
+            "installs it)");
     }
     xvfb_pid = pid;
     std::atexit(stop_xvfb);
@@ -88,7 +91,8 @@ std::size_t differing_pixels(const Image& a, const Image& b, int tolerance) {
                 if (qx < 0 || qy < 0 || qx >= w || qy >= h) continue;
                 const std::uint8_t* q = &y.pixels[(std::size_t(qy) * w + qx) * c];
                 bool close = true;
-                for (int k = 0; k < c && close; ++k) close = std::abs(int(p[k]) - int(q[k])) <= tolerance;
+                for (int k = 0; k < c && close; ++k)
+                    close = std::abs(int(p[k]) - int(q[k])) <= tolerance;
                 if (close) return true;
             }
         return false;
@@ -106,13 +110,15 @@ Image shifted(const Image& image, int dx, int dy) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const int sx = std::clamp(x - dx, 0, w - 1), sy = std::clamp(y - dy, 0, h - 1);
-            std::copy_n(&image.pixels[(std::size_t(sy) * w + sx) * c], c, &out.pixels[(std::size_t(y) * w + x) * c]);
+            std::copy_n(&image.pixels[(std::size_t(sy) * w + sx) * c], c,
+                        &out.pixels[(std::size_t(y) * w + x) * c]);
         }
     return out;
 }
 
 Image reference(const std::string& name, const Image& rendered) {
-    const std::string path = std::string(GDL_SOURCE_DIR) + "/tests/viewer/reference/" + name + ".png";
+    const std::string path =
+        std::string(GDL_SOURCE_DIR) + "/tests/viewer/reference/" + name + ".png";
     const char* update = std::getenv("GDL_UPDATE_REFERENCES");
     if (update && std::string(update) == "1") write_png(rendered, path);
     Image ref = osg_image_reader().read(path);
@@ -131,7 +137,8 @@ std::string quote(const std::string& s) {
 }
 
 std::string scratch_dir(const std::string& name) {
-    const std::filesystem::path dir = std::filesystem::path(GDL_BINARY_DIR) / "tests" / "viewer_scratch" / name;
+    const std::filesystem::path dir =
+        std::filesystem::path(GDL_BINARY_DIR) / "tests" / "viewer_scratch" / name;
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();

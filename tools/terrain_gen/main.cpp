@@ -11,15 +11,18 @@ int main(int argc, char** argv) {
     gdl::TerrainSettings s;
     std::uint64_t triangles = 0;
     std::string mesh = "tmesh";
-    CLI::App app{"gdl_terrain_gen: a synthetic heightfield terrain as NPSGDL2 (polygons or tmesh\n"
-                 "strips) and as OBJ with the same vertices and diagonals, for the benchmarks.\n"
-                 "Exit codes: 0 success, 1 usage error, 3 an output could not be written,\n"
-                 "4 internal error."};
+    CLI::App app{
+        "gdl_terrain_gen: a synthetic heightfield terrain as NPSGDL2 (polygons or tmesh\n"
+        "strips) and as OBJ with the same vertices and diagonals, for the benchmarks.\n"
+        "Exit codes: 0 success, 1 usage error, 3 an output could not be written,\n"
+        "4 internal error."};
     app.add_option("-o,--gdl", s.gdl_path, "NPSGDL2 output file");
     app.add_option("--obj", s.obj_path, "OBJ output file");
     app.add_option("-t,--triangles", triangles, "about this many triangles (overrides --cells)");
-    app.add_option("-c,--cells", s.cells, "grid cells per side (2 x cells^2 triangles)")->check(CLI::PositiveNumber);
-    app.add_option("--mesh", mesh, "polygons or tmesh")->check(CLI::IsMember({"polygons", "tmesh"}));
+    app.add_option("-c,--cells", s.cells, "grid cells per side (2 x cells^2 triangles)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--mesh", mesh, "polygons or tmesh")
+        ->check(CLI::IsMember({"polygons", "tmesh"}));
     app.add_flag("-n,--vertex-normals", s.vertex_normals, "write per-vertex normals");
     app.add_option("--size", s.size, "side length in cm")->check(CLI::PositiveNumber);
     app.add_option("--amplitude", s.amplitude, "peak height in cm");
@@ -27,10 +30,12 @@ int main(int argc, char** argv) {
     app.add_option("--material", s.material, "material to set (defined in materials.gdl)");
     app.add_option("--texture", s.texture, "texture to set with a 1 m texgen (from textures.gdl)");
     app.callback([&] {
-        if (s.gdl_path.empty() && s.obj_path.empty()) throw CLI::ValidationError("give --gdl and/or --obj");
+        if (s.gdl_path.empty() && s.obj_path.empty())
+            throw CLI::ValidationError("give --gdl and/or --obj");
     });
     return gdl::run_tool("gdl_terrain_gen", app, argc, argv, [&] {
-        if (triangles) s.cells = std::uint32_t(std::max(1.0, std::round(std::sqrt(triangles / 2.0))));
+        if (triangles)
+            s.cells = std::uint32_t(std::max(1.0, std::round(std::sqrt(triangles / 2.0))));
         s.mesh = mesh == "polygons" ? gdl::TerrainMesh::Polygons : gdl::TerrainMesh::TMesh;
         const gdl::TerrainReport r = gdl::write_terrain(s);
         std::printf("%llu triangles, %llu vertices; gdl %llu bytes, obj %llu bytes\n",

@@ -33,7 +33,8 @@ public:
     void put(double v, int decimals) {
         if (buf_.size() - n_ < 64) flush();
         if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0;  // no "-0.00"
-        auto r = std::to_chars(buf_.data() + n_, buf_.data() + buf_.size(), v, std::chars_format::fixed, decimals);
+        auto r = std::to_chars(buf_.data() + n_, buf_.data() + buf_.size(), v,
+                               std::chars_format::fixed, decimals);
         n_ = std::size_t(r.ptr - buf_.data());
     }
     void put(std::uint64_t v) {
@@ -70,8 +71,8 @@ public:
         const double freq[kWaves] = {1.3, 2.1, 3.7, 5.9, 9.4, 15.1};
         for (int k = 0; k < kWaves; ++k) {
             double th = 2 * kPi * u(rng);
-            waves_[k] = {2 * kPi * freq[k] * std::cos(th) / size_, 2 * kPi * freq[k] * std::sin(th) / size_,
-                         2 * kPi * u(rng), 1.0 / (1 + k)};
+            waves_[k] = {2 * kPi * freq[k] * std::cos(th) / size_,
+                         2 * kPi * freq[k] * std::sin(th) / size_, 2 * kPi * u(rng), 1.0 / (1 + k)};
             weight_ += waves_[k].a;
         }
     }
@@ -105,7 +106,8 @@ struct Vertex {
     double p[3], n[3];
 };
 
-void row(const Heightfield& hf, const TerrainSettings& s, std::uint32_t j, std::vector<Vertex>& out) {
+void row(const Heightfield& hf, const TerrainSettings& s, std::uint32_t j,
+         std::vector<Vertex>& out) {
     out.resize(s.cells + 1);
     double d = s.size / s.cells, z = -s.size / 2 + j * d;
     for (std::uint32_t i = 0; i <= s.cells; ++i) {
@@ -134,7 +136,8 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
     TextFile f(s.gdl_path);
     f.put("/* Synthetic terrain for the benchmarks, written by gdl_terrain_gen: ");
     f.put(std::uint64_t(2) * s.cells * s.cells);
-    f.put(s.mesh == TerrainMesh::TMesh ? " triangles as tmesh strips */\n" : " triangles as polygons */\n");
+    f.put(s.mesh == TerrainMesh::TMesh ? " triangles as tmesh strips */\n"
+                                       : " triangles as polygons */\n");
     if (!s.material.empty()) f.put(("setmaterial " + s.material + "\n").c_str());
     if (!s.texture.empty()) {
         f.put(("settexture " + s.texture + "\nsettexenv " + s.texenv + "\n").c_str());
@@ -157,7 +160,8 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
             }
         } else {
             for (std::uint32_t i = 0; i < s.cells; ++i) {
-                const Vertex* tri[2][3] = {{&a[i], &b[i], &a[i + 1]}, {&a[i + 1], &b[i], &b[i + 1]}};
+                const Vertex* tri[2][3] = {{&a[i], &b[i], &a[i + 1]},
+                                           {&a[i + 1], &b[i], &b[i + 1]}};
                 for (auto& t : tri) {
                     f.put("polygon 3");
                     f.put(layout);
@@ -172,7 +176,9 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
 
 std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
     TextFile f(s.obj_path);
-    f.put("# Synthetic terrain for the benchmarks, written by gdl_terrain_gen (same geometry as its GDL)\n");
+    f.put(
+        "# Synthetic terrain for the benchmarks, written by gdl_terrain_gen (same geometry as its "
+        "GDL)\n");
     std::vector<Vertex> r;
     for (std::uint32_t j = 0; j <= s.cells; ++j) {
         row(hf, s, j, r);
@@ -182,7 +188,8 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
             f.put_char('\n');
             if (s.vertex_normals) {
                 f.put("vn ");
-                f.put(v.n[0], 4), f.put_char(' '), f.put(v.n[1], 4), f.put_char(' '), f.put(v.n[2], 4);
+                f.put(v.n[0], 4), f.put_char(' '), f.put(v.n[1], 4), f.put_char(' '),
+                    f.put(v.n[2], 4);
                 f.put_char('\n');
             }
         }

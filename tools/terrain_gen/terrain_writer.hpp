@@ -11,17 +11,17 @@ namespace gdl {
 enum class TerrainMesh { Polygons, TMesh };
 
 struct TerrainSettings {
-    std::uint32_t cells = 1000;      // per side: 2 * cells^2 triangles
-    double size = 10000;             // side length, centimetres (GDL units)
-    double amplitude = 20;           // peak height, cm (the foot's reach)
-    std::uint32_t seed = 1994;       // picks the waves' phases
+    std::uint32_t cells = 1000;  // per side: 2 * cells^2 triangles
+    double size = 10000;         // side length, centimetres (GDL units)
+    double amplitude = 20;       // peak height, cm (the foot's reach)
+    std::uint32_t seed = 1994;   // picks the waves' phases
     TerrainMesh mesh = TerrainMesh::TMesh;
     bool vertex_normals = false;
-    std::string material;            // `setmaterial` it (from materials.gdl) when set
-    std::string texture;             // `settexture` + texgen 1 m tiles when set
+    std::string material;  // `setmaterial` it (from materials.gdl) when set
+    std::string texture;   // `settexture` + texgen 1 m tiles when set
     std::string texenv = "modulate_env";
-    std::string gdl_path;            // empty: no GDL output
-    std::string obj_path;            // empty: no OBJ output
+    std::string gdl_path;  // empty: no GDL output
+    std::string obj_path;  // empty: no OBJ output
 };
 
 struct TerrainReport {

@@ -37,8 +37,8 @@ struct Settings {
     unsigned jobs = 0;  // batch workers; 0: one per core
     bool werror = false;
     std::size_t max_warnings = 20;  // printed per input file; 0: all (all are counted)
-    bool quiet = false;     // no warnings, no progress, no summary
-    bool progress = true;   // a progress bar, when stderr is a terminal
+    bool quiet = false;             // no warnings, no progress, no summary
+    bool progress = true;           // a progress bar, when stderr is a terminal
     // Single-file mode: a file without geometry writes nothing and is not an
     // error, as in batch mode (the job lines of emit_jobs use it).
     bool skip_empty = false;

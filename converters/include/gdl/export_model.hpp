@@ -41,8 +41,8 @@ enum class ShadingModel { Lit, Unlit };
 
 struct ExportMaterial {
     std::string name;
-    int material = -1;   // Scene::materials index; -1: the GDL default material
-    int image = -1;      // ExportModel::images index when textured
+    int material = -1;  // Scene::materials index; -1: the GDL default material
+    int image = -1;     // ExportModel::images index when textured
     TexEnvMode texenv = TexEnvMode::Modulate;
     bool vertex_colors = false;  // per-vertex colours replace the diffuse colour
     // glTF values, derived in export_model.cpp (see the roughness formula there).
@@ -74,7 +74,7 @@ struct ExportPrimitive {
     // draw over their base. Empty when the primitive holds no decal layer.
     std::vector<float> lift;
     std::vector<std::uint32_t> indices;  // into `vertices`
-    Vec3f min{0, 0, 0}, max{0, 0, 0};   // of the written (scaled, lifted) positions
+    Vec3f min{0, 0, 0}, max{0, 0, 0};    // of the written (scaled, lifted) positions
 };
 
 struct ExportLight {
@@ -86,7 +86,7 @@ struct ExportNode {
     std::string name;        // of the scene node it writes (the instance's own)
     Mat4d transform = Mat4d::Identity();  // Node::transform with its translation scaled
     std::vector<ExportPrimitive> primitives;
-    std::vector<int> lights;  // Scene::lights indices bound in this node
+    std::vector<int> lights;              // Scene::lights indices bound in this node
     std::vector<std::uint32_t> children;  // ExportModel::nodes indices
     int parent = -1;                      // ExportModel::nodes index
 };
@@ -118,8 +118,8 @@ struct ExportModel {
                  std::size_t count, float* out) const;
     void uvs(const ExportNode& n, const ExportPrimitive& p, std::size_t first, std::size_t count,
              float* out) const;
-    void colors(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
-                std::size_t count, float* out) const;
+    void colors(const ExportNode& n, const ExportPrimitive& p, std::size_t first, std::size_t count,
+                float* out) const;
 };
 
 // Flattens `scene`. Nodes with nothing to show (a library file's root, say)

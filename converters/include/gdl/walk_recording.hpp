@@ -31,8 +31,8 @@ struct PostureSample {
 // sand-coloured for terrain, translucent blue for water.
 enum class SurfaceKind { Terrain, Water };
 struct TriangleSurface {
-    std::string name;               // the node's name, e.g. the file it came from
-    std::vector<Vec3f> vertices;    // world coordinates, model units
+    std::string name;                    // the node's name, e.g. the file it came from
+    std::vector<Vec3f> vertices;         // world coordinates, model units
     std::vector<std::uint32_t> indices;  // three per triangle
     SurfaceKind kind = SurfaceKind::Terrain;
 };

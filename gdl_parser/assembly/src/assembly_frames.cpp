@@ -1,15 +1,14 @@
 // Frames, postures and forward kinematics of an Assembly.
 #include "gdl/assembly.hpp"
 
-
 namespace gdl {
 
 const char* to_string(FrameKind k) {
     switch (k) {
-        case FrameKind::Root: return "root";
-        case FrameKind::Static: return "scs";
-        case FrameKind::Joint: return "joint";
-        case FrameKind::Free: return "free";
+    case FrameKind::Root: return "root";
+    case FrameKind::Static: return "scs";
+    case FrameKind::Joint: return "joint";
+    case FrameKind::Free: return "free";
     }
     return "?";
 }
@@ -41,7 +40,8 @@ Mat4d translation(const Vec3d& t) {
 
 void Posture::set_angle(const Assembly& a, std::string_view joint, double degrees) {
     int f = a.frame(joint);
-    if (a.frames[f].kind != FrameKind::Joint) throw Error("frame '" + std::string(joint) + "' is not a joint");
+    if (a.frames[f].kind != FrameKind::Joint)
+        throw Error("frame '" + std::string(joint) + "' is not a joint");
     angles.at(f) = degrees;
 }
 
@@ -64,10 +64,10 @@ Posture rest_posture(const Assembly& a) {
 Mat4d local_transform(const Assembly& a, const Posture& p, int frame) {
     const AssemblyFrame& f = a.frames.at(std::size_t(frame));
     switch (f.kind) {
-        case FrameKind::Root: return Mat4d::Identity();
-        case FrameKind::Static: return f.offset;
-        case FrameKind::Joint: return rotation(2, f.angle_offset + p.angles.at(std::size_t(frame)));
-        case FrameKind::Free: return p.placements.at(std::size_t(frame));
+    case FrameKind::Root: return Mat4d::Identity();
+    case FrameKind::Static: return f.offset;
+    case FrameKind::Joint: return rotation(2, f.angle_offset + p.angles.at(std::size_t(frame)));
+    case FrameKind::Free: return p.placements.at(std::size_t(frame));
     }
     return Mat4d::Identity();
 }

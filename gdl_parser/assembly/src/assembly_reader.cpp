@@ -109,14 +109,18 @@ private:
         std::size_t i = 0;
         while (i < s.size()) {
             char c = s[i];
-            if (c == ' ' || c == '\t') { ++i; continue; }
+            if (c == ' ' || c == '\t') {
+                ++i;
+                continue;
+            }
             if (c == '#') break;  // comment to end of line
             Token t;
             t.line = lineno;
             t.column = std::uint32_t(i + 1);
             if (c == '"') {
                 std::size_t close = s.find('"', i + 1);
-                if (close == std::string_view::npos) fail_at(lineno, t.column, "unterminated string");
+                if (close == std::string_view::npos)
+                    fail_at(lineno, t.column, "unterminated string");
                 t.text = std::string(s.substr(i + 1, close - i - 1));
                 t.quoted = true;
                 i = close + 1;
@@ -147,7 +151,9 @@ private:
                 return i;
             }
             if (kw != "scs" && kw != "joint" && kw != "free" && kw != "attach" && kw != "balljoint")
-                fail(l[0], "'" + kw + "' is not allowed in a template (scs, joint, free, attach, balljoint)");
+                fail(l[0],
+                     "'" + kw +
+                         "' is not allowed in a template (scs, joint, free, attach, balljoint)");
             if (kw != "attach" && kw != "balljoint" && l.size() > 1) t.declared.insert(l[1].text);
             t.body.push_back(l);
         }
@@ -169,7 +175,8 @@ private:
         }
         [[noreturn]] void missing(const std::string& what) const {
             const Token& last = l.back();
-            r->fail_at(last.line, last.column + std::uint32_t(last.text.size()) + (last.quoted ? 2 : 0),
+            r->fail_at(last.line,
+                       last.column + std::uint32_t(last.text.size()) + (last.quoted ? 2 : 0),
                        "expected " + what + " at the end of the line");
         }
         Token take(const std::string& what) {
@@ -200,9 +207,11 @@ private:
     };
 
     static bool is_name(const std::string& s) {
-        if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+        if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
+            return false;
         for (char ch : s)
-            if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-'))
+            if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' ||
+                  ch == '-'))
                 return false;
         return true;
     }
@@ -217,13 +226,16 @@ private:
         while (d != std::string::npos) {
             out.append(t.text, i, d - i);
             std::size_t j = d + 1;
-            while (j < t.text.size() && (std::isalnum(static_cast<unsigned char>(t.text[j])) || t.text[j] == '_')) ++j;
+            while (j < t.text.size() &&
+                   (std::isalnum(static_cast<unsigned char>(t.text[j])) || t.text[j] == '_'))
+                ++j;
             std::string p = t.text.substr(d + 1, j - d - 1);
             auto& ps = x->tmpl->params;
             auto it = std::find(ps.begin(), ps.end(), p);
             if (it == ps.end())
-                fail_at(t.line, t.column + std::uint32_t(d),
-                        "unknown template parameter '$" + p + "' (in instance " + x->instance + ")");
+                fail_at(
+                    t.line, t.column + std::uint32_t(d),
+                    "unknown template parameter '$" + p + "' (in instance " + x->instance + ")");
             out += args_->at(std::size_t(it - ps.begin()));
             i = j;
             d = t.text.find('$', i);
@@ -248,7 +260,9 @@ private:
     int referenced_frame(const Token& t, const std::string& n, const Expansion* x) const {
         std::string full = (x && x->tmpl->declared.count(n)) ? x->instance + "." + n : n;
         int f = out_.find_frame(full);
-        if (f < 0) fail(t, "unknown frame '" + full + "'" + (x ? " (in instance " + x->instance + ")" : ""));
+        if (f < 0)
+            fail(t,
+                 "unknown frame '" + full + "'" + (x ? " (in instance " + x->instance + ")" : ""));
         return f;
     }
 
@@ -294,9 +308,12 @@ private:
             while (!c.done()) {
                 Token gt = c.peek();
                 std::string g = c.name("a part or lod name");
-                if (int p = out_.find_part(g); p >= 0) out_.frames[f].parts.push_back(p);
-                else if (int d = out_.find_lod(g); d >= 0) out_.frames[f].lods.push_back(d);
-                else fail(gt, "unknown part or lod '" + g + "'");
+                if (int p = out_.find_part(g); p >= 0)
+                    out_.frames[f].parts.push_back(p);
+                else if (int d = out_.find_lod(g); d >= 0)
+                    out_.frames[f].lods.push_back(d);
+                else
+                    fail(gt, "unknown part or lod '" + g + "'");
             }
         } else if (kw == "balljoint") {
             balljoint(c);
@@ -314,11 +331,13 @@ private:
         Token ft = c.peek("a frame name");
         int f = referenced_frame(ft, c.name("a frame name"), c.x);
         AssemblyFrame& frame = out_.frames[std::size_t(f)];
-        if (frame.kind != FrameKind::Free) fail(ft, "the ball joint's frame '" + frame.name + "' is not a free frame");
+        if (frame.kind != FrameKind::Free)
+            fail(ft, "the ball joint's frame '" + frame.name + "' is not a free frame");
         if (frame.has_tilt_limit) fail(ft, "frame '" + frame.name + "' has a ball joint already");
         Token lt = c.peek("the tilt limit in degrees");
         double limit = c.number("the tilt limit in degrees");
-        if (!(limit > 0 && limit < 90)) fail(lt, "a ball-joint limit must lie between 0 and 90 degrees");
+        if (!(limit > 0 && limit < 90))
+            fail(lt, "a ball-joint limit must lie between 0 and 90 degrees");
         frame.has_tilt_limit = true;
         frame.tilt_limit = limit;
     }
@@ -356,7 +375,9 @@ private:
         if (out_.frames.empty()) fail(l[0], "the root frame must come before '" + l[0].text + "'");
         const std::string& kw = l[0].text;
         AssemblyFrame f;
-        f.kind = kw == "scs" ? FrameKind::Static : kw == "joint" ? FrameKind::Joint : FrameKind::Free;
+        f.kind = kw == "scs"     ? FrameKind::Static
+                 : kw == "joint" ? FrameKind::Joint
+                                 : FrameKind::Free;
         Token nt = c.peek("a frame name");
         f.name = declared_name(c.name("a frame name"), x);
         if (out_.find_frame(f.name) >= 0) fail(nt, "frame '" + f.name + "' is already defined");
@@ -369,15 +390,18 @@ private:
                 Token kt = c.peek();
                 std::string k = c.name("'offset', 'limits' or 'rest'");
                 if (!seen.insert(k).second) fail(kt, "'" + k + "' given twice");
-                if (k == "offset") f.angle_offset = c.number("an angle in degrees");
-                else if (k == "rest") f.rest = c.number("an angle in degrees");
+                if (k == "offset")
+                    f.angle_offset = c.number("an angle in degrees");
+                else if (k == "rest")
+                    f.rest = c.number("an angle in degrees");
                 else if (k == "limits") {
                     f.has_limits = true;
                     f.min = c.number("the lower limit in degrees");
                     Token mt = c.peek("the upper limit in degrees");
                     f.max = c.number("the upper limit in degrees");
                     if (f.max < f.min) fail(mt, "the upper limit is below the lower one");
-                } else fail(kt, "expected 'offset', 'limits' or 'rest', found '" + k + "'");
+                } else
+                    fail(kt, "expected 'offset', 'limits' or 'rest', found '" + k + "'");
             }
             if (f.has_limits && (f.rest < f.min || f.rest > f.max))
                 fail(nt, "the rest angle of '" + f.name + "' is outside its limits");
@@ -427,7 +451,8 @@ private:
 
 }  // namespace
 
-Assembly parse_assembly(std::string_view text, const std::string& name, const std::string& base_dir) {
+Assembly parse_assembly(std::string_view text, const std::string& name,
+                        const std::string& base_dir) {
     return Reader(text, name, base_dir).run();
 }
 

@@ -41,7 +41,8 @@ AssemblyScene AssemblyScene::load(const Assembly& a, const AssemblySceneOptions&
     Session session(options.load);
     for (const std::string& lib : a.libraries) session.load(lib);
     out.part_node_.resize(a.parts.size());
-    for (std::size_t i = 0; i < a.parts.size(); ++i) out.part_node_[i] = session.load(a.parts[i].path);
+    for (std::size_t i = 0; i < a.parts.size(); ++i)
+        out.part_node_[i] = session.load(a.parts[i].path);
     if (diagnostics)
         for (const Diagnostic& d : session.diagnostics().all()) diagnostics->report(d);
 
@@ -63,7 +64,8 @@ AssemblyScene AssemblyScene::load(const Assembly& a, const AssemblySceneOptions&
         out.frame_node_[i] = node;
         if (parent < 0) s.roots.push_back(node);
         for (int p : f.parts)
-            add_instance(s, node, f.name + ":" + a.parts[std::size_t(p)].name, out.part_node_[std::size_t(p)]);
+            add_instance(s, node, f.name + ":" + a.parts[std::size_t(p)].name,
+                         out.part_node_[std::size_t(p)]);
         for (int d : f.lods) {
             const AssemblyLod& lod = a.lods[std::size_t(d)];
             LodSwitch sw;
@@ -75,7 +77,8 @@ AssemblyScene AssemblyScene::load(const Assembly& a, const AssemblySceneOptions&
             s.nodes[sw.node].fixed_level =
                 options.lod_level < 0 ? -1 : std::min(options.lod_level, int(lod.parts.size()) - 1);
             for (int p : lod.parts)
-                sw.levels.push_back(add_instance(s, sw.node, f.name + ":" + a.parts[std::size_t(p)].name,
+                sw.levels.push_back(add_instance(s, sw.node,
+                                                 f.name + ":" + a.parts[std::size_t(p)].name,
                                                  out.part_node_[std::size_t(p)]));
             out.lods_.push_back(std::move(sw));
         }
@@ -92,7 +95,9 @@ AssemblyScene AssemblyScene::load(const Assembly& a, const AssemblySceneOptions&
     return out;
 }
 
-int AssemblyScene::node_of_frame(int frame) const { return int(frame_node_.at(std::size_t(frame))); }
+int AssemblyScene::node_of_frame(int frame) const {
+    return int(frame_node_.at(std::size_t(frame)));
+}
 
 int AssemblyScene::frame_of_node(int node) const { return node_frame_.at(std::size_t(node)); }
 
@@ -119,7 +124,9 @@ void AssemblyScene::set_posture(const Posture& p) {
     }
 }
 
-const Mat4d& AssemblyScene::world_transform(int frame) const { return world_.at(std::size_t(frame)); }
+const Mat4d& AssemblyScene::world_transform(int frame) const {
+    return world_.at(std::size_t(frame));
+}
 
 Scene build_scene(const Assembly& a, const Posture& posture, const AssemblySceneOptions& options,
                   Diagnostics* diagnostics) {

@@ -9,8 +9,7 @@
 namespace gdl {
 namespace {
 
-Scene load_assembly(const std::string& path, const LoadOptions& options,
-                    Diagnostics& diagnostics) {
+Scene load_assembly(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics) {
     const Assembly assembly = read_assembly(path);
     AssemblySceneOptions scene_options;
     scene_options.lod_level = 0;
@@ -31,7 +30,9 @@ Scene load_models(const std::vector<std::string>& paths, const LoadOptions& opti
     // Each diagnostic passes through `diagnostics` as it is made, so that
     // its counts (warnings, those beyond Diagnostics::kKept) are the
     // session's own.
-    session.diagnostics().on_report = [&diagnostics](const Diagnostic& d) { diagnostics.report(d); };
+    session.diagnostics().on_report = [&diagnostics](const Diagnostic& d) {
+        diagnostics.report(d);
+    };
     for (const std::string& library : libraries) session.load(library);
     for (const std::string& path : paths) session.load(path);
     return std::move(session.scene());

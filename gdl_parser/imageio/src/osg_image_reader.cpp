@@ -81,7 +81,8 @@ std::string size_problem(const char* ext, const std::vector<std::uint8_t>& f) {
     if (std::strcmp(ext, "rgb") == 0 && f.size() >= 10) {
         w = be16(&f[6]);
         h = be16(&f[8]);
-    } else if (std::strcmp(ext, "png") == 0 && f.size() >= 24 && std::memcmp(&f[12], "IHDR", 4) == 0) {
+    } else if (std::strcmp(ext, "png") == 0 && f.size() >= 24 &&
+               std::memcmp(&f[12], "IHDR", 4) == 0) {
         w = be32(&f[16]);
         h = be32(&f[20]);
     } else if (std::strcmp(ext, "jpeg") == 0 && !jpeg_size(f, w, h)) {
@@ -99,14 +100,22 @@ Image to_gdl_image(const osg::Image& src, const std::string& path) {
     int components = 0;
     bool bgr = false;
     switch (src.getPixelFormat()) {
-    case GL_LUMINANCE: case GL_ALPHA: case GL_RED: components = 1; break;
-    case GL_LUMINANCE_ALPHA: case GL_RG: components = 2; break;
+    case GL_LUMINANCE:
+    case GL_ALPHA:
+    case GL_RED: components = 1; break;
+    case GL_LUMINANCE_ALPHA:
+    case GL_RG: components = 2; break;
     case GL_RGB: components = 3; break;
-    case GL_BGR: components = 3; bgr = true; break;
+    case GL_BGR:
+        components = 3;
+        bgr = true;
+        break;
     case GL_RGBA: components = 4; break;
-    case GL_BGRA: components = 4; bgr = true; break;
-    default:
-        throw Error("cannot read image '" + path + "': unsupported pixel layout");
+    case GL_BGRA:
+        components = 4;
+        bgr = true;
+        break;
+    default: throw Error("cannot read image '" + path + "': unsupported pixel layout");
     }
     const GLenum type = src.getDataType();
     if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT)
@@ -139,7 +148,9 @@ Image to_gdl_image(const osg::Image& src, const std::string& path) {
 
 class QuietOsg {
 public:
-    QuietOsg() : previous_(osg::getNotifyHandler()) { osg::setNotifyHandler(new SilentNotifyHandler); }
+    QuietOsg() : previous_(osg::getNotifyHandler()) {
+        osg::setNotifyHandler(new SilentNotifyHandler);
+    }
     ~QuietOsg() { osg::setNotifyHandler(previous_.get()); }
     QuietOsg(const QuietOsg&) = delete;
     QuietOsg& operator=(const QuietOsg&) = delete;
@@ -164,8 +175,7 @@ public:
         const std::size_t got = std::min(bytes.size(), magic.size());
         std::copy(bytes.begin(), bytes.begin() + std::ptrdiff_t(got), magic.begin());
         const char* ext = decoder_extension(magic, got);
-        if (!ext)
-            throw Error("cannot read image '" + path + "': not an SGI, PNG or JPEG image");
+        if (!ext) throw Error("cannot read image '" + path + "': not an SGI, PNG or JPEG image");
         if (std::strcmp(ext, "rgb") == 0) {
             const std::string problem = sgi_problem(bytes);
             if (!problem.empty()) throw Error("cannot read image '" + path + "': " + problem);
@@ -182,17 +192,14 @@ public:
         // ours); a program that also draws with OSG (the viewer, the osgDB
         // plugin inside osgconv) keeps its own messages.
         const QuietOsg quiet;
-        osgDB::ReaderWriter* rw =
-            osgDB::Registry::instance()->getReaderWriterForExtension(ext);
+        osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(ext);
         if (!rw)
-            throw Error("cannot read image '" + path + "': no OpenSceneGraph plugin for ." +
-                        ext);
+            throw Error("cannot read image '" + path + "': no OpenSceneGraph plugin for ." + ext);
         osgDB::ReaderWriter::ReadResult result = rw->readImage(stream);
         if (!result.validImage()) {
             std::string why = result.message();
             throw Error("cannot read image '" + path + "': " +
-                        (why.empty() ? std::string("corrupt or truncated ") + ext + " data"
-                                     : why));
+                        (why.empty() ? std::string("corrupt or truncated ") + ext + " data" : why));
         }
         return to_gdl_image(*result.getImage(), path);
     }

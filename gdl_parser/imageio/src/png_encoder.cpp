@@ -41,8 +41,7 @@ void on_png_warning(png_structp, png_const_charp) {}
 std::vector<std::uint8_t> encode_png(const Image& image) {
     static const int color_types[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                                       PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-    if (image.components < 1 || image.components > 4 || image.width <= 0 ||
-        image.height <= 0 ||
+    if (image.components < 1 || image.components > 4 || image.width <= 0 || image.height <= 0 ||
         image.pixels.size() != std::size_t(image.width) * image.height * image.components)
         throw Error("cannot encode PNG: malformed image");
 

@@ -13,12 +13,12 @@ enum class Severity { Note, Warning, Error };
 
 struct Diagnostic {
     Severity severity = Severity::Error;
-    std::string file;  // as opened; empty when there is no file (e.g. an option)
+    std::string file;          // as opened; empty when there is no file (e.g. an option)
     std::uint32_t line = 0;    // 1-based; 0 when the message is about the file as a whole
     std::uint32_t column = 0;  // 1-based, in bytes
     std::string message;
-    std::string source_line;   // the text of `line` (a window of it when long)
-    std::uint32_t caret = 0;   // 1-based position of the column within source_line
+    std::string source_line;  // the text of `line` (a window of it when long)
+    std::uint32_t caret = 0;  // 1-based position of the column within source_line
 };
 
 // `path:line:col: error: message`, then the source line and a caret under the
@@ -57,7 +57,7 @@ public:
     void report(Diagnostic d);
     const std::vector<Diagnostic>& all() const { return list_; }
     std::size_t warning_count() const { return warnings_; }  // every one, kept or not
-    std::size_t dropped() const { return dropped_; }        // reported but not in all()
+    std::size_t dropped() const { return dropped_; }         // reported but not in all()
 
 private:
     std::vector<Diagnostic> list_;

@@ -40,7 +40,7 @@ public:
 
     void write(const void* data, std::size_t size);  // throws OutputError
     void write(const std::string& s) { write(s.data(), s.size()); }
-    void close();                                    // flushes; throws OutputError
+    void close();  // flushes; throws OutputError
     // Random access, for a writer that fills parts of the file on several
     // threads: flushes what write() buffered and makes the file `size` bytes
     // long (what is never written reads as zeros). Not for direct outputs:

@@ -31,8 +31,10 @@ void for_each_triangle_index(const Node& n, const Primitive& p, F&& f) {
     const std::uint32_t count = p.index_count;
     if (p.topology == Topology::TriangleStrip) {
         for (std::uint32_t i = 0; i + 2 < count; ++i) {
-            if (i % 2 == 0) f(idx[i], idx[i + 1], idx[i + 2]);
-            else f(idx[i + 1], idx[i], idx[i + 2]);
+            if (i % 2 == 0)
+                f(idx[i], idx[i + 1], idx[i + 2]);
+            else
+                f(idx[i + 1], idx[i], idx[i + 2]);
         }
     } else if (p.topology == Topology::Triangles) {
         for (std::uint32_t i = 0; i + 2 < count; i += 3) f(idx[i], idx[i + 1], idx[i + 2]);
@@ -76,9 +78,9 @@ Mat4d world_transform(const Scene&, std::uint32_t node);
 
 // One node as a fixed picture shows it (see for_each_shown).
 struct ShownNode {
-    std::uint32_t node = 0;     // in the tree: the instance, or a plain node
-    std::uint32_t content = 0;  // whose geometry is shown: Scene::content_of(node)
-    int parent = -1;            // the ShownNode::node shown above it, or -1 at a root
+    std::uint32_t node = 0;           // in the tree: the instance, or a plain node
+    std::uint32_t content = 0;        // whose geometry is shown: Scene::content_of(node)
+    int parent = -1;                  // the ShownNode::node shown above it, or -1 at a root
     Mat4d world = Mat4d::Identity();  // places the content's vertices
 };
 
@@ -130,8 +132,9 @@ template <typename F>
 void for_each_shown(const Scene& scene, std::uint32_t from, F&& f) {
     const int parent = scene.nodes[from].parent;
     std::vector<detail::ShownTodo> todo;
-    todo.push_back({from, parent,
-                    parent < 0 ? Mat4d::Identity() : world_transform(scene, std::uint32_t(parent))});
+    todo.push_back(
+        {from, parent,
+         parent < 0 ? Mat4d::Identity() : world_transform(scene, std::uint32_t(parent))});
     detail::walk_shown(scene, todo, f);
 }
 

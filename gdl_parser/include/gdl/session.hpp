@@ -26,7 +26,7 @@ struct LoadOptions {
     const ImageReader* images = nullptr;
     // Limits against hostile input.
     std::size_t max_file_bytes = (std::size_t(1) << 31) - 1;  // one file (offsets are 32-bit)
-    std::size_t max_total_bytes = std::size_t(1) << 32;  // everything one session reads
+    std::size_t max_total_bytes = std::size_t(1) << 32;       // everything one session reads
     int max_include_depth = 32;
 };
 

@@ -101,7 +101,8 @@ TEST_CASE("on planes of known slope the pad's normal is within 0.5 degree", "[si
                 for (double x : {-60.0, 0.0, 85.0}) {
                     INFO(name << " slope " << slope << " heading " << heading << " x " << x);
                     const double ground = x * std::tan(s);
-                    const auto c = placement->place(world.query(), descending(x, ground + 4, 20, heading));
+                    const auto c =
+                        placement->place(world.query(), descending(x, ground + 4, 20, heading));
                     REQUIRE(c);
                     CHECK(angle_deg(c->normal, truth) < 0.5);
                     CHECK(c->sole_center.y() == Approx(ground).margin(0.01));
@@ -123,7 +124,8 @@ TEST_CASE("thesis Figure 16: the step poking through the pad is corrected", "[si
     // The centre 5 cm off the 10 cm step, on the low side. A single centre
     // segment (the thesis' first attempt) finds the low floor: the pad lies
     // level at y = 0 and the step pokes 10 cm through it.
-    const SegmentHit centre = world.query().intersect(Segment{{-5, 13, 0}, {-5, -7, 0}}, kTerrainMask);
+    const SegmentHit centre =
+        world.query().intersect(Segment{{-5, 13, 0}, {-5, -7, 0}}, kTerrainMask);
     REQUIRE(centre.hit);
     PadContact single;
     single.sole_center = centre.point;
@@ -147,7 +149,8 @@ TEST_CASE("thesis Figure 16: the step poking through the pad is corrected", "[si
     CHECK(measure_pad(world.query(), *w).penetration_cm > 2.5);
     for (double heading : {0.0, 20.0, 180.0}) {
         INFO("heading " << heading);
-        const auto i = make_placement("improved")->place(world.query(), descending(-5, 5, 0, heading));
+        const auto i =
+            make_placement("improved")->place(world.query(), descending(-5, 5, 0, heading));
         REQUIRE(i);
         const PadTruth ti = measure_pad(world.query(), *i);
         CHECK(ti.penetration_cm < 0.5);
@@ -282,7 +285,8 @@ TEST_CASE("at the world's edge the improved pad stays level on the ground it has
           "[sim][placement]") {
     const World world = load_terrain("flat.gdl");  // ends at x = 500
     std::vector<Segment> cast;
-    const auto c = make_placement("improved")->place(world.query(), descending(495, 0.5, 0, 0), &cast);
+    const auto c =
+        make_placement("improved")->place(world.query(), descending(495, 0.5, 0, 0), &cast);
     REQUIRE(c);
     CHECK(c->contact);
     CHECK(c->sole_center.y() == Approx(0).margin(1e-6));

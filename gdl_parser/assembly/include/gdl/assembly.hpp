@@ -34,16 +34,16 @@ struct AssemblyLocation {
 struct AssemblyFrame {
     std::string name;  // instanced frames are "INSTANCE.NAME", e.g. "leg3.knee"
     FrameKind kind = FrameKind::Static;
-    int parent = -1;          // index into Assembly::frames; -1 only for the root
+    int parent = -1;                   // index into Assembly::frames; -1 only for the root
     Mat4d offset = Mat4d::Identity();  // Static: the offset; Free: the rest placement
-    double angle_offset = 0;  // Joint: degrees added to the joint angle (thesis knee: 180)
-    double rest = 0;          // Joint: rest angle, degrees
-    bool has_limits = false;  // Joint: whether [min, max] was given
-    double min = 0, max = 0;  // Joint: angle limits, degrees (the offset not included)
-    bool has_tilt_limit = false;  // Free: whether a `balljoint` statement names it
-    double tilt_limit = 0;        // Free: the ball joint's limit, degrees of tilt from the limb
-    std::vector<int> parts;   // geometry hung on this frame: indices into Assembly::parts
-    std::vector<int> lods;    // ... and into Assembly::lods
+    double angle_offset = 0;           // Joint: degrees added to the joint angle (thesis knee: 180)
+    double rest = 0;                   // Joint: rest angle, degrees
+    bool has_limits = false;           // Joint: whether [min, max] was given
+    double min = 0, max = 0;           // Joint: angle limits, degrees (the offset not included)
+    bool has_tilt_limit = false;       // Free: whether a `balljoint` statement names it
+    double tilt_limit = 0;   // Free: the ball joint's limit, degrees of tilt from the limb
+    std::vector<int> parts;  // geometry hung on this frame: indices into Assembly::parts
+    std::vector<int> lods;   // ... and into Assembly::lods
     AssemblyLocation loc;
 };
 
@@ -94,8 +94,8 @@ Assembly parse_assembly(std::string_view text, const std::string& name,
 // A posture: the joint angles and free placements of every frame, indexed
 // like Assembly::frames (entries of other kinds are ignored).
 struct Posture {
-    std::vector<double> angles;      // degrees, Joint frames
-    std::vector<Mat4d> placements;   // relative to the parent, Free frames
+    std::vector<double> angles;     // degrees, Joint frames
+    std::vector<Mat4d> placements;  // relative to the parent, Free frames
 
     void set_angle(const Assembly& a, std::string_view joint, double degrees);
     double angle(const Assembly& a, std::string_view joint) const;
@@ -115,7 +115,7 @@ struct AssemblySceneOptions {
     // The level of every lod a fixed picture (a converter) shows: 0 the most
     // detailed, k the k-th (clamped), -1 every level. The scene holds all.
     int lod_level = 0;
-    LoadOptions load;   // include directories, texture image reader
+    LoadOptions load;  // include directories, texture image reader
 };
 
 // The scene of AssemblyScene::load (gdl/assembly_scene.hpp) in `posture`,

@@ -21,10 +21,10 @@ namespace gdl {
 
 // One lod hung on one frame, as it stands in the scene.
 struct LodSwitch {
-    int frame = -1;               // Assembly::frames index it hangs on
-    int lod = -1;                 // Assembly::lods index
-    std::uint32_t node = 0;       // the switch node in scene()
-    std::vector<double> ranges;   // levels.size() + 1 ascending distances, model units
+    int frame = -1;                     // Assembly::frames index it hangs on
+    int lod = -1;                       // Assembly::lods index
+    std::uint32_t node = 0;             // the switch node in scene()
+    std::vector<double> ranges;         // levels.size() + 1 ascending distances, model units
     std::vector<std::uint32_t> levels;  // the levels' instance nodes, most detailed first
 };
 
@@ -65,8 +65,8 @@ private:
     Scene scene_;
     Posture posture_;
     std::vector<std::uint32_t> frame_node_;  // by frame
-    std::vector<int> node_frame_;           // by node
-    std::vector<std::uint32_t> part_node_;  // by part
+    std::vector<int> node_frame_;            // by node
+    std::vector<std::uint32_t> part_node_;   // by part
     std::vector<LodSwitch> lods_;
     std::vector<Mat4d> world_;  // by frame
 };

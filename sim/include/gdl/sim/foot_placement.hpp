@@ -58,8 +58,7 @@ public:
 };
 
 // "1994" or "improved"; throws gdl::Error naming the known ones otherwise.
-std::unique_ptr<FootPlacement> make_placement(std::string_view name,
-                                              const PadGeometry& pad = {});
+std::unique_ptr<FootPlacement> make_placement(std::string_view name, const PadGeometry& pad = {});
 // The names make_placement knows, in order.
 std::vector<std::string> placement_names();
 

@@ -45,21 +45,21 @@ struct PlanarPose {
 // What the commanded motion is: a speed along a direction given relative
 // to the body's heading (0 = leg 1's direction), and a turn rate.
 struct GaitCommand {
-    double speed_cm_s = 0;      // 0 .. kMaxSpeed
-    double direction_deg = 0;   // of travel, relative to the body's heading
-    double turn_deg_s = 0;      // of the heading, positive clockwise from above
+    double speed_cm_s = 0;     // 0 .. kMaxSpeed
+    double direction_deg = 0;  // of travel, relative to the body's heading
+    double turn_deg_s = 0;     // of the heading, positive clockwise from above
     bool moving() const { return speed_cm_s > 0 || turn_deg_s != 0; }
 };
 
 // What a gait sees when it plans a step.
 struct GaitView {
-    PlanarPose body;                      // now
-    std::array<Vec3d, 6> feet;            // sole centres now, world cm
-    std::array<bool, 6> contact{};        // on the ground now (between steps: all)
+    PlanarPose body;                // now
+    std::array<Vec3d, 6> feet;      // sole centres now, world cm
+    std::array<bool, 6> contact{};  // on the ground now (between steps: all)
     // Each foot's rest place in body coordinates: (forward, rightward) cm,
     // at kFootRadius in its leg's direction.
     std::array<std::array<double, 2>, 6> neutral{};
-    GaitCommand command;                  // latched at this step's start
+    GaitCommand command;  // latched at this step's start
 };
 
 // One step: the legs that swing (together), where the body ends, where each
@@ -67,7 +67,7 @@ struct GaitView {
 // body's speed along its path (cm/s; the path's length counts a turn as the
 // arc its feet describe at kFootRadius).
 struct StepPlan {
-    std::vector<int> legs;                        // 0-based; may be empty (body only)
+    std::vector<int> legs;  // 0-based; may be empty (body only)
     PlanarPose body_goal;
     std::array<std::array<double, 2>, 6> foot_goal{};  // for the legs in `legs`
     double speed_cm_s = 0;

@@ -8,13 +8,13 @@
 namespace gdl::sim {
 
 struct PadTruth {
-    bool valid = false;        // enough samples hit terrain to fit a plane
-    int samples = 0;           // points on the disc
-    int hits = 0;              // of them, with terrain found under/over the sole
+    bool valid = false;  // enough samples hit terrain to fit a plane
+    int samples = 0;     // points on the disc
+    int hits = 0;        // of them, with terrain found under/over the sole
     // penetration and gap come from the highest terrain, refined on a finer
     // grid around the three highest samples.
-    double penetration_cm = 0; // max height of terrain above the sole's plane (>= 0)
-    double gap_cm = 0;         // height of the sole above the highest terrain under it (>= 0)
+    double penetration_cm = 0;  // max height of terrain above the sole's plane (>= 0)
+    double gap_cm = 0;          // height of the sole above the highest terrain under it (>= 0)
     double orientation_error_deg = 0;  // pad normal vs the terrain's least-squares plane
 };
 

@@ -16,10 +16,10 @@ struct HeadlessSettings {
     std::string csv_path, summary_path, plot_path;  // empty: not written
     // The walk as an animated glTF (docs/recording.md); empty: not written.
     std::string record_path;
-    bool record_world = false;            // the terrain and water in the same file
-    double record_angle_tolerance = 0;    // key reduction, degrees; 0: a key per frame
-    double record_position_tolerance = 0; // key reduction, cm; 0: a key per frame
-    bool quiet = false;                              // no progress on stderr
+    bool record_world = false;             // the terrain and water in the same file
+    double record_angle_tolerance = 0;     // key reduction, degrees; 0: a key per frame
+    double record_position_tolerance = 0;  // key reduction, cm; 0: a key per frame
+    bool quiet = false;                    // no progress on stderr
 };
 
 // Runs the simulation and writes the outputs, each whole or not at all (a
@@ -55,7 +55,8 @@ std::string svg_plot(const std::vector<PlotSample>& samples, const std::string& 
 
 // The summary of a finished run as JSON text (keys in a fixed order; the
 // same run gives the same text apart from frames_per_second).
-std::string summary_json(const Simulation& sim, const HeadlessSettings& settings, double distance_cm,
-                         double frames_per_second, const std::string& stop_reason);
+std::string summary_json(const Simulation& sim, const HeadlessSettings& settings,
+                         double distance_cm, double frames_per_second,
+                         const std::string& stop_reason);
 
 }  // namespace gdl::sim

@@ -31,15 +31,15 @@ struct LegAngles {
 // Why a leg cannot take a target.
 enum class LegFault {
     None,
-    OutOfReach,   // no angles put the ball joint there (or it lies on the yaw axis)
-    YawLimit,     // the angles exist but pass a joint's limits
+    OutOfReach,  // no angles put the ball joint there (or it lies on the yaw axis)
+    YawLimit,    // the angles exist but pass a joint's limits
     PitchLimit,
     KneeLimit,
 };
 const char* to_string(LegFault);
 
 struct LegSolution {
-    LegAngles angles;          // valid when fault is None or a limit (the unlimited solution)
+    LegAngles angles;  // valid when fault is None or a limit (the unlimited solution)
     LegFault fault = LegFault::None;
     bool ok() const { return fault == LegFault::None; }
 };
@@ -107,7 +107,8 @@ public:
                     const Vec3d& up, double heading_deg) const;
 
 private:
-    std::optional<LegAngles> solve_in(const std::vector<Mat4d>& world, int leg, const Vec3d& ankle) const;
+    std::optional<LegAngles> solve_in(const std::vector<Mat4d>& world, int leg,
+                                      const Vec3d& ankle) const;
 
     const Assembly* assembly_;
     int body_ = -1;

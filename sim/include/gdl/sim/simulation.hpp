@@ -34,20 +34,20 @@ struct SimSettings {
     double turn_deg_per_s = 0;  // heading rate, positive from +X toward +Z
     std::string gait = "tripod";
     std::string placement = "improved";
-    std::uint64_t seed = 0;     // recorded; the simulation itself draws no random numbers
-    bool ground_truth = true;   // measure every touchdown against the dense truth
+    std::uint64_t seed = 0;    // recorded; the simulation itself draws no random numbers
+    bool ground_truth = true;  // measure every touchdown against the dense truth
 };
 
 struct FootState {
-    Vec3d sole = Vec3d::Zero();      // centre of the pad's sole, world cm
-    Vec3d normal = Vec3d::UnitY();   // of the sole's plane, upward
-    bool contact = true;             // on the ground
-    bool in_water = false;           // a water surface above the sole
-    bool swinging = false;           // in the air in this step
-    bool moving_down = false;        // the thesis' foot direction flag
-    bool ball_joint_limited = false; // the pad tilts with the leg (thesis Figure 10)
-    bool ik_failed = false;          // the leg could not take its target this frame and held
-    double ground_y = 0;             // terrain height under the sole's centre (NaN where none)
+    Vec3d sole = Vec3d::Zero();       // centre of the pad's sole, world cm
+    Vec3d normal = Vec3d::UnitY();    // of the sole's plane, upward
+    bool contact = true;              // on the ground
+    bool in_water = false;            // a water surface above the sole
+    bool swinging = false;            // in the air in this step
+    bool moving_down = false;         // the thesis' foot direction flag
+    bool ball_joint_limited = false;  // the pad tilts with the leg (thesis Figure 10)
+    bool ik_failed = false;           // the leg could not take its target this frame and held
+    double ground_y = 0;              // terrain height under the sole's centre (NaN where none)
 };
 
 // One frame, one CSV row.
@@ -74,9 +74,9 @@ struct SimCounters {
     long steps = 0;
     long touchdowns = 0;
     long water_touchdowns = 0;
-    long ik_failures = 0;          // leg-frames whose target was out of reach or past a limit
-    long ball_joint_limits = 0;    // times a pad came to its ball joint's limit
-    long footholds_moved = 0;      // planned footholds moved off a step's edge
+    long ik_failures = 0;        // leg-frames whose target was out of reach or past a limit
+    long ball_joint_limits = 0;  // times a pad came to its ball joint's limit
+    long footholds_moved = 0;    // planned footholds moved off a step's edge
     double min_stability_margin_cm = 0;
 };
 
@@ -108,10 +108,10 @@ public:
     std::string stop_reason() const;
 
     // Commands, read by the gait between steps as the thesis' joystick was.
-    void set_speed(double fraction);       // 0..1 of MAX_SPEED; throws gdl::Error outside
-    void set_heading(double deg);          // of travel relative to the body
+    void set_speed(double fraction);  // 0..1 of MAX_SPEED; throws gdl::Error outside
+    void set_heading(double deg);     // of travel relative to the body
     void set_turn(double deg_per_s);
-    void set_gait(std::string_view name);  // throws gdl::Error for an unknown one
+    void set_gait(std::string_view name);       // throws gdl::Error for an unknown one
     void set_gait(std::unique_ptr<Gait> gait);  // a researcher's own
     void set_placement(std::string_view name);
     void set_placement(std::unique_ptr<FootPlacement> placement);

@@ -61,11 +61,11 @@ SweepSpec load_sweep_spec(const std::string& path);
 
 // One run of a sweep.
 struct SweepRun {
-    std::size_t index = 0;   // position in the product, 0-based (Slurm's task id)
-    std::string id;          // "<world>-<12 hex digits>": stable for its parameters
+    std::size_t index = 0;  // position in the product, 0-based (Slurm's task id)
+    std::string id;         // "<world>-<12 hex digits>": stable for its parameters
     std::string world;
     std::vector<std::pair<std::string, std::string>> params;  // option -> value
-    std::uint64_t seed = 0;  // the run's --seed
+    std::uint64_t seed = 0;                                   // the run's --seed
     std::vector<std::string> args;  // aquasim's arguments, without the program
                                     // and without the per-run output files
 };

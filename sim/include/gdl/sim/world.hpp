@@ -31,7 +31,7 @@ struct Surface {
     std::string file;  // the file it came from, as given
     std::string name;  // its node or mesh name
     std::uint32_t mask = kTerrainMask;
-    std::vector<Vec3d> vertices;                        // world cm
+    std::vector<Vec3d> vertices;                          // world cm
     std::vector<std::array<std::uint32_t, 3>> triangles;  // indices into vertices
 };
 
