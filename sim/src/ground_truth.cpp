@@ -63,7 +63,8 @@ PadTruth measure_pad(const TerrainQuery& terrain, const PadContact& pad,
     // the three highest, a 7 x 7 grid at a quarter of the sample spacing
     // finds it to a sixteenth of the error (a pad that touches the terrain
     // at a point would otherwise show a gap of the sampling's making).
-    std::partial_sort(ranked.begin(), ranked.begin() + std::ptrdiff_t(std::min<std::size_t>(3, ranked.size())),
+    std::partial_sort(ranked.begin(),
+                      ranked.begin() + std::ptrdiff_t(std::min<std::size_t>(3, ranked.size())),
                       ranked.end(), std::greater<>());
     double highest = ranked.front().first;
     const double step = geometry.radius * std::sqrt(detail::kPi / n) / 4;
@@ -72,8 +73,12 @@ PadTruth measure_pad(const TerrainQuery& terrain, const PadContact& pad,
         const Vec3d at = segs[ranked[k].second].from - Vec3d(0, options.reach_above_cm, 0);
         for (int u = -3; u <= 3; ++u) {
             for (int v = -3; v <= 3; ++v) {
-                const Vec3d p = at + step * (u * e1 + v * e2);
-                if ((p - c).norm() > geometry.radius) continue;
+                Vec3d p = at + step * (u * e1 + v * e2);
+                // The sole is a closed disc: a grid point past the rim is
+                // taken onto the rim, so a pad resting on its edge is
+                // measured at that edge (the spiral stops just inside it).
+                const double d = (p - c).norm();
+                if (d > geometry.radius) p = c + (p - c) * (geometry.radius / d);
                 fine.push_back(Segment{p + Vec3d(0, options.reach_above_cm, 0),
                                        p - Vec3d(0, options.reach_below_cm, 0)});
             }
