@@ -114,6 +114,14 @@ private:
             group = new osg::Group;
         group->setName(n.name);
         g_.nodes[index] = group;
+        // An instance (an assembly's part on six legs) shares its
+        // prototype's subgraph: OSG lets a node have many parents, so the
+        // part is built and uploaded once.
+        if (n.instance_of >= 0) {
+            const auto proto = std::uint32_t(n.instance_of);
+            group->addChild(g_.nodes[proto] ? g_.nodes[proto].get() : node(proto));
+            return group.get();
+        }
         if (!n.primitives.empty()) group->addChild(geode(index));
         lights(n, *group);
         for (std::uint32_t c : n.children) group->addChild(node(c));
