@@ -108,6 +108,14 @@ osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distanc
 
 namespace {
 osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
+    // The HUD is drawn 1:1 on screen, where neither anisotropic filtering
+    // nor mipmaps buy anything; osgText's defaults (16x anisotropy,
+    // trilinear) make each of the outline shader's ten glyph samples a
+    // many-tap one, and under llvmpipe the two status lines alone cost
+    // 45 ms a frame (aquasim's window drew 14 frames/s for it). Set before
+    // the first glyph is made: the glyph textures take them then.
+    osgText::Font::getDefaultFont()->setMaxAnisotropy(1.f);
+    osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
     osg::ref_ptr<osgText::Text> t = new osgText::Text;
     t->setCharacterSize(16.f);
     t->setColor({1.f, 1.f, 1.f, 1.f});

@@ -114,7 +114,13 @@ void SimScene::update() {
         if (a.find_frame(kBoomJoints[j]) >= 0) p.set_angle(a, kBoomJoints[j], p.angle(a, kBoomJoints[j]) + boom_[std::size_t(j)]);
     robot_->set_posture(p);
     if (feet_on_) update_feet();
-    hud_.bottom_left()->setText(status_line());
+    // osgText lays the glyphs out again and re-uploads them on every
+    // setText: only when the line changes (every 0.1 s of the walk).
+    std::string status = status_line();
+    if (status != status_) {
+        hud_.bottom_left()->setText(status);
+        status_ = std::move(status);
+    }
     if (stats_on_) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "%.1f frames/s\nvertices %llu\ntriangles %llu\ngroups %llu\nstate sets %llu",
