@@ -66,7 +66,9 @@ public:
             }
         }
         gdl::Diagnostics diagnostics;
-        diagnostics.on_report = [](const gdl::Diagnostic& d) { OSG_WARN << gdl::format(d) << std::endl; };
+        diagnostics.on_report = [](const gdl::Diagnostic& d) {
+            OSG_WARN << gdl::format(d) << std::endl;
+        };
         try {
             gdl::viewer::LoadedModel m = gdl::viewer::load_model(path, sources, &diagnostics);
             return m.node.release();

@@ -4,8 +4,9 @@
 
 namespace gdl::viewer {
 
-AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture, const AssemblySceneOptions& load,
-                             BuildOptions build, Diagnostics* diagnostics)
+AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture,
+                             const AssemblySceneOptions& load, BuildOptions build,
+                             Diagnostics* diagnostics)
     : assembly_(std::move(assembly)) {
     // TODO(issue 9): take the live AssemblyScene (one load, frames mapped to
     // nodes) when it lands; build_scene is called once here, so the cost is
@@ -29,16 +30,19 @@ AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture, const As
     frames_.resize(assembly_.frames.size());
     for (std::size_t f = 0; f < assembly_.frames.size(); ++f) {
         const AssemblyFrame& frame = assembly_.frames[f];
-        frames_[f] = dynamic_cast<osg::MatrixTransform*>(graph_.nodes.at(by_name.at(frame.name)).get());
+        frames_[f] =
+            dynamic_cast<osg::MatrixTransform*>(graph_.nodes.at(by_name.at(frame.name)).get());
         // Each lod's group ("FRAME:LOD") holds its levels in order; it becomes
         // an osg::LOD drawing level i between ranges i and i+1.
         for (int d : frame.lods) {
             const AssemblyLod& lod = assembly_.lods[std::size_t(d)];
-            osg::ref_ptr<osg::Group> levels = graph_.nodes.at(by_name.at(frame.name + ":" + lod.name));
+            osg::ref_ptr<osg::Group> levels =
+                graph_.nodes.at(by_name.at(frame.name + ":" + lod.name));
             osg::ref_ptr<osg::LOD> switcher = new osg::LOD;
             switcher->setName(levels->getName());
             for (unsigned i = 0; i < levels->getNumChildren(); ++i)
-                switcher->addChild(levels->getChild(i), float(lod.ranges[i]), float(lod.ranges[i + 1]));
+                switcher->addChild(levels->getChild(i), float(lod.ranges[i]),
+                                   float(lod.ranges[i + 1]));
             frames_[f]->replaceChild(levels.get(), switcher.get());
             lods_.push_back(switcher);
         }

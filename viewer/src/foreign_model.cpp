@@ -25,11 +25,12 @@ namespace {
 
 osg::Matrixd to_osg(const aiMatrix4x4& m) {
     // assimp: row-major, column vectors; OSG: row vectors. Transpose.
-    return osg::Matrixd(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4, m.b4,
-                        m.c4, m.d4);
+    return osg::Matrixd(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3,
+                        m.a4, m.b4, m.c4, m.d4);
 }
 
-osg::Vec4 color_of(const aiMaterial& m, const char* key, unsigned type, unsigned index, osg::Vec4 fallback) {
+osg::Vec4 color_of(const aiMaterial& m, const char* key, unsigned type, unsigned index,
+                   osg::Vec4 fallback) {
     aiColor4D c;
     if (m.Get(key, type, index, c) == AI_SUCCESS) return {c.r, c.g, c.b, c.a};
     return fallback;
@@ -68,17 +69,20 @@ private:
         geom->setUseDisplayList(false);
         geom->setUseVertexBufferObjects(true);
         osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array(m.mNumVertices);
-        for (unsigned i = 0; i < m.mNumVertices; ++i) (*v)[i].set(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
+        for (unsigned i = 0; i < m.mNumVertices; ++i)
+            (*v)[i].set(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
         geom->setVertexArray(v.get());
         if (m.mNormals) {
             osg::ref_ptr<osg::Vec3Array> nv = new osg::Vec3Array(m.mNumVertices);
-            for (unsigned i = 0; i < m.mNumVertices; ++i) (*nv)[i].set(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z);
+            for (unsigned i = 0; i < m.mNumVertices; ++i)
+                (*nv)[i].set(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z);
             geom->setNormalArray(nv.get(), osg::Array::BIND_PER_VERTEX);
         }
         if (m.mTextureCoords[0]) {
             // assimp hands glTF's top-down v back bottom-up, as OSG images are.
             osg::ref_ptr<osg::Vec2Array> tv = new osg::Vec2Array(m.mNumVertices);
-            for (unsigned i = 0; i < m.mNumVertices; ++i) (*tv)[i].set(m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y);
+            for (unsigned i = 0; i < m.mNumVertices; ++i)
+                (*tv)[i].set(m.mTextureCoords[0][i].x, m.mTextureCoords[0][i].y);
             geom->setTexCoordArray(0, tv.get(), osg::Array::BIND_PER_VERTEX);
         }
         bool translucent_colors = false;
@@ -108,7 +112,8 @@ private:
         if (!lines->empty()) geom->addPrimitiveSet(lines.get());
         if (tris->empty() && lines->empty()) return nullptr;
         ++out_.stats.groups;
-        geom->setStateSet(state(m.mMaterialIndex, m.mColors[0] != nullptr, translucent_colors, tris->empty()));
+        geom->setStateSet(
+            state(m.mMaterialIndex, m.mColors[0] != nullptr, translucent_colors, tris->empty()));
         return geom.release();
     }
 
@@ -130,9 +135,12 @@ private:
         osg::ref_ptr<osg::Material> mat = new osg::Material;
         mat->setName(m.GetName().C_Str());
         mat->setDiffuse(osg::Material::FRONT_AND_BACK, diffuse);
-        mat->setAmbient(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_AMBIENT, diffuse));
-        mat->setSpecular(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_SPECULAR, {0, 0, 0, 1}));
-        mat->setEmission(osg::Material::FRONT_AND_BACK, color_of(m, AI_MATKEY_COLOR_EMISSIVE, {0, 0, 0, 1}));
+        mat->setAmbient(osg::Material::FRONT_AND_BACK,
+                        color_of(m, AI_MATKEY_COLOR_AMBIENT, diffuse));
+        mat->setSpecular(osg::Material::FRONT_AND_BACK,
+                         color_of(m, AI_MATKEY_COLOR_SPECULAR, {0, 0, 0, 1}));
+        mat->setEmission(osg::Material::FRONT_AND_BACK,
+                         color_of(m, AI_MATKEY_COLOR_EMISSIVE, {0, 0, 0, 1}));
         float shininess = 0.f;
         if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS)
             mat->setShininess(osg::Material::FRONT_AND_BACK, std::min(shininess, 128.f));
@@ -141,7 +149,8 @@ private:
         const bool unlit = lines_only || shading == aiShadingMode_NoShading;
         ss->setMode(GL_LIGHTING, unlit ? osg::StateAttribute::OFF : osg::StateAttribute::ON);
         ss->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
-        if (osg::Texture2D* tex = texture(m)) ss->setTextureAttributeAndModes(0, tex, osg::StateAttribute::ON);
+        if (osg::Texture2D* tex = texture(m))
+            ss->setTextureAttributeAndModes(0, tex, osg::StateAttribute::ON);
         if (blend) {
             ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
             ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
@@ -162,8 +171,10 @@ private:
             if (t->mHeight == 0) {  // compressed: mWidth bytes of a PNG or JPEG file
                 std::string ext = t->achFormatHint;
                 if (ext == "jpeg") ext = "jpg";
-                if (osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(ext)) {
-                    std::istringstream in(std::string(reinterpret_cast<const char*>(t->pcData), t->mWidth));
+                if (osgDB::ReaderWriter* rw =
+                        osgDB::Registry::instance()->getReaderWriterForExtension(ext)) {
+                    std::istringstream in(
+                        std::string(reinterpret_cast<const char*>(t->pcData), t->mWidth));
                     image = rw->readImage(in).takeImage();
                 }
             }

@@ -28,7 +28,8 @@ const char* gdlview_keys() {
            "  f        fog on/off\n"
            "  d        next level of detail (automatic, then each level)\n"
            "  p        screenshot (gdlview-N.png in the working directory)\n"
-           "  click    pick a face: highlight its primitive, print file:line:col, material, texture\n"
+           "  click    pick a face: highlight its primitive, print file:line:col, material, "
+           "texture\n"
            "  space    home view;  drag: rotate (left), pan (middle), zoom (right)\n"
            "  Esc      quit\n";
 }
@@ -49,13 +50,15 @@ osg::ref_ptr<osg::Group> arrange(std::vector<LoadedModel>& models, bool side_by_
         osg::ComputeBoundsVisitor cb;
         m.node->accept(cb);
         boxes.push_back(cb.getBoundingBox());
-        if (boxes.back().valid()) widest = std::max<double>(widest, boxes.back().xMax() - boxes.back().xMin());
+        if (boxes.back().valid())
+            widest = std::max<double>(widest, boxes.back().xMax() - boxes.back().xMin());
     }
     double x = 0;
     for (std::size_t i = 0; i < models.size(); ++i) {
         const osg::BoundingBox& b = boxes[i];
         const double shift = b.valid() ? x - b.xMin() : x;
-        osg::ref_ptr<osg::MatrixTransform> t = new osg::MatrixTransform(osg::Matrixd::translate(shift, 0, 0));
+        osg::ref_ptr<osg::MatrixTransform> t =
+            new osg::MatrixTransform(osg::Matrixd::translate(shift, 0, 0));
         t->addChild(models[i].node.get());
         root->addChild(t.get());
         x += (b.valid() ? b.xMax() - b.xMin() : 0) + 0.1 * widest;
@@ -71,7 +74,8 @@ int run_gdlview(const GdlviewSettings& settings) {
     if (!settings.quiet)
         diagnostics.on_report = [](const Diagnostic& d) { std::cerr << format(d) << '\n'; };
     try {
-        for (const std::string& f : settings.files) models.push_back(load_model(f, settings.sources, &diagnostics));
+        for (const std::string& f : settings.files)
+            models.push_back(load_model(f, settings.sources, &diagnostics));
     } catch (const Error& e) {
         std::cerr << e.what() << '\n';
         return 2;
@@ -88,7 +92,8 @@ int run_gdlview(const GdlviewSettings& settings) {
             const ViewPoint home = home_view(root->getBound(), shot.fovy_deg);
             if (settings.fog)
                 root->getOrCreateStateSet()->setAttributeAndModes(
-                    make_fog(root->getBound(), (home.eye - home.center).length(), shot.clear).get());
+                    make_fog(root->getBound(), (home.eye - home.center).length(), shot.clear)
+                        .get());
             int picked = 0;
             if (settings.pick)
                 shot.prepare = [&](osgViewer::Viewer& viewer, osg::Group& extra) {
@@ -99,7 +104,8 @@ int run_gdlview(const GdlviewSettings& settings) {
                     std::cout << p->description << std::endl;
                 };
             write_png(render_offscreen(root.get(), shot), settings.screenshot);
-            if (settings.pick && !picked) std::cerr << "gdlview: warning: --pick hit no NPSGDL2 face\n";
+            if (settings.pick && !picked)
+                std::cerr << "gdlview: warning: --pick hit no NPSGDL2 face\n";
             return 0;
         }
         return run_window(root.get(), models, settings);

@@ -52,12 +52,15 @@ public:
             osg::LOD& l = *lods_[i];
             for (unsigned c = 0; c < l.getNumChildren(); ++c) {
                 const int pick = std::min(level_, int(l.getNumChildren()) - 1);
-                if (level_ < 0) l.setRange(c, ranges_[i][c].first, ranges_[i][c].second);
-                else l.setRange(c, 0.f, int(c) == pick ? FLT_MAX : 0.f);
+                if (level_ < 0)
+                    l.setRange(c, ranges_[i][c].first, ranges_[i][c].second);
+                else
+                    l.setRange(c, 0.f, int(c) == pick ? FLT_MAX : 0.f);
             }
         }
         return level_ < 0 ? "level of detail: automatic (the file's ranges)"
-                          : "level of detail: " + std::to_string(level_) + (level_ == 0 ? " (most detailed)" : "");
+                          : "level of detail: " + std::to_string(level_) +
+                                (level_ == 0 ? " (most detailed)" : "");
     }
 
 private:
@@ -68,9 +71,16 @@ private:
 
 class Inspector : public osgGA::GUIEventHandler {
 public:
-    Inspector(osg::Group* scene, osg::Group* models, Hud& hud, ModelStats stats, const osg::Vec4& fog_color)
-        : scene_(scene), models_(models), hud_(hud), stats_(stats), lods_(models), overlays_(new osg::Group),
-          highlight_(new osg::Group), grab_(new FrameGrab) {
+    Inspector(osg::Group* scene, osg::Group* models, Hud& hud, ModelStats stats,
+              const osg::Vec4& fog_color)
+        : scene_(scene),
+          models_(models),
+          hud_(hud),
+          stats_(stats),
+          lods_(models),
+          overlays_(new osg::Group),
+          highlight_(new osg::Group),
+          grab_(new FrameGrab) {
         overlays_->setNodeMask(kOverlayMask);
         highlight_->setNodeMask(kOverlayMask);
         scene_->addChild(overlays_.get());
@@ -88,7 +98,9 @@ public:
         auto* view = dynamic_cast<osgViewer::View*>(&aa);
         switch (ea.getEventType()) {
         case osgGA::GUIEventAdapter::FRAME: frame(ea, *view); return false;
-        case osgGA::GUIEventAdapter::RESIZE: hud_.resize(ea.getWindowWidth(), ea.getWindowHeight()); return false;
+        case osgGA::GUIEventAdapter::RESIZE:
+            hud_.resize(ea.getWindowWidth(), ea.getWindowHeight());
+            return false;
         case osgGA::GUIEventAdapter::PUSH:
             push_x_ = ea.getX();
             push_y_ = ea.getY();
@@ -111,16 +123,16 @@ private:
             std::cout << gdlview_keys() << std::flush;
             return true;
         case 's': show_stats(!stats_on_); return true;
-        case 'n': toggle_overlay(normals_, [&] { return make_normals(models_, float(radius_ * 0.02)); }); return true;
+        case 'n':
+            toggle_overlay(normals_, [&] { return make_normals(models_, float(radius_ * 0.02)); });
+            return true;
         case 'x': toggle_overlay(boxes_, [&] { return make_bounding_boxes(models_); }); return true;
         case 'f':
             set_fog(!fog_on_);
             say(fog_on_ ? "fog on" : "fog off");
             return true;
         case 'd': say(lods_.next()); return true;
-        case 'p':
-            view.getCamera()->setFinalDrawCallback(grab_.get());
-            return true;
+        case 'p': view.getCamera()->setFinalDrawCallback(grab_.get()); return true;
         default: (void)view; return false;
         }
     }
@@ -155,7 +167,6 @@ public:
     }
 
 private:
-
 public:
     void set_fog(bool on) {
         fog_on_ = on;
@@ -183,12 +194,13 @@ private:
         last_time_ = t;
         if (stats_on_) {
             char buf[256];
-            std::snprintf(buf, sizeof buf,
-                          "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
-                          "groups %llu\nstate sets %llu\nstate changes %llu",
-                          fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
-                          (unsigned long long)stats_.line_segments, (unsigned long long)stats_.groups,
-                          (unsigned long long)stats_.state_sets, (unsigned long long)stats_.state_changes);
+            std::snprintf(
+                buf, sizeof buf,
+                "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
+                "groups %llu\nstate sets %llu\nstate changes %llu",
+                fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
+                (unsigned long long)stats_.line_segments, (unsigned long long)stats_.groups,
+                (unsigned long long)stats_.state_sets, (unsigned long long)stats_.state_changes);
             hud_.top_left()->setText(buf);
         }
         if (grab_->ready()) {
@@ -222,7 +234,8 @@ private:
 
 }  // namespace
 
-int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const GdlviewSettings& settings) {
+int run_window(osg::Group* models_root, std::vector<LoadedModel>& models,
+               const GdlviewSettings& settings) {
     ModelStats stats;
     bool lights = false;
     for (const auto& m : models) {
@@ -236,7 +249,8 @@ int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const 
     cam->setViewport(0, 0, settings.width, settings.height);
     const Snapshot look;  // the screenshots' clear colour and field of view
     cam->setClearColor(look.clear);
-    cam->setProjectionMatrixAsPerspective(look.fovy_deg, double(settings.width) / settings.height, 1.0, 10000.0);
+    cam->setProjectionMatrixAsPerspective(look.fovy_deg, double(settings.width) / settings.height,
+                                          1.0, 10000.0);
     viewer.setLightingMode(osg::View::NO_LIGHT);
 
     osg::ref_ptr<osg::Group> scene = new osg::Group;
@@ -262,7 +276,8 @@ int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const 
     osg_stats->setKeyEventTogglesOnScreenStats('S');
     osg_stats->setKeyEventPrintsOutStats(0);
     viewer.addEventHandler(osg_stats.get());
-    osg::ref_ptr<Inspector> inspector = new Inspector(scene.get(), models_root, hud, stats, look.clear);
+    osg::ref_ptr<Inspector> inspector =
+        new Inspector(scene.get(), models_root, hud, stats, look.clear);
     inspector->set_fog(settings.fog);
     viewer.addEventHandler(inspector.get());
     viewer.realize();
@@ -277,9 +292,10 @@ int run_window(osg::Group* models_root, std::vector<LoadedModel>& models, const 
     for (int i = 0; i < settings.frames; ++i) viewer.frame();
     const double seconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
     const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    std::printf("gdlview: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
-                settings.frames, settings.width, settings.height, seconds, cpu, 1000 * cpu / settings.frames,
-                settings.frames / seconds);
+    std::printf(
+        "gdlview: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
+        settings.frames, settings.width, settings.height, seconds, cpu,
+        1000 * cpu / settings.frames, settings.frames / seconds);
     return 0;
 }
 

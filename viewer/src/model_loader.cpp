@@ -15,11 +15,13 @@ ModelKind model_kind(const std::string& path) {
     if (ext == "gdl") return ModelKind::Gdl;
     if (is_assembly_path(path)) return ModelKind::Assembly;
     // OSG 3.6 has no glTF reader; assimp also takes what OSG does not know.
-    if (ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "3mf" || ext == "x3d") return ModelKind::Assimp;
+    if (ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "3mf" || ext == "x3d")
+        return ModelKind::Assimp;
     return ModelKind::Osg;
 }
 
-LoadedModel load_model(const std::string& path, const ModelSources& sources, Diagnostics* diagnostics) {
+LoadedModel load_model(const std::string& path, const ModelSources& sources,
+                       Diagnostics* diagnostics) {
     LoadedModel out;
     out.path = path;
     LoadOptions load;
@@ -27,7 +29,8 @@ LoadedModel load_model(const std::string& path, const ModelSources& sources, Dia
     load.images = &osg_image_reader();
     switch (model_kind(path)) {
     case ModelKind::Gdl: {
-        auto scene = std::make_shared<Scene>(load_scene(path, sources.libraries, load, diagnostics));
+        auto scene =
+            std::make_shared<Scene>(load_scene(path, sources.libraries, load, diagnostics));
         SceneGraph g = build_scene_graph(scene, sources.build);
         out.node = g.root;
         out.stats = g.stats;
@@ -39,7 +42,8 @@ LoadedModel load_model(const std::string& path, const ModelSources& sources, Dia
         Posture rest = rest_posture(a);
         AssemblySceneOptions options;
         options.load = load;
-        out.assembly = std::make_shared<AssemblyGraph>(std::move(a), rest, options, sources.build, diagnostics);
+        out.assembly = std::make_shared<AssemblyGraph>(std::move(a), rest, options, sources.build,
+                                                       diagnostics);
         out.node = out.assembly->root();
         out.stats = out.assembly->graph().stats;
         out.has_lights = out.assembly->graph().has_lights;

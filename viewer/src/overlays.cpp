@@ -21,8 +21,10 @@ osg::ref_ptr<osg::Geode> line_geode(osg::Vec3Array* points, const osg::Vec4& col
     g->addPrimitiveSet(new osg::DrawArrays(GL_LINES, 0, GLsizei(points->size())));
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     geode->addDrawable(g.get());
-    geode->getOrCreateStateSet()->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
-    geode->getOrCreateStateSet()->setTextureMode(0, GL_TEXTURE_2D, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
+    geode->getOrCreateStateSet()->setMode(
+        GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
+    geode->getOrCreateStateSet()->setTextureMode(
+        0, GL_TEXTURE_2D, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     geode->setNodeMask(kOverlayMask);
     return geode;
 }
@@ -71,7 +73,8 @@ public:
     BoxLines() : out(new osg::Vec3Array) {}
     void visit(osg::Geode& g, const osg::Matrixd& world) override {
         osg::BoundingBox box;
-        for (unsigned i = 0; i < g.getNumDrawables(); ++i) box.expandBy(g.getDrawable(i)->getBoundingBox());
+        for (unsigned i = 0; i < g.getNumDrawables(); ++i)
+            box.expandBy(g.getDrawable(i)->getBoundingBox());
         if (!box.valid()) return;
         static const int edges[12][2] = {{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3},
                                          {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -97,7 +100,8 @@ osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model) {
     return line_geode(walk.out.get(), {1.f, 0.85f, 0.1f, 1.f});
 }
 
-osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance, const osg::Vec4& color) {
+osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance,
+                                const osg::Vec4& color) {
     osg::ref_ptr<osg::Fog> fog = new osg::Fog;
     fog->setMode(osg::Fog::LINEAR);
     fog->setColor(color);
@@ -128,8 +132,10 @@ osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
 }  // namespace
 
 Hud::Hud(int width, int height)
-    : camera_(new osg::Camera), top_left_(text_block(osgText::Text::LEFT_TOP)),
-      center_(text_block(osgText::Text::CENTER_CENTER)), bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
+    : camera_(new osg::Camera),
+      top_left_(text_block(osgText::Text::LEFT_TOP)),
+      center_(text_block(osgText::Text::CENTER_CENTER)),
+      bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
     camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
     camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
     camera_->setRenderOrder(osg::Camera::POST_RENDER);

@@ -49,10 +49,14 @@ osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap&
         osg::ref_ptr<osg::Vec4Array> c = new osg::Vec4Array(1);
         (*c)[0] = outline ? osg::Vec4(1.f, 0.1f, 0.6f, 1.f) : osg::Vec4(0.1f, 0.95f, 1.f, 0.6f);
         g->setColorArray(c.get(), osg::Array::BIND_OVERALL);
-        g->addPrimitiveSet(new osg::DrawArrays(map.lines() ? GL_LINES : GL_TRIANGLES, 0, GLsizei(points->size())));
+        g->addPrimitiveSet(
+            new osg::DrawArrays(map.lines() ? GL_LINES : GL_TRIANGLES, 0, GLsizei(points->size())));
         osg::StateSet* ss = g->getOrCreateStateSet();
-        if (outline) ss->setAttributeAndModes(new osg::PolygonMode(osg::PolygonMode::FRONT_AND_BACK, osg::PolygonMode::LINE));
-        else ss->setMode(GL_BLEND, osg::StateAttribute::ON);
+        if (outline)
+            ss->setAttributeAndModes(
+                new osg::PolygonMode(osg::PolygonMode::FRONT_AND_BACK, osg::PolygonMode::LINE));
+        else
+            ss->setMode(GL_BLEND, osg::StateAttribute::ON);
         geode->addDrawable(g.get());
     }
     osg::StateSet* ss = geode->getOrCreateStateSet();
@@ -83,8 +87,9 @@ std::string describe(const PrimitiveMap& map, int primitive) {
     const Primitive& p = n.primitives[std::size_t(primitive)];
     const State& st = s.states[p.state];
     std::ostringstream out;
-    out << (p.loc.file < s.files.size() ? s.files[p.loc.file] : std::string("?")) << ':' << p.loc.line << ':'
-        << p.loc.column << ": " << to_string(p.kind) << " of " << p.source_vertices << " vertices";
+    out << (p.loc.file < s.files.size() ? s.files[p.loc.file] : std::string("?")) << ':'
+        << p.loc.line << ':' << p.loc.column << ": " << to_string(p.kind) << " of "
+        << p.source_vertices << " vertices";
     if (p.triangle_count()) out << ", " << p.triangle_count() << " triangles";
     out << ", node " << n.name << "; material ";
     if (st.material < 0) {
@@ -93,8 +98,8 @@ std::string describe(const PrimitiveMap& map, int primitive) {
         const Material& m = s.materials[std::size_t(st.material)];
         if (m.from_setcolor) {
             char buf[96];
-            std::snprintf(buf, sizeof buf, "setcolor %.3g %.3g %.3g %.3g", m.diffuse.x(), m.diffuse.y(),
-                          m.diffuse.z(), m.alpha);
+            std::snprintf(buf, sizeof buf, "setcolor %.3g %.3g %.3g %.3g", m.diffuse.x(),
+                          m.diffuse.y(), m.diffuse.z(), m.alpha);
             out << buf;
         } else {
             out << m.name;
@@ -103,8 +108,8 @@ std::string describe(const PrimitiveMap& map, int primitive) {
     if (st.textured()) {
         const Texture& t = s.textures[std::size_t(st.texture)];
         const TexEnv& e = s.texenvs[std::size_t(st.texenv)];
-        out << "; texture " << t.name << " (" << t.file << "), texenv " << e.name << " (" << texenv_name(e.mode)
-            << ')';
+        out << "; texture " << t.name << " (" << t.file << "), texenv " << e.name << " ("
+            << texenv_name(e.mode) << ')';
     } else {
         out << "; untextured";
     }
@@ -130,7 +135,8 @@ std::optional<Pick> pick(osgViewer::View& view, float x, float y) {
         p.primitive = primitive;
         p.point = hit.getWorldIntersectPoint();
         p.description = describe(*map, primitive);
-        p.highlight = highlight(*geom, *map, primitive, hit.matrix.valid() ? *hit.matrix : osg::Matrixd());
+        p.highlight =
+            highlight(*geom, *map, primitive, hit.matrix.valid() ? *hit.matrix : osg::Matrixd());
         return p;
     }
     return std::nullopt;

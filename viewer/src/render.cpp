@@ -47,12 +47,14 @@ osg::ref_ptr<osg::Node> default_light() {
     return g;
 }
 
-osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuffer, const std::string& title) {
+osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuffer,
+                                                const std::string& title) {
     const char* display = std::getenv("DISPLAY");
     // Without DISPLAY, OSG would try :0.0, which may be some other program's server.
     if (!display || !*display)
-        throw DisplayError("cannot open an OpenGL context: DISPLAY is not set "
-                           "(headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
+        throw DisplayError(
+            "cannot open an OpenGL context: DISPLAY is not set "
+            "(headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
     osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
     // OSG would open :0.0; xvfb-run -a serves :99 or above.
     traits->readDISPLAY();
@@ -67,7 +69,8 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
     traits->pbuffer = pbuffer;
     traits->windowDecoration = !pbuffer;
     traits->windowName = title;
-    osg::ref_ptr<osg::GraphicsContext> gc = osg::GraphicsContext::createGraphicsContext(traits.get());
+    osg::ref_ptr<osg::GraphicsContext> gc =
+        osg::GraphicsContext::createGraphicsContext(traits.get());
     if (!gc && pbuffer) {  // some GLX servers have no pbuffers: an undecorated window will do
         traits->pbuffer = false;
         traits->doubleBuffer = true;
@@ -75,7 +78,8 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
     }
     if (!gc || !gc->valid()) {
         const char* d = std::getenv("DISPLAY");
-        throw DisplayError(std::string("cannot open an OpenGL context on DISPLAY=") + (d ? d : "(unset)") +
+        throw DisplayError(std::string("cannot open an OpenGL context on DISPLAY=") +
+                           (d ? d : "(unset)") +
                            " (headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
     }
     return gc;
@@ -89,7 +93,8 @@ void FrameGrab::operator()(osg::RenderInfo& info) const {
     image_.components = 3;
     image_.pixels.assign(std::size_t(w) * std::size_t(h) * 3, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadBuffer(info.getState()->getGraphicsContext()->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT);
+    glReadBuffer(info.getState()->getGraphicsContext()->getTraits()->doubleBuffer ? GL_BACK
+                                                                                  : GL_FRONT);
     // glReadPixels gives row 0 at the bottom: gdl::Image's order.
     glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, image_.pixels.data());
     ready_ = true;

@@ -58,8 +58,10 @@ std::uint32_t append_primitive(const Node& n, const Primitive& p, std::vector<GL
     switch (p.topology) {
     case Topology::TriangleStrip:
         for (std::uint32_t i = 0; i + 2 < c; ++i) {
-            if (i % 2) tri(ix[i + 1], ix[i], ix[i + 2]);
-            else tri(ix[i], ix[i + 1], ix[i + 2]);
+            if (i % 2)
+                tri(ix[i + 1], ix[i], ix[i + 2]);
+            else
+                tri(ix[i], ix[i + 1], ix[i + 2]);
         }
         break;
     case Topology::Triangles:
@@ -86,7 +88,8 @@ osg::ref_ptr<OsgArray> copy_array(const std::vector<Src>& src) {
     // Eigen's fixed-size float vectors are packed like osg::Vec*f.
     static_assert(sizeof(Src) == sizeof(typename OsgArray::ElementDataType));
     osg::ref_ptr<OsgArray> a = new OsgArray(unsigned(src.size()));
-    if (!src.empty()) std::memcpy(static_cast<void*>(&(*a)[0]), src.data(), src.size() * sizeof(Src));
+    if (!src.empty())
+        std::memcpy(static_cast<void*>(&(*a)[0]), src.data(), src.size() * sizeof(Src));
     return a;
 }
 
@@ -141,7 +144,8 @@ private:
         osg::ref_ptr<osg::Vec3Array> normals;
         if (n.normals.size() == n.positions.size()) normals = copy_array<osg::Vec3Array>(n.normals);
         osg::ref_ptr<osg::Vec2Array> texcoords;
-        if (n.texcoords.size() == n.positions.size()) texcoords = copy_array<osg::Vec2Array>(n.texcoords);
+        if (n.texcoords.size() == n.positions.size())
+            texcoords = copy_array<osg::Vec2Array>(n.texcoords);
         osg::ref_ptr<osg::Vec4Array> colors;
         if (n.colors.size() == n.positions.size()) colors = copy_array<osg::Vec4Array>(n.colors);
 
@@ -170,13 +174,15 @@ private:
                 b->map->count += append_primitive(n, p, b->indices);
             }
             for (Bucket& b : buckets)
-                if (!b.indices.empty()) geode->addDrawable(geometry(n, b, positions, normals, texcoords, colors));
+                if (!b.indices.empty())
+                    geode->addDrawable(geometry(n, b, positions, normals, texcoords, colors));
         }
         return geode.release();
     }
 
-    osg::Geometry* geometry(const Node& n, Bucket& b, osg::Vec3Array* positions, osg::Vec3Array* normals,
-                            osg::Vec2Array* texcoords, osg::Vec4Array* colors) {
+    osg::Geometry* geometry(const Node& n, Bucket& b, osg::Vec3Array* positions,
+                            osg::Vec3Array* normals, osg::Vec2Array* texcoords,
+                            osg::Vec4Array* colors) {
         if (b.key.colors)
             for (GLuint i : b.indices)
                 if (n.colors[i].w() < 1.f) {
@@ -188,7 +194,8 @@ private:
         geom->setUseVertexBufferObjects(true);
         geom->setVertexArray(positions);
         if (!b.key.lines && normals) geom->setNormalArray(normals, osg::Array::BIND_PER_VERTEX);
-        if (texcoords && s_.states[b.key.state].textured()) geom->setTexCoordArray(0, texcoords, osg::Array::BIND_PER_VERTEX);
+        if (texcoords && s_.states[b.key.state].textured())
+            geom->setTexCoordArray(0, texcoords, osg::Array::BIND_PER_VERTEX);
         if (b.key.colors) {
             geom->setColorArray(colors, osg::Array::BIND_PER_VERTEX);
         } else if (b.key.lines) {
@@ -228,14 +235,15 @@ private:
             const Light& l = s_.lights[std::size_t(li)];
             osg::ref_ptr<osg::Light> light = new osg::Light(next_light_++);
             light->setName(l.name);
-            light->setPosition(osg::Vec4(float(l.position.x()), float(l.position.y()), float(l.position.z()),
-                                         float(l.position.w())));
+            light->setPosition(osg::Vec4(float(l.position.x()), float(l.position.y()),
+                                         float(l.position.z()), float(l.position.w())));
             const osg::Vec4 c(l.color.x(), l.color.y(), l.color.z(), 1.f);
             light->setDiffuse(c);
             light->setSpecular(c);
             light->setAmbient({0, 0, 0, 1});
             if (l.spot_direction)
-                light->setDirection(osg::Vec3(float(l.spot_direction->x()), float(l.spot_direction->y()),
+                light->setDirection(osg::Vec3(float(l.spot_direction->x()),
+                                              float(l.spot_direction->y()),
                                               float(l.spot_direction->z())));
             light->setSpotExponent(l.spot_exponent);
             light->setSpotCutoff(l.spot_spread);

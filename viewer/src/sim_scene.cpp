@@ -44,7 +44,9 @@ osg::Vec3 to_osg(const Vec3d& v) { return {float(v.x()), float(v.y()), float(v.z
 }  // namespace
 
 SimScene::SimScene(const SimWindowSettings& settings)
-    : sim_(std::make_unique<sim::Simulation>(settings.sim)), root_(new osg::Group), world_(new osg::Group),
+    : sim_(std::make_unique<sim::Simulation>(settings.sim)),
+      root_(new osg::Group),
+      world_(new osg::Group),
       hud_(settings.width, settings.height) {
     speed_ = settings.sim.speed;
     turn_ = settings.sim.turn_deg_per_s;
@@ -92,7 +94,8 @@ SimScene::SimScene(const SimWindowSettings& settings)
 
 void SimScene::advance_to(double seconds) {
     if (start_ < 0) start_ = seconds - sim_->time();
-    if (last_ >= 0 && seconds > last_) fps_ = fps_ <= 0 ? 1 / (seconds - last_) : 0.9 * fps_ + 0.1 / (seconds - last_);
+    if (last_ >= 0 && seconds > last_)
+        fps_ = fps_ <= 0 ? 1 / (seconds - last_) : 0.9 * fps_ + 0.1 / (seconds - last_);
     last_ = seconds;
     const double dt = sim_->settings().dt;
     int budget = std::max(1, int(0.25 / dt));
@@ -111,7 +114,8 @@ void SimScene::update() {
     Posture p = sim_->posture();
     const Assembly& a = sim_->assembly();
     for (int j = 0; j < 3; ++j)
-        if (a.find_frame(kBoomJoints[j]) >= 0) p.set_angle(a, kBoomJoints[j], p.angle(a, kBoomJoints[j]) + boom_[std::size_t(j)]);
+        if (a.find_frame(kBoomJoints[j]) >= 0)
+            p.set_angle(a, kBoomJoints[j], p.angle(a, kBoomJoints[j]) + boom_[std::size_t(j)]);
     robot_->set_posture(p);
     if (feet_on_) update_feet();
     // osgText lays the glyphs out again and re-uploads them on every
@@ -123,9 +127,11 @@ void SimScene::update() {
     }
     if (stats_on_) {
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%.1f frames/s\nvertices %llu\ntriangles %llu\ngroups %llu\nstate sets %llu",
-                      fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
-                      (unsigned long long)stats_.groups, (unsigned long long)stats_.state_sets);
+        std::snprintf(buf, sizeof buf,
+                      "%.1f frames/s\nvertices %llu\ntriangles %llu\ngroups %llu\nstate sets %llu",
+                      fps_, (unsigned long long)stats_.vertices,
+                      (unsigned long long)stats_.triangles, (unsigned long long)stats_.groups,
+                      (unsigned long long)stats_.state_sets);
         hud_.top_left()->setText(buf);
     }
 }
@@ -166,7 +172,8 @@ std::string SimScene::status_line() const {
     const sim::FrameRecord& f = sim_->frame();
     std::string water;
     for (int leg = 0; leg < 6; ++leg)
-        if (f.feet[std::size_t(leg)].in_water) water += (water.empty() ? "" : ",") + std::to_string(leg + 1);
+        if (f.feet[std::size_t(leg)].in_water)
+            water += (water.empty() ? "" : ",") + std::to_string(leg + 1);
     char buf[400];
     std::snprintf(buf, sizeof buf,
                   "t %.1f s  speed %.0f%%  turn %.0f deg/s  gait %s  placement %s\n"
@@ -180,7 +187,8 @@ std::string SimScene::status_line() const {
 
 void SimScene::set_fog(bool on) {
     fog_on_ = on;
-    root_->getOrCreateStateSet()->setAttributeAndModes(fog_.get(), on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    root_->getOrCreateStateSet()->setAttributeAndModes(
+        fog_.get(), on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
     apply_clear();
 }
 
@@ -199,16 +207,21 @@ void SimScene::toggle_stats() {
     hud_.top_left()->setNodeMask(stats_on_ ? ~0u : 0u);
 }
 
-void SimScene::toggle_help() { hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0u : ~0u); }
+void SimScene::toggle_help() {
+    hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0u : ~0u);
+}
 
 void SimScene::toggle_texturing() {
     textures_on_ = !textures_on_;
     root_->getOrCreateStateSet()->setTextureMode(
-        0, GL_TEXTURE_2D, (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) | osg::StateAttribute::OVERRIDE);
+        0, GL_TEXTURE_2D,
+        (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) |
+            osg::StateAttribute::OVERRIDE);
 }
 
 void SimScene::change_speed(double delta) {
-    speed_ = std::clamp(std::round((speed_ + delta) * 5) / 5, 0.0, 1.0);  // 20% steps, as the thesis' arrows
+    speed_ = std::clamp(std::round((speed_ + delta) * 5) / 5, 0.0,
+                        1.0);  // 20% steps, as the thesis' arrows
     sim_->set_speed(speed_);
 }
 
@@ -220,13 +233,15 @@ void SimScene::change_turn(double delta) {
 void SimScene::next_gait() {
     const auto names = sim::gait_names();
     auto it = std::find(names.begin(), names.end(), sim_->gait().name());
-    sim_->set_gait(it == names.end() || std::next(it) == names.end() ? names.front() : *std::next(it));
+    sim_->set_gait(it == names.end() || std::next(it) == names.end() ? names.front()
+                                                                     : *std::next(it));
 }
 
 void SimScene::next_placement() {
     const auto names = sim::placement_names();
     auto it = std::find(names.begin(), names.end(), sim_->placement().name());
-    sim_->set_placement(it == names.end() || std::next(it) == names.end() ? names.front() : *std::next(it));
+    sim_->set_placement(it == names.end() || std::next(it) == names.end() ? names.front()
+                                                                          : *std::next(it));
 }
 
 void SimScene::reset() {

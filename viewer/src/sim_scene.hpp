@@ -24,7 +24,10 @@ public:
 
     osg::Group* root() const { return root_.get(); }
     Hud& hud() { return hud_; }
-    void set_camera(osg::Camera* camera) { camera_ = camera; apply_clear(); }
+    void set_camera(osg::Camera* camera) {
+        camera_ = camera;
+        apply_clear();
+    }
 
     // Steps the simulation until it has caught up with `seconds` of real
     // time since the first call (at most a quarter second of steps per

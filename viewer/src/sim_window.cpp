@@ -118,11 +118,13 @@ int run_sim_window(const SimWindowSettings& settings) {
         }
         osgViewer::Viewer viewer;
         viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
-        osg::ref_ptr<osg::GraphicsContext> gc = make_context(settings.width, settings.height, false, "aquasim");
+        osg::ref_ptr<osg::GraphicsContext> gc =
+            make_context(settings.width, settings.height, false, "aquasim");
         osg::Camera* cam = viewer.getCamera();
         cam->setGraphicsContext(gc.get());
         cam->setViewport(0, 0, settings.width, settings.height);
-        cam->setProjectionMatrixAsPerspective(40, double(settings.width) / settings.height, 1, 100000);
+        cam->setProjectionMatrixAsPerspective(40, double(settings.width) / settings.height, 1,
+                                              100000);
         scene->set_camera(cam);
         viewer.setLightingMode(osg::View::NO_LIGHT);
         viewer.setSceneData(scene->root());
@@ -141,11 +143,13 @@ int run_sim_window(const SimWindowSettings& settings) {
         const osg::Timer_t start = osg::Timer::instance()->tick();
         const std::clock_t cpu_start = std::clock();
         for (int i = 0; i < settings.frames; ++i) viewer.frame();
-        const double seconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
+        const double seconds =
+            osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
         const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-        std::printf("aquasim: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
-                    settings.frames, settings.width, settings.height, seconds, cpu, 1000 * cpu / settings.frames,
-                    settings.frames / seconds);
+        std::printf(
+            "aquasim: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
+            settings.frames, settings.width, settings.height, seconds, cpu,
+            1000 * cpu / settings.frames, settings.frames / seconds);
         return 0;
     } catch (const DisplayError& e) {
         std::cerr << "aquasim: error: " << e.what() << '\n';

@@ -31,7 +31,8 @@ osg::ref_ptr<osg::Image> to_osg_image(const Image& im) {
     out->allocateImage(im.width, im.height, 1, format, GL_UNSIGNED_BYTE);
     // gdl::Image and osg::Image both keep row 0 at the bottom (IRIS GL's and
     // OpenGL's order), so the rows copy straight across.
-    std::memcpy(out->data(), im.pixels.data(), std::min<std::size_t>(im.pixels.size(), out->getTotalSizeInBytes()));
+    std::memcpy(out->data(), im.pixels.data(),
+                std::min<std::size_t>(im.pixels.size(), out->getTotalSizeInBytes()));
     out->setInternalTextureFormat(GLint(format));
     return out;
 }
@@ -75,13 +76,15 @@ osg::Texture2D* StateSets::texture(int index) {
         tex = new osg::Texture2D(to_osg_image(osg_image_reader().read(t.path)).get());
     } catch (const Error& e) {
         // The parser read it at `deftexture`; it has gone or changed since.
-        std::cerr << "gdl_viewer: warning: texture '" << t.name << "' left off: " << e.what() << '\n';
+        std::cerr << "gdl_viewer: warning: texture '" << t.name << "' left off: " << e.what()
+                  << '\n';
     }
     if (tex) {
         tex->setName(t.name);
         tex->setFilter(osg::Texture::MIN_FILTER, min_mode(t.min_filter));
-        tex->setFilter(osg::Texture::MAG_FILTER,
-                       t.mag_filter == MagFilter::Point ? osg::Texture::NEAREST : osg::Texture::LINEAR);
+        tex->setFilter(osg::Texture::MAG_FILTER, t.mag_filter == MagFilter::Point
+                                                     ? osg::Texture::NEAREST
+                                                     : osg::Texture::LINEAR);
         tex->setWrap(osg::Texture::WRAP_S, wrap_mode(t.wrap_s));
         tex->setWrap(osg::Texture::WRAP_T, wrap_mode(t.wrap_t));
         // IRIS GL's texdef2d resampled to powers of two; OSG does the same
@@ -131,10 +134,12 @@ osg::StateSet* StateSets::make(const DrawState& key) {
             ss->setTextureAttribute(0, te.get());
             // DECAL keeps the fragment's alpha; MODULATE and BLEND multiply
             // the texture's alpha into it.
-            if (env.mode != TexEnvMode::Decal && tex->getImage() && tex->getImage()->isImageTranslucent())
+            if (env.mode != TexEnvMode::Decal && tex->getImage() &&
+                tex->getImage()->isImageTranslucent())
                 translucent = true;
             const TexGenMode gen = st.texgen.mode;
-            if (options_.texgen_as_state && (gen == TexGenMode::Contour || gen == TexGenMode::SphereMap)) {
+            if (options_.texgen_as_state &&
+                (gen == TexGenMode::Contour || gen == TexGenMode::SphereMap)) {
                 osg::ref_ptr<osg::TexGen> tg = new osg::TexGen;
                 if (gen == TexGenMode::SphereMap) {
                     tg->setMode(osg::TexGen::SPHERE_MAP);
@@ -154,7 +159,8 @@ osg::StateSet* StateSets::make(const DrawState& key) {
         // Pull each layer towards the eye a little more than the one below:
         // coplanar decals win the depth test without moving any vertex.
         const float k = float(key.decal_layer);
-        ss->setAttributeAndModes(new osg::PolygonOffset(-1.f * k, -4.f * k), osg::StateAttribute::ON);
+        ss->setAttributeAndModes(new osg::PolygonOffset(-1.f * k, -4.f * k),
+                                 osg::StateAttribute::ON);
     }
     if (translucent) {
         ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA),

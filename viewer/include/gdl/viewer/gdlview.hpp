@@ -15,10 +15,11 @@ struct GdlviewSettings {
     bool side_by_side = false;  // files spaced along X instead of overlaid
     std::string screenshot;     // non-empty: render one frame off-screen, write it, exit
     int width = 1280, height = 720;
-    bool quiet = false;         // no warnings
-    int frames = 0;             // > 0: draw this many frames after the first in the window, print the rate, exit
-    bool fog = false;           // start with fog on
-    bool pick = false;          // pick at (pick_x, pick_y) before the first frame (window pixels, y up)
+    bool quiet = false;  // no warnings
+    int frames =
+        0;  // > 0: draw this many frames after the first in the window, print the rate, exit
+    bool fog = false;   // start with fog on
+    bool pick = false;  // pick at (pick_x, pick_y) before the first frame (window pixels, y up)
     float pick_x = 0, pick_y = 0;
 };
 

@@ -34,6 +34,7 @@ ModelKind model_kind(const std::string& path);
 
 // Throws ParseError (file:line:col) for NPSGDL2 and assembly errors,
 // gdl::Error when a file cannot be read. Warnings go to `diagnostics`.
-LoadedModel load_model(const std::string& path, const ModelSources& sources, Diagnostics* diagnostics = nullptr);
+LoadedModel load_model(const std::string& path, const ModelSources& sources,
+                       Diagnostics* diagnostics = nullptr);
 
 }  // namespace gdl::viewer

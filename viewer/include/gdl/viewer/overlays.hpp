@@ -23,7 +23,8 @@ osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model);
 
 // Linear fog over the depth of `bound` seen from `distance` away: the near
 // side clear, the far side in `color` (the background, or the water).
-osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance, const osg::Vec4& color);
+osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance,
+                                const osg::Vec4& color);
 
 // A screen-space HUD of text blocks, drawn last, over everything.
 class Hud {

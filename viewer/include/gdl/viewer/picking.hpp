@@ -15,8 +15,8 @@ namespace gdl::viewer {
 struct Pick {
     const PrimitiveMap* map = nullptr;
     int primitive = -1;
-    osg::Vec3d point;             // world coordinates
-    std::string description;      // file:line:col and the primitive's state
+    osg::Vec3d point;                   // world coordinates
+    std::string description;            // file:line:col and the primitive's state
     osg::ref_ptr<osg::Node> highlight;  // the primitive's faces, drawn over the model
 };
 

@@ -57,7 +57,7 @@ struct Snapshot {
     std::optional<ViewPoint> view;  // default: home_view of the scene's bound
     bool default_light = true;      // false when the scene brings its own lights
     osg::Vec4 clear{0.18f, 0.2f, 0.24f, 1.f};
-    int frames = 1;                 // frames drawn before the one read back
+    int frames = 1;  // frames drawn before the one read back
     // Called once the view is set up, before any frame (to pick, to add an
     // overlay under `extra`, which is drawn with the scene).
     std::function<void(osgViewer::Viewer&, osg::Group& extra)> prepare;

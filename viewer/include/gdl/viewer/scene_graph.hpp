@@ -74,7 +74,7 @@ const PrimitiveMap* primitive_map(const osg::Drawable*);
 
 // Counts of what was built, for the statistics overlay.
 struct ModelStats {
-    std::uint64_t vertices = 0;       // in the nodes' arrays
+    std::uint64_t vertices = 0;  // in the nodes' arrays
     std::uint64_t triangles = 0;
     std::uint64_t line_segments = 0;
     std::uint64_t groups = 0;         // Geometries (draw calls)

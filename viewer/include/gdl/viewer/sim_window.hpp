@@ -16,10 +16,11 @@ struct SimWindowSettings {
     // one frame off-screen (the follow camera), write it, exit.
     std::string screenshot;
     double duration_s = 0;
-    bool fog = false;         // start with the underwater look
-    bool show_feet = false;   // start with the feet's segments and contact points shown
+    bool fog = false;        // start with the underwater look
+    bool show_feet = false;  // start with the feet's segments and contact points shown
     bool quiet = false;
-    int frames = 0;           // > 0: draw this many frames after the first in the window, print the rate, exit
+    int frames =
+        0;  // > 0: draw this many frames after the first in the window, print the rate, exit
 };
 
 const char* sim_window_keys();
