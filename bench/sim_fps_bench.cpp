@@ -6,6 +6,7 @@
 // every touchdown on and off, in interleaved rounds. Only Simulation::step
 // is timed: loading the world is reported apart.
 #include "gdl/sim/simulation.hpp"
+#include "bench_clock.hpp"
 #include "terrain_writer.hpp"
 
 #include <CLI/CLI.hpp>
@@ -28,28 +29,10 @@ using namespace gdl::sim;
 
 namespace {
 
-double cpu_now() {
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-double wall_now() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;
-}
+using gdl::bench::cpu_now;
+using gdl::bench::median;
+using gdl::bench::peak_rss_mb;
+using gdl::bench::wall_now;
 
 struct Mode {
     std::string label;

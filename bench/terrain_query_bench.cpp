@@ -8,6 +8,7 @@
 // ground.
 #include "gdl/sim/embree_terrain.hpp"
 #include "gdl/sim/world.hpp"
+#include "bench_clock.hpp"
 #include "terrain_writer.hpp"
 
 #include <CLI/CLI.hpp>
@@ -40,27 +41,13 @@ using gdl::sim::Vec3d;
 
 namespace {
 
+using gdl::bench::cpu_now;
+using gdl::bench::median;
+using gdl::bench::peak_rss_mb;
+
 struct Timing {
     std::vector<double> wall, cpu;
 };
-
-double cpu_now() {
-    timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;
-}
 
 // The thesis' pattern (placement_1994.cpp) around each of `feet` pad centres.
 std::vector<Segment> foot_segments(const gdl::sim::World& world, std::size_t feet,
