@@ -6,7 +6,8 @@
 // figure (bench/README.md, BENCH_JSON.md).
 #include "gdl/assembly_scene.hpp"
 
-#include <CLI/CLI.hpp>
+#include "gdl/command_line.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -143,18 +144,6 @@ int main(int argc, char** argv) {
     app.add_option("assembly", s.assembly, "the assembly to pose")->capture_default_str();
     app.add_flag("--quick", s.quick, "fewer rounds and poses (seconds)");
     app.add_option("--json", s.json, "also write the results to FILE as JSON");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : 1;
-    }
-    try {
-        return run(s);
-    } catch (const gdl::Error& e) {
-        std::cerr << "assembly_posture_bench: error: " << e.what() << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "assembly_posture_bench: internal error: " << e.what() << "\n";
-        return 4;
-    }
+    return gdl::run_tool("assembly_posture_bench", app, argc, argv,
+                         [&] { return gdl::ExitCode(run(s)); });
 }
