@@ -1,6 +1,8 @@
 #include "gdl/viewer/assembly_graph.hpp"
 
-#include <unordered_map>
+#include "gdl/assembly_scene.hpp"
+
+#include <vector>
 
 namespace gdl::viewer {
 
@@ -8,44 +10,35 @@ AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture,
                              const AssemblySceneOptions& load, BuildOptions build,
                              Diagnostics* diagnostics)
     : assembly_(std::move(assembly)) {
-    // TODO(issue 9): take the live AssemblyScene (one load, frames mapped to
-    // nodes) when it lands; build_scene is called once here, so the cost is
-    // the same, only the name lookups below go.
+    // The live scene loads the libraries and every part once and maps each
+    // frame to its node; every level of each lod is kept (lod_level -1), for
+    // the osg::LODs below to switch between.
     AssemblySceneOptions every_level = load;
     every_level.lod_level = -1;
-    scene_ = std::make_shared<Scene>(build_scene(assembly_, posture, every_level, diagnostics));
+    AssemblyScene live = AssemblyScene::load(assembly_, every_level, diagnostics);
+    live.set_posture(posture);
+    scene_ = std::make_shared<Scene>(live.scene());
 
-    // build_scene names each frame's node after the frame and gives it the
-    // assembly file; part copies carry their own file.
-    const auto assembly_file = std::uint32_t(scene_->files.size() - 1);
-    std::unordered_map<std::string, std::uint32_t> by_name;
-    for (std::uint32_t i = 0; i < scene_->nodes.size(); ++i)
-        if (scene_->nodes[i].file == assembly_file) by_name.emplace(scene_->nodes[i].name, i);
-    build.movable = [&](const Scene&, std::uint32_t node) {
-        return scene_->nodes[node].file == assembly_file &&
-               assembly_.find_frame(scene_->nodes[node].name) >= 0;
-    };
+    std::vector<bool> is_frame(scene_->nodes.size(), false);
+    for (std::size_t f = 0; f < assembly_.frames.size(); ++f)
+        is_frame[std::size_t(live.node_of_frame(int(f)))] = true;
+    build.movable = [&](const Scene&, std::uint32_t node) { return bool(is_frame[node]); };
     graph_ = build_scene_graph(scene_, build);
 
     frames_.resize(assembly_.frames.size());
-    for (std::size_t f = 0; f < assembly_.frames.size(); ++f) {
-        const AssemblyFrame& frame = assembly_.frames[f];
-        frames_[f] =
-            dynamic_cast<osg::MatrixTransform*>(graph_.nodes.at(by_name.at(frame.name)).get());
-        // Each lod's group ("FRAME:LOD") holds its levels in order; it becomes
-        // an osg::LOD drawing level i between ranges i and i+1.
-        for (int d : frame.lods) {
-            const AssemblyLod& lod = assembly_.lods[std::size_t(d)];
-            osg::ref_ptr<osg::Group> levels =
-                graph_.nodes.at(by_name.at(frame.name + ":" + lod.name));
-            osg::ref_ptr<osg::LOD> switcher = new osg::LOD;
-            switcher->setName(levels->getName());
-            for (unsigned i = 0; i < levels->getNumChildren(); ++i)
-                switcher->addChild(levels->getChild(i), float(lod.ranges[i]),
-                                   float(lod.ranges[i + 1]));
-            frames_[f]->replaceChild(levels.get(), switcher.get());
-            lods_.push_back(switcher);
-        }
+    for (std::size_t f = 0; f < assembly_.frames.size(); ++f)
+        frames_[f] = dynamic_cast<osg::MatrixTransform*>(
+            graph_.nodes.at(std::size_t(live.node_of_frame(int(f)))).get());
+    // Each lod switch ("FRAME:LOD") holds its levels in order; it becomes an
+    // osg::LOD drawing level i between ranges i and i+1.
+    for (const LodSwitch& sw : live.lods()) {
+        osg::ref_ptr<osg::Group> levels = graph_.nodes.at(sw.node)->asGroup();
+        osg::ref_ptr<osg::LOD> switcher = new osg::LOD;
+        switcher->setName(levels->getName());
+        for (unsigned i = 0; i < levels->getNumChildren(); ++i)
+            switcher->addChild(levels->getChild(i), float(sw.ranges[i]), float(sw.ranges[i + 1]));
+        frames_[std::size_t(sw.frame)]->replaceChild(levels.get(), switcher.get());
+        lods_.push_back(switcher);
     }
 }
 

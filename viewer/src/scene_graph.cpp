@@ -1,6 +1,7 @@
 // Scene model -> OSG: nodes, their Geometries, lights and light models.
 #include "gdl/viewer/scene_graph.hpp"
 
+#include "gdl/scene_geometry.hpp"
 #include "state_sets.hpp"
 
 #include <osg/Geode>
@@ -44,8 +45,7 @@ namespace {
 // GL_LINES) indices; returns how many it appended. Strips are expanded with
 // their odd triangles turned back, so each keeps the strip's winding;
 // triangles with a repeated vertex (zero area) are dropped, as the exporter
-// drops them.
-// TODO(issue 9): use the scene model's triangle iteration once it lands.
+// drops them. Triangles come from the scene model's one decoder.
 std::uint32_t append_primitive(const Node& n, const Primitive& p, std::vector<GLuint>& out) {
     const std::uint32_t* ix = n.indices.data() + p.first_index;
     const std::uint32_t c = p.index_count;
@@ -57,16 +57,7 @@ std::uint32_t append_primitive(const Node& n, const Primitive& p, std::vector<GL
     };
     switch (p.topology) {
     case Topology::TriangleStrip:
-        for (std::uint32_t i = 0; i + 2 < c; ++i) {
-            if (i % 2)
-                tri(ix[i + 1], ix[i], ix[i + 2]);
-            else
-                tri(ix[i], ix[i + 1], ix[i + 2]);
-        }
-        break;
-    case Topology::Triangles:
-        for (std::uint32_t i = 0; i + 2 < c; i += 3) tri(ix[i], ix[i + 1], ix[i + 2]);
-        break;
+    case Topology::Triangles: for_each_triangle_index(n, p, tri); break;
     case Topology::LineStrip:
     case Topology::LineLoop:
         for (std::uint32_t i = 0; i + 1 < c; ++i, ++made) out.insert(out.end(), {ix[i], ix[i + 1]});
