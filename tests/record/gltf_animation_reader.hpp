@@ -69,8 +69,9 @@ public:
             const auto [i, u] = it->second.at(t);
             const float* v = it->second.values.data();
             const Eigen::Vector3d a(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-            const Eigen::Vector3d b(v[3 * i + 3], v[3 * i + 4], v[3 * i + 5]);
-            tr = u == 0 ? a : Eigen::Vector3d(a + u * (b - a));
+            tr = a;
+            // At or past the last key (u == 0) there is no next key to read.
+            if (u != 0) tr += u * (Eigen::Vector3d(v[3 * i + 3], v[3 * i + 4], v[3 * i + 5]) - a);
         }
         if (const auto it = channels_.find({n, true}); it != channels_.end()) {
             const auto [i, u] = it->second.at(t);
