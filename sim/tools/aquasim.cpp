@@ -9,12 +9,12 @@
 #endif
 
 #ifdef AQUASIM_WINDOW
+#include "gdl/viewer/render.hpp"
 #include "gdl/viewer/sim_window.hpp"
 #endif
 
 #include "gdl/command_line.hpp"
 
-#include <cstdio>
 #include <cstring>
 #include <iostream>
 
@@ -122,9 +122,7 @@ int main(int argc, char** argv) {
         w.show_feet = show_feet;
         w.frames = frames;
         w.quiet = h.quiet;
-        if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &w.width, &w.height) != 2 ||
-                              w.width < 16 || w.height < 16 || w.width > 16384 || w.height > 16384))
-            throw gdl::UsageError("--size wants WxH, e.g. 1280x720, got '" + size + "'");
+        if (!size.empty()) gdl::viewer::parse_size(size, w.width, w.height);
         return gdl::ExitCode(gdl::viewer::run_sim_window(w));
 #else
         throw gdl::UsageError(

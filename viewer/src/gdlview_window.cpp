@@ -8,14 +8,12 @@
 #include <osg/KdTree>
 #include <osg/LOD>
 #include <osg/Switch>
-#include <osg/Timer>
 #include <osgGA/StateSetManipulator>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/ViewerEventHandlers>
 #include <osgViewer/Viewer>
 
 #include <cfloat>
-#include <ctime>
 #include <cstdio>
 #include <iostream>
 
@@ -284,18 +282,7 @@ int run_window(osg::Group* models_root, std::vector<LoadedModel>& models,
     if (!viewer.isRealized()) throw DisplayError("the gdlview window could not be opened");
     if (settings.pick) inspector->click(viewer, settings.pick_x, settings.pick_y);
     if (settings.frames <= 0) return viewer.run();
-    // A frame-rate measurement: the first frame (compiling VBOs and
-    // textures) apart, then `frames` frames as fast as they come.
-    viewer.frame();
-    const osg::Timer_t start = osg::Timer::instance()->tick();
-    const std::clock_t cpu_start = std::clock();  // all threads: llvmpipe rasterizes on several
-    for (int i = 0; i < settings.frames; ++i) viewer.frame();
-    const double seconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
-    const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-    std::printf(
-        "gdlview: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
-        settings.frames, settings.width, settings.height, seconds, cpu,
-        1000 * cpu / settings.frames, settings.frames / seconds);
+    print_frame_rate(viewer, settings.frames, settings.width, settings.height, "gdlview");
     return 0;
 }
 

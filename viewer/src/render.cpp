@@ -1,16 +1,19 @@
 #include "gdl/viewer/render.hpp"
 
+#include "gdl/exit_code.hpp"
 #include "gdl/imageio.hpp"
 
 #include <osg/Camera>
 #include <osg/LightModel>
 #include <osg/LightSource>
+#include <osg/Timer>
 #include <osgViewer/Viewer>
 
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <cstring>
 #include <fstream>
 #include <unistd.h>
@@ -159,6 +162,27 @@ void write_png(const Image& image, const std::string& path) {
         std::remove(tmp.c_str());
         throw OutputError(path + ": cannot be written: " + std::strerror(err));
     }
+}
+
+void parse_size(const std::string& text, int& width, int& height) {
+    int w = 0, h = 0;
+    if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 16384 ||
+        h > 16384)
+        throw UsageError("--size wants WxH, e.g. 1280x720, got '" + text + "'");
+    width = w;
+    height = h;
+}
+
+void print_frame_rate(osgViewer::Viewer& viewer, int frames, int width, int height,
+                      const char* tool) {
+    viewer.frame();
+    const osg::Timer_t start = osg::Timer::instance()->tick();
+    const std::clock_t cpu_start = std::clock();
+    for (int i = 0; i < frames; ++i) viewer.frame();
+    const double seconds = osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
+    const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    std::printf("%s: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
+                tool, frames, width, height, seconds, cpu, 1000 * cpu / frames, frames / seconds);
 }
 
 }  // namespace gdl::viewer

@@ -12,9 +12,6 @@
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/Viewer>
 
-#include <cstdio>
-#include <ctime>
-#include <osg/Timer>
 #include <iostream>
 
 namespace gdl::viewer {
@@ -139,17 +136,7 @@ int run_sim_window(const SimWindowSettings& settings) {
         if (settings.frames <= 0) return viewer.run();
         // A frame-rate measurement of the walk: every frame steps the
         // simulation to real time and poses the robot, as when watched.
-        viewer.frame();
-        const osg::Timer_t start = osg::Timer::instance()->tick();
-        const std::clock_t cpu_start = std::clock();
-        for (int i = 0; i < settings.frames; ++i) viewer.frame();
-        const double seconds =
-            osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick());
-        const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-        std::printf(
-            "aquasim: %d frames at %dx%d in %.3f s (cpu %.3f s, %.2f ms a frame): %.1f frames/s\n",
-            settings.frames, settings.width, settings.height, seconds, cpu,
-            1000 * cpu / settings.frames, settings.frames / seconds);
+        print_frame_rate(viewer, settings.frames, settings.width, settings.height, "aquasim");
         return 0;
     } catch (const DisplayError& e) {
         std::cerr << "aquasim: error: " << e.what() << '\n';

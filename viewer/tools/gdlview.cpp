@@ -1,5 +1,6 @@
 // gdlview: look at NPSGDL2 models, assemblies and their conversions.
 #include "gdl/viewer/gdlview.hpp"
+#include "gdl/viewer/render.hpp"
 
 #include "gdl/command_line.hpp"
 
@@ -41,9 +42,7 @@ int main(int argc, char** argv) {
         "\nExit status: 0 ok, 1 usage, 2 bad input, 3 screenshot not written, 4 internal error,\n"
         "6 no OpenGL display (headless: xvfb-run -a -s \"-screen 0 1280x720x24\" gdlview ...).");
     return gdl::run_tool("gdlview", app, argc, argv, [&] {
-        if (!size.empty() && (std::sscanf(size.c_str(), "%dx%d", &s.width, &s.height) != 2 ||
-                              s.width < 16 || s.height < 16 || s.width > 16384 || s.height > 16384))
-            throw gdl::UsageError("--size wants WxH, e.g. 1280x720, got '" + size + "'");
+        if (!size.empty()) gdl::viewer::parse_size(size, s.width, s.height);
         if (!pick.empty()) {
             if (std::sscanf(pick.c_str(), "%f,%f", &s.pick_x, &s.pick_y) != 2)
                 throw gdl::UsageError("--pick wants X,Y, e.g. 640,360, got '" + pick + "'");

@@ -67,6 +67,17 @@ struct Snapshot {
 // RGB). Throws DisplayError when no context can be made.
 Image render_offscreen(osg::Node* scene, const Snapshot&);
 
+// Reads a --size value "WxH" (each 16..16384) into width and height; throws
+// gdl::UsageError naming the value otherwise. gdlview and aquasim take it.
+void parse_size(const std::string& text, int& width, int& height);
+
+// The --frames measurement of a realized viewer: one frame first (compiling
+// VBOs and textures), then `frames` more as fast as they come, timed in wall
+// and CPU time (all threads: llvmpipe rasterizes on several). Prints
+// "TOOL: N frames at WxH in S s (cpu C s, M ms a frame): F frames/s".
+void print_frame_rate(osgViewer::Viewer& viewer, int frames, int width, int height,
+                      const char* tool);
+
 // Reads the current frame of `camera` back after its next draw: attach, call
 // viewer.frame(), then take().
 class FrameGrab : public osg::Camera::DrawCallback {
