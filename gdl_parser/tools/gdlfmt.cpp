@@ -1,9 +1,11 @@
 // gdlfmt: formats NPSGDL2 files canonically (see gdl/printer.hpp). Reads the
 // options into gdl::FormatSettings and calls gdl::format_files.
 #include "gdl/command_line.hpp"
+#include "gdl/huge_pages.hpp"
 #include "gdl/commands.hpp"
 
 int main(int argc, char** argv) {
+    gdl::use_huge_pages(argv);
     gdl::FormatSettings s;
     CLI::App app{
         "gdlfmt: format NPSGDL2 files canonically (lower-case keywords, one command\n"

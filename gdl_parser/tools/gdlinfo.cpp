@@ -1,10 +1,12 @@
 // gdlinfo: what a user asks first about an NPSGDL2 model. Reads the options
 // into gdl::InfoSettings and calls gdl::print_info.
 #include "gdl/command_line.hpp"
+#include "gdl/huge_pages.hpp"
 #include "gdl/commands.hpp"
 #include "gdl/imageio.hpp"
 
 int main(int argc, char** argv) {
+    gdl::use_huge_pages(argv);
     gdl::InfoSettings s;
     s.images = &gdl::osg_image_reader();
     CLI::App app{

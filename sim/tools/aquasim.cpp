@@ -14,11 +14,13 @@
 #endif
 
 #include "gdl/command_line.hpp"
+#include "gdl/huge_pages.hpp"
 
 #include <cstring>
 #include <iostream>
 
 int main(int argc, char** argv) {
+    gdl::use_huge_pages(argv);
     if (argc > 1 && (std::strcmp(argv[1], "sweep") == 0 || std::strcmp(argv[1], "report") == 0)) {
 #ifdef AQUASIM_HAS_SWEEP
         return std::strcmp(argv[1], "sweep") == 0 ? gdl::sim::sweep_main(argc, argv)

@@ -114,3 +114,24 @@ TEST_CASE("gdlinfo: 0, 2 for an input error, 1 for an assembly given with others
           "gdlinfo: error: an .assembly file is summarized on its own (it names its own "
           "libraries)\n");
 }
+
+TEST_CASE("huge pages: the same bytes and the same exit codes with and without them",
+          "[plumbing][cli]") {
+    // The tools run themselves again with glibc.malloc.hugetlb=1
+    // (gdl/huge_pages.hpp); what a user sees must not change.
+    const std::string dir = scratch_dir("plumbing/huge-pages");
+    write_file(dir + "/model.gdl", kCanonical);
+    write_file(dir + "/bad.gdl", "polygon 3 0 0 0 1 0 0 0 x 0\n");
+    fs::create_directories(dir + "/on");
+    fs::create_directories(dir + "/off");
+    const RunResult on = run_in(dir, cmd(GDL2GLTF_EXE, "model.gdl -o on/model.glb"));
+    const RunResult off = run_in(dir, "GLIBC_TUNABLES=glibc.malloc.hugetlb=0 " +
+                                          cmd(GDL2GLTF_EXE, "model.gdl -o off/model.glb"));
+    CHECK(on.exit_code == 0);
+    CHECK(off.exit_code == 0);
+    CHECK(read_file(dir + "/on/model.glb") == read_file(dir + "/off/model.glb"));
+    const RunResult bad = run_in(dir, cmd(GDLINFO_EXE, "bad.gdl"));
+    CHECK(bad.exit_code == 2);
+    CHECK(first_line(bad.output) ==
+          "bad.gdl:1:25: error: expected a number (vertex 3 of 3 of the polygon), found 'x'");
+}

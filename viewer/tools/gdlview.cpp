@@ -3,10 +3,12 @@
 #include "gdl/viewer/render.hpp"
 
 #include "gdl/command_line.hpp"
+#include "gdl/huge_pages.hpp"
 
 #include <cstdio>
 
 int main(int argc, char** argv) {
+    gdl::use_huge_pages(argv);
     gdl::viewer::GdlviewSettings s;
     std::string size;
     bool faithful = false;
