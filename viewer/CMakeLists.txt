@@ -4,12 +4,15 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB osgGA osgUtil osgViewer osgText)
 find_package(assimp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenGL REQUIRED)
 
 add_library(gdl_viewer
   src/state_sets.cpp
   src/scene_graph.cpp
   src/assembly_graph.cpp
+  src/converted_assembly.cpp
+  src/lod_forcing.cpp
   src/foreign_model.cpp
   src/model_loader.cpp
   src/render.cpp
@@ -21,7 +24,7 @@ target_include_directories(gdl_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_include_directories(gdl_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(gdl_viewer
   PUBLIC gdl_parser gdl_assembly gdl_imageio ${OPENSCENEGRAPH_LIBRARIES} OpenGL::GL
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp nlohmann_json::nlohmann_json)
 # The plugin is a shared object: everything it links must be position independent.
 set_target_properties(gdl_viewer gdl_imageio gdl_assembly PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

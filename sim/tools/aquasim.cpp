@@ -35,17 +35,20 @@ int main(int argc, char** argv) {
     gdl::sim::SimSettings& s = h.sim;
     bool headless = false;
     std::vector<std::string> terrain, water, libraries;
+    std::string robot;
     CLI::App app{
         "aquasim: the Aquarobot, a six-legged underwater walker (Goetz 1994), walking over a\n"
         "world of NPSGDL2 (or .glb/.gltf/.obj) terrain and water.\n\n"
         "  aquasim --headless [--terrain FILE]... [--water FILE]... [--library FILE.gdl]...\n"
+        "          [--robot ROBOT.assembly]\n"
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
         "          [--csv FILE] [--summary FILE.json] [--plot FILE.svg] [--seed N] [-q]\n"
         "          [--record WALK.glb [--record-world] [--record-angle-tolerance DEG]\n"
         "                             [--record-position-tolerance CM]]\n"
         "  aquasim sweep SPEC -o DIR ...     aquasim report DIR ...\n\n"
-        "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used.\n"
+        "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used;\n"
+        "without --robot the bundled robot (models/aquarobot/aquarobot.assembly).\n"
         "The robot starts at rest on the ground beneath the origin, heading +X.\n",
         "aquasim"};
     app.add_flag("--headless", headless,
@@ -55,6 +58,11 @@ int main(int argc, char** argv) {
     app.add_option("--water", water, "water file (every triangle water)")->allow_extra_args(false);
     app.add_option("--library", libraries, "NPSGDL2 definitions loaded before each .gdl world file")
         ->allow_extra_args(false);
+    app.add_option("--robot", robot,
+                   "the robot: an .assembly (simulated and drawn), or in the window its "
+                   "conversion by gdl2gltf (.glb/.gltf, drawn; the simulation runs --assembly)");
+    app.add_option("--assembly", s.assembly_path,
+                   "the assembly simulated (default: the bundled Aquarobot)");
     app.add_option("--duration", h.duration_s, "simulated seconds (default 60)");
     app.add_option("--dt", s.dt, "fixed time step, s (default 1/30, the thesis' frame rate)");
     app.add_option("--speed", s.speed, "fraction of MAX_SPEED (33.33 cm/s), 0..1 (default 0.6)");
@@ -90,6 +98,10 @@ int main(int argc, char** argv) {
     app.add_flag("--fog", fog, "start with fog on (the underwater look, F3)");
     app.add_flag("--show-feet", show_feet,
                  "start with the feet's segments and contact points shown");
+    std::string lod = "auto";
+    app.add_option("--lod", lod,
+                   "the robot's level of detail: auto (by distance, the assembly's ranges) or a "
+                   "level, 0 the most detailed (key l)");
     int frames = 0;
     app.add_option("--frames", frames,
                    "window: draw N frames after the first, print the frame rate, exit")
@@ -114,10 +126,41 @@ int main(int argc, char** argv) {
             s.world.water = water;
         }
         for (const auto& l : libraries) s.world.libraries.push_back(l);
+        std::string robot_model;  // a conversion of the assembly, drawn in the window
+        if (!robot.empty()) {
+            if (robot.size() > 9 && robot.compare(robot.size() - 9, 9, ".assembly") == 0) {
+                if (!s.assembly_path.empty() && s.assembly_path != robot)
+                    throw gdl::UsageError("--robot " + robot + " and --assembly " +
+                                          s.assembly_path + " name two assemblies");
+                s.assembly_path = robot;
+            } else if (headless) {
+                throw gdl::UsageError(
+                    "--robot " + robot +
+                    ": a converted robot is only drawn, in the window; --headless simulates the "
+                    "assembly (--robot ROBOT.assembly or --assembly)");
+            } else {
+                robot_model = robot;
+            }
+        }
+#ifdef AQUASIM_WINDOW
+        int lod_level = -1;
+        if (lod != "auto") {
+            std::size_t used = 0;
+            try {
+                lod_level = std::stoi(lod, &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used != lod.size() || lod_level < 0)
+                throw gdl::UsageError("--lod " + lod + ": expected auto or a level 0, 1, ...");
+        }
+#endif
         if (headless) return gdl::ExitCode(gdl::sim::run_headless(h));
 #ifdef AQUASIM_WINDOW
         gdl::viewer::SimWindowSettings w;
         w.sim = s;
+        w.robot_model = robot_model;
+        w.lod_level = lod_level;
         w.screenshot = screenshot;
         w.duration_s = h.duration_s;
         w.fog = fog;

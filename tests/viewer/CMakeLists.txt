@@ -21,5 +21,5 @@ if(TARGET gdl_viewer_sim AND TARGET aquasim)
   gdl_add_test(NAME viewer_sim_screenshot_test SOURCES sim_screenshot_test.cpp support.cpp
     LIBS gdl_viewer LABELS viewer TIMEOUT 600)
   set_tests_properties(viewer_sim_screenshot_test PROPERTIES SKIP_RETURN_CODE 77)
-  add_dependencies(viewer_sim_screenshot_test aquasim)
+  add_dependencies(viewer_sim_screenshot_test aquasim gdl2gltf)
 endif()

@@ -3,6 +3,7 @@
 // part fails. GDL_UPDATE_REFERENCES=1 renews the references; look at them.
 #include "support.hpp"
 
+#include "gdl/viewer/lod_forcing.hpp"
 #include "gdl/viewer/model_loader.hpp"
 #include "gdl/viewer/render.hpp"
 
@@ -30,8 +31,10 @@ gdl::Image render(osg::Node* node) {
     return gv::render_offscreen(node, shot);
 }
 
-gdl::Image render_robot(const std::string& hide_frame = {}) {
+// lod_level: -1 by distance (the assembly's ranges), k level k everywhere.
+gdl::Image render_robot(const std::string& hide_frame = {}, int lod_level = -1) {
     gv::LoadedModel robot = gv::load_model("models/aquarobot/aquarobot.assembly", {});
+    gv::LodForcing(robot.node.get()).set(lod_level);
     if (!hide_frame.empty())
         robot.assembly->frame(robot.assembly->assembly().frame(hide_frame))->setNodeMask(0);
     return render(robot.node.get());
@@ -86,9 +89,11 @@ TEST_CASE("the robot converted to .glb by gdl2gltf renders like its reference pi
     gv::LoadedModel robot = gv::load_model(glb, {});
     const gdl::Image got = render(robot.node.get());
     CHECK(differing_pixels(got, reference("robot_glb", got)) <= kAllowed);
-    // The conversion looks like its source: within the shading differences
-    // of a lit glTF material (no ambient term), not a different picture.
-    const gdl::Image source = render_robot();
-    INFO("pixels differing from the .assembly's picture: " << differing_pixels(got, source, 80));
-    CHECK(differing_pixels(got, source, 80) < std::size_t(got.width * got.height / 50));
+    // The conversion looks like its source: the viewer reads back the
+    // NPSGDL2 material gdl2gltf keeps in extras.gdl (ambient, specular,
+    // shininess), which glTF and assimp have no field for. glTF has no
+    // level of detail: gdl2gltf writes the most detailed level.
+    const gdl::Image source = render_robot({}, 0);
+    INFO("pixels differing from the .assembly's picture: " << differing_pixels(got, source));
+    CHECK(differing_pixels(got, source) <= kAllowed);
 }

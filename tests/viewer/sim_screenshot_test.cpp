@@ -1,16 +1,33 @@
 // aquasim's picture of the walk, fog off and on, against committed
 // references: `aquasim --screenshot` runs the same Simulation as headless.
+// The walk drawn from gdl2gltf's conversions of the robot and the world
+// looks like the walk drawn from their sources.
 #include "support.hpp"
 
 #include "gdl/imageio.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 using namespace gdl::viewer::test;
 
 namespace {
 
 constexpr std::size_t kAllowed = 40;
+
+std::string read_text(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string binary(const std::string& relative) {
+    return quote(std::string(GDL_BINARY_DIR) + "/" + relative);
+}
 
 gdl::Image walk_picture(const std::string& dir, const std::string& name, const std::string& extra) {
     const std::string out = dir + "/" + name + ".png";
@@ -31,4 +48,47 @@ TEST_CASE("the robot after 8 s of tripod walking renders like its reference, fog
     CHECK(differing_pixels(fog, reference("walk_fog", fog)) <= kAllowed);
     // The underwater look is not a detail: most of the picture changes.
     CHECK(differing_pixels(clear, fog) > std::size_t(clear.width * clear.height / 2));
+}
+
+TEST_CASE(
+    "the walk drawn from conversions (--robot robot.glb, --terrain world.glb) looks the same") {
+    ensure_display();
+    const std::string dir = scratch_dir("sim-converted");
+    const std::string models = std::string(GDL_SOURCE_DIR) + "/models";
+    REQUIRE(run(binary("converters/gdl2gltf") + " -q " +
+                quote(models + "/aquarobot/aquarobot.assembly") + " -o " +
+                quote(dir + "/robot.glb")) == 0);
+    REQUIRE(run(binary("converters/gdl2gltf") + " -q " + quote(models + "/terrain/world.gdl") +
+                " --library " + quote(models + "/aquarobot/materials.gdl") + " --library " +
+                quote(models + "/aquarobot/textures.gdl") + " -I " + quote(models + "/aquarobot") +
+                " -I " + quote(models + "/terrain") + " -o " + quote(dir + "/world.glb")) == 0);
+    // glTF has no level of detail: the conversion holds the most detailed
+    // level, so the sources are drawn at that level too.
+    const gdl::Image sources = walk_picture(dir, "sources", "--lod 0");
+    const gdl::Image converted = walk_picture(
+        dir, "converted",
+        "--lod 0 --robot " + quote(dir + "/robot.glb") + " --terrain " + quote(dir + "/world.glb"));
+    CHECK(differing_pixels(sources, converted) <= kAllowed);
+    // ... and the level of detail is not a detail at this distance.
+    const gdl::Image by_distance = walk_picture(dir, "by_distance", "");
+    CHECK(differing_pixels(sources, by_distance) > kAllowed);
+}
+
+TEST_CASE("aquasim --robot: a file that is not a conversion of the assembly is an input error") {
+    const std::string dir = scratch_dir("sim-robot-errors");
+    const std::string models = std::string(GDL_SOURCE_DIR) + "/models";
+    REQUIRE(run(binary("converters/gdl2gltf") + " -q " +
+                quote(models + "/aquarobot/torso_lodh.gdl") + " --library " +
+                quote(models + "/aquarobot/materials.gdl") + " -I " + quote(models + "/aquarobot") +
+                " -o " + quote(dir + "/torso.glb")) == 0);
+    const std::string aquasim = binary("sim/tools/aquasim");
+    const std::string log = quote(dir + "/log.txt");
+    CHECK(run(aquasim + " --screenshot " + quote(dir + "/x.png") + " --robot " +
+              quote(dir + "/torso.glb") + " 2> " + log) == 2);
+    CHECK(read_text(dir + "/log.txt").find("no node named 'world'") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir + "/x.png"));
+    // Headless simulates an assembly; a converted robot is only drawn.
+    CHECK(run(aquasim + " --headless --duration 1 --robot " + quote(dir + "/torso.glb") + " 2> " +
+              log) == 1);
+    CHECK(run(aquasim + " --screenshot " + quote(dir + "/x.png") + " --lod fine 2> " + log) == 1);
 }

@@ -18,7 +18,17 @@
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
 
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 namespace gdl::viewer {
 namespace {
@@ -36,9 +46,80 @@ osg::Vec4 color_of(const aiMaterial& m, const char* key, unsigned type, unsigned
     return fallback;
 }
 
+// What gdl2gltf keeps of an NPSGDL2 material that glTF has no field for, in
+// the material's extras.gdl (converters/README.md): IRIS GL's ambient and
+// specular colours and shininess. assimp does not import extras, so a
+// conversion would light brighter and shinier than its source; they are read
+// back from the file's JSON. Anything unexpected there means no extras.
+struct GdlPhong {
+    std::array<float, 3> ambient{}, specular{};
+    float shininess = 0;
+};
+
+std::string gltf_json(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char header[20] = {};
+    if (!in.read(header, sizeof header) || std::memcmp(header, "glTF", 4) != 0) {
+        in.clear();  // .gltf: the whole file is the JSON
+        in.seekg(0);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+    // .glb: a 12-byte header, then the JSON chunk (little-endian length, "JSON").
+    std::uint32_t length = 0;
+    std::memcpy(&length, header + 12, 4);
+    std::error_code size_error;
+    const std::uintmax_t size = std::filesystem::file_size(path, size_error);
+    if (std::memcmp(header + 16, "JSON", 4) != 0 || size_error || length > size - 20) return {};
+    std::string json(length, '\0');
+    if (!in.read(json.data(), std::streamsize(length))) return {};
+    return json;
+}
+
+// By material name: assimp does not keep glTF's material order. A name two
+// materials share is left out.
+std::map<std::string, std::optional<GdlPhong>> gdl_materials(const std::string& path) {
+    std::map<std::string, std::optional<GdlPhong>> out;
+    const std::string ext = osgDB::getLowerCaseFileExtension(path);
+    if (ext != "glb" && ext != "gltf") return out;
+    const nlohmann::json doc = nlohmann::json::parse(gltf_json(path), nullptr, false);
+    if (!doc.is_object() || !doc.contains("materials") || !doc["materials"].is_array()) return out;
+    for (const nlohmann::json& m : doc["materials"]) {
+        if (!m.is_object() || !m.contains("name") || !m["name"].is_string()) continue;
+        const std::string name = m["name"].get<std::string>();
+        const bool repeated = out.count(name) > 0;
+        std::optional<GdlPhong>& entry = out[name];
+        entry.reset();
+        if (repeated) continue;
+        const nlohmann::json* gdl = nullptr;
+        if (m.is_object() && m.contains("extras") && m["extras"].is_object() &&
+            m["extras"].contains("gdl"))
+            gdl = &m["extras"]["gdl"];
+        if (gdl == nullptr || !gdl->is_object()) continue;
+        auto color = [&](const char* key, std::array<float, 3>& c) {
+            const auto it = gdl->find(key);
+            if (it == gdl->end() || !it->is_array() || it->size() != 3) return false;
+            for (std::size_t i = 0; i < 3; ++i) {
+                if (!(*it)[i].is_number()) return false;
+                c[i] = (*it)[i].get<float>();
+            }
+            return true;
+        };
+        GdlPhong p;
+        const auto shininess = gdl->find("shininess");
+        if (color("ambient", p.ambient) && color("specular", p.specular) &&
+            shininess != gdl->end() && shininess->is_number()) {
+            p.shininess = shininess->get<float>();
+            entry = p;
+        }
+    }
+    return out;
+}
+
 class Converter {
 public:
-    Converter(const aiScene& s, std::string dir) : s_(s), dir_(std::move(dir)) {}
+    Converter(const aiScene& s, std::string dir,
+              std::map<std::string, std::optional<GdlPhong>> phong)
+        : s_(s), dir_(std::move(dir)), phong_(std::move(phong)) {}
 
     ForeignModel run() {
         out_.root = new osg::Group;
@@ -144,6 +225,14 @@ private:
         float shininess = 0.f;
         if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS)
             mat->setShininess(osg::Material::FRONT_AND_BACK, std::min(shininess, 128.f));
+        if (auto it = phong_.find(m.GetName().C_Str()); it != phong_.end() && it->second) {
+            const GdlPhong& p = *it->second;
+            mat->setAmbient(osg::Material::FRONT_AND_BACK,
+                            {p.ambient[0], p.ambient[1], p.ambient[2], diffuse.a()});
+            mat->setSpecular(osg::Material::FRONT_AND_BACK,
+                             {p.specular[0], p.specular[1], p.specular[2], diffuse.a()});
+            mat->setShininess(osg::Material::FRONT_AND_BACK, std::clamp(p.shininess, 0.f, 128.f));
+        }
         if (colors) mat->setColorMode(osg::Material::DIFFUSE);
         ss->setAttributeAndModes(mat.get(), osg::StateAttribute::ON);
         const bool unlit = lines_only || shading == aiShadingMode_NoShading;
@@ -194,6 +283,7 @@ private:
 
     const aiScene& s_;
     std::string dir_;
+    std::map<std::string, std::optional<GdlPhong>> phong_;  // by material name
     ForeignModel out_;
     std::map<std::tuple<unsigned, bool, bool, bool>, osg::ref_ptr<osg::StateSet>> states_;
     std::map<std::string, osg::ref_ptr<osg::Texture2D>> textures_;
@@ -207,7 +297,7 @@ ForeignModel read_with_assimp(const std::string& path) {
     // facets and tells readers to compute them (gdl2gltf does so).
     const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenNormals);
     if (!s || !s->mRootNode) throw Error(path + ": " + importer.GetErrorString());
-    ForeignModel m = Converter(*s, osgDB::getFilePath(path)).run();
+    ForeignModel m = Converter(*s, osgDB::getFilePath(path), gdl_materials(path)).run();
     m.root->setName(path);
     return m;
 }

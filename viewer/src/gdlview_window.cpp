@@ -1,71 +1,23 @@
 #include "gdlview_window.hpp"
 
+#include "gdl/viewer/lod_forcing.hpp"
 #include "gdl/viewer/overlays.hpp"
 #include "gdl/viewer/picking.hpp"
 #include "gdl/viewer/render.hpp"
 
 #include <osg/Fog>
 #include <osg/KdTree>
-#include <osg/LOD>
 #include <osg/Switch>
 #include <osgGA/StateSetManipulator>
 #include <osgGA/TrackballManipulator>
 #include <osgViewer/ViewerEventHandlers>
 #include <osgViewer/Viewer>
 
-#include <cfloat>
 #include <cstdio>
 #include <iostream>
 
 namespace gdl::viewer {
 namespace {
-
-class LodCollector : public osg::NodeVisitor {
-public:
-    LodCollector() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
-    void apply(osg::LOD& lod) override {
-        lods.push_back(&lod);
-        traverse(lod);
-    }
-    std::vector<osg::ref_ptr<osg::LOD>> lods;
-};
-
-// Forces every LOD to one level, or gives them their own ranges back.
-class LodForcing {
-public:
-    explicit LodForcing(osg::Node* model) {
-        LodCollector c;
-        model->accept(c);
-        for (auto& l : c.lods) {
-            ranges_.push_back(l->getRangeList());
-            lods_.push_back(l);
-            levels_ = std::max(levels_, int(l->getNumChildren()));
-        }
-    }
-    // -1: automatic; k: level k (clamped per LOD). Returns a label.
-    std::string next() {
-        if (lods_.empty()) return "no levels of detail in this model";
-        level_ = level_ + 1 >= levels_ ? -1 : level_ + 1;
-        for (std::size_t i = 0; i < lods_.size(); ++i) {
-            osg::LOD& l = *lods_[i];
-            for (unsigned c = 0; c < l.getNumChildren(); ++c) {
-                const int pick = std::min(level_, int(l.getNumChildren()) - 1);
-                if (level_ < 0)
-                    l.setRange(c, ranges_[i][c].first, ranges_[i][c].second);
-                else
-                    l.setRange(c, 0.f, int(c) == pick ? FLT_MAX : 0.f);
-            }
-        }
-        return level_ < 0 ? "level of detail: automatic (the file's ranges)"
-                          : "level of detail: " + std::to_string(level_) +
-                                (level_ == 0 ? " (most detailed)" : "");
-    }
-
-private:
-    std::vector<osg::ref_ptr<osg::LOD>> lods_;
-    std::vector<osg::LOD::RangeList> ranges_;
-    int levels_ = 0, level_ = -1;
-};
 
 class Inspector : public osgGA::GUIEventHandler {
 public:

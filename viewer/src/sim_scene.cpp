@@ -62,12 +62,20 @@ SimScene::SimScene(const SimWindowSettings& settings)
     AssemblySceneOptions load;
     load.load.images = &osg_image_reader();
     load.load.include_dirs = settings.sim.world.include_dirs;
-    robot_ = std::make_unique<AssemblyGraph>(sim_->assembly(), sim_->posture(), load);
-    stats_ += robot_->graph().stats;
+    if (settings.robot_model.empty()) {
+        robot_ = std::make_unique<AssemblyGraph>(sim_->assembly(), sim_->posture(), load);
+        stats_ += robot_->graph().stats;
+    } else {
+        converted_robot_ =
+            std::make_unique<ConvertedAssembly>(sim_->assembly(), settings.robot_model);
+        stats_ += converted_robot_->stats();
+    }
 
+    lods_ = LodForcing(robot_root());
+    lods_.set(settings.lod_level);
     osg::ref_ptr<osg::Node> lit = default_light();
     lit->asGroup()->addChild(world_.get());
-    lit->asGroup()->addChild(robot_->root());
+    lit->asGroup()->addChild(robot_root());
     feet_ = new osg::Geode;
     segments_ = dynamic_lines(GL_LINES, {1.f, 0.85f, 0.1f, 1.f});
     contacts_ = dynamic_lines(GL_POINTS, {1.f, 0.15f, 0.15f, 1.f});
@@ -85,7 +93,7 @@ SimScene::SimScene(const SimWindowSettings& settings)
     hud_.center()->setText(std::string("aquasim keys\n") + sim_window_keys());
     hud_.center()->setNodeMask(0);
     hud_.top_left()->setNodeMask(0);
-    const osg::BoundingSphere b = robot_->root()->getBound();
+    const osg::BoundingSphere b = robot_root()->getBound();
     fog_ = make_fog(b, 250.0, kWater);
     fog_->setStart(50.f);
     fog_->setEnd(1200.f);
@@ -116,7 +124,10 @@ void SimScene::update() {
     for (int j = 0; j < 3; ++j)
         if (a.find_frame(kBoomJoints[j]) >= 0)
             p.set_angle(a, kBoomJoints[j], p.angle(a, kBoomJoints[j]) + boom_[std::size_t(j)]);
-    robot_->set_posture(p);
+    if (robot_)
+        robot_->set_posture(p);
+    else
+        converted_robot_->set_posture(p);
     if (feet_on_) update_feet();
     // osgText lays the glyphs out again and re-uploads them on every
     // setText: only when the line changes (every 0.1 s of the walk).
@@ -153,6 +164,10 @@ void SimScene::update_feet() {
     }
     set_points(*segments_, lines);
     set_points(*contacts_, points);
+}
+
+osg::Node* SimScene::robot_root() const {
+    return robot_ ? static_cast<osg::Node*>(robot_->root()) : converted_robot_->root();
 }
 
 osg::Vec3d SimScene::body_position() const {

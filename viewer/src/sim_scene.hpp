@@ -4,6 +4,8 @@
 #pragma once
 
 #include "gdl/viewer/assembly_graph.hpp"
+#include "gdl/viewer/converted_assembly.hpp"
+#include "gdl/viewer/lod_forcing.hpp"
 #include "gdl/viewer/overlays.hpp"
 #include "gdl/viewer/render.hpp"
 #include "gdl/viewer/sim_window.hpp"
@@ -36,6 +38,8 @@ public:
     // Steps `seconds` of simulated time at once (for --screenshot).
     void run_for(double seconds);
 
+    // The robot's graph: the assembly's parts, or its conversion (--robot).
+    osg::Node* robot_root() const;
     osg::Vec3d body_position() const;
     ViewPoint follow_view() const;
     osg::Vec4 clear_color() const;
@@ -48,6 +52,9 @@ public:
     void toggle_stats();
     void toggle_help();
     void toggle_texturing();
+    // The robot's level of detail: -1 automatic, k level k (aquasim --lod).
+    std::string set_lod(int level) { return lods_.set(level); }
+    std::string next_lod() { return lods_.next(); }
     void change_speed(double delta);
     void change_turn(double delta_deg_per_s);
     void next_gait();
@@ -61,7 +68,8 @@ private:
     void apply_clear();
 
     std::unique_ptr<sim::Simulation> sim_;
-    std::unique_ptr<AssemblyGraph> robot_;
+    std::unique_ptr<AssemblyGraph> robot_;                // drawn from the assembly's parts
+    std::unique_ptr<ConvertedAssembly> converted_robot_;  // or from its conversion
     osg::ref_ptr<osg::Group> root_, world_;
     Hud hud_;
     osg::ref_ptr<osg::Fog> fog_;
@@ -71,6 +79,7 @@ private:
     std::array<double, 3> boom_{0, 0, 0};
     double start_ = -1, speed_ = 0, turn_ = 0, fps_ = 0, last_ = -1;
     bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true;
+    LodForcing lods_;
     ModelStats stats_;
     std::string status_;  // the HUD's status line as last set
 };

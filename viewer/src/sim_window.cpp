@@ -31,6 +31,7 @@ const char* sim_window_keys() {
            "  e / d        camera boom: link 2 +/- 5 degrees\n"
            "  c            follow the robot on/off\n"
            "  f            show each foot's segments and contact points\n"
+           "  l            robot's level of detail: by distance, then each level\n"
            "  h            this help\n";
 }
 
@@ -71,6 +72,7 @@ public:
         case 'd': scene_.move_boom(2, -5); return true;
         case 'c': follow_ = !follow_; return true;
         case 'f': scene_.set_show_feet(!scene_.show_feet()); return true;
+        case 'l': std::cout << scene_.next_lod() << '\n' << std::flush; return true;
         case 'h':
             scene_.toggle_help();
             std::cout << sim_window_keys() << std::flush;

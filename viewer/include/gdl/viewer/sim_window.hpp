@@ -11,6 +11,11 @@ namespace gdl::viewer {
 
 struct SimWindowSettings {
     gdl::sim::SimSettings sim;
+    // Non-empty: draw the robot from this conversion of the assembly
+    // (gdl2gltf ROBOT.assembly -o ROBOT.glb; ConvertedAssembly), not from
+    // the assembly's parts. The simulation runs the assembly either way.
+    std::string robot_model;
+    int lod_level = -1;  // the robot's level of detail: -1 by distance, k level k
     int width = 1280, height = 720;
     // Non-empty: run `duration_s` simulated seconds with no window, render
     // one frame off-screen (the follow camera), write it, exit.
