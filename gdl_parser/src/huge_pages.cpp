@@ -54,8 +54,7 @@ void use_huge_pages(char** argv) noexcept {
             ::setenv("GLIBC_TUNABLES", tunables, 1);
         else
             ::unsetenv("GLIBC_TUNABLES");
-    } catch (...) {
-    }
+    } catch (...) {}
 }
 
 #else
