@@ -23,9 +23,10 @@ bool same_placement(const osg::Matrixd& a, const osg::Matrixd& b) {
 
 ConvertedAssembly::ConvertedAssembly(Assembly assembly, const std::string& path)
     : assembly_(std::move(assembly)), model_(read_with_assimp(path)) {
-    const std::string hint = " (convert the assembly with `gdl2gltf " +
-                             (assembly_.file.empty() ? std::string("ROBOT.assembly") : assembly_.file) +
-                             " -o ROBOT.glb`)";
+    const std::string hint =
+        " (convert the assembly with `gdl2gltf " +
+        (assembly_.file.empty() ? std::string("ROBOT.assembly") : assembly_.file) +
+        " -o ROBOT.glb`)";
     const Posture rest = rest_posture(assembly_);
     frames_.resize(assembly_.frames.size());
     for (std::size_t f = 0; f < assembly_.frames.size(); ++f) {
