@@ -16,6 +16,7 @@
 #include "gdl/command_line.hpp"
 #include "gdl/huge_pages.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <iostream>
 
@@ -98,6 +99,12 @@ int main(int argc, char** argv) {
     app.add_flag("--fog", fog, "start with fog on (the underwater look, F3)");
     app.add_flag("--show-feet", show_feet,
                  "start with the feet's segments and contact points shown");
+    std::vector<double> camera;
+    app.add_option("--camera", camera,
+                   "the follow camera: AZIMUTH,ELEVATION,DISTANCE (degrees about the vertical "
+                   "from +X toward +Z, degrees above the horizontal, cm; default 59.49,24.775,715.9)")
+        ->delimiter(',')
+        ->expected(3);
     std::string lod = "auto";
     app.add_option("--lod", lod,
                    "the robot's level of detail: auto (by distance, the assembly's ranges) or a "
@@ -154,6 +161,15 @@ int main(int argc, char** argv) {
             if (used != lod.size() || lod_level < 0)
                 throw gdl::UsageError("--lod " + lod + ": expected auto or a level 0, 1, ...");
         }
+        gdl::viewer::FollowCamera follow;
+        if (!camera.empty()) {
+            follow = {camera[0], camera[1], camera[2]};
+            if (!std::isfinite(follow.azimuth_deg) || !(std::abs(follow.elevation_deg) < 90) ||
+                !(follow.distance_cm > 0 && follow.distance_cm < 1e6))
+                throw gdl::UsageError(
+                    "--camera wants AZIMUTH,ELEVATION,DISTANCE with the elevation inside "
+                    "-90..90 degrees and a distance above 0 cm");
+        }
 #endif
         if (headless) return gdl::ExitCode(gdl::sim::run_headless(h));
 #ifdef AQUASIM_WINDOW
@@ -161,6 +177,7 @@ int main(int argc, char** argv) {
         w.sim = s;
         w.robot_model = robot_model;
         w.lod_level = lod_level;
+        w.camera = follow;
         w.screenshot = screenshot;
         w.duration_s = h.duration_s;
         w.fog = fog;

@@ -48,6 +48,7 @@ SimScene::SimScene(const SimWindowSettings& settings)
       root_(new osg::Group),
       world_(new osg::Group),
       hud_(settings.width, settings.height) {
+    follow_ = settings.camera;
     speed_ = settings.sim.speed;
     turn_ = settings.sim.turn_deg_per_s;
     ModelSources sources;
@@ -178,7 +179,11 @@ osg::Vec3d SimScene::body_position() const {
 ViewPoint SimScene::follow_view() const {
     const osg::Vec3d body = body_position();
     const osg::Vec3d center = body - osg::Vec3d(0, 50, 0);
-    return {center + osg::Vec3d(330, 300, 560), center, osg::Vec3d(0, 1, 0)};
+    const double kDeg = osg::PI / 180, az = follow_.azimuth_deg * kDeg,
+                 el = follow_.elevation_deg * kDeg;
+    const osg::Vec3d toward_eye(std::cos(el) * std::cos(az), std::sin(el),
+                                std::cos(el) * std::sin(az));
+    return {center + toward_eye * follow_.distance_cm, center, osg::Vec3d(0, 1, 0)};
 }
 
 osg::Vec4 SimScene::clear_color() const { return fog_on_ ? kWater : kAir; }

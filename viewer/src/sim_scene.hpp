@@ -80,6 +80,7 @@ private:
     double start_ = -1, speed_ = 0, turn_ = 0, fps_ = 0, last_ = -1;
     bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true;
     LodForcing lods_;
+    FollowCamera follow_;
     ModelStats stats_;
     std::string status_;  // the HUD's status line as last set
 };

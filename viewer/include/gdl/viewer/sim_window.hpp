@@ -9,6 +9,13 @@
 
 namespace gdl::viewer {
 
+// Where the follow camera stands, around the point 50 cm below the robot's
+// body: degrees about the vertical from +X toward +Z, degrees above the
+// horizontal, and centimetres away.
+struct FollowCamera {
+    double azimuth_deg = 59.49, elevation_deg = 24.775, distance_cm = 715.9;
+};
+
 struct SimWindowSettings {
     gdl::sim::SimSettings sim;
     // Non-empty: draw the robot from this conversion of the assembly
@@ -16,6 +23,7 @@ struct SimWindowSettings {
     // the assembly's parts. The simulation runs the assembly either way.
     std::string robot_model;
     int lod_level = -1;  // the robot's level of detail: -1 by distance, k level k
+    FollowCamera camera;
     int width = 1280, height = 720;
     // Non-empty: run `duration_s` simulated seconds with no window, render
     // one frame off-screen (the follow camera), write it, exit.
