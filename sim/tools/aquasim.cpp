@@ -100,9 +100,10 @@ int main(int argc, char** argv) {
     app.add_flag("--show-feet", show_feet,
                  "start with the feet's segments and contact points shown");
     std::vector<double> camera;
-    app.add_option("--camera", camera,
-                   "the follow camera: AZIMUTH,ELEVATION,DISTANCE (degrees about the vertical "
-                   "from +X toward +Z, degrees above the horizontal, cm; default 59.49,24.775,715.9)")
+    app.add_option(
+           "--camera", camera,
+           "the follow camera: AZIMUTH,ELEVATION,DISTANCE (degrees about the vertical "
+           "from +X toward +Z, degrees above the horizontal, cm; default 59.49,24.775,715.9)")
         ->delimiter(',')
         ->expected(3);
     std::string lod = "auto";

@@ -68,6 +68,8 @@ TEST_CASE(
     const gdl::Image converted = walk_picture(
         dir, "converted",
         "--lod 0 --robot " + quote(dir + "/robot.glb") + " --terrain " + quote(dir + "/world.glb"));
+    INFO("pixels differing between the sources and the conversions: " << differing_pixels(
+             sources, converted));
     CHECK(differing_pixels(sources, converted) <= kAllowed);
     // ... and the level of detail is not a detail at this distance.
     const gdl::Image by_distance = walk_picture(dir, "by_distance", "");
