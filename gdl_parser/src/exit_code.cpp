@@ -34,6 +34,9 @@ int run_tool(std::string_view tool, const std::function<ExitCode()>& work,
     } catch (const UsageError& e) {
         say(err, tool, "error", e.what());
         return int(ExitCode::Usage);
+    } catch (const DisplayError& e) {
+        say(err, tool, "error", e.what());
+        return int(ExitCode::NoDisplay);
     } catch (const Error& e) {
         say(err, tool, "error", e.what());
         return int(ExitCode::BadInput);

@@ -73,49 +73,34 @@ int run_gdlview(const GdlviewSettings& settings) {
     Diagnostics diagnostics;
     if (!settings.quiet)
         diagnostics.on_report = [](const Diagnostic& d) { std::cerr << format(d) << '\n'; };
-    try {
-        for (const std::string& f : settings.files)
-            models.push_back(load_model(f, settings.sources, &diagnostics));
-    } catch (const Error& e) {
-        std::cerr << e.what() << '\n';
-        return 2;
-    }
+    for (const std::string& f : settings.files)
+        models.push_back(load_model(f, settings.sources, &diagnostics));
     osg::ref_ptr<osg::Group> root = arrange(models, settings.side_by_side);
     bool lights = false;
     for (const auto& m : models) lights |= m.has_lights;
-    try {
-        if (!settings.screenshot.empty()) {
-            Snapshot shot;
-            shot.width = settings.width;
-            shot.height = settings.height;
-            shot.default_light = !lights;
-            const ViewPoint home = home_view(root->getBound(), shot.fovy_deg);
-            if (settings.fog)
-                root->getOrCreateStateSet()->setAttributeAndModes(
-                    make_fog(root->getBound(), (home.eye - home.center).length(), shot.clear)
-                        .get());
-            int picked = 0;
-            if (settings.pick)
-                shot.prepare = [&](osgViewer::Viewer& viewer, osg::Group& extra) {
-                    std::optional<Pick> p = pick(viewer, settings.pick_x, settings.pick_y);
-                    if (!p) return;
-                    picked = 1;
-                    extra.addChild(p->highlight.get());
-                    std::cout << p->description << std::endl;
-                };
-            write_png(render_offscreen(root.get(), shot), settings.screenshot);
-            if (settings.pick && !picked)
-                std::cerr << "gdlview: warning: --pick hit no NPSGDL2 face\n";
-            return 0;
-        }
-        return run_window(root.get(), models, settings);
-    } catch (const DisplayError& e) {
-        std::cerr << "gdlview: error: " << e.what() << '\n';
-        return int(ExitCode::NoDisplay);
-    } catch (const OutputError& e) {
-        std::cerr << "gdlview: error: " << e.what() << '\n';
-        return int(ExitCode::OutputFailed);
+    if (!settings.screenshot.empty()) {
+        Snapshot shot;
+        shot.width = settings.width;
+        shot.height = settings.height;
+        shot.default_light = !lights;
+        const ViewPoint home = home_view(root->getBound(), shot.fovy_deg);
+        if (settings.fog)
+            root->getOrCreateStateSet()->setAttributeAndModes(
+                make_fog(root->getBound(), (home.eye - home.center).length(), shot.clear).get());
+        int picked = 0;
+        if (settings.pick)
+            shot.prepare = [&](osgViewer::Viewer& viewer, osg::Group& extra) {
+                std::optional<Pick> p = pick(viewer, settings.pick_x, settings.pick_y);
+                if (!p) return;
+                picked = 1;
+                extra.addChild(p->highlight.get());
+                std::cout << p->description << std::endl;
+            };
+        write_png(render_offscreen(root.get(), shot), settings.screenshot);
+        if (settings.pick && !picked) std::cerr << "gdlview: warning: --pick hit no NPSGDL2 face\n";
+        return 0;
     }
+    return run_window(root.get(), models, settings);
 }
 
 }  // namespace gdl::viewer

@@ -90,63 +90,45 @@ private:
 }  // namespace
 
 int run_sim_window(const SimWindowSettings& settings) {
-    std::unique_ptr<SimScene> scene;
-    try {
-        scene = std::make_unique<SimScene>(settings);
-    } catch (const ParseError& e) {
-        std::cerr << e.what() << '\n';
-        return 2;
-    } catch (const Error& e) {
-        std::cerr << "aquasim: error: " << e.what() << '\n';
-        return 2;
-    }
+    const auto scene = std::make_unique<SimScene>(settings);
     scene->set_fog(settings.fog);
     scene->set_show_feet(settings.show_feet);
-    try {
-        if (!settings.screenshot.empty()) {
-            scene->run_for(settings.duration_s);
-            Snapshot shot;
-            shot.width = settings.width;
-            shot.height = settings.height;
-            shot.clear = scene->clear_color();
-            shot.view = scene->follow_view();
-            shot.default_light = false;  // SimScene brings gdlview's light
-            write_png(render_offscreen(scene->root(), shot), settings.screenshot);
-            if (!settings.quiet) std::cerr << "aquasim: " << scene->status_line() << '\n';
-            return 0;
-        }
-        osgViewer::Viewer viewer;
-        viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
-        osg::ref_ptr<osg::GraphicsContext> gc =
-            make_context(settings.width, settings.height, false, "aquasim");
-        osg::Camera* cam = viewer.getCamera();
-        cam->setGraphicsContext(gc.get());
-        cam->setViewport(0, 0, settings.width, settings.height);
-        cam->setProjectionMatrixAsPerspective(40, double(settings.width) / settings.height, 1,
-                                              100000);
-        scene->set_camera(cam);
-        viewer.setLightingMode(osg::View::NO_LIGHT);
-        viewer.setSceneData(scene->root());
-        osg::ref_ptr<osgGA::TrackballManipulator> ball = new osgGA::TrackballManipulator;
-        const ViewPoint v = scene->follow_view();
-        ball->setAutoComputeHomePosition(false);
-        ball->setHomePosition(v.eye, v.center, v.up);
-        viewer.setCameraManipulator(ball.get());
-        viewer.addEventHandler(new SimKeys(*scene, *ball));
-        viewer.realize();
-        if (!viewer.isRealized()) throw DisplayError("the aquasim window could not be opened");
-        if (settings.frames <= 0) return viewer.run();
-        // A frame-rate measurement of the walk: every frame steps the
-        // simulation to real time and poses the robot, as when watched.
-        print_frame_rate(viewer, settings.frames, settings.width, settings.height, "aquasim");
+    if (!settings.screenshot.empty()) {
+        scene->run_for(settings.duration_s);
+        Snapshot shot;
+        shot.width = settings.width;
+        shot.height = settings.height;
+        shot.clear = scene->clear_color();
+        shot.view = scene->follow_view();
+        shot.default_light = false;  // SimScene brings gdlview's light
+        write_png(render_offscreen(scene->root(), shot), settings.screenshot);
+        if (!settings.quiet) std::cerr << "aquasim: " << scene->status_line() << '\n';
         return 0;
-    } catch (const DisplayError& e) {
-        std::cerr << "aquasim: error: " << e.what() << '\n';
-        return int(ExitCode::NoDisplay);
-    } catch (const OutputError& e) {
-        std::cerr << "aquasim: error: " << e.what() << '\n';
-        return int(ExitCode::OutputFailed);
     }
+    osgViewer::Viewer viewer;
+    viewer.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+    osg::ref_ptr<osg::GraphicsContext> gc =
+        make_context(settings.width, settings.height, false, "aquasim");
+    osg::Camera* cam = viewer.getCamera();
+    cam->setGraphicsContext(gc.get());
+    cam->setViewport(0, 0, settings.width, settings.height);
+    cam->setProjectionMatrixAsPerspective(40, double(settings.width) / settings.height, 1, 100000);
+    scene->set_camera(cam);
+    viewer.setLightingMode(osg::View::NO_LIGHT);
+    viewer.setSceneData(scene->root());
+    osg::ref_ptr<osgGA::TrackballManipulator> ball = new osgGA::TrackballManipulator;
+    const ViewPoint v = scene->follow_view();
+    ball->setAutoComputeHomePosition(false);
+    ball->setHomePosition(v.eye, v.center, v.up);
+    viewer.setCameraManipulator(ball.get());
+    viewer.addEventHandler(new SimKeys(*scene, *ball));
+    viewer.realize();
+    if (!viewer.isRealized()) throw DisplayError("the aquasim window could not be opened");
+    if (settings.frames <= 0) return viewer.run();
+    // A frame-rate measurement of the walk: every frame steps the
+    // simulation to real time and poses the robot, as when watched.
+    print_frame_rate(viewer, settings.frames, settings.width, settings.height, "aquasim");
+    return 0;
 }
 
 }  // namespace gdl::viewer

@@ -35,12 +35,21 @@ public:
     using Error::Error;
 };
 
+// OpenGL could not be started: no X display, or no GLX on it (gdlview,
+// aquasim's window and screenshots). run_tool prints "TOOL: error: WHAT" and
+// returns ExitCode::NoDisplay.
+class DisplayError : public Error {
+public:
+    using Error::Error;
+};
+
 // Runs `work` and returns its ExitCode as the number main returns. What
 // `work` throws is printed to `err` (one line, or a diagnostic with its
 // source line and caret) and mapped as every program maps it:
 //   ParseError            its diagnostic as is              -> BadInput
 //   OutputError           "TOOL: error: WHAT"               -> OutputFailed
 //   UsageError            "TOOL: error: WHAT"               -> Usage
+//   DisplayError          "TOOL: error: WHAT"               -> NoDisplay
 //   any other gdl::Error  "TOOL: error: WHAT"               -> BadInput
 //   anything else         "TOOL: internal error: WHAT"      -> Internal
 // (OutputError is declared in gdl/output_file.hpp.) A program that goes on

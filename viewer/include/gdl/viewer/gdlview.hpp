@@ -26,8 +26,10 @@ struct GdlviewSettings {
 // The keys, as `h` shows them and --help prints them.
 const char* gdlview_keys();
 
-// Exit codes: 0 ok, 2 bad input, 3 the screenshot could not be written,
-// 6 no OpenGL display (gdl::ExitCode). Throws only for internal errors.
+// Returns 0, or the window's own status. Throws what gdl::run_tool maps to
+// gdlview's exit codes: ParseError or gdl::Error for a bad input (2),
+// OutputError when the screenshot cannot be written (3), DisplayError when
+// no OpenGL display opens (6); anything else is an internal error.
 int run_gdlview(const GdlviewSettings&);
 
 }  // namespace gdl::viewer

@@ -3,7 +3,9 @@
 #pragma once
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/exit_code.hpp"
 #include "gdl/image.hpp"
+#include "gdl/output_file.hpp"
 
 #include <osg/BoundingSphere>
 #include <osg/Camera>
@@ -20,16 +22,10 @@ class Viewer;
 
 namespace gdl::viewer {
 
-// OpenGL could not be started: no X display, or no GLX on it.
-class DisplayError : public Error {
-public:
-    using Error::Error;
-};
-// A picture could not be written.
-class OutputError : public Error {
-public:
-    using Error::Error;
-};
+// OpenGL could not be started (gdl/exit_code.hpp); a picture could not be
+// written (gdl/output_file.hpp). gdl::run_tool maps both to their exit codes.
+using gdl::DisplayError;
+using gdl::OutputError;
 
 // A camera placement: where gdlview's trackball starts and screenshots look from.
 struct ViewPoint {

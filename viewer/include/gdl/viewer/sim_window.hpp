@@ -38,9 +38,11 @@ struct SimWindowSettings {
 
 const char* sim_window_keys();
 
-// Exit codes as aquasim's: 0 ok, 2 bad world or assembly, 3 the screenshot
-// could not be written, 6 no OpenGL display (gdl::ExitCode). Throws gdl::Error for bad
-// settings (usage) and nothing else but internal errors.
+// Returns 0, or the window's own status. Throws what gdl::run_tool maps to
+// aquasim's exit codes: ParseError or gdl::Error for a bad world, assembly or
+// converted robot (2), OutputError when the screenshot cannot be written (3),
+// DisplayError when no OpenGL display opens (6), UsageError for bad
+// settings (1); anything else is an internal error.
 int run_sim_window(const SimWindowSettings&);
 
 }  // namespace gdl::viewer
