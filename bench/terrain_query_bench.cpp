@@ -1,11 +1,13 @@
 // Terrain segment queries, side by side in one run (bench/README.md,
 // coord BENCH_JSON convention): gdl::sim's TerrainQuery (Embree 3) against
 // OpenSceneGraph's LineSegmentIntersector over a KdTree and against raw
-// rtcIntersect1 on the very same Embree scene, on generated terrains of
-// 20 thousand, 180 thousand and 2 million triangles, read as NPSGDL2
-// through gdl::sim::World. The segments are a foot's: the thesis' 30-segment
-// pattern around random, seeded pad centres, 20 cm down from 8 cm above the
-// ground.
+// rtcIntersect1 on the very same Embree scene, on generated terrains from
+// 20 thousand to 8 million triangles, read as NPSGDL2 through
+// gdl::sim::World: the time per query against the triangle count, which
+// bench/run fits and plots. The segments are a foot's: the thesis'
+// 30-segment pattern around random, seeded pad centres, 20 cm down from 8 cm
+// above the ground. Beside the queries, each size's cost to load the world
+// and to build each acceleration structure (Embree's BVH, OSG's KdTree).
 #include "gdl/sim/embree_terrain.hpp"
 #include "gdl/sim/world.hpp"
 #include "bench_clock.hpp"
@@ -32,6 +34,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -48,6 +51,17 @@ using gdl::bench::peak_rss_mb;
 struct Timing {
     std::vector<double> wall, cpu;
 };
+
+// Wall and CPU seconds of one call (a load, a build).
+struct Cost {
+    double wall = 0, cpu = 0;
+};
+template <class Work>
+Cost measure_once(Work&& work) {
+    const double w0 = gdl::bench::wall_now(), c0 = cpu_now();
+    work();
+    return {gdl::bench::wall_now() - w0, cpu_now() - c0};
+}
 
 // The thesis' pattern (placement_1994.cpp) around each of `feet` pad centres.
 std::vector<Segment> foot_segments(const gdl::sim::World& world, std::size_t feet,
@@ -81,8 +95,9 @@ std::vector<Segment> foot_segments(const gdl::sim::World& world, std::size_t fee
 
 // The same triangles (the same floats, relative to the same origin) as an
 // OSG scene: one Geometry per surface, node mask = the surface's mask,
-// KdTrees built by osg::KdTreeBuilder.
-osg::ref_ptr<osg::Node> osg_scene(const gdl::sim::World& world, const Vec3d& origin) {
+// KdTrees built by osg::KdTreeBuilder (timed into `kdtree_build`).
+osg::ref_ptr<osg::Node> osg_scene(const gdl::sim::World& world, const Vec3d& origin,
+                                  Cost& kdtree_build) {
     osg::ref_ptr<osg::Group> root = new osg::Group;
     for (const gdl::sim::Surface& s : world.surfaces()) {
         osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
@@ -103,7 +118,7 @@ osg::ref_ptr<osg::Node> osg_scene(const gdl::sim::World& world, const Vec3d& ori
         root->addChild(geode);
     }
     osg::ref_ptr<osg::KdTreeBuilder> kd = new osg::KdTreeBuilder;
-    root->accept(*kd);
+    kdtree_build = measure_once([&] { root->accept(*kd); });
     return root;
 }
 
@@ -112,11 +127,13 @@ struct Method {
     std::function<std::size_t()> run;  // returns the number of hits
     Timing timing;
     std::size_t hits = 0;
+    Cost build;  // its acceleration structure's
 };
 
 struct SizeResult {
     std::string label;
     std::size_t triangles = 0, segments = 0;
+    Cost load;  // World::load: parse, canonical surfaces and the world's own BVH
     std::vector<Method> methods;
 };
 
@@ -128,14 +145,21 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
     gdl::write_terrain(ts);
     gdl::sim::WorldFiles wf;
     wf.terrain = {ts.gdl_path};
-    const gdl::sim::World world = gdl::sim::World::load(wf);
+    SizeResult r;
+    std::optional<gdl::sim::World> loaded;
+    r.load = measure_once([&] { loaded.emplace(gdl::sim::World::load(wf)); });
+    const gdl::sim::World& world = *loaded;
     fs::remove(ts.gdl_path);
     const auto& terrain = dynamic_cast<const gdl::sim::EmbreeTerrain&>(world.query());
+    // The world built its BVH inside load(): the same build once more, alone,
+    // for its cost (deterministic, one thread: the same tree), then dropped.
+    const Cost embree_build =
+        measure_once([&] { gdl::sim::EmbreeTerrain again(world.surfaces()); });
     const std::vector<Segment> segs = foot_segments(world, feet, 1994 + cells);
     const Vec3d origin = terrain.origin();
-    osg::ref_ptr<osg::Node> osg_root = osg_scene(world, origin);
+    Cost kdtree_build;
+    osg::ref_ptr<osg::Node> osg_root = osg_scene(world, origin, kdtree_build);
 
-    SizeResult r;
     r.label = label;
     r.triangles = world.triangle_count();
     r.segments = segs.size();
@@ -154,7 +178,8 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
                              return hits;
                          },
                          {},
-                         0});
+                         0,
+                         embree_build});
     r.methods.push_back({"raw rtcIntersect1",
                          [&] {
                              std::size_t hits = 0;
@@ -185,7 +210,8 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
                              return hits;
                          },
                          {},
-                         0});
+                         0,
+                         embree_build});
     r.methods.push_back({"OSG LineSegmentIntersector + KdTree",
                          [&] {
                              std::size_t hits = 0;
@@ -206,7 +232,8 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
                              return hits;
                          },
                          {},
-                         0});
+                         0,
+                         kdtree_build});
 
     // Interleaved rounds, the order turned each round, one warm-up round.
     for (int round = -1; round < rounds; ++round) {
@@ -225,79 +252,127 @@ SizeResult bench_size(const std::string& label, std::uint32_t cells, std::size_t
     return r;
 }
 
+// "20k", "180k", "2M": the label of an asked-for triangle count.
+std::string size_label(std::uint64_t n) {
+    char buf[32];
+    if (n >= 1000000)
+        std::snprintf(buf, sizeof buf, "%gM", double(n) / 1e6);
+    else if (n >= 1000)
+        std::snprintf(buf, sizeof buf, "%gk", double(n) / 1e3);
+    else
+        std::snprintf(buf, sizeof buf, "%llu", static_cast<unsigned long long>(n));
+    return buf;
+}
+
+// Prints one size's rows and adds its results and targets to the JSON.
+void report_size(const SizeResult& r, nlohmann::json& results, nlohmann::json& targets,
+                 nlohmann::json& sizes) {
+    std::vector<double> rate;
+    for (const Method& m : r.methods) {
+        // CPU time of this single-threaded process: on a machine shared
+        // with other jobs the wall clock measures them too.
+        const double cpu = median(m.timing.cpu), wall = median(m.timing.wall);
+        rate.push_back(double(r.segments) / cpu);
+        std::printf("%-6s %-38s %14.4g %10.4f %10.4f %9.4f %8zu %8.3f\n", r.label.c_str(),
+                    m.name.c_str(), rate.back(), cpu, wall, 1e6 * cpu / double(r.segments), m.hits,
+                    m.build.cpu);
+        results.push_back({{"label", m.name + ", " + r.label + " tris"},
+                           {"value", rate.back()},
+                           {"unit", "segments/s"},
+                           {"method", m.name},
+                           {"triangles", r.triangles},
+                           {"segments", r.segments},
+                           {"hits", m.hits},
+                           {"wall_s", m.timing.wall},
+                           {"cpu_s", m.timing.cpu},
+                           {"per_query_cpu_us", 1e6 * cpu / double(r.segments)},
+                           {"per_query_wall_us", 1e6 * wall / double(r.segments)},
+                           {"build_wall_s", m.build.wall},
+                           {"build_cpu_s", m.build.cpu},
+                           {"peak_rss_mb", peak_rss_mb()}});
+    }
+    sizes.push_back({{"label", r.label},
+                     {"triangles", r.triangles},
+                     {"segments", r.segments},
+                     {"world_load_wall_s", r.load.wall},
+                     {"world_load_cpu_s", r.load.cpu}});
+    const double vs_osg = rate[0] / rate[2], vs_raw = rate[1] / rate[0];
+    std::printf(
+        "%-6s ours/OSG %.2fx (target >= 4), raw/ours %.3fx (target <= 1.25), hits %s; "
+        "World::load %.2f s cpu\n",
+        r.label.c_str(), vs_osg, vs_raw,
+        r.methods[0].hits == r.methods[1].hits ? "equal to raw" : "DIFFER from raw", r.load.cpu);
+    targets.push_back(
+        {{"name", "terrain queries vs OSG LineSegmentIntersector+KdTree (" + r.label + ")"},
+         {"value", vs_osg},
+         {"target", ">= 4"},
+         {"pass", vs_osg >= 4}});
+    targets.push_back({{"name", "terrain queries slowdown vs raw rtcIntersect1 (" + r.label + ")"},
+                       {"value", vs_raw},
+                       {"target", "<= 1.25"},
+                       {"pass", vs_raw <= 1.25}});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Terrain segment queries: gdl::sim TerrainQuery vs OSG KdTree vs raw Embree"};
+    CLI::App app{
+        "Terrain segment queries: gdl::sim TerrainQuery vs OSG KdTree vs raw Embree, "
+        "at each terrain size (time per query against triangles)"};
     bool quick = false;
     std::string json_path;
     int rounds = 5;
-    app.add_flag("--quick", quick, "small inputs (20k and 180k triangles, fewer segments)");
+    std::size_t feet = 0;
+    std::vector<std::uint64_t> asked;
+    app.add_flag("--quick", quick,
+                 "smaller: 20k to 500k triangles, 2,000 pad centres, at most 3 rounds");
     app.add_option("--json", json_path, "write the results as JSON (BENCH_JSON.md)");
     app.add_option("--rounds", rounds, "timed rounds per method")->check(CLI::Range(1, 100));
+    app.add_option("--triangles", asked,
+                   "terrain sizes, comma-separated (each made the nearest square grid, "
+                   "2 cells^2 triangles); default 20k,60k,180k,500k,2M,8M (--quick: to 500k)")
+        ->delimiter(',')
+        ->check(CLI::Range(std::uint64_t(2), std::uint64_t(50000000)));
+    app.add_option("--feet", feet,
+                   "pad centres per terrain, 30 segments each (default 20,000; "
+                   "--quick 2,000)")
+        ->check(CLI::Range(std::size_t(1), std::size_t(1000000)));
     CLI11_PARSE(app, argc, argv);
     try {
         const char* tmp = std::getenv("BENCH_TMPDIR");
         const fs::path dir = fs::path(tmp ? tmp : fs::temp_directory_path().string()) /
                              ("terrain_query_bench." + std::to_string(::getpid()));
         fs::create_directories(dir);
-        struct Size {
-            std::string label;
-            std::uint32_t cells;
-        };
-        std::vector<Size> sizes{{"20k", 100}, {"180k", 300}, {"2M", 1000}};
-        if (quick) sizes.pop_back();
-        const std::size_t feet = quick ? 2000 : 20000;
+        if (asked.empty()) {
+            asked = {20000, 60000, 180000, 500000, 2000000, 8000000};
+            if (quick) asked.resize(4);
+        }
+        if (feet == 0) feet = quick ? 2000 : 20000;
         if (quick) rounds = std::min(rounds, 3);
 
-        nlohmann::json results = nlohmann::json::array(), targets = nlohmann::json::array();
-        std::printf("%-6s %-38s %14s %10s %10s %8s\n", "tris", "method", "segments/s", "cpu s",
-                    "wall s", "hits");
-        for (const Size& sz : sizes) {
-            const SizeResult r = bench_size(sz.label, sz.cells, feet, rounds, dir);
-            std::vector<double> rate;
-            for (const Method& m : r.methods) {
-                // CPU time of this single-threaded process: on a machine shared
-                // with other jobs the wall clock measures them too.
-                const double cpu = median(m.timing.cpu);
-                rate.push_back(double(r.segments) / cpu);
-                std::printf("%-6s %-38s %14.4g %10.4f %10.4f %8zu\n", sz.label.c_str(),
-                            m.name.c_str(), rate.back(), cpu, median(m.timing.wall), m.hits);
-                results.push_back({{"label", m.name + ", " + sz.label + " tris"},
-                                   {"value", rate.back()},
-                                   {"unit", "segments/s"},
-                                   {"triangles", r.triangles},
-                                   {"segments", r.segments},
-                                   {"hits", m.hits},
-                                   {"wall_s", m.timing.wall},
-                                   {"cpu_s", m.timing.cpu},
-                                   {"peak_rss_mb", peak_rss_mb()}});
-            }
-            const double vs_osg = rate[0] / rate[2], vs_raw = rate[1] / rate[0];
-            std::printf(
-                "%-6s ours/OSG %.2fx (target >= 4), raw/ours %.3fx (target <= 1.25), "
-                "hits %s\n",
-                sz.label.c_str(), vs_osg, vs_raw,
-                r.methods[0].hits == r.methods[1].hits ? "equal to raw" : "DIFFER from raw");
-            targets.push_back({{"name", "terrain queries vs OSG LineSegmentIntersector+KdTree (" +
-                                            sz.label + ")"},
-                               {"value", vs_osg},
-                               {"target", ">= 4"},
-                               {"pass", vs_osg >= 4}});
-            targets.push_back(
-                {{"name", "terrain queries slowdown vs raw rtcIntersect1 (" + sz.label + ")"},
-                 {"value", vs_raw},
-                 {"target", "<= 1.25"},
-                 {"pass", vs_raw <= 1.25}});
+        nlohmann::json results = nlohmann::json::array(), targets = nlohmann::json::array(),
+                       sizes = nlohmann::json::array();
+        std::printf("%-6s %-38s %14s %10s %10s %9s %8s %8s\n", "tris", "method", "segments/s",
+                    "cpu s", "wall s", "us/query", "hits", "build s");
+        for (const std::uint64_t n : asked) {
+            const auto cells =
+                std::max<std::uint32_t>(1, std::uint32_t(std::lround(std::sqrt(double(n) / 2))));
+            report_size(bench_size(size_label(n), cells, feet, rounds, dir), results, targets,
+                        sizes);
+            std::fflush(stdout);
         }
         fs::remove_all(dir);
         if (!json_path.empty()) {
-            const nlohmann::json doc{{"benchmark", "terrain_queries"},
-                                     {"machine_note",
-                                      "one thread; value = segments / median CPU seconds (the "
-                                      "machine is shared); peak_rss_mb is the process's so far"},
-                                     {"results", results},
-                                     {"targets", targets}};
+            const nlohmann::json doc{
+                {"benchmark", "terrain_queries"},
+                {"machine_note",
+                 "one thread; value = segments / median CPU seconds (the machine is shared); "
+                 "per_query_*_us = median seconds / segments; build_*_s = the method's "
+                 "acceleration structure (Embree BVH, OSG KdTree); peak_rss_mb is the "
+                 "process's so far"},
+                {"results", results},
+                {"sizes", sizes},
+                {"targets", targets}};
             const std::string part = json_path + ".part";
             {
                 std::ofstream f(part);

@@ -1,5 +1,6 @@
 """Least-squares fits of a cost y against the input size n: y = a + b·n
-(linear) and y = a + b·n·log2(n) (n log n).
+(linear), y = a + b·n·log2(n) (n log n) for a whole conversion, and
+y = a + b·log2(n) (log n) for one query of a tree over n triangles.
 
 The sizes span three orders of magnitude and the plots are log-log, so the
 fits minimise the relative residuals, sum(((y - f(n)) / y)^2) (weights 1/y²):
@@ -8,7 +9,7 @@ a factor. Each fit reports its weighted R², its RMS and largest relative
 deviation."""
 import math
 
-MODELS = {"linear": lambda n: n, "n log n": lambda n: n * math.log2(n)}
+MODELS = {"linear": lambda n: n, "n log n": lambda n: n * math.log2(n), "log n": lambda n: math.log2(n)}
 
 
 def _weighted(xs, ys):
@@ -27,11 +28,11 @@ def _weighted(xs, ys):
             "max_rel_dev": max((abs(r) for r in rel), default=0.0)}
 
 
-def fit(ns, ys):
+def fit(ns, ys, models=("linear", "n log n")):
     """{"linear": {...}, "n log n": {...}, "better": the one with the smaller
-    relative RMS (both have two parameters)}."""
-    out = {name: _weighted([g(n) for n in ns], ys) for name, g in MODELS.items()}
-    out["better"] = min(MODELS, key=lambda k: out[k]["rel_rms"])
+    relative RMS (each has two parameters)}; `models` picks the ones to try."""
+    out = {name: _weighted([MODELS[name](n) for n in ns], ys) for name in models}
+    out["better"] = min(models, key=lambda k: out[k]["rel_rms"])
     return out
 
 

@@ -7,6 +7,7 @@ import json
 import os
 import shutil
 
+from . import query_scaling
 from .context import table
 from .measure import Failure
 
@@ -20,6 +21,11 @@ PROGRAMS = {
     "viewer": ("viewer_bench", ["bench/viewer_bench", "@bench/viewer_bench.sh", "@bench/viewer_bench.py"],
                ["viewer frame rate and time to first frame (targets from its issue)"]),
 }
+# What a program is given in a --dry-run instead of --quick: tiny inputs, one
+# round, but every size of its curve, so that the fit and the plot run too.
+DRY_ARGS = {"terrain_query": ["--triangles", "200,800,3200,12800,51200", "--feet", "100", "--rounds", "1"]}
+# What bench/run makes of a program's JSON beyond its table and targets.
+ANALYSES = {"terrain_query": query_scaling.run}
 
 
 def find(b, suite):
@@ -52,8 +58,9 @@ def run(b, suite):
             "`%s`" % (p[1:] if p.startswith("@") else os.path.join(shown, p)) for p in PROGRAMS[suite][1])])
         return
     out = b.path("%s.json" % suite)
-    argv = [path, "--json", out] + (["--quick"] if b.quick or b.dry else [])
-    b.log("== %s: %s%s" % (suite, prog, " --quick" if "--quick" in argv else ""))
+    argv = [path, "--json", out]
+    argv += DRY_ARGS.get(suite, ["--quick"]) if b.dry else ["--quick"] if b.quick else []
+    b.log("== %s: %s" % (suite, " ".join([prog] + argv[3:])))
     old_cwd, b.rec.cwd = b.rec.cwd, b.repo  # it reads the project's models from the tree
     try:
         b.rec.measure("%s.program" % suite, prog, argv)
@@ -74,6 +81,8 @@ def run(b, suite):
     lines = ([doc["machine_note"], ""] if doc.get("machine_note") else [])
     lines += table(["result", "value", "unit", "wall s (each run)", "peak RSS MB"], rows, right=[1, 4])
     b.section(suite, "%s (%s)" % (doc.get("benchmark", suite), prog), lines)
+    if suite in ANALYSES:
+        ANALYSES[suite](b, doc)
     for t in targets:
         ok = t.get("pass")
         b.targets.append({"suite": suite, "name": str(t.get("name", "?")), "value": t.get("value"), "unit": "",
