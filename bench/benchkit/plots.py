@@ -28,6 +28,10 @@ def _fit_line(ax, ns, ft, col):
             label="  fit: %s, RMS error %.1f%%" % (better, 100 * ft[better]["rel_rms"]))
 
 
+def _short(n):
+    return "%gM" % round(n / 1e6, 1) if n >= 1e6 else "%gk" % round(n / 1e3) if n >= 1e3 else "%d" % n
+
+
 def _log_log(ax):
     ax.set_xscale("log")
     ax.set_yscale("log")
@@ -87,6 +91,11 @@ def queries(curves, outdir, stamp):
     ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: "%g" % v))
     ax.yaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
+    # The measured sizes named on the x axis (20k, 500k, 8M), not only 10^5, 10^6.
+    sizes = sorted({n for c in curves.values() for n in c["triangles"]})
+    ax.set_xticks(sizes)
+    ax.set_xticklabels([_short(n) for n in sizes], fontsize=8)
+    ax.xaxis.set_minor_formatter(FuncFormatter(lambda v, _: ""))
     written = _save(fig, outdir, "scaling_query", stamp)
     plt.close(fig)
     return written
