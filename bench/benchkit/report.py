@@ -76,6 +76,19 @@ def write_json(path, b, info, errors, exit_code):
     os.replace(tmp, path)
 
 
+def quiet_or_not(info):
+    """What the load at the start says of the figures, so that a run on a
+    quiet machine does not call itself noisy, nor a busy one quiet."""
+    load = (info["machine"].get("load_at_start") or [None])[0]
+    why = "every figure is a same-run median and every target a ratio of commands run side by side"
+    if load is None:
+        return "The load at the start is unknown; %s." % why
+    if load >= 1:
+        return ("The machine was shared with other jobs (load %.2f at the start): the figures are noisy, which is "
+                "why %s." % (load, why))
+    return "The machine was quiet at the start (load %.2f); %s." % (load, why)
+
+
 def write_readme(readme, body, info):
     """Replaces what stands between the markers in bench/README.md."""
     with open(readme, encoding="utf-8") as fh:
@@ -87,8 +100,7 @@ def write_readme(readme, body, info):
     tools = ", ".join("%s %s" % kv for kv in info["tools"].items() if kv[1])
     section = [BEGIN, "", "Run %s (`%s`, %.0f s)." % (info["date"], info["command"], info["duration_s"]), "",
                describe(info), "", "Tools: %s." % tools, "",
-               "Two cores shared with other jobs (builds, fuzzers): the figures are noisy, which is why every one"
-               " is a same-run median and every target a ratio of commands run side by side.", ""]
+               quiet_or_not(info), ""]
     new = head + "\n".join(section + body) + "\n" + END + tail
     tmp = readme + ".tmp"
     with open(tmp, "w", encoding="utf-8") as fh:
