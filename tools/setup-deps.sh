@@ -12,7 +12,7 @@ packages=(
   libtomlplusplus-dev slurm-wlm munge parallel librsvg2-bin
   libopenscenegraph-dev openscenegraph
   libpng-dev zlib1g-dev
-  xvfb xauth mesa-utils libgl1-mesa-dri f3d
+  xvfb xauth mesa-utils libgl1-mesa-dri f3d fonts-dejavu-core
   clang libclang-rt-14-dev clang-format ccache
   time libtinyobjloader-dev python3 python3-matplotlib
 )

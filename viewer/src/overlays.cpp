@@ -3,9 +3,13 @@
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geometry>
 #include <osg/NodeVisitor>
+#include <osgText/Font>
 
 #include <algorithm>
+#include <fstream>
+#include <iostream>
 #include <set>
+#include <utility>
 
 namespace gdl::viewer {
 namespace {
@@ -111,20 +115,60 @@ osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distanc
 }
 
 namespace {
+
+// The HUD's face: a TrueType monospace (columns of figures stay put as they
+// change) from Debian's fonts-dejavu-core, through OSG's freetype plugin.
+// OSG's built-in font is an 8x12 bitmap: drawn at 16 pixels it is magnified
+// 1.33x, and bilinear filtering merges its one-texel strokes ("." became a
+// blot, "o" read as "c"). The path is fixed, not a fontconfig match, so
+// that the pictures do not depend on which fonts a machine has.
+constexpr const char* kHudFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+constexpr float kTrueTypeSize = 16.f;
+constexpr float kBuiltInSize = 12.f;  // the built-in font's own height: drawn 1:1
+
+// The font and its character size in pixels. Glyphs are rendered at the
+// size they are drawn (one texel a pixel), so they need neither mipmaps nor
+// anisotropic filtering; osgText's defaults (trilinear, 16x anisotropy)
+// make every glyph sample a many-tap one under llvmpipe.
+std::pair<osg::ref_ptr<osgText::Font>, float> hud_font() {
+    static const std::pair<osg::ref_ptr<osgText::Font>, float> font = [] {
+        osg::ref_ptr<osgText::Font> f;
+        float size = kTrueTypeSize;
+        if (std::ifstream(kHudFontFile)) f = osgText::readRefFontFile(kHudFontFile);
+        if (!f) {
+            std::cerr << "warning: HUD font " << kHudFontFile
+                      << " not found or not readable (Debian: fonts-dejavu-core; OSG's freetype "
+                         "plugin): OpenSceneGraph's built-in 8x12 font is used instead\n";
+            f = osgText::Font::getDefaultFont();
+            size = kBuiltInSize;
+        }
+        f->setMinFilterHint(osg::Texture::LINEAR);
+        f->setMagFilterHint(osg::Texture::LINEAR);
+        f->setMaxAnisotropy(1.f);
+        return std::make_pair(f, size);
+    }();
+    return font;
+}
+
 osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
-    // The HUD is drawn 1:1 on screen, where neither anisotropic filtering
-    // nor mipmaps buy anything; osgText's defaults (16x anisotropy,
-    // trilinear) make each of the outline shader's ten glyph samples a
-    // many-tap one, and under llvmpipe the two status lines alone cost
-    // 45 ms a frame (aquasim's window drew 14 frames/s for it). Set before
-    // the first glyph is made: the glyph textures take them then.
-    osgText::Font::getDefaultFont()->setMaxAnisotropy(1.f);
-    osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
+    const auto [font, size] = hud_font();
     osg::ref_ptr<osgText::Text> t = new osgText::Text;
-    t->setCharacterSize(16.f);
+    t->setFont(font.get());
+    t->setCharacterSize(size);
+    if (font != osgText::Font::getDefaultFont())
+        t->setFontResolution(unsigned(size), unsigned(size));
+    t->setLineSpacing(2.f / size);  // 2 pixels: the lines stay on whole pixels, sharp
     t->setColor({1.f, 1.f, 1.f, 1.f});
-    t->setBackdropType(osgText::Text::OUTLINE);
-    t->setBackdropColor({0.f, 0.f, 0.f, 1.f});
+    // White on a translucent dark panel reads over the sand as over the
+    // water. It replaces osgText's OUTLINE backdrop, whose shader takes ten
+    // glyph samples a fragment: under llvmpipe two status lines cost
+    // several milliseconds a frame; the panel's fragments take one.
+    t->setDrawMode(osgText::Text::TEXT | osgText::Text::FILLEDBOUNDINGBOX);
+    t->setBoundingBoxColor({0.f, 0.f, 0.f, 0.55f});
+    t->setBoundingBoxMargin(4.f);
+    // By default osgText draws every glyph twice, the second time only to
+    // write depth; the HUD has no depth test, so that pass draws nothing.
+    t->setEnableDepthWrites(false);
     t->setAlignment(align);
     t->setDataVariance(osg::Object::DYNAMIC);
     return t;
@@ -137,7 +181,7 @@ Hud::Hud(int width, int height)
       center_(text_block(osgText::Text::CENTER_CENTER)),
       bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
     camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-    camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
+    camera_->setClearMask(0);  // drawn without the depth test: nothing to clear
     camera_->setRenderOrder(osg::Camera::POST_RENDER);
     camera_->setAllowEventFocus(false);
     camera_->setViewMatrix(osg::Matrix::identity());
