@@ -16,6 +16,7 @@ add_library(gdl_viewer
   src/overlays.cpp
   src/picking.cpp
   src/gdlview.cpp
+  src/inspector.cpp
   src/gdlview_window.cpp)
 target_include_directories(gdl_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(gdl_viewer SYSTEM PUBLIC ${OPENSCENEGRAPH_INCLUDE_DIRS})
@@ -32,7 +33,7 @@ endif()
 # aquasim's window: gdl_viewer over the simulation (the simulation never
 # depends on the viewer; sim/tools/ links this when it exists).
 if(GDL_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/sim/include/gdl/sim/simulation.hpp)
-  add_library(gdl_viewer_sim src/sim_scene.cpp src/sim_window.cpp)
+  add_library(gdl_viewer_sim src/sim_scene.cpp src/sim_keys.cpp src/sim_window.cpp)
   target_link_libraries(gdl_viewer_sim PUBLIC gdl_viewer gdl_sim)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)

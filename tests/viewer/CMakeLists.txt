@@ -17,9 +17,21 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
   set_tests_properties(viewer_cli_test PROPERTIES SKIP_RETURN_CODE 77)
   add_dependencies(viewer_cli_test gdlview osgdb_gdl)
 endif()
+# gdlview's keys through the handlers its window installs, on a real view
+# (the window's classes are the library's internals, viewer/src).
+gdl_add_test(NAME viewer_gdlview_keys_test SOURCES gdlview_keys_test.cpp support.cpp
+  LIBS gdl_viewer LABELS viewer TIMEOUT 600)
+target_include_directories(viewer_gdlview_keys_test PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+set_tests_properties(viewer_gdlview_keys_test PROPERTIES SKIP_RETURN_CODE 77)
 if(TARGET gdl_viewer_sim AND TARGET aquasim)
   gdl_add_test(NAME viewer_sim_screenshot_test SOURCES sim_screenshot_test.cpp support.cpp
     LIBS gdl_viewer LABELS viewer TIMEOUT 600)
   set_tests_properties(viewer_sim_screenshot_test PROPERTIES SKIP_RETURN_CODE 77)
   add_dependencies(viewer_sim_screenshot_test aquasim)
+  # The keys of aquasim's window through its own handler on a real view. The
+  # window's classes are the library's internals (viewer/src).
+  gdl_add_test(NAME viewer_sim_keys_test SOURCES sim_keys_test.cpp support.cpp
+    LIBS gdl_viewer_sim LABELS viewer TIMEOUT 600)
+  target_include_directories(viewer_sim_keys_test PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
+  set_tests_properties(viewer_sim_keys_test PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -37,11 +37,10 @@ osg::ref_ptr<osg::Geode> line_geode(osg::Vec3Array* points, const osg::Vec4& col
 // pose the model has when asked for).
 class GeodeWalker : public osg::NodeVisitor {
 public:
-    GeodeWalker() : osg::NodeVisitor(TRAVERSE_ACTIVE_CHILDREN) {}
-    void apply(osg::Geode& g) override {
-        if (g.getNodeMask() & kOverlayMask) return;
-        visit(g, osg::computeLocalToWorld(getNodePath()));
-    }
+    // Overlays carry kOverlayMask alone; a model's nodes keep OSG's default
+    // mask (all bits), so "mask & kOverlayMask" would skip the model too.
+    GeodeWalker() : osg::NodeVisitor(TRAVERSE_ACTIVE_CHILDREN) { setTraversalMask(~kOverlayMask); }
+    void apply(osg::Geode& g) override { visit(g, osg::computeLocalToWorld(getNodePath())); }
     virtual void visit(osg::Geode&, const osg::Matrixd& world) = 0;
 };
 

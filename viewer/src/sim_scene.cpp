@@ -41,6 +41,16 @@ void set_points(osg::Geometry& g, const std::vector<osg::Vec3>& points) {
 
 osg::Vec3 to_osg(const Vec3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 
+// The root's StateSet, which F2 and F3 change while the window draws:
+// DYNAMIC, so that with a draw thread the frame after a key waits until the
+// frame before it has been dispatched (OSG holds the next update until every
+// DYNAMIC drawable or StateSet of the last frame is drawn).
+osg::StateSet* toggled_state(osg::Group& root) {
+    osg::StateSet* ss = root.getOrCreateStateSet();
+    ss->setDataVariance(osg::Object::DYNAMIC);
+    return ss;
+}
+
 }  // namespace
 
 SimScene::SimScene(const SimWindowSettings& settings)
@@ -187,7 +197,7 @@ std::string SimScene::status_line() const {
 
 void SimScene::set_fog(bool on) {
     fog_on_ = on;
-    root_->getOrCreateStateSet()->setAttributeAndModes(
+    toggled_state(*root_)->setAttributeAndModes(
         fog_.get(), on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
     apply_clear();
 }
@@ -213,7 +223,7 @@ void SimScene::toggle_help() {
 
 void SimScene::toggle_texturing() {
     textures_on_ = !textures_on_;
-    root_->getOrCreateStateSet()->setTextureMode(
+    toggled_state(*root_)->setTextureMode(
         0, GL_TEXTURE_2D,
         (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) |
             osg::StateAttribute::OVERRIDE);

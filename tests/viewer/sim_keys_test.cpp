@@ -1,0 +1,283 @@
+// aquasim's window keys: real osgGA key events through the window's own
+// handler (setup_sim_view: the view aquasim opens, here on a pbuffer of the
+// test's Xvfb), and what the window then shows: the HUD's status line, the
+// picture, the robot and the camera.
+#include "support.hpp"
+
+#include "sim_keys.hpp"
+#include "sim_scene.hpp"
+
+#include "gdl/viewer/render.hpp"
+
+#include <catch2/catch.hpp>
+#include <osg/MatrixTransform>
+#include <osgViewer/Viewer>
+
+#include <memory>
+#include <string>
+
+namespace gv = gdl::viewer;
+using namespace gdl::viewer::test;
+using Key = osgGA::GUIEventAdapter::KeySymbol;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+
+// aquasim's window, as run_sim_window sets it up, on a pbuffer.
+class SimWindow {
+public:
+    SimWindow() {
+        ensure_display();
+        gv::SimWindowSettings settings;
+        settings.width = kWidth;
+        settings.height = kHeight;
+        settings.quiet = true;
+        scene_ = std::make_unique<gv::SimScene>(settings);
+        scene_->set_fog(false);
+        viewer_.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+        gc_ = gv::make_context(kWidth, kHeight, true, "aquasim");
+        gv::setup_sim_view(viewer_, *scene_, gc_.get(), kWidth, kHeight);
+        const GLenum buffer = gc_->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
+        viewer_.getCamera()->setDrawBuffer(buffer);
+        viewer_.getCamera()->setReadBuffer(buffer);
+        viewer_.realize();
+        REQUIRE(viewer_.isRealized());
+        viewer_.frame();
+    }
+    ~SimWindow() { viewer_.setSceneData(nullptr); }
+
+    void press(int key) {
+        viewer_.getEventQueue()->keyPress(key);
+        viewer_.getEventQueue()->keyRelease(key);
+        viewer_.frame();
+    }
+    // The HUD's status line, as on screen.
+    std::string status() const {
+        return scene_->hud().bottom_left()->getText().createUTF8EncodedString();
+    }
+    bool status_says(const std::string& text) const {
+        return status().find(text) != std::string::npos;
+    }
+    // Draws frames (the walk keeps to real time) until the body has moved
+    // `cm` from where it was, or 30 s have passed.
+    void walk(double cm) {
+        const osg::Vec3d from = scene_->body_position();
+        const osg::Timer_t start = osg::Timer::instance()->tick();
+        while ((scene_->body_position() - from).length() < cm &&
+               osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()) < 30)
+            viewer_.frame();
+    }
+    gdl::Image picture() {
+        osg::ref_ptr<gv::FrameGrab> grab = new gv::FrameGrab;
+        viewer_.getCamera()->setFinalDrawCallback(grab.get());
+        viewer_.frame();
+        viewer_.getCamera()->setFinalDrawCallback(nullptr);
+        return grab->take();
+    }
+    // The world matrix of the robot's frame `name`, as drawn.
+    osg::Matrixd world_matrix(const std::string& name) const {
+        struct Find : osg::NodeVisitor {
+            explicit Find(const std::string& n)
+                : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN), name(n) {}
+            void apply(osg::MatrixTransform& t) override {
+                if (!found && t.getName() == name) found = &t;
+                traverse(t);
+            }
+            std::string name;
+            osg::MatrixTransform* found = nullptr;
+        } find(name);
+        scene_->root()->accept(find);
+        REQUIRE(find.found);
+        return osg::computeLocalToWorld(find.found->getParentalNodePaths().at(0));
+    }
+    gv::SimScene& scene() { return *scene_; }
+    osgViewer::Viewer& viewer() { return viewer_; }
+    osgGA::TrackballManipulator& ball() {
+        return *dynamic_cast<osgGA::TrackballManipulator*>(viewer_.getCameraManipulator());
+    }
+
+private:
+    std::unique_ptr<gv::SimScene> scene_;
+    osg::ref_ptr<osg::GraphicsContext> gc_;
+    osgViewer::Viewer viewer_;
+};
+
+const std::uint8_t* pixel(const gdl::Image& im, int x, int y) {
+    return &im.pixels[(std::size_t(y) * std::size_t(im.width) + std::size_t(x)) * 3];
+}
+
+double difference(const osg::Matrixd& a, const osg::Matrixd& b) {
+    double d = 0;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) d = std::max(d, std::abs(a(r, c) - b(r, c)));
+    return d;
+}
+
+// Sum of |a pixel - its right neighbour| over the floor right of the robot,
+// above the HUD: high with the sand texture, low without it.
+double floor_detail(const gdl::Image& im) {
+    double sum = 0;
+    for (int y = im.height / 4; y < im.height / 2; ++y)
+        for (int x = im.width * 5 / 8; x + 1 < im.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                sum += std::abs(int(pixel(im, x, y)[c]) - int(pixel(im, x + 1, y)[c]));
+    return sum;
+}
+
+// Pixels in the feet overlay's colours: yellow probes, red contact points.
+std::size_t overlay_pixels(const gdl::Image& im) {
+    std::size_t n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) {
+            const std::uint8_t* p = pixel(im, x, y);
+            const bool yellow = p[0] > 235 && p[1] > 195 && p[1] < 235 && p[2] < 50;
+            const bool red = p[0] > 235 && p[1] < 60 && p[2] < 60;
+            n += yellow || red;
+        }
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("Up and Down step the commanded speed by 20% and stop at 0 and 100%") {
+    SimWindow w;
+    CHECK(w.status_says("speed 60%"));
+    w.press(Key::KEY_Up);
+    CHECK(w.status_says("speed 80%"));
+    w.press(Key::KEY_Up);
+    CHECK(w.status_says("speed 100%"));
+    w.press(Key::KEY_Up);
+    CHECK(w.status_says("speed 100%"));
+    for (int k = 0; k < 5; ++k) w.press(Key::KEY_Down);
+    CHECK(w.status_says("speed 0%"));
+    w.press(Key::KEY_Down);
+    CHECK(w.status_says("speed 0%"));
+    w.press(Key::KEY_Up);
+    CHECK(w.status_says("speed 20%"));
+}
+
+TEST_CASE("Left and Right turn by 10 degrees per second") {
+    SimWindow w;
+    CHECK(w.status_says("turn 0 deg/s"));
+    w.press(Key::KEY_Left);
+    CHECK(w.status_says("turn 10 deg/s"));
+    w.press(Key::KEY_Right);
+    w.press(Key::KEY_Right);
+    CHECK(w.status_says("turn -10 deg/s"));
+}
+
+TEST_CASE("g cycles the gait tripod, wave, ripple, tripod; m toggles the placement") {
+    SimWindow w;
+    CHECK(w.status_says("gait tripod"));
+    w.press('g');
+    CHECK(w.status_says("gait wave"));
+    w.press('g');
+    CHECK(w.status_says("gait ripple"));
+    w.press('g');
+    CHECK(w.status_says("gait tripod"));
+    CHECK(w.status_says("placement improved"));
+    w.press('m');
+    CHECK(w.status_says("placement 1994"));
+    w.press('m');
+    CHECK(w.status_says("placement improved"));
+}
+
+TEST_CASE("r puts the walking robot back at rest at the start, time 0") {
+    SimWindow w;
+    const osg::Vec3d start = w.scene().body_position();
+    w.walk(10);
+    REQUIRE((w.scene().body_position() - start).length() >= 10);
+    CHECK_FALSE(w.status_says("t 0.0 s"));
+    w.press('r');
+    CHECK(w.status_says("t 0.0 s"));
+    CHECK((w.scene().body_position() - start).length() < 1e-6);
+}
+
+TEST_CASE("q/a, w/s, e/d move the camera boom's three joints, each key back undoing its pair") {
+    SimWindow w;
+    for (int k = 0; k < 3; ++k) w.press(Key::KEY_Down);  // stand still: only the boom moves
+    REQUIRE(w.status_says("speed 0%"));
+    w.press('r');
+    // The camera at the end of the boom: link 2's pose in the world.
+    const osg::Matrixd rest = w.world_matrix("link2");
+    for (auto [more, less] : {std::pair{'q', 'a'}, std::pair{'w', 's'}, std::pair{'e', 'd'}}) {
+        INFO("keys " << more << " / " << less);
+        w.press(more);
+        CHECK(difference(w.world_matrix("link2"), rest) > 0.05);
+        w.press(less);
+        CHECK(difference(w.world_matrix("link2"), rest) < 1e-4);
+    }
+}
+
+TEST_CASE("F3 turns the underwater look on and off") {
+    SimWindow w;
+    const gdl::Image clear = w.picture();
+    CHECK_FALSE(w.scene().fog());
+    w.press(Key::KEY_F3);
+    CHECK(w.scene().fog());
+    const gdl::Image fog = w.picture();
+    // The sky corner takes the water's colour, and most of the picture changes.
+    const std::uint8_t* sky = pixel(fog, kWidth - 2, kHeight - 2);
+    const osg::Vec4 water = w.scene().clear_color();
+    CHECK(std::abs(sky[0] - water.r() * 255) < 3);
+    CHECK(std::abs(sky[2] - water.b() * 255) < 3);
+    CHECK(differing_pixels(clear, fog) > std::size_t(kWidth * kHeight / 3));
+    w.press(Key::KEY_F3);
+    CHECK_FALSE(w.scene().fog());
+    CHECK(differing_pixels(clear, w.picture()) < std::size_t(kWidth * kHeight / 10));
+}
+
+TEST_CASE("F2 takes the floor's texture off and puts it back") {
+    SimWindow w;
+    const double textured = floor_detail(w.picture());
+    w.press(Key::KEY_F2);
+    const double plain = floor_detail(w.picture());
+    CHECK(plain < 0.5 * textured);
+    w.press(Key::KEY_F2);
+    CHECK(floor_detail(w.picture()) > 0.8 * textured);
+}
+
+TEST_CASE("f shows each foot's probes and contact points, and hides them") {
+    SimWindow w;
+    w.walk(40);  // past the first touchdowns
+    CHECK(overlay_pixels(w.picture()) == 0);
+    w.press('f');
+    CHECK(overlay_pixels(w.picture()) > 20);
+    w.press('f');
+    CHECK(overlay_pixels(w.picture()) == 0);
+}
+
+TEST_CASE("F1 shows the statistics, h the keys") {
+    SimWindow w;
+    gv::Hud& hud = w.scene().hud();
+    CHECK(hud.top_left()->getNodeMask() == 0u);
+    w.press(Key::KEY_F1);
+    w.viewer().frame();
+    CHECK(hud.top_left()->getNodeMask() != 0u);
+    CHECK(hud.top_left()->getText().createUTF8EncodedString().find("frames/s") !=
+          std::string::npos);
+    CHECK(hud.top_left()->getText().createUTF8EncodedString().find("triangles") !=
+          std::string::npos);
+    w.press(Key::KEY_F1);
+    CHECK(hud.top_left()->getNodeMask() == 0u);
+    CHECK(hud.center()->getNodeMask() == 0u);
+    w.press('h');
+    CHECK(hud.center()->getNodeMask() != 0u);
+    CHECK(hud.center()->getText().createUTF8EncodedString().find("F3") != std::string::npos);
+    w.press('h');
+    CHECK(hud.center()->getNodeMask() == 0u);
+}
+
+TEST_CASE("c stops and restarts the camera following the robot") {
+    SimWindow w;
+    w.walk(5);
+    CHECK((w.ball().getCenter() - w.scene().body_position()).length() < 1e-6);
+    w.press('c');
+    const osg::Vec3d held = w.ball().getCenter();
+    w.walk(5);
+    CHECK((w.ball().getCenter() - held).length() < 1e-6);
+    CHECK((w.scene().body_position() - held).length() >= 5);
+    w.press('c');
+    CHECK((w.ball().getCenter() - w.scene().body_position()).length() < 1e-6);
+}

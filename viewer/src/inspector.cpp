@@ -1,0 +1,247 @@
+#include "inspector.hpp"
+
+#include "gdl/viewer/picking.hpp"
+
+#include <osg/KdTree>
+#include <osgGA/StateSetManipulator>
+#include <osgGA/TrackballManipulator>
+#include <osgViewer/Viewer>
+#include <osgViewer/ViewerEventHandlers>
+
+#include <cfloat>
+#include <cstdio>
+#include <iostream>
+
+namespace gdl::viewer {
+namespace {
+
+class LodCollector : public osg::NodeVisitor {
+public:
+    LodCollector() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+    void apply(osg::LOD& lod) override {
+        lods.push_back(&lod);
+        traverse(lod);
+    }
+    std::vector<osg::ref_ptr<osg::LOD>> lods;
+};
+
+}  // namespace
+
+LodForcing::LodForcing(osg::Node* model) {
+    LodCollector c;
+    model->accept(c);
+    for (auto& l : c.lods) {
+        ranges_.push_back(l->getRangeList());
+        lods_.push_back(l);
+        levels_ = std::max(levels_, int(l->getNumChildren()));
+    }
+}
+
+std::string LodForcing::next() {
+    if (lods_.empty()) return "no levels of detail in this model";
+    level_ = level_ + 1 >= levels_ ? -1 : level_ + 1;
+    for (std::size_t i = 0; i < lods_.size(); ++i) {
+        osg::LOD& l = *lods_[i];
+        for (unsigned c = 0; c < l.getNumChildren(); ++c) {
+            const int pick = std::min(level_, int(l.getNumChildren()) - 1);
+            if (level_ < 0)
+                l.setRange(c, ranges_[i][c].first, ranges_[i][c].second);
+            else
+                l.setRange(c, 0.f, int(c) == pick ? FLT_MAX : 0.f);
+        }
+    }
+    return level_ < 0 ? "level of detail: automatic (the file's ranges)"
+                      : "level of detail: " + std::to_string(level_) +
+                            (level_ == 0 ? " (most detailed)" : "");
+}
+
+Inspector::Inspector(osg::Group* scene, osg::Group* models, ModelStats stats,
+                     const osg::Vec4& fog_color, int width, int height)
+    : scene_(scene),
+      models_(models),
+      hud_(width, height),
+      stats_(stats),
+      lods_(models),
+      overlays_(new osg::Group),
+      highlight_(new osg::Group),
+      grab_(new FrameGrab) {
+    overlays_->setNodeMask(kOverlayMask);
+    highlight_->setNodeMask(kOverlayMask);
+    scene_->addChild(overlays_.get());
+    scene_->addChild(highlight_.get());
+    scene_->addChild(hud_.camera());
+    const osg::BoundingSphere b = models->getBound();
+    const ViewPoint home = home_view(b);
+    fog_ = make_fog(b, (home.eye - home.center).length(), fog_color);
+    radius_ = b.radius();
+    hud_.center()->setText(std::string("gdlview keys\n") + gdlview_keys());
+    hud_.center()->setNodeMask(0);
+    show_stats(false);
+}
+
+bool Inspector::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter& aa) {
+    auto* view = dynamic_cast<osgViewer::View*>(&aa);
+    switch (ea.getEventType()) {
+    case osgGA::GUIEventAdapter::FRAME: frame(ea, *view); return false;
+    case osgGA::GUIEventAdapter::RESIZE:
+        hud_.resize(ea.getWindowWidth(), ea.getWindowHeight());
+        return false;
+    case osgGA::GUIEventAdapter::PUSH:
+        push_x_ = ea.getX();
+        push_y_ = ea.getY();
+        return false;
+    case osgGA::GUIEventAdapter::RELEASE:
+        if (ea.getButton() == osgGA::GUIEventAdapter::LEFT_MOUSE_BUTTON &&
+            std::abs(ea.getX() - push_x_) < 3 && std::abs(ea.getY() - push_y_) < 3)
+            click(*view, ea.getX(), ea.getY());
+        return false;
+    case osgGA::GUIEventAdapter::KEYDOWN: return key(ea.getKey(), *view);
+    default: return false;
+    }
+}
+
+bool Inspector::key(int k, osgViewer::View& view) {
+    switch (k) {
+    case 'h':
+        hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0 : ~0u);
+        std::cout << gdlview_keys() << std::flush;
+        return true;
+    case 's': show_stats(!stats_on_); return true;
+    case 'n':
+        toggle_overlay(normals_, [&] { return make_normals(models_, float(radius_ * 0.02)); });
+        return true;
+    case 'x': toggle_overlay(boxes_, [&] { return make_bounding_boxes(models_); }); return true;
+    case 'f':
+        set_fog(!fog_on_);
+        say(fog_on_ ? "fog on" : "fog off");
+        return true;
+    case 'd': say(lods_.next()); return true;
+    case 'p': view.getCamera()->setFinalDrawCallback(grab_.get()); return true;
+    default: return false;
+    }
+}
+
+template <class Make>
+void Inspector::toggle_overlay(osg::ref_ptr<osg::Node>& node, Make make) {
+    if (!node) {
+        node = make();  // built in the pose of this moment
+        overlays_->addChild(node.get());
+    } else {
+        overlays_->removeChild(node.get());
+        node = nullptr;
+    }
+}
+
+void Inspector::click(osgViewer::View& view, float x, float y) {
+    highlight_->removeChildren(0, highlight_->getNumChildren());
+    if (!kdtrees_) {  // picking a 2M-triangle terrain without a KdTree takes seconds
+        osg::ref_ptr<osg::KdTreeBuilder> kd = new osg::KdTreeBuilder;
+        models_->accept(*kd);
+        kdtrees_ = true;
+    }
+    std::optional<Pick> p = pick(view, x, y);
+    if (!p) {
+        say("nothing picked (or not an NPSGDL2 face)");
+        return;
+    }
+    highlight_->addChild(p->highlight.get());
+    std::cout << p->description << std::endl;
+    say(p->description);
+}
+
+void Inspector::set_fog(bool on) {
+    fog_on_ = on;
+    scene_->getOrCreateStateSet()->setAttributeAndModes(
+        fog_.get(), fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+}
+
+void Inspector::say(const std::string& text) {
+    message_ = text;
+    hud_.bottom_left()->setText(message_);
+}
+
+void Inspector::show_stats(bool on) {
+    stats_on_ = on;
+    hud_.top_left()->setNodeMask(on ? ~0u : 0u);
+}
+
+void Inspector::frame(const osgGA::GUIEventAdapter& ea, osgViewer::View& view) {
+    const double t = ea.getTime();
+    if (last_time_ > 0) {
+        const double dt = t - last_time_;
+        fps_ = fps_ <= 0 ? 1.0 / dt : 0.9 * fps_ + 0.1 / dt;
+    }
+    last_time_ = t;
+    if (stats_on_) {
+        char buf[256];
+        std::snprintf(
+            buf, sizeof buf,
+            "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
+            "groups %llu\nstate sets %llu\nstate changes %llu",
+            fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
+            (unsigned long long)stats_.line_segments, (unsigned long long)stats_.groups,
+            (unsigned long long)stats_.state_sets, (unsigned long long)stats_.state_changes);
+        hud_.top_left()->setText(buf);
+    }
+    if (grab_->ready()) {
+        view.getCamera()->setFinalDrawCallback(nullptr);
+        const std::string name = "gdlview-" + std::to_string(++shots_) + ".png";
+        try {
+            write_png(grab_->take(), name);
+            say("screenshot " + name);
+            std::cout << "gdlview: wrote " << name << std::endl;
+        } catch (const Error& e) {
+            say(e.what());
+            std::cerr << "gdlview: error: " << e.what() << std::endl;
+        }
+    }
+}
+
+osg::ref_ptr<Inspector> setup_gdlview_view(osgViewer::Viewer& viewer, osg::GraphicsContext* gc,
+                                           osg::Group* models_root,
+                                           const std::vector<LoadedModel>& models,
+                                           const GdlviewSettings& settings) {
+    ModelStats stats;
+    bool lights = false;
+    for (const auto& m : models) {
+        stats += m.stats;
+        lights |= m.has_lights;
+    }
+    osg::Camera* cam = viewer.getCamera();
+    cam->setGraphicsContext(gc);
+    cam->setViewport(0, 0, settings.width, settings.height);
+    const Snapshot look;  // the screenshots' clear colour and field of view
+    cam->setClearColor(look.clear);
+    cam->setProjectionMatrixAsPerspective(look.fovy_deg, double(settings.width) / settings.height,
+                                          1.0, 10000.0);
+    viewer.setLightingMode(osg::View::NO_LIGHT);
+
+    osg::ref_ptr<osg::Group> scene = new osg::Group;
+    if (lights) {
+        scene->addChild(models_root);
+    } else {
+        osg::ref_ptr<osg::Node> light = default_light();
+        light->asGroup()->addChild(models_root);
+        scene->addChild(light.get());
+    }
+    viewer.setSceneData(scene.get());
+
+    osg::ref_ptr<osgGA::TrackballManipulator> ball = new osgGA::TrackballManipulator;
+    const ViewPoint home = home_view(models_root->getBound(), look.fovy_deg);
+    ball->setAutoComputeHomePosition(false);
+    ball->setHomePosition(home.eye, home.center, home.up);
+    viewer.setCameraManipulator(ball.get());
+    // w (polygon mode), t (texturing), l (lighting), b (back faces): OSG's own.
+    viewer.addEventHandler(new osgGA::StateSetManipulator(cam->getOrCreateStateSet()));
+    osg::ref_ptr<osgViewer::StatsHandler> osg_stats = new osgViewer::StatsHandler;
+    osg_stats->setKeyEventTogglesOnScreenStats('S');
+    osg_stats->setKeyEventPrintsOutStats(0);
+    viewer.addEventHandler(osg_stats.get());
+    osg::ref_ptr<Inspector> inspector =
+        new Inspector(scene.get(), models_root, stats, look.clear, settings.width, settings.height);
+    inspector->set_fog(settings.fog);
+    viewer.addEventHandler(inspector.get());
+    return inspector;
+}
+
+}  // namespace gdl::viewer
