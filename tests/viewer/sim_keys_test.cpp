@@ -24,10 +24,13 @@ namespace {
 
 constexpr int kWidth = 320, kHeight = 180;
 
-// aquasim's window, as run_sim_window sets it up, on a pbuffer.
+// aquasim's window, as run_sim_window sets it up, on a pbuffer. Pictures
+// need the single thread: with a draw thread, frame() returns before the
+// frame is read back.
 class SimWindow {
 public:
-    SimWindow() {
+    explicit SimWindow(
+        osgViewer::ViewerBase::ThreadingModel threading = osgViewer::ViewerBase::SingleThreaded) {
         ensure_display();
         gv::SimWindowSettings settings;
         settings.width = kWidth;
@@ -35,7 +38,7 @@ public:
         settings.quiet = true;
         scene_ = std::make_unique<gv::SimScene>(settings);
         scene_->set_fog(false);
-        viewer_.setThreadingModel(osgViewer::Viewer::SingleThreaded);
+        viewer_.setThreadingModel(threading);
         gc_ = gv::make_context(kWidth, kHeight, true, "aquasim");
         gv::setup_sim_view(viewer_, *scene_, gc_.get(), kWidth, kHeight);
         const GLenum buffer = gc_->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
@@ -45,7 +48,10 @@ public:
         REQUIRE(viewer_.isRealized());
         viewer_.frame();
     }
-    ~SimWindow() { viewer_.setSceneData(nullptr); }
+    ~SimWindow() {
+        viewer_.stopThreading();
+        viewer_.setSceneData(nullptr);
+    }
 
     void press(int key) {
         viewer_.getEventQueue()->keyPress(key);
@@ -280,4 +286,39 @@ TEST_CASE("c stops and restarts the camera following the robot") {
     CHECK((w.scene().body_position() - held).length() >= 5);
     w.press('c');
     CHECK((w.ball().getCenter() - w.scene().body_position()).length() < 1e-6);
+}
+
+TEST_CASE("every key works while a draw thread draws, as in aquasim's window") {
+    SimWindow w(osgViewer::ViewerBase::DrawThreadPerContext);
+    const int keys[] = {Key::KEY_F1,
+                        Key::KEY_F2,
+                        Key::KEY_F3,
+                        Key::KEY_Up,
+                        Key::KEY_Down,
+                        Key::KEY_Left,
+                        Key::KEY_Right,
+                        'g',
+                        'm',
+                        'q',
+                        'a',
+                        'w',
+                        's',
+                        'e',
+                        'd',
+                        'c',
+                        'f',
+                        'h'};
+    for (int round = 0; round < 3; ++round)
+        for (int k : keys) {
+            w.press(k);
+            w.viewer().frame();
+        }
+    // Three times each: the toggles are on, the cycles one step on.
+    CHECK(w.scene().fog());
+    CHECK(w.scene().show_feet());
+    CHECK(w.status_says("speed 60%"));
+    CHECK(w.status_says("gait tripod"));
+    CHECK(w.status_says("placement 1994"));
+    w.press('r');
+    CHECK(w.status_says("t 0.0 s"));
 }
