@@ -6,6 +6,7 @@
 #include <osgText/Font>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -172,12 +173,33 @@ osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
     t->setDataVariance(osg::Object::DYNAMIC);
     return t;
 }
+// Keeps the centre block's lines aligned on their left and the block
+// centred on `centre_x`: osgText's CENTER alignments centre each line on
+// its own, which scatters a table of keys. The block's width is known only
+// once its text is set, so this runs in the update traversal (after the
+// keys, before the cull), whenever the block is shown.
+class CentredBlock : public osg::DrawableUpdateCallback {
+public:
+    float centre_x = 0;
+    void update(osg::NodeVisitor*, osg::Drawable* drawable) override {
+        auto* text = static_cast<osgText::Text*>(drawable);
+        const osg::BoundingBox& box = text->getBoundingBox();
+        if (!box.valid()) return;
+        osg::Vec3 at = text->getPosition();
+        // Whole pixels: the glyphs are drawn one texel a pixel.
+        const float x = std::round(at.x() + centre_x - (box.xMin() + box.xMax()) / 2);
+        if (x == at.x()) return;
+        at.x() = x;
+        text->setPosition(at);
+    }
+};
+
 }  // namespace
 
 Hud::Hud(int width, int height)
     : camera_(new osg::Camera),
       top_left_(text_block(osgText::Text::LEFT_TOP)),
-      center_(text_block(osgText::Text::CENTER_CENTER)),
+      center_(text_block(osgText::Text::LEFT_CENTER)),
       bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
     camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
     camera_->setClearMask(0);  // drawn without the depth test: nothing to clear
@@ -194,13 +216,15 @@ Hud::Hud(int width, int height)
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
     ss->setMode(GL_FOG, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     camera_->addChild(g.get());
+    center_->setUpdateCallback(new CentredBlock);
     resize(width, height);
 }
 
 void Hud::resize(int width, int height) {
     camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
     top_left_->setPosition({10.f, float(height) - 10.f, 0.f});
-    center_->setPosition({float(width) / 2, float(height) / 2, 0.f});
+    dynamic_cast<CentredBlock&>(*center_->getUpdateCallback()).centre_x = float(width / 2);
+    center_->setPosition({float(width / 2), float(height / 2), 0.f});
     bottom_left_->setPosition({10.f, 10.f, 0.f});
 }
 
