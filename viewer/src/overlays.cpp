@@ -3,9 +3,14 @@
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Geometry>
 #include <osg/NodeVisitor>
+#include <osgText/Font>
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
 #include <set>
+#include <utility>
 
 namespace gdl::viewer {
 namespace {
@@ -33,11 +38,10 @@ osg::ref_ptr<osg::Geode> line_geode(osg::Vec3Array* points, const osg::Vec4& col
 // pose the model has when asked for).
 class GeodeWalker : public osg::NodeVisitor {
 public:
-    GeodeWalker() : osg::NodeVisitor(TRAVERSE_ACTIVE_CHILDREN) {}
-    void apply(osg::Geode& g) override {
-        if (g.getNodeMask() & kOverlayMask) return;
-        visit(g, osg::computeLocalToWorld(getNodePath()));
-    }
+    // Overlays carry kOverlayMask alone; a model's nodes keep OSG's default
+    // mask (all bits), so "mask & kOverlayMask" would skip the model too.
+    GeodeWalker() : osg::NodeVisitor(TRAVERSE_ACTIVE_CHILDREN) { setTraversalMask(~kOverlayMask); }
+    void apply(osg::Geode& g) override { visit(g, osg::computeLocalToWorld(getNodePath())); }
     virtual void visit(osg::Geode&, const osg::Matrixd& world) = 0;
 };
 
@@ -111,33 +115,94 @@ osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distanc
 }
 
 namespace {
+
+// The HUD's face: a TrueType monospace (columns of figures stay put as they
+// change) from Debian's fonts-dejavu-core, through OSG's freetype plugin.
+// OSG's built-in font is an 8x12 bitmap: drawn at 16 pixels it is magnified
+// 1.33x, and bilinear filtering merges its one-texel strokes ("." became a
+// blot, "o" read as "c"). The path is fixed, not a fontconfig match, so
+// that the pictures do not depend on which fonts a machine has.
+constexpr const char* kHudFontFile = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+constexpr float kTrueTypeSize = 16.f;
+constexpr float kBuiltInSize = 12.f;  // the built-in font's own height: drawn 1:1
+
+// The font and its character size in pixels. Glyphs are rendered at the
+// size they are drawn (one texel a pixel), so they need neither mipmaps nor
+// anisotropic filtering; osgText's defaults (trilinear, 16x anisotropy)
+// make every glyph sample a many-tap one under llvmpipe.
+std::pair<osg::ref_ptr<osgText::Font>, float> hud_font() {
+    static const std::pair<osg::ref_ptr<osgText::Font>, float> font = [] {
+        osg::ref_ptr<osgText::Font> f;
+        float size = kTrueTypeSize;
+        if (std::ifstream(kHudFontFile)) f = osgText::readRefFontFile(kHudFontFile);
+        if (!f) {
+            std::cerr << "warning: HUD font " << kHudFontFile
+                      << " not found or not readable (Debian: fonts-dejavu-core; OSG's freetype "
+                         "plugin): OpenSceneGraph's built-in 8x12 font is used instead\n";
+            f = osgText::Font::getDefaultFont();
+            size = kBuiltInSize;
+        }
+        f->setMinFilterHint(osg::Texture::LINEAR);
+        f->setMagFilterHint(osg::Texture::LINEAR);
+        f->setMaxAnisotropy(1.f);
+        return std::make_pair(f, size);
+    }();
+    return font;
+}
+
 osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
-    // The HUD is drawn 1:1 on screen, where neither anisotropic filtering
-    // nor mipmaps buy anything; osgText's defaults (16x anisotropy,
-    // trilinear) make each of the outline shader's ten glyph samples a
-    // many-tap one, and under llvmpipe the two status lines alone cost
-    // 45 ms a frame (aquasim's window drew 14 frames/s for it). Set before
-    // the first glyph is made: the glyph textures take them then.
-    osgText::Font::getDefaultFont()->setMaxAnisotropy(1.f);
-    osgText::Font::getDefaultFont()->setMinFilterHint(osg::Texture::LINEAR);
+    const auto [font, size] = hud_font();
     osg::ref_ptr<osgText::Text> t = new osgText::Text;
-    t->setCharacterSize(16.f);
+    t->setFont(font.get());
+    t->setCharacterSize(size);
+    if (font != osgText::Font::getDefaultFont())
+        t->setFontResolution(unsigned(size), unsigned(size));
+    t->setLineSpacing(2.f / size);  // 2 pixels: the lines stay on whole pixels, sharp
     t->setColor({1.f, 1.f, 1.f, 1.f});
-    t->setBackdropType(osgText::Text::OUTLINE);
-    t->setBackdropColor({0.f, 0.f, 0.f, 1.f});
+    // White on a translucent dark panel reads over the sand as over the
+    // water. It replaces osgText's OUTLINE backdrop, whose shader takes ten
+    // glyph samples a fragment: under llvmpipe two status lines cost
+    // several milliseconds a frame; the panel's fragments take one.
+    t->setDrawMode(osgText::Text::TEXT | osgText::Text::FILLEDBOUNDINGBOX);
+    t->setBoundingBoxColor({0.f, 0.f, 0.f, 0.55f});
+    t->setBoundingBoxMargin(4.f);
+    // By default osgText draws every glyph twice, the second time only to
+    // write depth; the HUD has no depth test, so that pass draws nothing.
+    t->setEnableDepthWrites(false);
     t->setAlignment(align);
     t->setDataVariance(osg::Object::DYNAMIC);
     return t;
 }
+// Keeps the centre block's lines aligned on their left and the block
+// centred on `centre_x`: osgText's CENTER alignments centre each line on
+// its own, which scatters a table of keys. The block's width is known only
+// once its text is set, so this runs in the update traversal (after the
+// keys, before the cull), whenever the block is shown.
+class CentredBlock : public osg::DrawableUpdateCallback {
+public:
+    float centre_x = 0;
+    void update(osg::NodeVisitor*, osg::Drawable* drawable) override {
+        auto* text = static_cast<osgText::Text*>(drawable);
+        const osg::BoundingBox& box = text->getBoundingBox();
+        if (!box.valid()) return;
+        osg::Vec3 at = text->getPosition();
+        // Whole pixels: the glyphs are drawn one texel a pixel.
+        const float x = std::round(at.x() + centre_x - (box.xMin() + box.xMax()) / 2);
+        if (x == at.x()) return;
+        at.x() = x;
+        text->setPosition(at);
+    }
+};
+
 }  // namespace
 
 Hud::Hud(int width, int height)
     : camera_(new osg::Camera),
       top_left_(text_block(osgText::Text::LEFT_TOP)),
-      center_(text_block(osgText::Text::CENTER_CENTER)),
+      center_(text_block(osgText::Text::LEFT_CENTER)),
       bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
     camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
-    camera_->setClearMask(GL_DEPTH_BUFFER_BIT);
+    camera_->setClearMask(0);  // drawn without the depth test: nothing to clear
     camera_->setRenderOrder(osg::Camera::POST_RENDER);
     camera_->setAllowEventFocus(false);
     camera_->setViewMatrix(osg::Matrix::identity());
@@ -151,13 +216,15 @@ Hud::Hud(int width, int height)
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
     ss->setMode(GL_FOG, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     camera_->addChild(g.get());
+    center_->setUpdateCallback(new CentredBlock);
     resize(width, height);
 }
 
 void Hud::resize(int width, int height) {
     camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
     top_left_->setPosition({10.f, float(height) - 10.f, 0.f});
-    center_->setPosition({float(width) / 2, float(height) / 2, 0.f});
+    dynamic_cast<CentredBlock&>(*center_->getUpdateCallback()).centre_x = float(width / 2);
+    center_->setPosition({float(width / 2), float(height / 2), 0.f});
     bottom_left_->setPosition({10.f, 10.f, 0.f});
 }
 
