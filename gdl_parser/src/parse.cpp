@@ -133,9 +133,13 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Batch> queue;
-    // Lowered batches go back to the reader to be freed there: its thread
-    // allocated their vertex arrays, and glibc frees them fastest (and
-    // without taking the reader's arena lock) in the thread that made them.
+    // Lowered batches go back to the reader, which reads the next ones into
+    // them. Freed and allocated anew, a batch's third of a megabyte would go
+    // back to the system now and then (glibc trims its thread arenas) and
+    // come back as fresh pages for the kernel to zero: on a 2M-triangle file
+    // that was a hundred megabytes of page faults. What a command holds on
+    // the heap (a long polygon's vertices, names) is freed in the reader's
+    // thread, which allocated it: glibc frees fastest there.
     std::vector<Batch> returned;
     bool finished = false, cancelled = false;
     std::optional<parser::SyntaxError> syntax_error;
@@ -144,19 +148,26 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
 
     std::thread producer([&] {
         Batch batch;
-        std::vector<Batch> to_free;
+        std::vector<Batch> spare;  // lowered batches, emptied, to read into again
         auto hand_over = [&]() {
             {
                 std::unique_lock<std::mutex> lock(mutex);
                 changed.wait(lock, [&] { return queue.size() < kQueued || cancelled; });
                 if (cancelled) return false;
                 queue.push_back(std::move(batch));
-                to_free.swap(returned);
+                for (Batch& b : returned) spare.push_back(std::move(b));
+                returned.clear();
                 changed.notify_all();
             }
-            to_free.clear();
-            batch = Batch{};
-            batch.commands.reserve(kBatch);
+            if (spare.empty()) {
+                batch = Batch{};
+                batch.commands.reserve(kBatch);
+            } else {
+                batch = std::move(spare.back());
+                spare.pop_back();
+                batch.commands.clear();  // keeps the capacity
+                batch.last_start = nullptr;
+            }
             return true;
         };
         bool reading = false;  // the batch's last command is being read
