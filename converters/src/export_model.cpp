@@ -289,7 +289,9 @@ private:
             const std::uint32_t first = append_vertex(b, idx[0], lift);
             append_vertex(b, idx[1], lift);
             append_vertex(b, idx[2], lift);
-            b.prim.indices.insert(b.prim.indices.end(), {first, first + 1, first + 2});
+            b.prim.indices.push_back(first);
+            b.prim.indices.push_back(first + 1);
+            b.prim.indices.push_back(first + 2);
             return;
         }
         if (private_vertices_ && n > 0) {
@@ -365,8 +367,8 @@ private:
 
     // Room for `more`, growing geometrically (an exact reserve per run would
     // copy a bucket of many runs again and again).
-    template <typename T>
-    static void grow(std::vector<T>& v, std::size_t more) {
+    template <typename List>
+    static void grow(List& v, std::size_t more) {
         const std::size_t need = v.size() + more;
         if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
     }

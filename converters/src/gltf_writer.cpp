@@ -283,6 +283,7 @@ private:
 
     struct Staging {
         std::vector<float> floats;
+        std::vector<std::uint32_t> ints;  // indices held as a range
         std::vector<std::uint16_t> shorts;
         std::vector<std::uint8_t> bytes;
     };
@@ -299,16 +300,21 @@ private:
         const ExportPrimitive& p = primitive(b);
         const std::size_t first = piece.first, m = piece.count;
         if (b.what == Attribute::Indices) {
-            const std::uint32_t* idx = p.indices.data() + first;
+            const IndexList& idx = p.indices;
             switch (index_type(p.vertices.size())) {
-            case kUInt: return {idx, m * 4};
+            case kUInt:
+                if (!idx.is_range()) return {idx.data() + first, m * 4};
+                staging.ints.resize(m);
+                for (std::size_t i = 0; i < m; ++i) staging.ints[i] = idx[first + i];
+                return {staging.ints.data(), m * 4};
             case kUShort:
                 staging.shorts.resize(m);
-                for (std::size_t i = 0; i < m; ++i) staging.shorts[i] = std::uint16_t(idx[i]);
+                for (std::size_t i = 0; i < m; ++i)
+                    staging.shorts[i] = std::uint16_t(idx[first + i]);
                 return {staging.shorts.data(), m * 2};
             default:
                 staging.bytes.resize(m);
-                for (std::size_t i = 0; i < m; ++i) staging.bytes[i] = std::uint8_t(idx[i]);
+                for (std::size_t i = 0; i < m; ++i) staging.bytes[i] = std::uint8_t(idx[first + i]);
                 return {staging.bytes.data(), m};
             }
         }

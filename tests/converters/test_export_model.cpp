@@ -80,6 +80,48 @@ TEST_CASE("a tmesh of n vertices is n - 2 triangles over n vertices") {
     CHECK(l->model.vertex_count() == 1000);
 }
 
+TEST_CASE("an index list is a range while its values run on by one, and stores them after") {
+    gdl::IndexList l;
+    for (std::uint32_t v : {7u, 8u, 9u}) l.push_back(v);
+    CHECK(l.is_range());
+    CHECK(l == std::vector<std::uint32_t>{7, 8, 9});
+    l.push_back(3);  // breaks the run
+    CHECK_FALSE(l.is_range());
+    CHECK(l == std::vector<std::uint32_t>{7, 8, 9, 3});
+    CHECK(l.data()[3] == 3);
+    l.push_back(4);
+    CHECK(l.size() == 5);
+    CHECK(l[4] == 4);
+}
+
+TEST_CASE("lone triangles map their vertices one to one, held as ranges, and write the same") {
+    // Three triangles with vertices of their own (as a terrain's polygons),
+    // then a quad.
+    const std::string tris =
+        "setcolor 1 1 1\npolygon 3 0 0 0 1 0 0 0 1 0\n"
+        "polygon 3 1 0 0 2 0 0 1 1 0\npolygon 3 2 0 0 3 0 0 2 1 0\n";
+    const auto l = flatten_text(tris);
+    const gdl::ExportPrimitive& p = l->model.nodes.at(0).primitives.at(0);
+    CHECK(p.vertices.is_range());
+    CHECK(p.indices.is_range());
+    CHECK(p.indices == std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+    const std::string path = scratch_dir("converters/export-range") + "/tris.glb";
+    gdl::write_model(l->model, path, gdl::OutputFormat::Glb);
+    GltfFile g(path);
+    CHECK(g.indices(g.primitives().at(0)["indices"]) ==
+          std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+
+    const auto q = flatten_text(tris + "polygon 4 0 2 0 1 2 0 1 3 0 0 3 0\n");
+    const gdl::ExportPrimitive& pq = q->model.nodes.at(0).primitives.at(0);
+    // The quad's strip takes its vertices 9..12 out of order, and its second
+    // triangle goes back to one of them.
+    CHECK_FALSE(pq.vertices.is_range());
+    CHECK(pq.vertices.size() == 13);
+    CHECK_FALSE(pq.indices.is_range());
+    CHECK(pq.indices.size() == 15);
+    CHECK(q->model.triangle_count() == 5);
+}
+
 TEST_CASE("triangles with a repeated index are not written") {
     gdl::Scene s;
     s.files = {"built.gdl"};

@@ -10,7 +10,9 @@
 #include "gdl/image.hpp"
 #include "gdl/scene.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,73 @@ struct ExportImage {
     int width = 0, height = 0, components = 0;
     bool translucent = false;  // has an alpha channel with a value below 255
     std::vector<std::uint8_t> png;
+};
+
+// A list of indices, held as the range first, first + 1, ... for as long as
+// it is one and as the values themselves once it is not. A model of
+// millions of polygons, each with vertices of its own, maps its output
+// vertices to node vertices and its triangles to output vertices one to
+// one: stored, those two lists are a sixth of a conversion's memory, every
+// page of it zeroed by the kernel before it is written.
+class IndexList {
+public:
+    IndexList() = default;
+    IndexList(std::initializer_list<std::uint32_t> values) {
+        for (std::uint32_t v : values) push_back(v);
+    }
+    std::size_t size() const { return stored_ ? values_.size() : count_; }
+    bool empty() const { return size() == 0; }
+    std::uint32_t operator[](std::size_t i) const {
+        return stored_ ? values_[i] : first_ + std::uint32_t(i);
+    }
+    void push_back(std::uint32_t v) {
+        if (!stored_) {
+            if (count_ == 0) first_ = v;
+            if (v == first_ + count_) {  // size_t: never wraps past 2^32 - 1
+                ++count_;
+                return;
+            }
+            store();
+        }
+        values_.push_back(v);
+    }
+    // As std::vector's; a range only notes the capacity to take once stored.
+    std::size_t capacity() const {
+        return stored_ ? values_.capacity() : std::max(reserved_, count_);
+    }
+    void reserve(std::size_t n) {
+        if (stored_)
+            values_.reserve(n);
+        else
+            reserved_ = std::max(reserved_, n);
+    }
+    // The values one after another, or null while the list is a range.
+    const std::uint32_t* data() const { return stored_ ? values_.data() : nullptr; }
+    bool is_range() const { return !stored_; }
+    std::vector<std::uint32_t> to_vector() const {
+        if (stored_) return values_;
+        std::vector<std::uint32_t> out(count_);
+        for (std::size_t i = 0; i < count_; ++i) out[i] = first_ + std::uint32_t(i);
+        return out;
+    }
+    bool operator==(const std::vector<std::uint32_t>& v) const {
+        if (v.size() != size()) return false;
+        for (std::size_t i = 0; i < v.size(); ++i)
+            if (v[i] != (*this)[i]) return false;
+        return true;
+    }
+
+private:
+    void store() {
+        values_.reserve(std::max(reserved_, count_ + 1));
+        for (std::size_t i = 0; i < count_; ++i) values_.push_back(first_ + std::uint32_t(i));
+        stored_ = true;
+    }
+    std::vector<std::uint32_t> values_;  // when stored_
+    std::uint32_t first_ = 0;            // else the range first_ .. first_ + count_ - 1
+    std::size_t count_ = 0;
+    std::size_t reserved_ = 0;
+    bool stored_ = false;
 };
 
 enum class ShadingModel { Lit, Unlit };
@@ -69,12 +138,12 @@ struct ExportPrimitive {
     // Every triangle's normals are its own facet normal (Primitive::flat):
     // glTF leaves NORMAL out, and a viewer computes exactly these.
     bool flat_normals = false;
-    std::vector<std::uint32_t> vertices;  // Node vertex indices, in output order
+    IndexList vertices;  // Node vertex indices, in output order
     // Per output vertex: distance to push it along its normal so decal layers
     // draw over their base. Empty when the primitive holds no decal layer.
     std::vector<float> lift;
-    std::vector<std::uint32_t> indices;  // into `vertices`
-    Vec3f min{0, 0, 0}, max{0, 0, 0};    // of the written (scaled, lifted) positions
+    IndexList indices;                 // into `vertices`
+    Vec3f min{0, 0, 0}, max{0, 0, 0};  // of the written (scaled, lifted) positions
 };
 
 struct ExportLight {
