@@ -134,6 +134,10 @@ struct Primitive : Tagged {
     // millions of small polygons then reads without an allocation for each.
     boost::container::small_vector<double, 24> data;
     std::vector<std::uint32_t> swaps;  // tmesh: a swap stood before vertex i
+    // Where it starts, counted by the reader (0: not counted). On a large
+    // file the reader has its own thread, and counting the lines there
+    // takes a scan of the whole text off the thread that lowers.
+    std::uint32_t line = 0, column = 0;
     std::uint32_t stride() const {
         return 3 + (vertex_normals ? 3 : 0) + (texcoords ? 2 : 0) + (colors ? 4 : 0);
     }

@@ -9,6 +9,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 namespace gdl::detail {
 
@@ -177,8 +178,11 @@ void Lowerer::lower(ast::Primitive& p) {
     const bool sphere = g.mode == TexGenMode::SphereMap;
     out.has_texcoords = p.texcoords || gen || sphere;
     out.has_colors = p.colors;
-    auto [line, col] = src_.line_column(p.offset());
-    out.loc = {src_.file_index, line, col};
+    if (p.line > 0)
+        src_.seek_line(p.offset(), p.line, p.column);
+    else
+        std::tie(p.line, p.column) = src_.line_column(p.offset());
+    out.loc = {src_.file_index, p.line, p.column};
     if (in_decal_) {
         out.decal_set = decal_set_;
         out.decal_layer = decal_layer_++;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 #include <thread>
+#include <tuple>
 
 namespace gdl::detail {
 
@@ -74,6 +75,8 @@ public:
             throw parser::SyntaxError{start, {}};
         }
         if (auto* prim = std::get_if<ast::Primitive>(&cmd)) {
+            std::tie(prim->line, prim->column) =
+                lines_.at(src_.begin(), src_.size(), std::size_t(start - src_.begin()));
             have_primitive_ = true;
             last_primitive_.kind = prim->kind;
             last_primitive_.count = prim->count;
@@ -98,6 +101,7 @@ private:
     const SourceText& src_;
     const parser::GrammarSource gs_;
     const char* p_;
+    LineCursor lines_;  // the reader's own: src_'s belongs to the lowering's thread
     const char* no_command_at_ = nullptr;
     bool have_primitive_ = false;
     ast::Primitive last_primitive_;

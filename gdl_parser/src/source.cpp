@@ -96,9 +96,7 @@ SourceText::SourceText(SourceText&& o) noexcept
       released_(o.released_),
       owned_(std::move(o.owned_)),
       name_(std::move(o.name_)),
-      cursor_offset_(o.cursor_offset_),
-      cursor_line_(o.cursor_line_),
-      cursor_line_start_(o.cursor_line_start_) {
+      cursor_(o.cursor_) {
     if (!mapped_) data_ = owned_.data();
     o.data_ = nullptr;
     o.size_ = o.mapped_ = 0;
@@ -118,23 +116,30 @@ void SourceText::release_before(const char* p) {
     released_ = upto;
 }
 
-std::pair<std::uint32_t, std::uint32_t> SourceText::line_column(std::size_t offset) const {
-    offset = std::min(offset, size_);
-    if (offset < cursor_offset_) {
-        cursor_offset_ = cursor_line_start_ = 0;
-        cursor_line_ = 1;
+std::pair<std::uint32_t, std::uint32_t> LineCursor::at(const char* text, std::size_t size,
+                                                       std::size_t offset) {
+    offset = std::min(offset, size);
+    if (offset < offset_) {
+        offset_ = line_start_ = 0;
+        line_ = 1;
     }
-    const char* p = data_ + cursor_offset_;
-    const char* stop = data_ + offset;
+    const char* p = text + offset_;
+    const char* stop = text + offset;
     while (p < stop) {
         const void* nl = std::memchr(p, '\n', std::size_t(stop - p));
         if (!nl) break;
         p = static_cast<const char*>(nl) + 1;
-        ++cursor_line_;
-        cursor_line_start_ = std::size_t(p - data_);
+        ++line_;
+        line_start_ = std::size_t(p - text);
     }
-    cursor_offset_ = offset;
-    return {cursor_line_, std::uint32_t(offset - cursor_line_start_ + 1)};
+    offset_ = offset;
+    return {line_, std::uint32_t(offset - line_start_ + 1)};
+}
+
+void LineCursor::seek(std::size_t offset, std::uint32_t line, std::uint32_t column) {
+    offset_ = offset;
+    line_ = line;
+    line_start_ = offset - (column - 1);
 }
 
 std::pair<std::string, std::uint32_t> SourceText::line_excerpt(std::size_t offset) const {

@@ -12,6 +12,23 @@
 
 namespace gdl::detail {
 
+// Line and column (1-based; columns count bytes) of byte offsets into a
+// text, fast when the offsets come in increasing order. Not thread-safe:
+// the parse thread keeps one of its own beside its SourceText's.
+class LineCursor {
+public:
+    std::pair<std::uint32_t, std::uint32_t> at(const char* text, std::size_t size,
+                                               std::size_t offset);
+    // Tells the cursor what another cursor found at `offset`, so that the
+    // next offsets after it need not be counted again.
+    void seek(std::size_t offset, std::uint32_t line, std::uint32_t column);
+
+private:
+    std::size_t offset_ = 0;
+    std::uint32_t line_ = 1;
+    std::size_t line_start_ = 0;
+};
+
 class SourceText {
 public:
     // Opens and maps `path`. Throws gdl::Error with the reason on failure
@@ -35,7 +52,13 @@ public:
 
     // Line and column (1-based) of a byte offset. Fast when offsets come in
     // increasing order, as the parser's do.
-    std::pair<std::uint32_t, std::uint32_t> line_column(std::size_t offset) const;
+    std::pair<std::uint32_t, std::uint32_t> line_column(std::size_t offset) const {
+        return cursor_.at(data_, size_, offset);
+    }
+    // What a LineCursor of another thread found at `offset`.
+    void seek_line(std::size_t offset, std::uint32_t line, std::uint32_t column) const {
+        cursor_.seek(offset, line, column);
+    }
     // The text of the line holding `offset` (or a window of a very long one)
     // and the 1-based position of `offset` within it.
     std::pair<std::string, std::uint32_t> line_excerpt(std::size_t offset) const;
@@ -49,9 +72,7 @@ private:
     std::size_t released_ = 0;
     std::string owned_;
     std::string name_;
-    mutable std::size_t cursor_offset_ = 0;  // line_column's memo
-    mutable std::uint32_t cursor_line_ = 1;
-    mutable std::size_t cursor_line_start_ = 0;
+    mutable LineCursor cursor_;  // line_column's memo
 };
 
 // A syntax or semantic problem at a byte offset of the source being parsed;

@@ -73,3 +73,26 @@ TEST_CASE("in a large file a syntax error is found at its line, with its hint", 
                              std::to_string(lines + 1) +
                              " has more numbers than its count of 3 vertices");
 }
+
+TEST_CASE("in a large file primitives, warnings and definitions after them keep their columns",
+          "[parse][large]") {
+    // The reader's thread counts the primitives' lines; the lowering's own
+    // count (a warning, a setcolor's material) goes on from them.
+    const std::size_t n = 100000;
+    const std::string text = big_text(n, "   polygon 4 0 0 0 1 0 0 1 1 1 0 1 0\nsetcolor 0 1 0\n");
+    Loaded l = load(text);
+    const std::uint32_t line = second_half_line(n);
+    const gdl::Primitive& odd = l.prim(n / 2);
+    CHECK(odd.loc.line == line);
+    CHECK(odd.loc.column == 4);
+    const auto w = l.warnings();
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].message.rfind("polygon is not planar", 0) == 0);
+    CHECK(w[0].line == line);
+    CHECK(w[0].column == 4);
+    const gdl::Material& green = l.material_of(l.prim(n / 2 + 1));
+    CHECK(green.defined_at.line == line + 1);
+    CHECK(green.defined_at.column == 1);
+    CHECK(l.prim(n / 2 + 1).loc.line == line + 2);
+    CHECK(l.prim(n).loc.line == line + 2 + 4 * (n / 2 - 1));
+}
