@@ -9,6 +9,7 @@
 #include <optional>
 #include <string_view>
 #include <thread>
+#include <tuple>
 
 namespace gdl::detail {
 
@@ -74,6 +75,8 @@ public:
             throw parser::SyntaxError{start, {}};
         }
         if (auto* prim = std::get_if<ast::Primitive>(&cmd)) {
+            std::tie(prim->line, prim->column) =
+                lines_.at(src_.begin(), src_.size(), std::size_t(start - src_.begin()));
             have_primitive_ = true;
             last_primitive_.kind = prim->kind;
             last_primitive_.count = prim->count;
@@ -98,6 +101,7 @@ private:
     const SourceText& src_;
     const parser::GrammarSource gs_;
     const char* p_;
+    LineCursor lines_;  // the reader's own: src_'s belongs to the lowering's thread
     const char* no_command_at_ = nullptr;
     bool have_primitive_ = false;
     ast::Primitive last_primitive_;
@@ -133,9 +137,13 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<Batch> queue;
-    // Lowered batches go back to the reader to be freed there: its thread
-    // allocated their vertex arrays, and glibc frees them fastest (and
-    // without taking the reader's arena lock) in the thread that made them.
+    // Lowered batches go back to the reader, which reads the next ones into
+    // them. Freed and allocated anew, a batch's third of a megabyte would go
+    // back to the system now and then (glibc trims its thread arenas) and
+    // come back as fresh pages for the kernel to zero: on a 2M-triangle file
+    // that was a hundred megabytes of page faults. What a command holds on
+    // the heap (a long polygon's vertices, names) is freed in the reader's
+    // thread, which allocated it: glibc frees fastest there.
     std::vector<Batch> returned;
     bool finished = false, cancelled = false;
     std::optional<parser::SyntaxError> syntax_error;
@@ -144,19 +152,26 @@ void parse_pipelined(SourceText& src, const std::function<void(ast::Command&)>& 
 
     std::thread producer([&] {
         Batch batch;
-        std::vector<Batch> to_free;
+        std::vector<Batch> spare;  // lowered batches, emptied, to read into again
         auto hand_over = [&]() {
             {
                 std::unique_lock<std::mutex> lock(mutex);
                 changed.wait(lock, [&] { return queue.size() < kQueued || cancelled; });
                 if (cancelled) return false;
                 queue.push_back(std::move(batch));
-                to_free.swap(returned);
+                for (Batch& b : returned) spare.push_back(std::move(b));
+                returned.clear();
                 changed.notify_all();
             }
-            to_free.clear();
-            batch = Batch{};
-            batch.commands.reserve(kBatch);
+            if (spare.empty()) {
+                batch = Batch{};
+                batch.commands.reserve(kBatch);
+            } else {
+                batch = std::move(spare.back());
+                spare.pop_back();
+                batch.commands.clear();  // keeps the capacity
+                batch.last_start = nullptr;
+            }
             return true;
         };
         bool reading = false;  // the batch's last command is being read
