@@ -47,18 +47,8 @@ public:
     }
     ~GdlviewWindow() { viewer_.setSceneData(nullptr); }
 
-    void press(int key) {
-        viewer_.getEventQueue()->keyPress(key);
-        viewer_.getEventQueue()->keyRelease(key);
-        viewer_.frame();
-    }
-    gdl::Image picture() {
-        osg::ref_ptr<gv::FrameGrab> grab = new gv::FrameGrab;
-        viewer_.getCamera()->setFinalDrawCallback(grab.get());
-        viewer_.frame();
-        viewer_.getCamera()->setFinalDrawCallback(nullptr);
-        return grab->take();
-    }
+    void press(int key) { press_key(viewer_, key); }
+    gdl::Image picture() { return grab_frame(viewer_); }
     std::string message() {
         return inspector_->hud().bottom_left()->getText().createUTF8EncodedString();
     }

@@ -53,11 +53,7 @@ public:
         viewer_.setSceneData(nullptr);
     }
 
-    void press(int key) {
-        viewer_.getEventQueue()->keyPress(key);
-        viewer_.getEventQueue()->keyRelease(key);
-        viewer_.frame();
-    }
+    void press(int key) { press_key(viewer_, key); }
     // The HUD's status line, as on screen.
     std::string status() const {
         return scene_->hud().bottom_left()->getText().createUTF8EncodedString();
@@ -74,13 +70,7 @@ public:
                osg::Timer::instance()->delta_s(start, osg::Timer::instance()->tick()) < 30)
             viewer_.frame();
     }
-    gdl::Image picture() {
-        osg::ref_ptr<gv::FrameGrab> grab = new gv::FrameGrab;
-        viewer_.getCamera()->setFinalDrawCallback(grab.get());
-        viewer_.frame();
-        viewer_.getCamera()->setFinalDrawCallback(nullptr);
-        return grab->take();
-    }
+    gdl::Image picture() { return grab_frame(viewer_); }
     // The world matrix of the robot's frame `name`, as drawn.
     osg::Matrixd world_matrix(const std::string& name) const {
         struct Find : osg::NodeVisitor {

@@ -3,6 +3,8 @@
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/render.hpp"
 
+#include <osgViewer/Viewer>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -142,6 +144,20 @@ std::string scratch_dir(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();
+}
+
+void press_key(osgViewer::Viewer& viewer, int key) {
+    viewer.getEventQueue()->keyPress(key);
+    viewer.getEventQueue()->keyRelease(key);
+    viewer.frame();
+}
+
+Image grab_frame(osgViewer::Viewer& viewer) {
+    osg::ref_ptr<FrameGrab> grab = new FrameGrab;
+    viewer.getCamera()->setFinalDrawCallback(grab.get());
+    viewer.frame();
+    viewer.getCamera()->setFinalDrawCallback(nullptr);
+    return grab->take();
 }
 
 }  // namespace gdl::viewer::test

@@ -6,6 +6,10 @@
 
 #include <string>
 
+namespace osgViewer {
+class Viewer;
+}
+
 namespace gdl::viewer::test {
 
 // Starts Xvfb once per test process (DISPLAY set to it) and checks that an
@@ -26,6 +30,11 @@ Image shifted(const Image& image, int dx, int dy);
 // Reads tests/viewer/reference/NAME.png; with GDL_UPDATE_REFERENCES=1 set,
 // first writes `rendered` there (to make or renew a reference).
 Image reference(const std::string& name, const Image& rendered);
+
+// A realized window of the key tests: a key pressed and released, then a
+// frame drawn; the next frame as drawn (read back from its colour buffer).
+void press_key(osgViewer::Viewer& viewer, int key);
+Image grab_frame(osgViewer::Viewer& viewer);
 
 // Runs a shell command; returns its exit status (-1 if it did not exit).
 int run(const std::string& command);
