@@ -38,12 +38,7 @@ public:
         viewer_.setThreadingModel(osgViewer::Viewer::SingleThreaded);
         gc_ = gv::make_context(kWidth, kHeight, true);
         inspector_ = gv::setup_gdlview_view(viewer_, gc_.get(), root_.get(), models_, settings_);
-        const GLenum buffer = gc_->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
-        viewer_.getCamera()->setDrawBuffer(buffer);
-        viewer_.getCamera()->setReadBuffer(buffer);
-        viewer_.realize();
-        REQUIRE(viewer_.isRealized());
-        viewer_.frame();
+        REQUIRE(realize_for_grabs(viewer_));
     }
     ~GdlviewWindow() { viewer_.setSceneData(nullptr); }
 

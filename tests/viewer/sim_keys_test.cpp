@@ -41,12 +41,7 @@ public:
         viewer_.setThreadingModel(threading);
         gc_ = gv::make_context(kWidth, kHeight, true, "aquasim");
         gv::setup_sim_view(viewer_, *scene_, gc_.get(), kWidth, kHeight);
-        const GLenum buffer = gc_->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
-        viewer_.getCamera()->setDrawBuffer(buffer);
-        viewer_.getCamera()->setReadBuffer(buffer);
-        viewer_.realize();
-        REQUIRE(viewer_.isRealized());
-        viewer_.frame();
+        REQUIRE(realize_for_grabs(viewer_));
     }
     ~SimWindow() {
         viewer_.stopThreading();

@@ -146,6 +146,18 @@ std::string scratch_dir(const std::string& name) {
     return dir.string();
 }
 
+bool realize_for_grabs(osgViewer::Viewer& viewer) {
+    osg::Camera* camera = viewer.getCamera();
+    const osg::GraphicsContext* gc = camera->getGraphicsContext();
+    const GLenum buffer = gc && gc->getTraits()->doubleBuffer ? GL_BACK : GL_FRONT;
+    camera->setDrawBuffer(buffer);
+    camera->setReadBuffer(buffer);
+    viewer.realize();
+    if (!viewer.isRealized()) return false;
+    viewer.frame();
+    return true;
+}
+
 void press_key(osgViewer::Viewer& viewer, int key) {
     viewer.getEventQueue()->keyPress(key);
     viewer.getEventQueue()->keyRelease(key);

@@ -31,6 +31,10 @@ Image shifted(const Image& image, int dx, int dy);
 // first writes `rendered` there (to make or renew a reference).
 Image reference(const std::string& name, const Image& rendered);
 
+// Realizes a key test's view (its camera on a pbuffer context) drawing and
+// reading the buffer grab_frame reads, and draws the first frame. False if
+// it could not be realized.
+bool realize_for_grabs(osgViewer::Viewer& viewer);
 // A realized window of the key tests: a key pressed and released, then a
 // frame drawn; the next frame as drawn (read back from its colour buffer).
 void press_key(osgViewer::Viewer& viewer, int key);
