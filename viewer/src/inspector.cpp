@@ -124,23 +124,8 @@ void Inspector::show_stats(bool on) {
 }
 
 void Inspector::frame(const osgGA::GUIEventAdapter& ea, osgViewer::View& view) {
-    const double t = ea.getTime();
-    if (last_time_ > 0) {
-        const double dt = t - last_time_;
-        fps_ = fps_ <= 0 ? 1.0 / dt : 0.9 * fps_ + 0.1 / dt;
-    }
-    last_time_ = t;
-    if (stats_on_) {
-        char buf[256];
-        std::snprintf(
-            buf, sizeof buf,
-            "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
-            "groups %llu\nstate sets %llu\nstate changes %llu",
-            fps_, (unsigned long long)stats_.vertices, (unsigned long long)stats_.triangles,
-            (unsigned long long)stats_.line_segments, (unsigned long long)stats_.groups,
-            (unsigned long long)stats_.state_sets, (unsigned long long)stats_.state_changes);
-        hud_.top_left()->setText(buf);
-    }
+    frame_rate_.tick(ea.getTime());
+    if (stats_on_) hud_.top_left()->setText(statistics_text(frame_rate_.per_second(), stats_));
     if (grab_->ready()) {
         view.getCamera()->setFinalDrawCallback(nullptr);
         const std::string name = "gdlview-" + std::to_string(++shots_) + ".png";

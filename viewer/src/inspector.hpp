@@ -54,7 +54,8 @@ private:
     osg::ref_ptr<osg::Node> normals_, boxes_;
     osg::ref_ptr<osg::Fog> fog_;
     osg::ref_ptr<FrameGrab> grab_;
-    double radius_ = 1, fps_ = 0, last_time_ = 0;
+    FrameRate frame_rate_;
+    double radius_ = 1;
     float push_x_ = 0, push_y_ = 0;
     bool stats_on_ = false, fog_on_ = false, kdtrees_ = false;
     int shots_ = 0;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -112,6 +113,24 @@ osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distanc
     fog->setStart(float(std::max(0.0, distance - bound.radius())));
     fog->setEnd(float(distance + 0.25 * bound.radius()));
     return fog;
+}
+
+void FrameRate::tick(double seconds) {
+    if (last_ >= 0 && seconds > last_)
+        fps_ = fps_ <= 0 ? 1 / (seconds - last_) : 0.9 * fps_ + 0.1 / (seconds - last_);
+    last_ = seconds;
+}
+
+std::string statistics_text(double frames_per_second, const ModelStats& stats) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "%.1f frames/s\nvertices %llu\ntriangles %llu\nline segments %llu\n"
+                  "groups %llu\nstate sets %llu\nstate changes %llu",
+                  frames_per_second, (unsigned long long)stats.vertices,
+                  (unsigned long long)stats.triangles, (unsigned long long)stats.line_segments,
+                  (unsigned long long)stats.groups, (unsigned long long)stats.state_sets,
+                  (unsigned long long)stats.state_changes);
+    return buf;
 }
 
 namespace {

@@ -113,9 +113,7 @@ SimScene::SimScene(const SimWindowSettings& settings)
 
 void SimScene::advance_to(double seconds) {
     if (start_ < 0) start_ = seconds - sim_->time();
-    if (last_ >= 0 && seconds > last_)
-        fps_ = fps_ <= 0 ? 1 / (seconds - last_) : 0.9 * fps_ + 0.1 / (seconds - last_);
-    last_ = seconds;
+    frame_rate_.tick(seconds);
     const double dt = sim_->settings().dt;
     int budget = std::max(1, int(0.25 / dt));
     while (sim_->time() + dt <= seconds - start_ && budget-- > 0 && !sim_->stopped()) sim_->step();
@@ -147,15 +145,7 @@ void SimScene::update() {
         hud_.bottom_left()->setText(status);
         status_ = std::move(status);
     }
-    if (stats_on_) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "%.1f frames/s\nvertices %llu\ntriangles %llu\ngroups %llu\nstate sets %llu",
-                      fps_, (unsigned long long)stats_.vertices,
-                      (unsigned long long)stats_.triangles, (unsigned long long)stats_.groups,
-                      (unsigned long long)stats_.state_sets);
-        hud_.top_left()->setText(buf);
-    }
+    if (stats_on_) hud_.top_left()->setText(statistics_text(frame_rate_.per_second(), stats_));
 }
 
 void SimScene::update_feet() {

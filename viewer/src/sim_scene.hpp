@@ -77,7 +77,8 @@ private:
     osg::ref_ptr<osg::Geode> feet_;
     osg::Camera* camera_ = nullptr;
     std::array<double, 3> boom_{0, 0, 0};
-    double start_ = -1, speed_ = 0, turn_ = 0, fps_ = 0, last_ = -1;
+    FrameRate frame_rate_;
+    double start_ = -1, speed_ = 0, turn_ = 0;
     bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true;
     LodForcing lods_;
     FollowCamera follow_;

@@ -1,6 +1,8 @@
 // What gdlview draws over a model: normals, bounding boxes, a HUD.
 #pragma once
 
+#include "gdl/viewer/scene_graph.hpp"
+
 #include <osg/Camera>
 #include <osg/Fog>
 #include <osg/Geode>
@@ -25,6 +27,20 @@ osg::ref_ptr<osg::Node> make_bounding_boxes(osg::Node* model);
 // side clear, the far side in `color` (the background, or the water).
 osg::ref_ptr<osg::Fog> make_fog(const osg::BoundingSphere& bound, double distance,
                                 const osg::Vec4& color);
+
+// The frame rate a statistics overlay shows (gdlview's s, aquasim's F1): an
+// exponential average over the frames' times, a tenth for each new frame.
+class FrameRate {
+public:
+    void tick(double seconds);  // a frame at this time (the event's, in s)
+    double per_second() const { return fps_; }
+
+private:
+    double fps_ = 0, last_ = -1;
+};
+
+// The statistics overlay's text: the frame rate, then the model's counts.
+std::string statistics_text(double frames_per_second, const ModelStats& stats);
 
 // A screen-space HUD of text blocks, drawn last, over everything.
 class Hud {
