@@ -42,9 +42,14 @@ AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture,
     }
 }
 
+void pose_frames(const std::vector<osg::ref_ptr<osg::MatrixTransform>>& frames,
+                 const Assembly& assembly, const Posture& posture) {
+    for (std::size_t f = 0; f < frames.size(); ++f)
+        frames[f]->setMatrix(to_osg(local_transform(assembly, posture, int(f))));
+}
+
 void AssemblyGraph::set_posture(const Posture& posture) {
-    for (std::size_t f = 0; f < frames_.size(); ++f)
-        frames_[f]->setMatrix(to_osg(local_transform(assembly_, posture, int(f))));
+    pose_frames(frames_, assembly_, posture);
 }
 
 }  // namespace gdl::viewer

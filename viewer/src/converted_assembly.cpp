@@ -1,6 +1,7 @@
 #include "gdl/viewer/converted_assembly.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/viewer/assembly_graph.hpp"
 #include "gdl/viewer/scene_graph.hpp"
 
 #include <cmath>
@@ -54,8 +55,7 @@ ConvertedAssembly::ConvertedAssembly(Assembly assembly, const std::string& path)
 }
 
 void ConvertedAssembly::set_posture(const Posture& posture) {
-    for (std::size_t f = 0; f < frames_.size(); ++f)
-        frames_[f]->setMatrix(to_osg(local_transform(assembly_, posture, int(f))));
+    pose_frames(frames_, assembly_, posture);
 }
 
 }  // namespace gdl::viewer

@@ -15,6 +15,11 @@
 
 namespace gdl::viewer {
 
+// Sets frames[f]'s matrix to Assembly::frames[f]'s relative to its parent
+// in `posture`: how AssemblyGraph and ConvertedAssembly pose their graphs.
+void pose_frames(const std::vector<osg::ref_ptr<osg::MatrixTransform>>& frames,
+                 const Assembly& assembly, const Posture& posture);
+
 class AssemblyGraph {
 public:
     // Loads the assembly's libraries and parts (through build_scene, every
