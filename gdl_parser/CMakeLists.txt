@@ -7,6 +7,8 @@ add_library(gdl_parser
   src/primitive_parser.cpp
   src/grammar.cpp
   src/parse.cpp
+  src/parse_parallel.cpp
+  src/command_reader.cpp
   src/diagnostics.cpp
   src/matrix_stack.cpp
   src/polygon.cpp

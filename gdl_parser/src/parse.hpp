@@ -5,13 +5,36 @@
 #include "ast.hpp"
 #include "source.hpp"
 
+#include <cstddef>
 #include <functional>
 
 namespace gdl::detail {
 
 // Calls `on_command` with each top-level command of `src`, in order. Throws
 // ParseError at the first syntax error (and passes on what `on_command`
-// throws). Releases the text behind the parser as it goes.
+// throws). Releases the text behind the parser as it goes. Large files are
+// read by parse_parallel, small ones by parse_sequential: both give the
+// same commands, lines, columns and errors.
 void parse_commands(SourceText& src, const std::function<void(ast::Command&)>& on_command);
+
+// One reader, on the calling thread.
+void parse_sequential(SourceText& src, const std::function<void(ast::Command&)>& on_command);
+
+// Readers on threads of their own, each reading chunks of the text from a
+// guessed command start; the calling thread lowers what they read, in file
+// order, checking each guess against where the chunk before it ended (a
+// wrong guess is read again there). Errors come in the order the file
+// gives them: a syntax error is raised only after everything before it is
+// lowered; an error in lowering stops the readers.
+struct ParallelReading {
+    unsigned readers = 2;
+    std::size_t chunk_bytes = std::size_t(1) << 20;
+};
+void parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& on_command,
+                    const ParallelReading& how);
+
+// Makes the line and column a reader started at a command start gave a
+// primitive (counted from 1, 1 there) the file's, given that start's own.
+void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column);
 
 }  // namespace gdl::detail
