@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target for a fixed time. Usage:
 #   tools/fuzz.sh TARGET SECONDS [BUILD_DIR]
-# TARGET: fuzz_parse, fuzz_image or fuzz_convert. BUILD_DIR (default
+# TARGET: fuzz_parse, fuzz_image, fuzz_convert or fuzz_parallel. BUILD_DIR (default
 # build-fuzz) must be configured with clang and -DGDL_BUILD_FUZZERS=ON (see
 # fuzz/README.md); the target is built if needed. The working corpus lives in
 # BUILD_DIR/corpus/TARGET and grows from run to run; each run starts it from
@@ -16,6 +16,9 @@ seconds="${2:?usage: tools/fuzz.sh TARGET SECONDS [BUILD_DIR]}"
 build="${3:-$here/build-fuzz}"
 case "$target" in
   fuzz_parse|fuzz_convert) dict=gdl.dict; max_len=16384; seeds=parse
+    pattern='.*\.gdl$' ;;
+  # A chunk every 1 to 64 bytes: shorter inputs keep the runs quick.
+  fuzz_parallel) dict=gdl.dict; max_len=4096; seeds=parse
     pattern='.*\.gdl$' ;;
   fuzz_image) dict=image.dict; max_len=65536; seeds=image
     pattern='.*\.(rgb|rgba|bw|sgi|int|inta|png|jpg|jpeg)$' ;;

@@ -34,7 +34,7 @@ echo "test-sanitize: tests done at $(( $(date +%s) - start )) s"
 
 # One fuzz target at a time, one process each (tools/fuzz.sh). The full log
 # goes to a file; on success only libFuzzer's final statistics are shown.
-for target in fuzz_parse fuzz_image fuzz_convert; do
+for target in fuzz_parse fuzz_image fuzz_convert fuzz_parallel; do
   log="$build/fuzz-$target.log"
   if ! bash tools/fuzz.sh "$target" "$seconds" "$build" >"$log" 2>&1; then
     cat "$log"

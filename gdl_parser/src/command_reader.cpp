@@ -58,12 +58,12 @@ bool CommandReader::next(ast::Command& cmd, const char*& start) {
     skip();
     if (p_ == end) return false;
     start = p_;
-    read_any_ = true;
     if (!x3::phrase_parse(p_, end, grammar, parser::skipper_parser{}, cmd,
                           x3::skip_flag::dont_post_skip)) {
         no_command_at_ = start;
         throw parser::SyntaxError{start, {}};
     }
+    read_any_ = true;
     if (auto* prim = std::get_if<ast::Primitive>(&cmd)) {
         std::tie(prim->line, prim->column) = line_column(start);
         have_primitive_ = true;

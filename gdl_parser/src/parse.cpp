@@ -3,6 +3,8 @@
 #include "command_reader.hpp"
 
 #include <algorithm>
+#include <sstream>
+#include <type_traits>
 #include <thread>
 
 namespace gdl::detail {
@@ -12,6 +14,25 @@ void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column) {
     if (!prim || prim->line == 0) return;
     if (prim->line == 1) prim->column += column - 1;
     prim->line += line - 1;
+}
+
+std::string command_summary(const ast::Command& cmd) {
+    std::ostringstream o;
+    o << cmd.index();
+    std::visit(
+        [&](const auto& c) {
+            using T = std::decay_t<decltype(c)>;
+            if constexpr (std::is_base_of_v<ast::Tagged, T>) o << " @" << c.offset();
+            if constexpr (std::is_same_v<T, ast::Primitive>) {
+                o << " kind " << int(c.kind) << " n " << c.count.value << " at " << c.line << ':'
+                  << c.column << " vn " << c.vertex_normals << " tc " << c.texcoords << " col "
+                  << c.colors << (c.normal ? " normal" : "");
+                for (double d : c.data) o << ' ' << d;
+                for (auto s : c.swaps) o << " swap " << s;
+            }
+        },
+        cmd);
+    return o.str();
 }
 
 void parse_sequential(SourceText& src, const std::function<void(ast::Command&)>& on_command) {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 
 namespace gdl::detail {
 
@@ -36,5 +37,9 @@ void parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& o
 // Makes the line and column a reader started at a command start gave a
 // primitive (counted from 1, 1 there) the file's, given that start's own.
 void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column);
+
+// Which command, where, and for a primitive all the lowering reads of it:
+// for tests and the fuzzer that compare the two ways of reading.
+std::string command_summary(const ast::Command& cmd);
 
 }  // namespace gdl::detail

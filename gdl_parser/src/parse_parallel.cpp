@@ -283,11 +283,11 @@ private:
             src_.release_before(batch.last_start);
             give_back(std::move(batch));
         }
+        // Read whole: the reader is this thread's now. One that read no
+        // command before its error takes the hint's state from the one before.
+        if (previous_) c.reader->follow(*previous_);
         if (c.failure) std::rethrow_exception(c.failure);
-        if (c.syntax_error) {
-            if (previous_) c.reader->follow(*previous_);
-            throw c.reader->error(*c.syntax_error);
-        }
+        if (c.syntax_error) throw c.reader->error(*c.syntax_error);
         moved_to(c.landing, c.landing_line, c.landing_column, c.reader.get());
     }
 

@@ -10,6 +10,7 @@ gdl_add_test(NAME parser_tests
     grouping_test.cpp
     diagnostics_test.cpp
     large_file_test.cpp
+    parallel_reading_test.cpp
     number_test.cpp
   LIBS gdl_parser gdl_test_support
   LABELS parser

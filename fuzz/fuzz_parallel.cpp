@@ -1,0 +1,53 @@
+// libFuzzer target: the parallel reader against the sequential one.
+//
+// Large files are read by several threads, each from a guessed command
+// start in its chunk (gdl_parser/src/parse_parallel.cpp). Here any text is
+// read both ways, the parallel one with chunks of 1 to 64 bytes (from the
+// input's first byte) so that a guess falls every few bytes: in comments,
+// numbers, words, errors. The contract: the same commands, with the same
+// lines and columns, and the same first error, message and position.
+#include "parse.hpp"
+
+#include "gdl/diagnostics.hpp"
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Outcome {
+    std::vector<std::string> commands;
+    std::string error;
+};
+
+template <typename Parse>
+Outcome read(const std::string& text, Parse&& parse) {
+    gdl::detail::SourceText src = gdl::detail::SourceText::from_memory(text, "fuzz.gdl");
+    Outcome out;
+    try {
+        parse(src, [&](gdl::ast::Command& c) {
+            out.commands.push_back(gdl::detail::command_summary(c));
+        });
+    } catch (const gdl::ParseError& e) {
+        out.error = std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
+    }
+    return out;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    if (size == 0) return 0;
+    gdl::detail::ParallelReading how;
+    how.chunk_bytes = 1 + data[0] % 64;
+    how.readers = 1 + data[0] / 64 % 3;
+    const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
+    const Outcome one = read(text, gdl::detail::parse_sequential);
+    const Outcome many = read(text, [&](gdl::detail::SourceText& s, const auto& f) {
+        gdl::detail::parse_parallel(s, f, how);
+    });
+    if (many.error != one.error || many.commands != one.commands) std::abort();
+    return 0;
+}
