@@ -9,13 +9,6 @@
 
 namespace gdl::detail {
 
-void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column) {
-    auto* prim = std::get_if<ast::Primitive>(&cmd);
-    if (!prim || prim->line == 0) return;
-    if (prim->line == 1) prim->column += column - 1;
-    prim->line += line - 1;
-}
-
 std::string command_summary(const ast::Command& cmd) {
     std::ostringstream o;
     o << cmd.index();

@@ -36,7 +36,12 @@ void parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& o
 
 // Makes the line and column a reader started at a command start gave a
 // primitive (counted from 1, 1 there) the file's, given that start's own.
-void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column);
+inline void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column) {
+    auto* prim = std::get_if<ast::Primitive>(&cmd);
+    if (!prim || prim->line == 0) return;
+    if (prim->line == 1) prim->column += column - 1;
+    prim->line += line - 1;
+}
 
 // Which command, where, and for a primitive all the lowering reads of it:
 // for tests and the fuzzer that compare the two ways of reading.
