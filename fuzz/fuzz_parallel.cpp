@@ -31,7 +31,8 @@ Outcome read(const std::string& text, Parse&& parse) {
             out.commands.push_back(gdl::detail::command_summary(c));
         });
     } catch (const gdl::ParseError& e) {
-        out.error = std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
+        out.error =
+            std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
     }
     return out;
 }

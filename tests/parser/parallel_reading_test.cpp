@@ -34,7 +34,8 @@ Outcome run(const std::string& text, Parse&& parse, std::size_t fail_at_command 
             out.commands.push_back(command_summary(c));
         });
     } catch (const gdl::ParseError& e) {
-        out.error = std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
+        out.error =
+            std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
     } catch (const std::runtime_error& e) {
         out.error = e.what();
     }
@@ -86,14 +87,12 @@ std::string random_model(std::mt19937& rng, int pieces, bool with_error) {
         case 4:  // a block comment holding what looks like commands
             t += "/* an old version:\npolygon 3\n  1 2 3\nline 2 0 0 0\n*/\n";
             break;
-        case 5:
-            t += "// polygon 3 in a line comment\nline 2 0 0 0 1 1 1\n";
-            break;
+        case 5: t += "// polygon 3 in a line comment\nline 2 0 0 0 1 1 1\n"; break;
         case 6:  // a definition over several lines
-            t += "defmaterial m" + std::to_string(i) + "\n  diffuse 1 0 0\n  specular 0 0 0\ndefend\n";
+            t += "defmaterial m" + std::to_string(i) +
+                 "\n  diffuse 1 0 0\n  specular 0 0 0\ndefend\n";
             break;
-        default:
-            t += indent + "closedline 3 0 0 0 1 0 0 0 1 0   /* inline */ setcolor 1 1 1\n";
+        default: t += indent + "closedline 3 0 0 0 1 0 0 0 1 0   /* inline */ setcolor 1 1 1\n";
         }
     }
     return t;
@@ -109,8 +108,8 @@ TEST_CASE("readers in parallel give what one reader gives, whatever the chunk st
         const std::string text = random_model(rng, 40 + round % 50, with_error);
         const Outcome one = run(text, parse_sequential);
         if (!with_error) REQUIRE(one.error.empty());
-        for (std::size_t chunk : {std::size_t(1), std::size_t(7), std::size_t(61), std::size_t(400),
-                                  text.size()}) {
+        for (std::size_t chunk :
+             {std::size_t(1), std::size_t(7), std::size_t(61), std::size_t(400), text.size()}) {
             for (unsigned readers : {1u, 2u, 3u}) {
                 INFO("round " << round << ", chunks of " << chunk << " bytes, " << readers
                               << " readers\n"
@@ -118,9 +117,8 @@ TEST_CASE("readers in parallel give what one reader gives, whatever the chunk st
                 ParallelReading how;
                 how.readers = readers;
                 how.chunk_bytes = chunk;
-                const Outcome many = run(text, [&](SourceText& s, const auto& f) {
-                    parse_parallel(s, f, how);
-                });
+                const Outcome many =
+                    run(text, [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); });
                 REQUIRE(many.error == one.error);
                 REQUIRE(many.commands == one.commands);
             }
@@ -137,14 +135,13 @@ TEST_CASE("an error in lowering stops the parallel readers, before a later synta
     REQUIRE(one.error == "lowering failed");
     ParallelReading how;
     how.chunk_bytes = 64;
-    const Outcome many =
-        run(text, [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); }, 50);
+    const Outcome many = run(
+        text, [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); }, 50);
     CHECK(many.error == "lowering failed");
     CHECK(many.commands == one.commands);
 }
 
-TEST_CASE("an empty text and a text of comments read in parallel as nothing",
-          "[parse][parallel]") {
+TEST_CASE("an empty text and a text of comments read in parallel as nothing", "[parse][parallel]") {
     ParallelReading how;
     how.chunk_bytes = 3;
     auto parallel = [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); };
