@@ -89,7 +89,7 @@ public:
           on_command_(on_command),
           size_(std::max<std::size_t>(how.chunk_bytes, 1)),
           chunks_count_(src.size() / size_ + 1),
-          ahead_(std::max(how.readers, 1u) + 2) {
+          ahead_(std::max(how.readers, 1u) + 1) {
         chunks_.resize(chunks_count_);
         returned_.resize(std::max(how.readers, 1u));
         for (unsigned r = 0; r < returned_.size(); ++r)
@@ -331,7 +331,9 @@ private:
     const std::function<void(ast::Command&)>& on_command_;
     const std::size_t size_;          // of a chunk's stretch
     const std::size_t chunks_count_;  // the last one's stretch is empty or short
-    const std::size_t ahead_;         // chunks claimed but not lowered, at most
+    // Chunks claimed but not lowered, at most: one for each reader and the
+    // one being lowered. Each holds about four times its text as commands.
+    const std::size_t ahead_;
 
     std::mutex mutex_;
     std::condition_variable changed_;

@@ -108,7 +108,9 @@ SourceText::~SourceText() {
 
 void SourceText::release_before(const char* p) {
     if (!mapped_) return;
-    constexpr std::size_t chunk = std::size_t(32) << 20;
+    // Every few megabytes: the pages read stay counted in the process's
+    // memory until released, and a model's memory should be its own.
+    constexpr std::size_t chunk = std::size_t(4) << 20;
     const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     std::size_t upto = std::size_t(p - data_) / page * page;
     if (upto < released_ + chunk) return;
