@@ -52,6 +52,10 @@ void parse_commands(SourceText& src, const std::function<void(ast::Command&)>& o
     // up to the point where lowering alone is what the file waits for.
     ParallelReading how;
     how.readers = std::min(cores, 4u);
+    // A chunk's commands take about four times its text: chunks of a
+    // sixty-fourth of the file, up to 1 MiB, keep a smaller file's memory
+    // in proportion to it.
+    how.chunk_bytes = std::clamp(src.size() / 64, std::size_t(64) << 10, std::size_t(1) << 20);
     parse_parallel(src, on_command, how);
 }
 
