@@ -56,7 +56,7 @@ void parse_commands(SourceText& src, const std::function<void(ast::Command&)>& o
     // sixty-fourth of the file, up to 1 MiB, keep a smaller file's memory
     // in proportion to it.
     how.chunk_bytes = std::clamp(src.size() / 64, std::size_t(64) << 10, std::size_t(1) << 20);
-    parse_parallel(src, on_command, how);
+    if (!parse_parallel(src, on_command, how)) parse_sequential(src, on_command);
 }
 
 }  // namespace gdl::detail

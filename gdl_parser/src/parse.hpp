@@ -27,11 +27,12 @@ void parse_sequential(SourceText& src, const std::function<void(ast::Command&)>&
 // wrong guess is read again there). Errors come in the order the file
 // gives them: a syntax error is raised only after everything before it is
 // lowered; an error in lowering stops the readers.
+// False, having read nothing, when no reader thread could be started.
 struct ParallelReading {
     unsigned readers = 2;
     std::size_t chunk_bytes = std::size_t(1) << 20;
 };
-void parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& on_command,
+bool parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& on_command,
                     const ParallelReading& how);
 
 // Makes the line and column a reader started at a command start gave a

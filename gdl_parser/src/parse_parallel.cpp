@@ -17,6 +17,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <tuple>
 
@@ -92,8 +93,16 @@ public:
           ahead_(std::max(how.readers, 1u) + 1) {
         chunks_.resize(chunks_count_);
         returned_.resize(std::max(how.readers, 1u));
-        for (unsigned r = 0; r < returned_.size(); ++r)
-            readers_.emplace_back([this, r] { read(r); });
+        for (unsigned r = 0; r < returned_.size(); ++r) {
+            try {
+                readers_.emplace_back([this, r] { read(r); });
+            } catch (const std::system_error&) {
+                // No more threads to be had (a limit on processes or memory):
+                // read with those that started; with none, the caller reads.
+                if (readers_.empty()) throw;
+                break;
+            }
+        }
     }
     ~ParallelParse() {  // however lowering ends, the readers stop first
         {
@@ -352,10 +361,16 @@ private:
 
 }  // namespace
 
-void parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& on_command,
+bool parse_parallel(SourceText& src, const std::function<void(ast::Command&)>& on_command,
                     const ParallelReading& how) {
-    ParallelParse parse(src, on_command, how);
-    parse.lower();
+    std::optional<ParallelParse> parse;
+    try {
+        parse.emplace(src, on_command, how);
+    } catch (const std::system_error&) {
+        return false;  // nothing read yet
+    }
+    parse->lower();
+    return true;
 }
 
 }  // namespace gdl::detail
