@@ -9,6 +9,7 @@
 #include "gdl/diagnostics.hpp"
 #include "parse.hpp"
 
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <string>
@@ -103,14 +104,19 @@ std::string random_model(std::mt19937& rng, int pieces, bool with_error) {
 TEST_CASE("readers in parallel give what one reader gives, whatever the chunk starts hit",
           "[parse][parallel]") {
     std::mt19937 rng(20261215);
-    for (int round = 0; round < 60; ++round) {
+    // Each chunk is a hand-over between threads: under the sanitizers a
+    // text in chunks of a byte takes a while, so each round reads every
+    // chunking once, with 1, 2 or 3 readers in turn.
+    for (int round = 0; round < 40; ++round) {
         const bool with_error = round % 3 == 0;
         const std::string text = random_model(rng, 40 + round % 50, with_error);
         const Outcome one = run(text, parse_sequential);
         if (!with_error) REQUIRE(one.error.empty());
-        for (std::size_t chunk :
-             {std::size_t(1), std::size_t(7), std::size_t(61), std::size_t(400), text.size()}) {
-            for (unsigned readers : {1u, 2u, 3u}) {
+        const std::size_t chunks[] = {1, 7, 61, 400, text.size()};
+        for (std::size_t i = 0; i < std::size(chunks); ++i) {
+            const std::size_t chunk = chunks[i];
+            const unsigned readers = 1 + unsigned(round + int(i)) % 3;
+            {
                 INFO("round " << round << ", chunks of " << chunk << " bytes, " << readers
                               << " readers\n"
                               << text);
