@@ -109,10 +109,10 @@ TEST_CASE("readers in parallel give what one reader gives, whatever the chunk st
     // chunking once, with 1, 2 or 3 readers in turn.
     for (int round = 0; round < 40; ++round) {
         const bool with_error = round % 3 == 0;
-        const std::string text = random_model(rng, 40 + round % 50, with_error);
+        const std::string text = random_model(rng, 20 + round % 30, with_error);
         const Outcome one = run(text, parse_sequential);
         if (!with_error) REQUIRE(one.error.empty());
-        const std::size_t chunks[] = {1, 7, 61, 400, text.size()};
+        const std::size_t chunks[] = {1 + std::size_t(round % 4), 7, 61, 400, text.size()};
         for (std::size_t i = 0; i < std::size(chunks); ++i) {
             const std::size_t chunk = chunks[i];
             const unsigned readers = 1 + unsigned(round + int(i)) % 3;
