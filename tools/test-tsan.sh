@@ -7,8 +7,8 @@
 # (a 5 MB text through gdl::Session, errors in order, cancellation by an
 # error in lowering) and the parallel reader's own error and empty-text
 # cases. Fails on any data race TSan reports. The randomized comparison of
-# the two readers ([parallel], thousands of tiny chunks) takes minutes
-# under TSan: run it with `tools/test-tsan.sh '[parallel]'`.
+# the two readers (hundreds of chunks of a few bytes per text) is slow under
+# TSan, and left to `tools/test-tsan.sh '[parallel]'`.
 # Usage: tools/test-tsan.sh [Catch2 test spec]
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
