@@ -33,8 +33,13 @@ def run(b):
     os.makedirs(keep, exist_ok=True)
     b.log("== convert: %d rounds, %s triangles, %s" % (runs, format(n, ","), " and ".join(variants)))
     for r in range(runs):
+        # The order turns each round, so that each converter runs after each
+        # other one as often: a process that starts just after one that freed
+        # a gigabyte pays more for its fresh pages on a virtual machine whose
+        # host takes freed memory back (bench/README.md, "Where the time goes").
+        order = CONVERTERS[r % len(CONVERTERS):] + CONVERTERS[:r % len(CONVERTERS)]
         for v in variants:
-            for key, label, which, argv in CONVERTERS:
+            for key, label, which, argv in order:
                 out = b.path("out.glb")
                 b.rec.measure("convert.%s.%s" % (v, key), label, argv(b, ins[v][which], out), output=out,
                               variant=v, input=os.path.basename(ins[v][which]), input_bytes=os.path.getsize(ins[v][which]))
