@@ -8,36 +8,9 @@
 // lines and columns, and the same first error, message and position.
 #include "parse.hpp"
 
-#include "gdl/diagnostics.hpp"
-
 #include <cstdint>
 #include <cstdlib>
 #include <string>
-#include <vector>
-
-namespace {
-
-struct Outcome {
-    std::vector<std::string> commands;
-    std::string error;
-};
-
-template <typename Parse>
-Outcome read(const std::string& text, Parse&& parse) {
-    gdl::detail::SourceText src = gdl::detail::SourceText::from_memory(text, "fuzz.gdl");
-    Outcome out;
-    try {
-        parse(src, [&](gdl::ast::Command& c) {
-            out.commands.push_back(gdl::detail::command_summary(c));
-        });
-    } catch (const gdl::ParseError& e) {
-        out.error =
-            std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
-    }
-    return out;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size == 0) return 0;
@@ -45,8 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     how.chunk_bytes = 1 + data[0] % 64;
     how.readers = 1 + data[0] / 64 % 3;
     const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-    const Outcome one = read(text, gdl::detail::parse_sequential);
-    const Outcome many = read(text, [&](gdl::detail::SourceText& s, const auto& f) {
+    using gdl::detail::summarize_reading;
+    const auto one = summarize_reading(text, gdl::detail::parse_sequential);
+    const auto many = summarize_reading(text, [&](gdl::detail::SourceText& s, const auto& f) {
         gdl::detail::parse_parallel(s, f, how);
     });
     if (many.error != one.error || many.commands != one.commands) std::abort();

@@ -9,6 +9,8 @@
 
 namespace gdl::detail {
 
+namespace {
+
 std::string command_summary(const ast::Command& cmd) {
     std::ostringstream o;
     o << cmd.index();
@@ -26,6 +28,29 @@ std::string command_summary(const ast::Command& cmd) {
         },
         cmd);
     return o.str();
+}
+
+// What lowering the `fail_at_command`th command throws.
+struct LoweringFailed {};
+
+}  // namespace
+
+ReadingSummary summarize_reading(const std::string& text, const ReadingWay& read,
+                                 std::size_t fail_at_command) {
+    SourceText src = SourceText::from_memory(text, "test.gdl");
+    ReadingSummary out;
+    try {
+        read(src, [&](ast::Command& c) {
+            if (out.commands.size() == fail_at_command) throw LoweringFailed{};
+            out.commands.push_back(command_summary(c));
+        });
+    } catch (const ParseError& e) {
+        out.error =
+            std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
+    } catch (const LoweringFailed&) {
+        out.error = "lowering failed";
+    }
+    return out;
 }
 
 void parse_sequential(SourceText& src, const std::function<void(ast::Command&)>& on_command) {

@@ -6,8 +6,10 @@
 #include "source.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace gdl::detail {
 
@@ -44,8 +46,17 @@ inline void place(ast::Command& cmd, std::uint32_t line, std::uint32_t column) {
     prim->line += line - 1;
 }
 
-// Which command, where, and for a primitive all the lowering reads of it:
-// for tests and the fuzzer that compare the two ways of reading.
-std::string command_summary(const ast::Command& cmd);
+// What a way of reading makes of a text, for the tests and the fuzzer that
+// compare parse_sequential and parse_parallel: each command as text (which
+// command, where, and for a primitive all the lowering reads of it) and
+// the error ("line:column: message", or empty). With `fail_at_command`,
+// lowering that command throws, as a lowering error would ("lowering failed").
+struct ReadingSummary {
+    std::vector<std::string> commands;
+    std::string error;
+};
+using ReadingWay = std::function<void(SourceText&, const std::function<void(ast::Command&)>&)>;
+ReadingSummary summarize_reading(const std::string& text, const ReadingWay& read,
+                                 std::size_t fail_at_command = SIZE_MAX);
 
 }  // namespace gdl::detail

@@ -9,6 +9,7 @@
 #include "parse.hpp"
 
 #include "command_reader.hpp"
+#include "primitive_parser.hpp"
 
 #include <condition_variable>
 #include <cstring>
@@ -54,12 +55,8 @@ struct Chunk {
 };
 
 bool starts_primitive(const char* p, const char* end) {
-    using K = ast::PrimitiveKind;
-    for (K k : {K::Polygon, K::TMesh, K::QStrip, K::Line, K::ClosedLine}) {
-        const char* q = p;
-        if (parser::keyword_parser::match(q, end, ast::kind_word(k))) return true;
-    }
-    return false;
+    ast::PrimitiveKind ignored;
+    return parser::primitive_parser::read_kind(p, end, ignored);
 }
 
 // Chunk k's guessed start: in [k * size, (k + 1) * size] of the text, the

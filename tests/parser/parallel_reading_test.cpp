@@ -11,7 +11,6 @@
 
 #include <iterator>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -20,27 +19,9 @@ namespace ast = gdl::ast;
 
 namespace {
 
-struct Outcome {
-    std::vector<std::string> commands;
-    std::string error;  // "line:column: message", or empty
-};
-
-template <typename Parse>
-Outcome run(const std::string& text, Parse&& parse, std::size_t fail_at_command = SIZE_MAX) {
-    SourceText src = SourceText::from_memory(text, "test.gdl");
-    Outcome out;
-    try {
-        parse(src, [&](ast::Command& c) {
-            if (out.commands.size() == fail_at_command) throw std::runtime_error("lowering failed");
-            out.commands.push_back(command_summary(c));
-        });
-    } catch (const gdl::ParseError& e) {
-        out.error =
-            std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": " + e.message();
-    } catch (const std::runtime_error& e) {
-        out.error = e.what();
-    }
-    return out;
+// Reads `text` with `parse_parallel` as `how` says.
+ReadingWay parallel(const ParallelReading& how) {
+    return [how](SourceText& s, const auto& f) { parse_parallel(s, f, how); };
 }
 
 // A model text of the kinds of lines that fool a guessed start.
@@ -110,7 +91,7 @@ TEST_CASE("readers in parallel give what one reader gives, whatever the chunk st
     for (int round = 0; round < 40; ++round) {
         const bool with_error = round % 3 == 0;
         const std::string text = random_model(rng, 20 + round % 30, with_error);
-        const Outcome one = run(text, parse_sequential);
+        const ReadingSummary one = summarize_reading(text, parse_sequential);
         if (!with_error) REQUIRE(one.error.empty());
         const std::size_t chunks[] = {1 + std::size_t(round % 4), 7, 61, 400, text.size()};
         for (std::size_t i = 0; i < std::size(chunks); ++i) {
@@ -123,8 +104,7 @@ TEST_CASE("readers in parallel give what one reader gives, whatever the chunk st
                 ParallelReading how;
                 how.readers = readers;
                 how.chunk_bytes = chunk;
-                const Outcome many =
-                    run(text, [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); });
+                const ReadingSummary many = summarize_reading(text, parallel(how));
                 REQUIRE(many.error == one.error);
                 REQUIRE(many.commands == one.commands);
             }
@@ -137,12 +117,11 @@ TEST_CASE("an error in lowering stops the parallel readers, before a later synta
     std::mt19937 rng(7);
     std::string text = random_model(rng, 200, false);
     text += "bogus\n";
-    const Outcome one = run(text, parse_sequential, 50);
+    const ReadingSummary one = summarize_reading(text, parse_sequential, 50);
     REQUIRE(one.error == "lowering failed");
     ParallelReading how;
     how.chunk_bytes = 64;
-    const Outcome many = run(
-        text, [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); }, 50);
+    const ReadingSummary many = summarize_reading(text, parallel(how), 50);
     CHECK(many.error == "lowering failed");
     CHECK(many.commands == one.commands);
 }
@@ -150,11 +129,11 @@ TEST_CASE("an error in lowering stops the parallel readers, before a later synta
 TEST_CASE("an empty text and a text of comments read in parallel as nothing", "[parse][parallel]") {
     ParallelReading how;
     how.chunk_bytes = 3;
-    auto parallel = [&](SourceText& s, const auto& f) { parse_parallel(s, f, how); };
     for (std::string text : {"", "\n\n", "/* polygon 3\n0 0 0 */\n// polygon\n", "   "}) {
-        const Outcome many = run(text, parallel);
+        const ReadingSummary many = summarize_reading(text, parallel(how));
         CHECK(many.commands.empty());
         CHECK(many.error.empty());
     }
-    CHECK(run("/* polygon 3\n", parallel).error == run("/* polygon 3\n", parse_sequential).error);
+    CHECK(summarize_reading("/* polygon 3\n", parallel(how)).error ==
+          summarize_reading("/* polygon 3\n", parse_sequential).error);
 }
