@@ -46,8 +46,12 @@ endif()
 if(GDL_BUILD_VIEWER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer/CMakeLists.txt)
   add_subdirectory(viewer)
 endif()
-if(GDL_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+if(GDL_BUILD_SIM)
+  # The simulation library, the experiments over it (sweeps, reports), and the
+  # aquasim program that wires them and the viewer's window together.
   add_subdirectory(sim)
+  add_subdirectory(experiments)
+  add_subdirectory(aquasim)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)

@@ -34,7 +34,7 @@ for t in Xvfb osgviewer python3; do command -v "$t" >/dev/null || die "$t not fo
 ensure_system_tools
 
 make_workdir
-snapshot_binaries viewer/gdlview tools/gdl_terrain_gen sim/tools/aquasim
+snapshot_binaries viewer/gdlview tools/gdl_terrain_gen aquasim/aquasim
 # The plugin-free gdlview and OSG's own osgviewer; one X server for both.
 exec 3< <(exec Xvfb -displayfd 1 -screen 0 1280x720x24 -nolisten tcp 2>/dev/null)
 xvfb_pid=$!

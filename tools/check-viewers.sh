@@ -18,7 +18,7 @@
 #    counts (from --verbose) must match the file too.
 # 5. Recorded walks (docs/recording.md): a simulated 20 s walk, `aquasim
 #    --headless --duration 20 --record walk_sim.glb --record-world --csv`
-#    (when build/sim/tools/aquasim is built), its pose expected from its CSV
+#    (when build/aquasim/aquasim is built), its pose expected from its CSV
 #    log; and a synthetic 20 s walk at 30 samples a second
 #    (tools/viewer-checks/synthetic_walk.py) through gdl2gltf --animate, once
 #    with a key at every sample and once reduced (0.1 degree, 0.05 cm) with
@@ -204,14 +204,14 @@ $NICE "$build/converters/gdl2gltf" models/aquarobot/aquarobot.assembly --animate
 declare -A tol=([walk.glb]="0.01 0.01" [walk_world.glb]="0.11 0.06" [walk_sim.glb]="0.01 0.01")
 declare -A pose=([walk.glb]="$out/walk.pose.json" [walk_world.glb]="$out/walk.pose.json")
 $NICE python3 "$checks/expected_pose.py" "$walk" 12.5 leg1.hip > "$out/walk.pose.json"
-if [ -x "$build/sim/tools/aquasim" ]; then
-  $NICE "$build/sim/tools/aquasim" --headless --duration 20 -q --csv "$out/walk_sim.csv" \
+if [ -x "$build/aquasim/aquasim" ]; then
+  $NICE "$build/aquasim/aquasim" --headless --duration 20 -q --csv "$out/walk_sim.csv" \
     --record "$out/walk_sim.glb" --record-world || fail "aquasim --record failed"
   $NICE python3 "$checks/expected_pose.py" "$out/walk_sim.csv" 12.5 leg1.hip > "$out/walk_sim.pose.json"
   walks=(walk_sim.glb "${walks[@]}")
   pose[walk_sim.glb]="$out/walk_sim.pose.json"
 else
-  echo "check-viewers: $build/sim/tools/aquasim is not built: no simulated walk, the synthetic ones only"
+  echo "check-viewers: $build/aquasim/aquasim is not built: no simulated walk, the synthetic ones only"
 fi
 if [ -d "$here/tools/validator/node_modules/gltf-validator" ]; then
   node "$here/tools/validator/validate.mjs" "${walks[@]/#/$out/}" \

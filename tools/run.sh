@@ -34,7 +34,7 @@ if [ -x "$build/converters/gdl2gltf" ]; then
   echo "== gdl2gltf: models/ -> out/"
   "$build/converters/gdl2gltf" "${libs[@]}" models -o out/ --format glb
 fi
-aquasim="$build/sim/tools/aquasim"
+aquasim="$build/aquasim/aquasim"
 if [ -x "$aquasim" ]; then
   mkdir -p out
   for placement in 1994 improved; do

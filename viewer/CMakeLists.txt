@@ -34,7 +34,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/gdlview.cpp)
   target_link_libraries(gdlview PRIVATE gdl_viewer CLI11::CLI11)
 endif()
 # aquasim's window: gdl_viewer over the simulation (the simulation never
-# depends on the viewer; sim/tools/ links this when it exists).
+# depends on the viewer; aquasim/ links this when it exists).
 if(GDL_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/sim/include/gdl/sim/simulation.hpp)
   add_library(gdl_viewer_sim src/sim_scene.cpp src/sim_keys.cpp src/sim_window.cpp)
   target_link_libraries(gdl_viewer_sim PUBLIC gdl_viewer gdl_sim)

@@ -1,10 +1,10 @@
 # Sweeps: the plan (Catch2), and aquasim sweep/report end to end (scripts run
 # against the real aquasim: locally, through GNU parallel, through a one-node
 # Slurm cluster started by the test). Exit 77 is a skip, with its reason.
-if(NOT TARGET gdl_sim)
+if(NOT TARGET gdl_experiments)
   return()
 endif()
-gdl_add_test(NAME sweep_spec_test SOURCES sweep_spec_test.cpp LIBS gdl_sim LABELS sim sweep)
+gdl_add_test(NAME sweep_spec_test SOURCES sweep_spec_test.cpp LIBS gdl_experiments LABELS sim sweep)
 
 if(TARGET aquasim)
   foreach(_script spec_errors resume failing_run emit_jobs report slurm)

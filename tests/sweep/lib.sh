@@ -5,7 +5,7 @@ set -euo pipefail
 
 AQUASIM="$(realpath "${1:?usage: $0 PATH/TO/aquasim}")"
 ROOT="$(pwd)"  # CTest runs these from the source tree's root
-WORLDS="$ROOT/sim/sweeps/worlds"
+WORLDS="$ROOT/experiments/sweeps/worlds"
 SCRATCH="$(mktemp -d "${TMPDIR:-/tmp}/aquasim-sweep-test.XXXXXX")"
 CLEANUPS=()
 on_exit() {

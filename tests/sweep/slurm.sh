@@ -3,7 +3,7 @@
 # (slurmctld, slurmd, munge in a scratch directory); its results.csv matches
 # the same sweep run locally, apart from timings. Skipped (exit 77) where the
 # cluster cannot start. A second argument sweeps that spec instead of the
-# small one (sim/sweeps/example.toml: the 60 runs of the issue's done-when).
+# small one (experiments/sweeps/example.toml: the 60 runs of the issue's done-when).
 SPEC_ARG="${2:+$(realpath "$2")}"
 source "$(dirname "$0")/lib.sh"
 source "$(dirname "$0")/slurm_cluster.sh"

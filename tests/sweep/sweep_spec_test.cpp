@@ -1,7 +1,7 @@
 // The sweep's plan: the product of worlds and option values, and run seeds
 // and ids that stay the same whatever else the spec holds.
 #include "gdl/diagnostics.hpp"
-#include "gdl/sim/sweep.hpp"
+#include "gdl/experiments/sweep.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -20,7 +20,7 @@ std::string write_spec(const std::string& name, const std::string& text) {
     return (dir / name).string();
 }
 
-const std::string kSlope = std::string(GDL_SOURCE_DIR) + "/sim/sweeps/worlds/slope.gdl";
+const std::string kSlope = std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/worlds/slope.gdl";
 
 std::string spec_text(int seed, const std::string& gaits, const std::string& extra_world) {
     return "seed = " + std::to_string(seed) + "\n[options]\nduration = 2\ngait = [" + gaits +
@@ -29,7 +29,7 @@ std::string spec_text(int seed, const std::string& gaits, const std::string& ext
            kSlope + "\"]\n" + extra_world;
 }
 
-const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs,
+const gdl::experiments::SweepRun* find(const std::vector<gdl::experiments::SweepRun>& runs,
                                const std::string& world, const std::string& gait,
                                const std::string& placement, const std::string& speed) {
     for (const auto& r : runs) {
@@ -47,9 +47,9 @@ const gdl::sim::SweepRun* find(const std::vector<gdl::sim::SweepRun>& runs,
 }  // namespace
 
 TEST_CASE("every combination of worlds and option values is one run, worlds outermost") {
-    auto spec = gdl::sim::load_sweep_spec(
+    auto spec = gdl::experiments::load_sweep_spec(
         write_spec("a.toml", spec_text(1, "\"tripod\", \"wave\", \"ripple\"", "")));
-    auto runs = gdl::sim::expand_sweep(spec);
+    auto runs = gdl::experiments::expand_sweep(spec);
     REQUIRE(runs.size() == 2 * 3 * 2 * 2);
     CHECK(runs.front().world == "bundled");
     CHECK(runs.back().world == "slope");
@@ -68,26 +68,26 @@ TEST_CASE("every combination of worlds and option values is one run, worlds oute
 }
 
 TEST_CASE("a run's seed and id depend on the spec's seed, its world and its values only") {
-    std::string other = std::string(GDL_SOURCE_DIR) + "/sim/sweeps/worlds/rough.gdl";
+    std::string other = std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/worlds/rough.gdl";
     std::string text = spec_text(1, "\"tripod\"", "");
     std::string moved = text;
     moved.replace(moved.find(kSlope), kSlope.size(), other);  // "slope" now names other files
     auto as_given =
-        gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("given.toml", text)));
+        gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec("given.toml", text)));
     auto renamed =
-        gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec("moved.toml", moved)));
+        gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec("moved.toml", moved)));
     CHECK(as_given[0].id == renamed[0].id);          // bundled: unchanged
     CHECK(as_given.back().id != renamed.back().id);  // slope: other files, other runs
 
-    auto small = gdl::sim::expand_sweep(
-        gdl::sim::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
-    auto big = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
+    auto small = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
+    auto big = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec(
         "big.toml",
         spec_text(1, "\"wave\", \"tripod\"",
                   "[[worlds]]\nname = \"steps\"\nterrain = [\"" + std::string(GDL_SOURCE_DIR) +
-                      "/sim/sweeps/worlds/steps.gdl\"]\n"))));
-    auto reseeded = gdl::sim::expand_sweep(
-        gdl::sim::load_sweep_spec(write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
+                      "/experiments/sweeps/worlds/steps.gdl\"]\n"))));
+    auto reseeded = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
     for (const auto& r : small) {
         const auto* same = find(big, r.world, "tripod", r.params[3].second, r.params[1].second);
         REQUIRE(same != nullptr);
@@ -99,8 +99,8 @@ TEST_CASE("a run's seed and id depend on the spec's seed, its world and its valu
 }
 
 TEST_CASE("a run's arguments are aquasim's options, the world's files absolute") {
-    auto runs = gdl::sim::expand_sweep(
-        gdl::sim::load_sweep_spec(write_spec("args.toml", spec_text(3, "\"wave\"", ""))));
+    auto runs = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("args.toml", spec_text(3, "\"wave\"", ""))));
     const auto* r = find(runs, "slope", "wave", "improved", "0.3");
     REQUIRE(r != nullptr);
     std::vector<std::string> expected = {
@@ -118,9 +118,9 @@ TEST_CASE("a run's arguments are aquasim's options, the world's files absolute")
 }
 
 TEST_CASE("a JSON spec gives the runs of the same TOML spec") {
-    auto toml = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(
+    auto toml = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(
         write_spec("same.toml", spec_text(9, "\"tripod\", \"ripple\"", ""))));
-    auto json = gdl::sim::expand_sweep(gdl::sim::load_sweep_spec(write_spec(
+    auto json = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec(
         "same.json",
         "{\"seed\": 9, \"options\": {\"duration\": 2.0, \"gait\": [\"tripod\", \"ripple\"],\n"
         "\"placement\": [\"1994\", \"improved\"], \"speed\": [0.3, 0.6]},\n"
@@ -138,7 +138,7 @@ TEST_CASE("a spec naming a world file that is not there is an error at that name
                                   "seed = 1\n[options]\nspeed = 0.5\n[[worlds]]\nname = \"w\"\n"
                                   "water = [\"gone.gdl\"]\n");
     try {
-        gdl::sim::load_sweep_spec(path);
+        gdl::experiments::load_sweep_spec(path);
         FAIL("no error");
     } catch (const gdl::ParseError& e) {
         CHECK(e.line() == 6);
@@ -147,13 +147,13 @@ TEST_CASE("a spec naming a world file that is not there is an error at that name
     }
 }
 
-TEST_CASE("the example specs in sim/sweeps load, each world's files found") {
+TEST_CASE("the example specs in experiments/sweeps load, each world's files found") {
     auto example =
-        gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/example.toml");
-    CHECK(gdl::sim::expand_sweep(example).size() == 5 * 3 * 2 * 2);
+        gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/example.toml");
+    CHECK(gdl::experiments::expand_sweep(example).size() == 5 * 3 * 2 * 2);
     CHECK(example.worlds.back().water.size() == 1);
-    auto quick = gdl::sim::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/sim/sweeps/quick.json");
-    CHECK(gdl::sim::expand_sweep(quick).size() == 4 * 3 * 2 * 2);
+    auto quick = gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/quick.json");
+    CHECK(gdl::experiments::expand_sweep(quick).size() == 4 * 3 * 2 * 2);
     for (const auto& w : quick.worlds)
         for (const auto& f : w.terrain) CHECK(fs::is_regular_file(f));
 }

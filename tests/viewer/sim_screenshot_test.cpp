@@ -31,7 +31,7 @@ std::string binary(const std::string& relative) {
 
 gdl::Image walk_picture(const std::string& dir, const std::string& name, const std::string& extra) {
     const std::string out = dir + "/" + name + ".png";
-    REQUIRE(run(quote(std::string(GDL_BINARY_DIR) + "/sim/tools/aquasim") +
+    REQUIRE(run(quote(std::string(GDL_BINARY_DIR) + "/aquasim/aquasim") +
                 " -q --duration 8 --size 480x270" + " --screenshot " + quote(out) + " " + extra) ==
             0);
     return gdl::osg_image_reader().read(out);
@@ -83,7 +83,7 @@ TEST_CASE("aquasim --robot: a file that is not a conversion of the assembly is a
                 quote(models + "/aquarobot/torso_lodh.gdl") + " --library " +
                 quote(models + "/aquarobot/materials.gdl") + " -I " + quote(models + "/aquarobot") +
                 " -o " + quote(dir + "/torso.glb")) == 0);
-    const std::string aquasim = binary("sim/tools/aquasim");
+    const std::string aquasim = binary("aquasim/aquasim");
     const std::string log = quote(dir + "/log.txt");
     CHECK(run(aquasim + " --screenshot " + quote(dir + "/x.png") + " --robot " +
               quote(dir + "/torso.glb") + " 2> " + log) == 2);

@@ -1,0 +1,400 @@
+// One frame of the simulation, stage by stage: plan a step (between steps
+// only), move the body along it, move the swinging feet and set them down,
+// follow the ground with the body, solve the legs, record the frame.
+#include "simulation/simulation_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace gdl::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kClearance = 4.0;   // cm a high swing keeps above the terrain ahead
+constexpr double kPathSamples = 16;  // terrain probes along a swing path
+constexpr double kHighLift = 0.25;   // share of a high swing spent lifting (and lowering)
+constexpr double kDescentSpeed =
+    40.0;  // cm/s: a foot still in the air after its arc keeps going down
+constexpr double kMaxOvershoot = 30.0;  // cm below the planned foothold: the ground is not there
+constexpr double kAttitudeTime = 0.3;   // s, the body's time constant following the ground
+const PadGeometry kPad;
+
+double approach(double v, double target, double step) {
+    return v < target ? std::min(target, v + step) : std::max(target, v - step);
+}
+
+double smooth(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * (3 - 2 * u);
+}
+
+std::string cm(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f", v);
+    return b;
+}
+
+// The ground under (x, z), or, should a query on a mesh edge slip through,
+// under a point a millimetre aside: "no terrain" must mean the world ends,
+// not a crack between two triangles. (EmbreeTerrain's scene is watertight
+// now; this costs one query where there is ground, and keeps the walker
+// safe over a TerrainQuery of another make.)
+std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
+    if (auto g = world.ground_below(x, z)) return g;
+    for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07},
+                          std::pair{0.07, -0.1}})
+        if (auto g = world.ground_below(x + dx, z + dz)) return g;
+    return std::nullopt;
+}
+
+GaitView make_view(const Simulation::State& s) {
+    GaitView v;
+    v.body = s.body;
+    for (std::size_t l = 0; l < 6; ++l) {
+        v.feet[l] = s.feet[l].sole;
+        v.contact[l] = s.feet[l].contact;
+    }
+    v.neutral = s.neutral;
+    v.command = s.command;
+    return v;
+}
+
+// The 1994 arc (walk.C's move_tripod_group: a sine lift capped at
+// MAX_FOOT_LIFT, on a line between the lift-off and landing heights) or,
+// where the terrain ahead rises above it, lift, carry over, and lower.
+Vec3d swing_point(const Swing& w, double s, bool* horizontal_done = nullptr) {
+    s = std::clamp(s, 0.0, 1.0);
+    double h, y;
+    if (!w.high) {
+        h = s;
+        y = w.start.y() + (w.goal_y - w.start.y()) * s +
+            std::min(kMaxFootLift, w.travel / 2 * std::sin(kPi * s));
+    } else if (s < kHighLift) {
+        h = 0;
+        y = w.start.y() + (w.top_y - w.start.y()) * smooth(s / kHighLift);
+    } else if (s <= 1 - kHighLift) {
+        h = smooth((s - kHighLift) / (1 - 2 * kHighLift));
+        y = w.top_y;
+    } else {
+        h = 1;
+        y = w.top_y + (w.goal_y - w.top_y) * smooth((s - (1 - kHighLift)) / kHighLift);
+    }
+    if (horizontal_done) *horizontal_done = h >= 1;
+    return Vec3d(w.start.x() + (w.goal_x - w.start.x()) * h, y,
+                 w.start.z() + (w.goal_z - w.start.z()) * h);
+}
+
+void start_swing(Simulation::State& s, int leg, double gx, double gz) {
+    Swing& w = s.swing[std::size_t(leg)];
+    FootState& f = s.feet[std::size_t(leg)];
+    w = Swing{};
+    w.start = f.sole;
+    w.goal_x = gx, w.goal_z = gz;
+    // Aim at the ground under the pad's centre: where the terrain under the
+    // rim is higher, the placement finds it on the way down.
+    auto centre = ground_at(*s.world, gx, gz);
+    w.goal_y = centre ? centre->point.y() : terrain_top(*s.world, gx, gz, kPad.radius);
+    w.travel = std::hypot(gx - w.start.x(), gz - w.start.z());
+    w.last_y = w.start.y();
+    // Query the world along the path: where the terrain (under the whole
+    // pad, a little beyond its rim) rises above the arc, swing high.
+    double top = std::max(w.start.y(), w.goal_y) + kClearance;
+    for (int j = 1; j < int(kPathSamples); ++j) {
+        double u = j / kPathSamples;
+        Vec3d p = swing_point(w, u);
+        double ground = terrain_top(*s.world, w.start.x() + (gx - w.start.x()) * u,
+                                    w.start.z() + (gz - w.start.z()) * u, kPad.radius + 2);
+        if (std::isnan(ground)) continue;
+        // The clearance asked for grows from nothing at lift-off and landing.
+        if (ground + kClearance * std::sin(kPi * u) > p.y()) w.high = true;
+        top = std::max(top, ground + kClearance);
+    }
+    w.top_y = top;
+    f.contact = false;
+    f.swinging = true;
+    f.moving_down = false;
+}
+
+// How far the terrain under a pad at (x, z) departs from its own best plane
+// (cm): small on flat ground, slopes and hills; large across a step's edge,
+// where a pad would rest on the corner. Infinite where part of it has no
+// terrain.
+double foothold_roughness(const World& world, double x, double z) {
+    std::vector<Vec3d> pts;
+    pts.reserve(17);
+    auto probe = [&](double px, double pz) {
+        if (auto h = ground_at(world, px, pz)) pts.push_back(h->point);
+    };
+    probe(x, z);
+    for (int i = 0; i < 8; ++i) {
+        double a = i * kPi / 4;
+        probe(x + kPad.radius / 2 * std::cos(a + kPi / 8),
+              z + kPad.radius / 2 * std::sin(a + kPi / 8));
+        probe(x + kPad.radius * std::cos(a), z + kPad.radius * std::sin(a));
+    }
+    if (pts.size() < 17) return std::numeric_limits<double>::infinity();
+    double a, b, c;
+    if (!fit_ground_plane(pts, a, b, c)) return std::numeric_limits<double>::infinity();
+    double worst = 0;
+    for (const Vec3d& p : pts)
+        worst = std::max(worst, std::abs(p.y() - (a * p.x() + b * p.z() + c)));
+    return worst;
+}
+
+// The gait's foothold, or the nearest one around it (up to a pad radius and
+// a bit, along the swing and across it) whose terrain is close to a plane:
+// a pad does not land astride a step's edge. Returns whether it moved.
+bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz,
+                     double heading_deg) {
+    constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
+    double best = foothold_roughness(world, gx, gz);
+    if (best <= kFlatEnough) return false;
+    double dx = gx - from.x(), dz = gz - from.z(), len = std::hypot(dx, dz);
+    if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
+    dx /= len, dz /= len;
+    double bx = gx, bz = gz;
+    // Rings of candidates, nearest first; on each, beyond the goal (a moved
+    // foothold then shortens the coming stance rather than lengthening it
+    // past the leg's limits), short of it, then to either side.
+    for (double step = 4; step <= kPad.radius + 8; step += 4) {
+        for (auto [along, across] :
+             {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
+              std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
+              std::pair{0.7071, 0.7071}}) {
+            double x = gx + step * (along * dx - across * dz),
+                   z = gz + step * (along * dz + across * dx);
+            double r = foothold_roughness(world, x, z);
+            if (r < best) best = r, bx = x, bz = z;
+        }
+        if (best <= kFlatEnough) break;
+    }
+    bool moved = bx != gx || bz != gz;
+    gx = bx, gz = bz;
+    return moved;
+}
+
+void touch_down(Simulation::State& s, int leg, const PadContact& c) {
+    FootState& f = s.feet[std::size_t(leg)];
+    f.sole = c.sole_center;
+    f.normal = c.normal;
+    f.in_water = c.in_water;
+    f.contact = true;
+    f.swinging = false;
+    f.moving_down = false;
+    s.target_sole[std::size_t(leg)] = c.sole_center;
+    s.target_normal[std::size_t(leg)] = c.normal;
+    s.foot_heading[std::size_t(leg)] = s.body.heading_deg;
+    auto g = ground_at(*s.world, c.sole_center.x(), c.sole_center.z());
+    f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
+    ++s.counters.touchdowns;
+    if (c.in_water) ++s.counters.water_touchdowns;
+    Touchdown td;
+    td.t = s.t;
+    td.leg = leg;
+    td.pad = c;
+    if (s.settings.ground_truth) td.truth = measure_pad(s.world->query(), c, kPad);
+    s.touchdowns.push_back(std::move(td));
+}
+
+void stop(Simulation::State& s, std::string why) {
+    s.stopped = true;
+    s.stop_reason = std::move(why);
+    s.in_step = false;
+    s.body_speed = 0;
+}
+
+}  // namespace
+
+void begin_frame_step(Simulation::State& s) {
+    if (s.next_gait) s.gait = std::move(s.next_gait);  // between steps: every foot is down
+    std::optional<StepPlan> plan = s.gait->plan(make_view(s));
+    if (!plan) return;
+    // Where the ground ends under a planned foothold, the step is not taken.
+    for (int leg : plan->legs) {
+        auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
+        if (!ground_at(*s.world, gx, gz)) {
+            stop(s, "no terrain under leg " + std::to_string(leg + 1) + "'s planned foothold at (" +
+                        cm(gx) + ", " + cm(gz) + ") cm: the step was not taken");
+            return;
+        }
+    }
+    s.plan = *plan;
+    s.in_step = true;
+    s.step_start = s.body;
+    double dx = plan->body_goal.x - s.body.x, dz = plan->body_goal.z - s.body.z;
+    s.path_length = std::hypot(dx, dz) +
+                    kFootRadius * std::abs(plan->body_goal.heading_deg - s.body.heading_deg) * kDeg;
+    s.path_done = 0;
+    s.step_time = 0;
+    std::vector<int> moving;
+    for (int leg : plan->legs) {
+        auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
+        const Vec3d& f = s.feet[std::size_t(leg)].sole;
+        if (std::hypot(gx - f.x(), gz - f.z()) < 0.5) continue;  // already there: stays down
+        if (choose_foothold(*s.world, f, gx, gz, s.body.heading_deg)) ++s.counters.footholds_moved;
+        s.plan.foot_goal[std::size_t(leg)] = {gx, gz};
+        start_swing(s, leg, gx, gz);
+        moving.push_back(leg);
+    }
+    s.plan.legs = moving;
+}
+
+void advance_body(Simulation::State& s, double dt) {
+    const double accel = kMaxAcceleration * dt;
+    if (!s.in_step) {
+        s.body_speed = approach(s.body_speed, 0, accel);
+        return;
+    }
+    double remaining = s.path_length - s.path_done;
+    double target = s.plan.speed_cm_s;
+    if (s.plan.ends_at_rest) target = std::min(target, std::sqrt(2 * kMaxAcceleration * remaining));
+    if (remaining <= 0) target = 0;  // waiting for a foot to find the ground
+    s.body_speed = approach(s.body_speed, target, accel);
+    // The last frame of a step may carry the body a little past its goal:
+    // walk.C's body did not pause between steps, and the next step starts
+    // from where it is. Past the goal it waits for the feet.
+    if (remaining > 0) s.path_done += s.body_speed * dt;
+    if (s.plan.ends_at_rest) s.path_done = std::min(s.path_done, s.path_length);
+    s.step_time += dt;
+    double u = s.path_length > 1e-9 ? s.path_done / s.path_length : 1.0;
+    const PlanarPose &a = s.step_start, &b = s.plan.body_goal;
+    s.body.x = a.x + (b.x - a.x) * u;
+    s.body.z = a.z + (b.z - a.z) * u;
+    s.body.heading_deg = a.heading_deg + (b.heading_deg - a.heading_deg) * u;
+}
+
+void advance_swings(Simulation::State& s, double dt) {
+    if (!s.in_step) return;
+    double u_body = s.path_length > 1e-9 ? s.path_done / s.path_length : 1.0;
+    double u_time = s.plan.min_duration_s > 0 ? s.step_time / s.plan.min_duration_s : 1.0;
+    // The feet keep pace with the body (walk.C's distance to go), but take
+    // at least the step's minimum time when the body hardly moves.
+    double u = s.path_length > 1.0 ? std::min(u_body, u_time) : u_time;
+    u = std::min(u, 1.0);
+    bool all_down = true;
+    for (int leg : s.plan.legs) {
+        FootState& f = s.feet[std::size_t(leg)];
+        if (f.contact) continue;
+        Swing& w = s.swing[std::size_t(leg)];
+        Vec3d p = swing_point(w, u);
+        if (u >= 1 && p.y() >= w.last_y - 1e-9)
+            p.y() = w.last_y - kDescentSpeed * dt;  // keep going down
+        f.moving_down = p.y() < w.last_y - 1e-9;
+        w.last_y = p.y();
+        f.sole = p;
+        f.normal = Vec3d::UnitY();  // level in the air, as walk.C kept it
+        s.target_sole[std::size_t(leg)] = p;
+        s.target_normal[std::size_t(leg)] = f.normal;
+        auto g = ground_at(*s.world, p.x(), p.z());
+        f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
+        f.in_water = false;
+        if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask))
+            f.in_water = wsurf->point.y() > p.y();
+        if (f.moving_down) {
+            // The thesis' two flags: only a descending foot not in contact casts.
+            FootProbe probe{p, -s.body.heading_deg, true, false};
+            std::optional<PadContact> c =
+                s.placement->place(s.world->query(), probe, &s.cast[std::size_t(leg)]);
+            if (c && c->contact) touch_down(s, leg, *c);
+        }
+        if (!f.contact) {
+            all_down = false;
+            if (u >= 1 && p.y() < w.goal_y - kMaxOvershoot) {
+                stop(s, "leg " + std::to_string(leg + 1) + " found no ground within " +
+                            cm(kMaxOvershoot) + " cm below its foothold at (" + cm(w.goal_x) +
+                            ", " + cm(w.goal_z) + ") cm");
+                return;
+            }
+        }
+    }
+    if (u >= 1 && u_body >= 1 && all_down) {
+        s.in_step = false;
+        ++s.counters.steps;
+    }
+}
+
+void settle_body(Simulation::State& s, double dt, bool immediate) {
+    // The ground under the feet: where a foot stands, its sole; where it
+    // swings, the foothold it is going to. The body so rises and tilts onto a
+    // ledge as its feet plan to, not only once they are up, and no lifted
+    // foot makes it drop.
+    std::vector<Vec3d> standing;
+    for (std::size_t l = 0; l < 6; ++l) {
+        const FootState& f = s.feet[l];
+        if (f.contact)
+            standing.push_back(f.sole);
+        else if (f.swinging)
+            standing.push_back(Vec3d(s.swing[l].goal_x, s.swing[l].goal_y, s.swing[l].goal_z));
+    }
+    double a, b, c;
+    if (!fit_ground_plane(standing, a, b, c)) return;  // hold the last attitude
+    double target_y = a * s.body.x + b * s.body.z + c + kRobotHeight;
+    Vec3d up = Vec3d(-a, 1, -b).normalized();
+    double roll, pitch;
+    attitude_from_normal(up, s.body.heading_deg, roll, pitch);
+    double k = immediate ? 1.0 : 1.0 - std::exp(-dt / kAttitudeTime);
+    s.body_y += k * (target_y - s.body_y);
+    s.roll += k * (roll - s.roll);
+    s.pitch += k * (pitch - s.pitch);
+}
+
+void solve_legs(Simulation::State& s) {
+    const LegKinematics& kin = *s.kin;
+    kin.set_body_pose(s.posture, Vec3d(s.body.x, s.body_y, s.body.z), s.body.heading_deg, s.pitch,
+                      s.roll);
+    s.world_tf = world_transforms(s.assembly, s.posture);
+    for (int leg = 0; leg < 6; ++leg) {
+        FootState& f = s.feet[std::size_t(leg)];
+        Vec3d ankle =
+            s.target_sole[std::size_t(leg)] + kPad.ankle_height * s.target_normal[std::size_t(leg)];
+        LegSolution sol = kin.solve_limited(s.world_tf, leg, ankle);
+        f.ik_failed = !sol.ok();
+        if (sol.ok())
+            s.angles[std::size_t(leg)] = sol.angles;
+        else
+            ++s.counters.ik_failures;  // never clamped: the leg holds its last angles
+        kin.set_angles(s.posture, leg, s.angles[std::size_t(leg)]);
+    }
+    s.world_tf = world_transforms(s.assembly, s.posture);
+    for (int leg = 0; leg < 6; ++leg) {
+        FootState& f = s.feet[std::size_t(leg)];
+        const Vec3d ankle = s.world_tf[std::size_t(kin.ankle_frame(leg))].block<3, 1>(0, 3);
+        const Vec3d knee = s.world_tf[std::size_t(kin.joint_frame(leg, 2))].block<3, 1>(0, 3);
+        const Vec3d axis = (knee - ankle).normalized();
+        // The pad tilts with the leg once the ball joint is at its limit
+        // (thesis Figure 10); the gait is told when that begins.
+        Vec3d n = limit_tilt(s.target_normal[std::size_t(leg)], axis, kin.ball_joint_limit(leg));
+        bool limited = (n - s.target_normal[std::size_t(leg)]).norm() > 1e-9;
+        f.normal = n;
+        f.sole = ankle - kPad.ankle_height * n;
+        if (limited && f.contact && !f.ball_joint_limited) {
+            ++s.counters.ball_joint_limits;
+            s.gait->ball_joint_limited(leg, f.sole);
+        }
+        f.ball_joint_limited = limited;
+        double heading = f.contact ? s.foot_heading[std::size_t(leg)] : s.body.heading_deg;
+        kin.place_foot(s.world_tf, s.posture, leg, ankle, n, heading);
+    }
+}
+
+void finish_frame(Simulation::State& s) {
+    FrameRecord& r = s.frame;
+    r.t = s.t;
+    r.body_pos = Vec3d(s.body.x, s.body_y, s.body.z);
+    r.body_rpy_deg = Vec3d(s.roll, s.pitch, s.body.heading_deg);
+    r.legs = s.angles;
+    r.feet = s.feet;
+    std::vector<std::array<double, 2>> support;
+    for (const FootState& f : s.feet)
+        if (f.contact) support.push_back({f.sole.x(), f.sole.z()});
+    r.feet_in_contact = int(support.size());
+    // The torso's centre stands for the centre of mass (see sim/README.md).
+    r.stability_margin_cm = support_margin({s.body.x, s.body.z}, std::move(support));
+    s.counters.min_stability_margin_cm =
+        std::min(s.counters.min_stability_margin_cm, r.stability_margin_cm);
+}
+
+}  // namespace gdl::sim

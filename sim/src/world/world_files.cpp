@@ -1,0 +1,177 @@
+// World files: NPSGDL2 through the parser's Session, converted assets
+// through assimp, both into canonical triangle surfaces.
+#include "world/world_files.hpp"
+
+#include "gdl/diagnostics.hpp"
+#include "gdl/session.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <tuple>
+
+namespace gdl::sim::detail {
+namespace {
+
+bool vec_less(const Vec3d& a, const Vec3d& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+}
+
+Vec3d place(const Mat4d& m, const Vec3f& p) {
+    return (m * Vec4d(p.x(), p.y(), p.z(), 1.0)).head<3>();
+}
+
+// The node's transform composed with its ancestors' (identity for parsed
+// files, whose vertices are baked; set on an assembly's joints).
+Mat4d node_world(const Scene& scene, std::uint32_t index) {
+    Mat4d m = Mat4d::Identity();
+    for (int i = int(index); i >= 0; i = scene.nodes[std::size_t(i)].parent)
+        m = scene.nodes[std::size_t(i)].transform * m;
+    return m;
+}
+
+void add_node_triangles(const Scene& scene, std::uint32_t index, FileTriangles& out) {
+    const Node& node = scene.nodes[index];
+    const Mat4d world = node_world(scene, index);
+    for (const Primitive& p : node.primitives) {
+        const State& state = scene.states.at(p.state);
+        const bool water = state.material >= 0 &&
+                           is_water_material(scene.materials.at(std::size_t(state.material)).name);
+        std::vector<Triangle>& dst = water ? out.water : out.terrain;
+        const std::uint32_t* idx = node.indices.data() + p.first_index;
+        const std::uint32_t n = p.index_count;
+        // Triangles whose corners repeat an index are left out, as the
+        // glTF writer leaves them out, so a converted world matches.
+        auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+            if (a == b || b == c || a == c) return;
+            dst.push_back({place(world, node.positions[a]), place(world, node.positions[b]),
+                           place(world, node.positions[c])});
+        };
+        switch (p.topology) {
+        case Topology::TriangleStrip:
+            for (std::uint32_t i = 0; i + 2 < n; ++i) {
+                if (i % 2 == 0)
+                    tri(idx[i], idx[i + 1], idx[i + 2]);
+                else
+                    tri(idx[i + 1], idx[i], idx[i + 2]);  // GL's odd triangles wind back
+            }
+            break;
+        case Topology::Triangles:
+            for (std::uint32_t i = 0; i + 2 < n; i += 3) tri(idx[i], idx[i + 1], idx[i + 2]);
+            break;
+        case Topology::LineStrip:
+        case Topology::LineLoop: break;  // lines are not ground
+        }
+    }
+    for (std::uint32_t child : node.children) add_node_triangles(scene, child, out);
+}
+
+void add_ai_node(const aiScene& scene, const aiNode& node, const Mat4d& parent,
+                 FileTriangles& out) {
+    Mat4d local;
+    const aiMatrix4x4& t = node.mTransformation;  // row-major, column vectors
+    local << t.a1, t.a2, t.a3, t.a4, t.b1, t.b2, t.b3, t.b4, t.c1, t.c2, t.c3, t.c4, t.d1, t.d2,
+        t.d3, t.d4;
+    const Mat4d world = parent * local;
+    for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+        const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+        const aiMaterial* mat = mesh.mMaterialIndex < scene.mNumMaterials
+                                    ? scene.mMaterials[mesh.mMaterialIndex]
+                                    : nullptr;
+        const bool water = mat && is_water_material(mat->GetName().C_Str());
+        std::vector<Triangle>& dst = water ? out.water : out.terrain;
+        for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+            const aiFace& face = mesh.mFaces[f];
+            if (face.mNumIndices != 3) continue;  // points and lines are not ground
+            Triangle tri;
+            for (int k = 0; k < 3; ++k) {
+                const aiVector3D& v = mesh.mVertices[face.mIndices[k]];
+                tri[std::size_t(k)] = place(world, Vec3f(v.x, v.y, v.z));
+            }
+            dst.push_back(tri);
+        }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+        add_ai_node(scene, *node.mChildren[c], world, out);
+}
+
+}  // namespace
+
+bool is_water_material(const std::string& name) {
+    std::string base = name.substr(0, name.find('+'));
+    // gdl2gltf's OBJ writer numbers the MTL names: "m3_water".
+    if (base.size() > 2 && base[0] == 'm' && std::isdigit(static_cast<unsigned char>(base[1]))) {
+        const std::size_t underscore = base.find('_');
+        if (underscore != std::string::npos &&
+            std::all_of(base.begin() + 1, base.begin() + std::ptrdiff_t(underscore),
+                        [](unsigned char c) { return std::isdigit(c); }))
+            base = base.substr(underscore + 1);
+    }
+    return base == "water";
+}
+
+bool is_asset_path(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".glb" || ext == ".gltf" || ext == ".obj";
+}
+
+FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files) {
+    LoadOptions options;
+    options.include_dirs = files.include_dirs;
+    Session session(options);  // one per file: a file's definitions stay its own
+    for (const std::string& library : files.libraries) session.load(library);
+    const std::uint32_t root = session.load(path);
+    FileTriangles out;
+    add_node_triangles(session.scene(), root, out);
+    return out;
+}
+
+FileTriangles read_asset_file(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw gdl::Error(path + ": error: cannot open the world file (no such file)");
+    Assimp::Importer importer;
+    // Triangulate only: anything that moves or merges vertices would make a
+    // converted world differ from its source.
+    const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
+    if (!scene || !scene->mRootNode)
+        throw gdl::Error(path +
+                         ": error: cannot read the world file: " + importer.GetErrorString());
+    FileTriangles out;
+    add_ai_node(*scene, *scene->mRootNode, Mat4d::Identity(), out);
+    return out;
+}
+
+Surface make_surface(std::vector<Triangle> triangles, std::uint32_t mask, const std::string& file,
+                     const std::string& name) {
+    Surface s;
+    s.file = file;
+    s.name = name;
+    s.mask = mask;
+    s.vertices.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+        for (const Vec3d& v : t) s.vertices.push_back(v);
+    std::sort(s.vertices.begin(), s.vertices.end(), vec_less);
+    s.vertices.erase(std::unique(s.vertices.begin(), s.vertices.end()), s.vertices.end());
+    auto index_of = [&](const Vec3d& v) {
+        return std::uint32_t(std::lower_bound(s.vertices.begin(), s.vertices.end(), v, vec_less) -
+                             s.vertices.begin());
+    };
+    s.triangles.reserve(triangles.size());
+    for (const Triangle& t : triangles) {
+        std::array<std::uint32_t, 3> i{index_of(t[0]), index_of(t[1]), index_of(t[2])};
+        if (i[0] == i[1] || i[1] == i[2] || i[0] == i[2]) continue;  // a corner repeats
+        std::rotate(i.begin(), std::min_element(i.begin(), i.end()), i.end());
+        s.triangles.push_back(i);
+    }
+    std::sort(s.triangles.begin(), s.triangles.end());
+    return s;
+}
+
+}  // namespace gdl::sim::detail
