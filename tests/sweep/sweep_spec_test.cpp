@@ -30,8 +30,8 @@ std::string spec_text(int seed, const std::string& gaits, const std::string& ext
 }
 
 const gdl::experiments::SweepRun* find(const std::vector<gdl::experiments::SweepRun>& runs,
-                               const std::string& world, const std::string& gait,
-                               const std::string& placement, const std::string& speed) {
+                                       const std::string& world, const std::string& gait,
+                                       const std::string& placement, const std::string& speed) {
     for (const auto& r : runs) {
         auto has = [&](const char* k, const std::string& v) {
             return std::find(r.params.begin(), r.params.end(), std::make_pair(std::string(k), v)) !=
@@ -72,22 +72,22 @@ TEST_CASE("a run's seed and id depend on the spec's seed, its world and its valu
     std::string text = spec_text(1, "\"tripod\"", "");
     std::string moved = text;
     moved.replace(moved.find(kSlope), kSlope.size(), other);  // "slope" now names other files
-    auto as_given =
-        gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec("given.toml", text)));
-    auto renamed =
-        gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec("moved.toml", moved)));
+    auto as_given = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("given.toml", text)));
+    auto renamed = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("moved.toml", moved)));
     CHECK(as_given[0].id == renamed[0].id);          // bundled: unchanged
     CHECK(as_given.back().id != renamed.back().id);  // slope: other files, other runs
 
-    auto small = gdl::experiments::expand_sweep(
-        gdl::experiments::load_sweep_spec(write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
+    auto small = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(
+        write_spec("small.toml", spec_text(1, "\"tripod\"", ""))));
     auto big = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(write_spec(
         "big.toml",
         spec_text(1, "\"wave\", \"tripod\"",
                   "[[worlds]]\nname = \"steps\"\nterrain = [\"" + std::string(GDL_SOURCE_DIR) +
                       "/experiments/sweeps/worlds/steps.gdl\"]\n"))));
-    auto reseeded = gdl::experiments::expand_sweep(
-        gdl::experiments::load_sweep_spec(write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
+    auto reseeded = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(
+        write_spec("reseeded.toml", spec_text(2, "\"tripod\"", ""))));
     for (const auto& r : small) {
         const auto* same = find(big, r.world, "tripod", r.params[3].second, r.params[1].second);
         REQUIRE(same != nullptr);
@@ -148,11 +148,12 @@ TEST_CASE("a spec naming a world file that is not there is an error at that name
 }
 
 TEST_CASE("the example specs in experiments/sweeps load, each world's files found") {
-    auto example =
-        gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/example.toml");
+    auto example = gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) +
+                                                     "/experiments/sweeps/example.toml");
     CHECK(gdl::experiments::expand_sweep(example).size() == 5 * 3 * 2 * 2);
     CHECK(example.worlds.back().water.size() == 1);
-    auto quick = gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) + "/experiments/sweeps/quick.json");
+    auto quick = gdl::experiments::load_sweep_spec(std::string(GDL_SOURCE_DIR) +
+                                                   "/experiments/sweeps/quick.json");
     CHECK(gdl::experiments::expand_sweep(quick).size() == 4 * 3 * 2 * 2);
     for (const auto& w : quick.worlds)
         for (const auto& f : w.terrain) CHECK(fs::is_regular_file(f));
