@@ -21,6 +21,11 @@ gdl_add_test(NAME sim_walk_test
   SOURCES walk_test.cpp
   LIBS gdl_sim
   LABELS sim TIMEOUT 300)
+# The tripod against walk.C's timing, stride and lift, and over terraces.
+gdl_add_test(NAME sim_walkc_test
+  SOURCES walkc_test.cpp
+  LIBS gdl_sim
+  LABELS sim TIMEOUT 300)
 if(TARGET aquasim)
   find_package(nlohmann_json 3 REQUIRED)
   gdl_add_test(NAME sim_aquasim_test

@@ -75,6 +75,27 @@ TEST_CASE(
 }
 
 TEST_CASE(
+    "the bundled world holds the first walks: 60 s at 60% in each axis heading, 40 s at full speed "
+    "along +X, each ended by its duration") {
+    struct Case {
+        double heading, speed, seconds;
+    };
+    for (Case c : {Case{0, 0.6, 60}, Case{90, 0.6, 60}, Case{180, 0.6, 60}, Case{-90, 0.6, 60},
+                   Case{0, 1.0, 40}}) {
+        INFO("heading " << c.heading << ", " << c.speed * 100 << "%, " << c.seconds << " s");
+        SimSettings s;
+        s.heading_deg = c.heading;
+        s.speed = c.speed;
+        Simulation sim(s);
+        Run r = walk(sim, c.seconds);
+        INFO("stop reason: " << sim.stop_reason());
+        CHECK_FALSE(sim.stopped());
+        CHECK(r.finite);
+        CHECK(r.distance > 0.85 * c.speed * kMaxSpeed * c.seconds);
+    }
+}
+
+TEST_CASE(
     "on flat ground the touchdowns sit flat: p95 orientation error under 0.5 degree, penetration "
     "and gap under 0.2 cm") {
     for (const char* placement : {"1994", "improved"}) {

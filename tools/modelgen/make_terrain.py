@@ -259,12 +259,38 @@ def pond_water():
     return g
 
 
+APRON = 2400.0  # cm: the apron's outer half-width
+
+
+def apron():
+    """Flat sand around the 18 m test floor, out to a 48 m square: room for the
+    walks a user starts first (60 s at 60% in each axis heading, 40 s at full
+    speed along +X, from the origin) to end by their duration, not at the
+    world's edge. Four rectangles, level with the floor's edges (y = 0)."""
+    g = Gdl()
+    g.comment("Flat sand from the test floor's edges (x, z = +-900) out to +-%s, in\n"
+              "four rectangles: the floor's cells stay where a walk from the origin\n"
+              "meets them; past them the walk goes on over level ground." % num(APRON))
+    g.raw("setmaterial sand")
+    g.raw("settexture sand")
+    g.raw("settexenv modulate_env")
+    g.raw(SAND_TEXGEN)
+    r, e = APRON, 900.0
+    flat(g, -r, -r, r, -e)   # south
+    flat(g, -r, e, r, r)     # north
+    flat(g, -r, -e, -e, e)   # west
+    flat(g, e, -e, r, e)     # east
+    return g
+
+
 def world():
     g = Gdl()
-    g.comment("The whole test world in one file: the floor and the pond as units, so\n"
-              "their nodes keep their names (test_floor, pond, pond_water).")
+    g.comment("The whole test world in one file: the floor, the pond and the apron\n"
+              "around them as units, so their nodes keep their names (test_floor,\n"
+              "pond, pond_water, apron).")
     g.raw('loadunit "test_floor.gdl"')
     g.raw('loadunit "pond.gdl"')
+    g.raw('loadunit "apron.gdl"')
     return g
 
 
@@ -275,7 +301,9 @@ def main():
              ("pond.gdl", "the pond: bottom (terrain) and water surface", pond()),
              ("pond_water.gdl", "the pond's water surface (a unit of pond.gdl)", pond_water()),
              ("rock.gdl", "a unit rock, instanced by test_floor.gdl", rock_unit()),
-             ("world.gdl", "the test world: test_floor.gdl and pond.gdl together", world())]
+             ("apron.gdl", "flat sand around the test floor, out to a 48 m square", apron()),
+             ("world.gdl", "the test world: test_floor.gdl, pond.gdl and apron.gdl together",
+              world())]
     for name, what, g in files:
         g.out.insert(0, HEADER % (name, what))
         g.save(os.path.join(out, name))

@@ -65,8 +65,9 @@ PlanarPose group_centre(const GaitView& v, const std::vector<int>& legs) {
     double c = std::cos(out.heading_deg * kDeg), s = std::sin(out.heading_deg * kDeg);
     for (int l : legs) {
         const auto& q = v.neutral[std::size_t(l)];
-        out.x += v.feet[std::size_t(l)].x() - (c * q[0] - s * q[1]);
-        out.z += v.feet[std::size_t(l)].z() - (s * q[0] + c * q[1]);
+        const auto& moved = v.foothold_offset[std::size_t(l)];
+        out.x += v.feet[std::size_t(l)].x() - moved[0] - (c * q[0] - s * q[1]);
+        out.z += v.feet[std::size_t(l)].z() - moved[1] - (s * q[0] + c * q[1]);
     }
     out.x /= double(legs.size());
     out.z /= double(legs.size());
@@ -106,12 +107,16 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
         p.min_duration_s = step_s / 2;
         // A swing longer than this gait's own (the first after a switch, or
         // after a change of speed) takes longer, and the body slows to match:
-        // no foot moves faster than in the gait's steady walk.
+        // no foot moves faster than in the gait's steady walk. What a foothold
+        // moved off a step's edge adds is not counted: that foot swings a
+        // little faster once, and the walk keeps its speed over steps.
         double travel = 0;
         for (int l : group)
             travel =
                 std::max(travel, distance(p.foot_goal[std::size_t(l)], v.feet[std::size_t(l)].x(),
-                                          v.feet[std::size_t(l)].z()));
+                                          v.feet[std::size_t(l)].z()) -
+                                     std::hypot(v.foothold_offset[std::size_t(l)][0],
+                                                v.foothold_offset[std::size_t(l)][1]));
         double own = p.speed_cm_s * step_s * groups;  // a steady swing's travel
         if (own > 0 && travel > 1.1 * own) {
             p.min_duration_s = std::max(p.min_duration_s, step_s * travel / own);

@@ -82,9 +82,10 @@ void append_csv_row(std::string& out, const FrameRecord& f) {
 std::string summary_json(const Simulation& sim, const HeadlessSettings& h, double distance_cm,
                          double frames_per_second, const std::string& stop_reason) {
     const SimCounters& c = sim.counters();
-    std::vector<double> pen, gap, orient;
+    std::vector<double> pen, gap, orient, early;
     long measured = 0;
     for (const Touchdown& t : sim.touchdowns()) {
+        if (t.early_contact_cm > 0) early.push_back(t.early_contact_cm);
         if (!t.truth.valid) continue;
         ++measured;
         pen.push_back(t.truth.penetration_cm);
@@ -111,6 +112,10 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
     j["steps"] = c.steps;
     j["ball_joint_limits"] = c.ball_joint_limits;
     j["footholds_moved"] = c.footholds_moved;
+    // Touchdowns whose placement reported contact before the swing's end,
+    // and how high above its landing the sole then was.
+    j["early_contacts"] = c.early_contacts;
+    j["early_contact_cm"] = stats(early);
     const FrameRecord& f = sim.frame();
     j["final_body"] = {{"x", round3(f.body_pos.x())},
                        {"y", round3(f.body_pos.y())},

@@ -76,6 +76,7 @@ void Simulation::reset() {
     s.command.turn_deg_s = s.settings.turn_deg_per_s;
     s.posture = rest_posture(s.assembly);
     for (auto& c : s.cast) c.clear();
+    s.foothold_offset = {};
 
     // The robot at rest on the ground beneath the origin: each pad placed
     // on the terrain under its rest place, as the thesis dropped the robot

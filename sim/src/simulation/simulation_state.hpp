@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct Swing {
     bool high = false;  // terrain ahead rises above the 1994 arc: lift first, then carry
     double top_y = 0;   // the carry height of a high swing
     double last_y = 0;  // sole height last frame (for the moving-down flag)
+    // Where the placement sets the pad at the goal, found when the swing
+    // starts: the swing ends there, on walk.C's timing. Without it (no
+    // ground the placement can fit under the goal) the foot descends until
+    // the placement reports contact.
+    std::optional<PadContact> landing;
+    double early_contact_cm = 0;  // see Touchdown; 0 until the placement reports contact
 };
 
 struct Simulation::State {
@@ -54,6 +61,7 @@ struct Simulation::State {
     std::array<FootState, 6> feet;  // as they are (after the ball-joint limit)
     std::array<Vec3d, 6> target_sole{}, target_normal{};  // as the ground or the swing wants them
     std::array<double, 6> foot_heading{};  // the pad's heading (robotics yaw), degrees
+    std::array<std::array<double, 2>, 6> foothold_offset{};  // see GaitView
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;  // the posture's world transforms this frame
 };

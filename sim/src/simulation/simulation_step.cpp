@@ -58,6 +58,7 @@ GaitView make_view(const Simulation::State& s) {
         v.contact[l] = s.feet[l].contact;
     }
     v.neutral = s.neutral;
+    v.foothold_offset = s.foothold_offset;
     v.command = s.command;
     return v;
 }
@@ -93,15 +94,28 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     w = Swing{};
     w.start = f.sole;
     w.goal_x = gx, w.goal_z = gz;
-    // Aim at the ground under the pad's centre: where the terrain under the
-    // rim is higher, the placement finds it on the way down.
-    auto centre = ground_at(*s.world, gx, gz);
-    w.goal_y = centre ? centre->point.y() : terrain_top(*s.world, gx, gz, kPad.radius);
+    // Aim at where the placement sets the pad at the goal, as it will lie at
+    // the step's end (the body's heading then): the swing comes down along
+    // walk.C's sine onto it. The probe starts at the highest terrain under
+    // the pad, so that every segment starts above the ground.
+    double top = terrain_top(*s.world, gx, gz, kPad.radius);
+    if (!std::isnan(top)) {
+        FootProbe probe{Vec3d(gx, top, gz), -s.plan.body_goal.heading_deg, true, false};
+        w.landing = s.placement->place(s.world->query(), probe);
+    }
+    if (w.landing) {
+        w.goal_y = w.landing->sole_center.y();
+    } else {
+        // Nothing the placement can fit here: aim at the ground under the
+        // pad's centre, and let the placement find the ground on the way down.
+        auto centre = ground_at(*s.world, gx, gz);
+        w.goal_y = centre ? centre->point.y() : top;
+    }
     w.travel = std::hypot(gx - w.start.x(), gz - w.start.z());
     w.last_y = w.start.y();
     // Query the world along the path: where the terrain (under the whole
     // pad, a little beyond its rim) rises above the arc, swing high.
-    double top = std::max(w.start.y(), w.goal_y) + kClearance;
+    double carry = std::max(w.start.y(), w.goal_y) + kClearance;
     for (int j = 1; j < int(kPathSamples); ++j) {
         double u = j / kPathSamples;
         Vec3d p = swing_point(w, u);
@@ -110,9 +124,9 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
         if (std::isnan(ground)) continue;
         // The clearance asked for grows from nothing at lift-off and landing.
         if (ground + kClearance * std::sin(kPi * u) > p.y()) w.high = true;
-        top = std::max(top, ground + kClearance);
+        carry = std::max(carry, ground + kClearance);
     }
-    w.top_y = top;
+    w.top_y = carry;
     f.contact = false;
     f.swinging = true;
     f.moving_down = false;
@@ -144,12 +158,60 @@ double foothold_roughness(const World& world, double x, double z) {
     return worst;
 }
 
+// Whether `leg` can stand on the ground at (x, z) through its coming
+// stance: its ball joint within reach and the joints' limits with the body
+// at both ends of that stance, as the plane of the footholds will carry it.
+// The stance is centred where the gait planned the foothold, at the leg's
+// rest place: it starts with the body at the step's goal and ends as far
+// past that middle. `plane` is the footholds' ground plane (y = a x + b z + c).
+bool holds_through_stance(const Simulation::State& s, int leg, double x, double z,
+                          const std::array<double, 3>& plane) {
+    auto ground = ground_at(*s.world, x, z);
+    if (!ground) return false;
+    const std::size_t l = std::size_t(leg);
+    const PlanarPose& start = s.plan.body_goal;
+    // The body in the middle of the stance: the planned foothold less the
+    // leg's rest offset at the goal's heading.
+    const auto planned = s.plan.foot_goal[l];
+    const auto offset = to_world(PlanarPose{0, 0, start.heading_deg}, s.neutral[l]);
+    const PlanarPose mid{planned[0] - offset[0], planned[1] - offset[1], start.heading_deg};
+    // Margins: a fifth of the stance beyond either end, and the body's pitch
+    // and roll 5 degrees either way, since its height and attitude then are
+    // the plane's estimate from the footholds known now.
+    constexpr double kMargin = 1.2, kTilt = 5.0;
+    const PlanarPose first{mid.x + kMargin * (start.x - mid.x), mid.z + kMargin * (start.z - mid.z),
+                           start.heading_deg};
+    const PlanarPose end{mid.x - kMargin * (start.x - mid.x), mid.z - kMargin * (start.z - mid.z),
+                         start.heading_deg};
+    const auto [a, b, c] = plane;
+    const Vec3d up = Vec3d(-a, 1, -b).normalized();
+    const Vec3d ankle = ground->point + kPad.ankle_height * Vec3d::UnitY();
+    Posture posture = s.posture;
+    for (const PlanarPose& body : {first, end}) {
+        double roll, pitch;
+        attitude_from_normal(up, body.heading_deg, roll, pitch);
+        const double y = a * body.x + b * body.z + c + kRobotHeight;
+        for (auto [dp, dr] : {std::pair{0.0, 0.0}, std::pair{kTilt, 0.0}, std::pair{-kTilt, 0.0},
+                              std::pair{0.0, kTilt}, std::pair{0.0, -kTilt}}) {
+            s.kin->set_body_pose(posture, Vec3d(body.x, y, body.z), body.heading_deg, pitch + dp,
+                                 roll + dr);
+            if (!s.kin->solve_limited(world_transforms(s.assembly, posture), leg, ankle).ok())
+                return false;
+        }
+    }
+    return true;
+}
+
 // The gait's foothold, or the nearest one around it (up to a pad radius and
-// a bit, along the swing and across it) whose terrain is close to a plane:
-// a pad does not land astride a step's edge. Returns whether it moved.
-bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& gz,
-                     double heading_deg) {
+// a bit, along the swing and across it) whose terrain is close to a plane
+// and that the leg can hold through its stance: a pad does not land astride
+// a step's edge, nor where the moved foothold would stretch the leg past its
+// reach. Returns whether it moved.
+bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, double& gx, double& gz,
+                     const std::array<double, 3>& plane) {
     constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
+    const World& world = *s.world;
+    const double heading_deg = s.body.heading_deg;
     double best = foothold_roughness(world, gx, gz);
     if (best <= kFlatEnough) return false;
     double dx = gx - from.x(), dz = gz - from.z(), len = std::hypot(dx, dz);
@@ -167,7 +229,7 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
             double x = gx + step * (along * dx - across * dz),
                    z = gz + step * (along * dz + across * dx);
             double r = foothold_roughness(world, x, z);
-            if (r < best) best = r, bx = x, bz = z;
+            if (r < best && holds_through_stance(s, leg, x, z, plane)) best = r, bx = x, bz = z;
         }
         if (best <= kFlatEnough) break;
     }
@@ -176,7 +238,7 @@ bool choose_foothold(const World& world, const Vec3d& from, double& gx, double& 
     return moved;
 }
 
-void touch_down(Simulation::State& s, int leg, const PadContact& c) {
+void touch_down(Simulation::State& s, int leg, const PadContact& c, double early_contact_cm) {
     FootState& f = s.feet[std::size_t(leg)];
     f.sole = c.sole_center;
     f.normal = c.normal;
@@ -195,6 +257,8 @@ void touch_down(Simulation::State& s, int leg, const PadContact& c) {
     td.t = s.t;
     td.leg = leg;
     td.pad = c;
+    td.early_contact_cm = early_contact_cm;
+    if (early_contact_cm > 0) ++s.counters.early_contacts;
     if (s.settings.ground_truth) td.truth = measure_pad(s.world->query(), c, kPad);
     s.touchdowns.push_back(std::move(td));
 }
@@ -229,12 +293,25 @@ void begin_frame_step(Simulation::State& s) {
                     kFootRadius * std::abs(plan->body_goal.heading_deg - s.body.heading_deg) * kDeg;
     s.path_done = 0;
     s.step_time = 0;
+    // The ground plane the body will follow: the standing soles and the
+    // planned footholds (for a moved foothold's reach).
+    std::vector<Vec3d> footholds;
+    for (int leg = 0; leg < 6; ++leg) {
+        auto swings = std::find(plan->legs.begin(), plan->legs.end(), leg) != plan->legs.end();
+        auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
+        auto g = swings ? ground_at(*s.world, gx, gz) : std::nullopt;
+        footholds.push_back(g ? g->point : s.feet[std::size_t(leg)].sole);
+    }
+    std::array<double, 3> plane{0, 0, s.body_y - kRobotHeight};
+    fit_ground_plane(footholds, plane[0], plane[1], plane[2]);
     std::vector<int> moving;
     for (int leg : plan->legs) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
         const Vec3d& f = s.feet[std::size_t(leg)].sole;
         if (std::hypot(gx - f.x(), gz - f.z()) < 0.5) continue;  // already there: stays down
-        if (choose_foothold(*s.world, f, gx, gz, s.body.heading_deg)) ++s.counters.footholds_moved;
+        const auto planned = plan->foot_goal[std::size_t(leg)];
+        if (choose_foothold(s, leg, f, gx, gz, plane)) ++s.counters.footholds_moved;
+        s.foothold_offset[std::size_t(leg)] = {gx - planned[0], gz - planned[1]};
         s.plan.foot_goal[std::size_t(leg)] = {gx, gz};
         start_swing(s, leg, gx, gz);
         moving.push_back(leg);
@@ -257,6 +334,11 @@ void advance_body(Simulation::State& s, double dt) {
     // walk.C's body did not pause between steps, and the next step starts
     // from where it is. Past the goal it waits for the feet.
     if (remaining > 0) s.path_done += s.body_speed * dt;
+    // A step of a whole number of frames ends on its last one, not a
+    // rounding error short of it (which would hold the feet a frame over
+    // their landing).
+    if (s.path_length - s.path_done <= 1e-9 * std::max(1.0, s.path_length))
+        s.path_done = std::max(s.path_done, s.path_length);
     if (s.plan.ends_at_rest) s.path_done = std::min(s.path_done, s.path_length);
     s.step_time += dt;
     double u = s.path_length > 1e-9 ? s.path_done / s.path_length : 1.0;
@@ -279,6 +361,12 @@ void advance_swings(Simulation::State& s, double dt) {
         FootState& f = s.feet[std::size_t(leg)];
         if (f.contact) continue;
         Swing& w = s.swing[std::size_t(leg)];
+        if (w.landing && u >= 1) {
+            // walk.C's end of the step: the foot is at its goal, the pad as
+            // the placement sets it there.
+            touch_down(s, leg, *w.landing, w.early_contact_cm);
+            continue;
+        }
         Vec3d p = swing_point(w, u);
         if (u >= 1 && p.y() >= w.last_y - 1e-9)
             p.y() = w.last_y - kDescentSpeed * dt;  // keep going down
@@ -294,11 +382,19 @@ void advance_swings(Simulation::State& s, double dt) {
         if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask))
             f.in_water = wsurf->point.y() > p.y();
         if (f.moving_down) {
-            // The thesis' two flags: only a descending foot not in contact casts.
+            // The thesis' two flags: only a descending foot not in contact
+            // casts. Its first contact is reported (the thesis set the foot
+            // down there); the foot goes on along its swing.
             FootProbe probe{p, -s.body.heading_deg, true, false};
             std::optional<PadContact> c =
                 s.placement->place(s.world->query(), probe, &s.cast[std::size_t(leg)]);
-            if (c && c->contact) touch_down(s, leg, *c);
+            if (c && c->contact) {
+                if (!w.landing) {
+                    touch_down(s, leg, *c, 0);
+                } else if (w.early_contact_cm <= 0) {
+                    w.early_contact_cm = std::max(p.y() - w.goal_y, 1e-6);
+                }
+            }
         }
         if (!f.contact) {
             all_down = false;

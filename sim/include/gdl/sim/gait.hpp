@@ -59,6 +59,11 @@ struct GaitView {
     // Each foot's rest place in body coordinates: (forward, rightward) cm,
     // at kFootRadius in its leg's direction.
     std::array<std::array<double, 2>, 6> neutral{};
+    // Where each foot stands less where its gait planned it (world x, z,
+    // cm): the simulation moved that foothold off a step's edge; zero when it
+    // did not. group_centre() takes the planned places, so a moved foothold
+    // does not move the walk's plan.
+    std::array<std::array<double, 2>, 6> foothold_offset{};
     GaitCommand command;  // latched at this step's start
 };
 
@@ -120,7 +125,7 @@ PlanarPose advance(const PlanarPose& start, const GaitCommand& command, double s
 // A body-frame point (forward, rightward) placed by `pose` on the ground plane.
 std::array<double, 2> to_world(const PlanarPose& pose, const std::array<double, 2>& body_point);
 // A group's centre, walk.C's tripod position: the mean over `legs` of each
-// foot less its rest offset, at the body's heading.
+// foot's planned place less its rest offset, at the body's heading.
 PlanarPose group_centre(const GaitView&, const std::vector<int>& legs);
 
 // "tripod", "wave" or "ripple"; throws gdl::Error naming the known ones.

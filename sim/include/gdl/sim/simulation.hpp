@@ -67,6 +67,11 @@ struct Touchdown {
     int leg = 0;
     PadContact pad;
     PadTruth truth;  // valid only with SimSettings::ground_truth
+    // How high the sole still was above where it landed when the placement
+    // first reported contact on the way down (cm; 0: not before the swing's
+    // end). The thesis' feet were set down there; here the swing goes on to
+    // walk.C's end of the step (sim/README.md, "Touchdown").
+    double early_contact_cm = 0;
 };
 
 struct SimCounters {
@@ -77,6 +82,7 @@ struct SimCounters {
     long ik_failures = 0;        // leg-frames whose target was out of reach or past a limit
     long ball_joint_limits = 0;  // times a pad came to its ball joint's limit
     long footholds_moved = 0;    // planned footholds moved off a step's edge
+    long early_contacts = 0;     // touchdowns whose placement found contact before the swing's end
     double min_stability_margin_cm = 0;
 };
 
