@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
         "          [--robot ROBOT.assembly]\n"
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
+        "          [--collisions off|report|avoid]\n"
         "          [--csv FILE] [--summary FILE.json] [--plot FILE.svg] [--seed N] [-q]\n"
         "          [--record WALK.glb [--record-world] [--record-angle-tolerance DEG]\n"
         "                             [--record-position-tolerance CM]]\n"
@@ -67,6 +68,9 @@ int main(int argc, char** argv) {
     app.add_option("--gait", s.gait, "tripod (walk.C), wave or ripple (default tripod)");
     app.add_option("--placement", s.placement,
                    "foot placement: 1994 (the thesis') or improved (default)");
+    app.add_option("--collisions", s.collisions,
+                   "off, report (default: every part against the terrain and the others, "
+                   "reported) or avoid (stop before a collision)");
     app.add_option("--csv", h.csv_path, "per-frame log (CSV, header row)");
     app.add_option("--summary", h.summary_path, "run summary (JSON)");
     app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");

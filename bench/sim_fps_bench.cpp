@@ -37,6 +37,7 @@ using gdl::bench::wall_now;
 struct Mode {
     std::string label;
     bool truth = true;
+    std::string collisions = "off";  // SimSettings::collisions
     std::vector<double> wall, cpu;
     long frames = 0, touchdowns = 0, ik_failures = 0;
     double distance = 0;
@@ -45,6 +46,7 @@ struct Mode {
 void run_round(Mode& m, const std::shared_ptr<const World>& world, long frames) {
     SimSettings s;
     s.ground_truth = m.truth;
+    s.collisions = m.collisions;
     Simulation sim(s, world);
     const double w0 = wall_now(), c0 = cpu_now();
     for (long i = 0; i < frames && !sim.stopped(); ++i) sim.step();
@@ -66,7 +68,8 @@ int main(int argc, char** argv) {
     int rounds = 5;
     CLI::App app{
         "sim_fps_bench: headless Aquarobot frames per second on a generated 2M-triangle terrain,\n"
-        "one thread, dense-truth metrics on and off (--quick: 180k triangles, fewer rounds)."};
+        "one thread: dense-truth metrics on and off with collisions off, then collisions\n"
+        "reported and avoided (--quick: 180k triangles, fewer rounds)."};
     app.add_flag("--quick", quick, "small terrain, seconds");
     app.add_option("--json", json_path, "write the results as JSON (BENCH_JSON.md)");
     app.add_option("--rounds", rounds, "interleaved rounds per mode (default 5; --quick 3)");
@@ -96,7 +99,13 @@ int main(int argc, char** argv) {
             load0 - gen0, load_s);
 
         const long frames = 1800;  // 60 s at the thesis' 30 frames per second
-        std::vector<Mode> modes = {{"truth on", true, {}, {}}, {"truth off", false, {}, {}}};
+        // The dense truth on and off with collisions off (the walk as it was
+        // before collisions were checked), then collisions reported and
+        // avoided (truth on: aquasim's defaults).
+        std::vector<Mode> modes = {{"truth on", true, "off", {}, {}},
+                                   {"truth off", false, "off", {}, {}},
+                                   {"collisions report", true, "report", {}, {}},
+                                   {"collisions avoid", true, "avoid", {}, {}}};
         for (int r = 0; r < rounds; ++r)
             for (Mode& m : modes) run_round(m, world, frames);
 
@@ -107,8 +116,8 @@ int main(int argc, char** argv) {
                     "frames", "touchdowns", "IK fail");
         for (const Mode& m : modes) {
             const double fps = double(m.frames) / median(m.cpu);
-            const std::string label =
-                "headless frames, " + tris + " tris, dense truth " + (m.truth ? "on" : "off");
+            const std::string label = "headless frames, " + tris + " tris, dense truth " +
+                                      (m.truth ? "on" : "off") + ", collisions " + m.collisions;
             std::printf("%-34s %12.0f %10ld %10ld %8ld\n", label.c_str(), fps, m.frames,
                         m.touchdowns, m.ik_failures);
             results.push_back({{"label", label},
@@ -120,11 +129,28 @@ int main(int argc, char** argv) {
                                {"frames", m.frames},
                                {"touchdowns", m.touchdowns},
                                {"ik_failures", m.ik_failures}});
+            // Without collisions the old target; with them checked the issue's.
+            const double want = m.collisions == "off" ? 10000 : 5000;
             targets.push_back({{"name", "headless frames per second on one core, " + tris +
-                                            " triangles, dense truth " + (m.truth ? "on" : "off")},
+                                            " triangles, dense truth " + (m.truth ? "on" : "off") +
+                                            ", collisions " + m.collisions},
                                {"value", std::round(fps)},
-                               {"target", ">= 10000"},
-                               {"pass", fps >= 10000}});
+                               {"target", ">= " + std::to_string(int(want))},
+                               {"pass", fps >= want}});
+        }
+        // The collision check's own cost a frame: reported less off, truth on both.
+        const double off_s = median(modes[0].cpu) / double(modes[0].frames);
+        for (std::size_t k = 2; k < modes.size(); ++k) {
+            const double per = median(modes[k].cpu) / double(modes[k].frames) - off_s;
+            std::printf("collision check (%s): %.1f us a frame\n", modes[k].collisions.c_str(),
+                        per * 1e6);
+            results.push_back({{"label", "collision check a frame, " + modes[k].collisions + ", " +
+                                             tris + " tris (" + modes[k].label + " less truth on)"},
+                               {"value", per * 1e6},
+                               {"unit", "us"},
+                               {"wall_s", nlohmann::ordered_json::array()},
+                               {"cpu_s", nlohmann::ordered_json::array()},
+                               {"peak_rss_mb", peak_rss_mb()}});
         }
         results.push_back({{"label", "world load, " + tris + " tris (not in the frame rate)"},
                            {"value", load_s},

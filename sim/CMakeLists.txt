@@ -6,6 +6,8 @@
 find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Collisions of the whole robot (src/collision/): FCL's meshes and distances.
+find_package(fcl REQUIRED)
 
 file(GLOB _gdl_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*/*.cpp)
 add_library(gdl_sim ${_gdl_sim_sources})
@@ -17,6 +19,6 @@ target_include_directories(gdl_sim
 # glTF writer, summaries through nlohmann_json.
 target_link_libraries(gdl_sim
   PUBLIC gdl_parser gdl_assembly Eigen3::Eigen
-  PRIVATE embree assimp::assimp gdl_converters nlohmann_json::nlohmann_json)
+  PRIVATE embree assimp::assimp gdl_converters nlohmann_json::nlohmann_json fcl)
 target_compile_definitions(gdl_sim PRIVATE GDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(gdl_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -8,7 +8,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 packages=(
   build-essential cmake ninja-build pkg-config git
   libboost-dev libeigen3-dev libfast-float-dev nlohmann-json3-dev libcli11-dev catch2
-  libassimp-dev assimp-utils libembree-dev
+  libassimp-dev assimp-utils libembree-dev libfcl-dev
   libtomlplusplus-dev slurm-wlm munge parallel librsvg2-bin
   libopenscenegraph-dev openscenegraph
   libpng-dev zlib1g-dev

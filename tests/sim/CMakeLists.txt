@@ -21,6 +21,11 @@ gdl_add_test(NAME sim_walk_test
   SOURCES walk_test.cpp
   LIBS gdl_sim
   LABELS sim TIMEOUT 300)
+# Collisions of the whole robot (report, avoid), on worlds of its own.
+gdl_add_test(NAME sim_collision_test
+  SOURCES collision_test.cpp
+  LIBS gdl_sim gdl_assembly
+  LABELS sim TIMEOUT 300)
 # The tripod against walk.C's timing, stride and lift, and over terraces.
 gdl_add_test(NAME sim_walkc_test
   SOURCES walkc_test.cpp

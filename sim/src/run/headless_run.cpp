@@ -59,6 +59,8 @@ std::string check_headless_settings(const HeadlessSettings& h) {
         return "unknown gait '" + s.gait + "' (known: " + joined(gait_names()) + ")";
     if (!known(placement_names(), s.placement))
         return "unknown placement '" + s.placement + "' (known: " + joined(placement_names()) + ")";
+    if (!known({"off", "report", "avoid"}, s.collisions))
+        return "unknown collision mode '" + s.collisions + "' (known: off, report, avoid)";
     if (h.duration_s / s.dt > 1e9) return "--duration / --dt makes more than a billion frames";
     if (h.record_path.empty() && h.record_world) return "--record-world needs --record FILE.glb";
     if (!(h.record_angle_tolerance >= 0) || !(h.record_position_tolerance >= 0))
@@ -115,7 +117,7 @@ int run_headless(const HeadlessSettings& h) {
         OutputFile* plot = h.plot_path.empty() ? nullptr : &outputs.add(h.plot_path);
 
         std::string rows;
-        if (csv) rows = csv_header();
+        if (csv) rows = csv_header(sim->collisions() != nullptr);
         std::vector<PlotSample> samples;
         // The recording holds every frame's posture, the start's included.
         std::optional<WalkRecorder> recorder;

@@ -43,7 +43,7 @@ double round3(double x) { return std::round(x * 1e3) / 1e3; }
 
 }  // namespace
 
-std::string csv_header() {
+std::string csv_header(bool collisions) {
     std::string h = "t,body_x,body_y,body_z,body_roll_deg,body_pitch_deg,body_yaw_deg";
     for (int n = 1; n <= 6; ++n)
         for (const char* c : {"_yaw_deg", "_pitch_deg", "_knee_deg"})
@@ -54,6 +54,7 @@ std::string csv_header() {
     h += ",stability_margin_cm,feet_in_contact";
     for (int n = 1; n <= 6; ++n) h += ",foot" + std::to_string(n) + "_ik_failed";
     for (int n = 1; n <= 6; ++n) h += ",foot" + std::to_string(n) + "_ball_limit";
+    if (collisions) h += ",collisions,clearance_terrain_cm,clearance_self_cm";
     return h + "\n";
 }
 
@@ -76,6 +77,11 @@ void append_csv_row(std::string& out, const FrameRecord& f) {
     out += "," + std::to_string(f.feet_in_contact);
     for (const FootState& s : f.feet) out += s.ik_failed ? ",1" : ",0";
     for (const FootState& s : f.feet) out += s.ball_joint_limited ? ",1" : ",0";
+    if (f.collisions_checked) {
+        out += "," + std::to_string(f.collisions.contacts.size());
+        for (double d : {f.collisions.terrain_clearance_cm, f.collisions.self_clearance_cm})
+            put(out, std::isfinite(d) ? ",%.4f" : ",%f", d);
+    }
     out += '\n';
 }
 
@@ -116,6 +122,23 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
     // and how high above its landing the sole then was.
     j["early_contacts"] = c.early_contacts;
     j["early_contact_cm"] = stats(early);
+    if (sim.collisions()) {
+        // Onsets (a pair entering contact), the earliest, the least clearances.
+        auto finite = [](double v) {
+            return std::isfinite(v) ? nlohmann::ordered_json(round3(v)) : nullptr;
+        };
+        nlohmann::ordered_json col;
+        col["robot_terrain"] = c.terrain_collisions;
+        col["self"] = c.self_collisions;
+        col["first"] = c.first_collision
+                           ? nlohmann::ordered_json{{"t", round3(c.first_collision_t)},
+                                                    {"a", c.first_collision_a},
+                                                    {"b", c.first_collision_b}}
+                           : nlohmann::ordered_json(nullptr);
+        j["collisions"] = col;
+        j["clearance_cm"] = {{"terrain_min", finite(c.min_terrain_clearance_cm)},
+                             {"self_min", finite(c.min_self_clearance_cm)}};
+    }
     const FrameRecord& f = sim.frame();
     j["final_body"] = {{"x", round3(f.body_pos.x())},
                        {"y", round3(f.body_pos.y())},
@@ -131,6 +154,7 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
                      {"duration_s", h.duration_s},
                      {"seed", s.seed},
                      {"ground_truth", s.ground_truth},
+                     {"collisions", s.collisions},
                      {"terrain", s.world.terrain},
                      {"water", s.world.water}};
     return j.dump(2) + "\n";

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #ifndef GDL_SOURCE_DIR
 #define GDL_SOURCE_DIR "."
@@ -49,6 +50,9 @@ Simulation::Simulation(const SimSettings& settings, std::shared_ptr<const World>
     s.assembly = read_assembly(path);
     s.kin = std::make_unique<LegKinematics>(s.assembly);
     s.world = world ? std::move(world) : load_world(settings);
+    s.collision_mode = parse_collision_mode(settings.collisions);
+    if (s.collision_mode != CollisionMode::Off)
+        s.collisions = std::make_unique<RobotCollisions>(s.assembly, *s.kin, *s.world);
     for (int leg = 0; leg < 6; ++leg) {
         double a = leg * kPi / 3;  // legs at 60-degree steps from leg 1's +X, toward +Z
         s.neutral[std::size_t(leg)] = {kFootRadius * std::cos(a), kFootRadius * std::sin(a)};
@@ -77,6 +81,7 @@ void Simulation::reset() {
     s.posture = rest_posture(s.assembly);
     for (auto& c : s.cast) c.clear();
     s.foothold_offset = {};
+    s.frame.collisions = CollisionFrame{};
 
     // The robot at rest on the ground beneath the origin: each pad placed
     // on the terrain under its rest place, as the thesis dropped the robot
@@ -107,11 +112,16 @@ void Simulation::reset() {
     settle_body(s, s.settings.dt, true);
     solve_legs(s);
     finish_frame(s);
+    check_collisions(s);
 }
 
 void Simulation::step() {
     State& s = *s_;
     if (s.stopped) return;
+    // --collisions avoid: a frame that would bring two parts, or a part and
+    // the terrain, into contact is not taken; the robot stops as it was.
+    std::optional<RobotSnapshot> before;
+    if (s.collision_mode == CollisionMode::Avoid) before = snapshot(s);
     s.t += s.settings.dt;
     for (auto& c : s.cast) c.clear();
     if (!s.in_step) begin_frame_step(s);
@@ -123,6 +133,16 @@ void Simulation::step() {
     }
     ++s.counters.frames;
     finish_frame(s);
+    const std::vector<PartPair> onsets = check_collisions(s);
+    if (before && !onsets.empty()) {
+        const PartPair& p = onsets.front();
+        const std::string what = s.collisions->name(p.a), with = s.collisions->name(p.b);
+        restore(s, *before);
+        ++s.counters.frames;
+        s.frame.t = s.t;
+        stop(s, "collision avoided: " + what + " would touch " + with +
+                    (p.b == PartPair::kTerrain ? "" : " (self)") + ": the robot stopped");
+    }
 }
 
 double Simulation::time() const { return s_->t; }
@@ -141,6 +161,7 @@ const std::vector<Segment>& Simulation::cast_segments(int leg) const {
 }
 const std::vector<Touchdown>& Simulation::touchdowns() const { return s_->touchdowns; }
 const SimCounters& Simulation::counters() const { return s_->counters; }
+const RobotCollisions* Simulation::collisions() const { return s_->collisions.get(); }
 
 void Simulation::set_speed(double fraction) {
     if (!std::isfinite(fraction) || fraction < 0 || fraction > 1)

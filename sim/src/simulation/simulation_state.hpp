@@ -14,6 +14,7 @@ namespace gdl::sim {
 // One swinging foot's path for the current step.
 struct Swing {
     Vec3d start = Vec3d::Zero();                // sole at lift-off
+    Vec3d start_normal = Vec3d::UnitY();        // the pad's normal at lift-off
     double goal_x = 0, goal_z = 0, goal_y = 0;  // goal_y: highest terrain under the pad there
     double travel = 0;                          // horizontal, cm
     bool high = false;  // terrain ahead rises above the 1994 arc: lift first, then carry
@@ -35,6 +36,8 @@ struct Simulation::State {
     Posture posture;
     std::unique_ptr<Gait> gait, next_gait;  // next_gait: takes over between steps
     std::unique_ptr<FootPlacement> placement;
+    CollisionMode collision_mode = CollisionMode::Report;
+    std::unique_ptr<RobotCollisions> collisions;  // null when off
     GaitCommand command;
     std::array<std::array<double, 2>, 6> neutral{};
 
@@ -66,13 +69,36 @@ struct Simulation::State {
     std::vector<Mat4d> world_tf;  // the posture's world transforms this frame
 };
 
-// Stages of one frame (simulation_step.cpp).
+// What one frame changes of the robot as it is seen (the outputs, the
+// window): --collisions avoid takes a frame back when it would collide.
+struct RobotSnapshot {
+    FrameRecord frame;
+    SimCounters counters;
+    std::size_t touchdowns = 0;
+    Posture posture;
+    PlanarPose body;
+    double body_y = 0, pitch = 0, roll = 0;
+    std::array<FootState, 6> feet;
+    std::array<Vec3d, 6> target_sole{}, target_normal{};
+    std::array<LegAngles, 6> angles{};
+    std::vector<Mat4d> world_tf;
+};
+RobotSnapshot snapshot(const Simulation::State& s);
+void restore(Simulation::State& s, const RobotSnapshot& was);
+
+// The robot stops for good, saying why.
+void stop(Simulation::State& s, std::string why);
+
+// Stages of one frame (simulation_step.cpp; check_collisions in
+// collision_step.cpp).
 void begin_frame_step(Simulation::State& s);
 void advance_body(Simulation::State& s, double dt);
 void advance_swings(Simulation::State& s, double dt);
 void settle_body(Simulation::State& s, double dt, bool immediate);
 void solve_legs(Simulation::State& s);
 void finish_frame(Simulation::State& s);
+// Returns the pairs that came into contact this frame.
+std::vector<PartPair> check_collisions(Simulation::State& s);
 
 // Ground-plane geometry (support.cpp).
 // Signed distance (cm) from `point` to the nearest edge of the convex hull of

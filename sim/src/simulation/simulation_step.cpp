@@ -93,6 +93,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     FootState& f = s.feet[std::size_t(leg)];
     w = Swing{};
     w.start = f.sole;
+    w.start_normal = f.normal;
     w.goal_x = gx, w.goal_z = gz;
     // Aim at where the placement sets the pad at the goal, as it will lie at
     // the step's end (the body's heading then): the swing comes down along
@@ -203,16 +204,27 @@ bool holds_through_stance(const Simulation::State& s, int leg, double x, double 
 }
 
 // The gait's foothold, or the nearest one around it (up to a pad radius and
-// a bit, along the swing and across it) whose terrain is close to a plane
-// and that the leg can hold through its stance: a pad does not land astride
-// a step's edge, nor where the moved foothold would stretch the leg past its
-// reach. Returns whether it moved.
+// a bit, along the swing and across it) whose terrain is close to a plane,
+// that keeps clear of the other pads (`pads`: their centres, standing or
+// planned), and that the leg can hold through its stance: a pad does not
+// land astride a step's edge, on another pad, nor where the moved foothold
+// would stretch the leg past its reach. Returns whether it moved.
 bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, double& gx, double& gz,
-                     const std::array<double, 3>& plane) {
+                     const std::array<double, 3>& plane,
+                     const std::vector<std::array<double, 2>>& pads) {
     constexpr double kFlatEnough = 1.5;  // cm from the pad's plane
+    // Two pads' centres at least this far apart (cm): their rims 2 cm apart.
+    const double spacing = 2 * kPad.radius + 2;
+    auto clear = [&](double x, double z) {
+        for (const auto& p : pads)
+            if (std::hypot(x - p[0], z - p[1]) < spacing) return false;
+        return true;
+    };
     const World& world = *s.world;
     const double heading_deg = s.body.heading_deg;
-    double best = foothold_roughness(world, gx, gz);
+    const bool planned_clear = clear(gx, gz);
+    double best =
+        planned_clear ? foothold_roughness(world, gx, gz) : std::numeric_limits<double>::infinity();
     if (best <= kFlatEnough) return false;
     double dx = gx - from.x(), dz = gz - from.z(), len = std::hypot(dx, dz);
     if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
@@ -228,6 +240,7 @@ bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, dou
               std::pair{0.7071, 0.7071}}) {
             double x = gx + step * (along * dx - across * dz),
                    z = gz + step * (along * dz + across * dx);
+            if (!clear(x, z)) continue;
             double r = foothold_roughness(world, x, z);
             if (r < best && holds_through_stance(s, leg, x, z, plane)) best = r, bx = x, bz = z;
         }
@@ -263,14 +276,14 @@ void touch_down(Simulation::State& s, int leg, const PadContact& c, double early
     s.touchdowns.push_back(std::move(td));
 }
 
+}  // namespace
+
 void stop(Simulation::State& s, std::string why) {
     s.stopped = true;
     s.stop_reason = std::move(why);
     s.in_step = false;
     s.body_speed = 0;
 }
-
-}  // namespace
 
 void begin_frame_step(Simulation::State& s) {
     if (s.next_gait) s.gait = std::move(s.next_gait);  // between steps: every foot is down
@@ -304,13 +317,23 @@ void begin_frame_step(Simulation::State& s) {
     }
     std::array<double, 3> plane{0, 0, s.body_y - kRobotHeight};
     fit_ground_plane(footholds, plane[0], plane[1], plane[2]);
+    // The pads a foothold keeps clear of: those that stand through this
+    // step, and the footholds already chosen for it.
+    std::vector<std::array<double, 2>> pads;
+    for (int leg = 0; leg < 6; ++leg)
+        if (std::find(plan->legs.begin(), plan->legs.end(), leg) == plan->legs.end())
+            pads.push_back({s.feet[std::size_t(leg)].sole.x(), s.feet[std::size_t(leg)].sole.z()});
     std::vector<int> moving;
     for (int leg : plan->legs) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
         const Vec3d& f = s.feet[std::size_t(leg)].sole;
-        if (std::hypot(gx - f.x(), gz - f.z()) < 0.5) continue;  // already there: stays down
+        if (std::hypot(gx - f.x(), gz - f.z()) < 0.5) {  // already there: stays down
+            pads.push_back({f.x(), f.z()});
+            continue;
+        }
         const auto planned = plan->foot_goal[std::size_t(leg)];
-        if (choose_foothold(s, leg, f, gx, gz, plane)) ++s.counters.footholds_moved;
+        if (choose_foothold(s, leg, f, gx, gz, plane, pads)) ++s.counters.footholds_moved;
+        pads.push_back({gx, gz});
         s.foothold_offset[std::size_t(leg)] = {gx - planned[0], gz - planned[1]};
         s.plan.foot_goal[std::size_t(leg)] = {gx, gz};
         start_swing(s, leg, gx, gz);
@@ -373,7 +396,12 @@ void advance_swings(Simulation::State& s, double dt) {
         f.moving_down = p.y() < w.last_y - 1e-9;
         w.last_y = p.y();
         f.sole = p;
-        f.normal = Vec3d::UnitY();  // level in the air, as walk.C kept it
+        // The pad turns from its lift-off tilt to its landing's along the
+        // swing (walk.C levelled it at once; a levelled pad's rim would cut
+        // into the slope it leaves or lands on).
+        const Vec3d land = w.landing ? w.landing->normal : Vec3d::UnitY();
+        const double turned = smooth(u);
+        f.normal = ((1 - turned) * w.start_normal + turned * land).normalized();
         s.target_sole[std::size_t(leg)] = p;
         s.target_normal[std::size_t(leg)] = f.normal;
         auto g = ground_at(*s.world, p.x(), p.z());

@@ -38,8 +38,10 @@ std::string check_headless_settings(const HeadlessSettings& settings);
 // body_yaw_deg; legN_yaw_deg, legN_pitch_deg, legN_knee_deg (N = 1..6);
 // footN_x, footN_y, footN_z, footN_nx, footN_ny, footN_nz, footN_contact,
 // footN_water (N = 1..6); stability_margin_cm; then feet_in_contact and
-// footN_ik_failed, footN_ball_limit (N = 1..6).
-std::string csv_header();
+// footN_ik_failed, footN_ball_limit (N = 1..6); with collisions checked,
+// collisions (the pairs in contact this frame), clearance_terrain_cm and
+// clearance_self_cm (see CollisionFrame; "inf" where nothing is in reach).
+std::string csv_header(bool collisions = false);
 void append_csv_row(std::string& out, const FrameRecord& frame);
 
 // What the plot shows of each frame.

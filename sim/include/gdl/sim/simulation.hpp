@@ -10,6 +10,7 @@
 #pragma once
 
 #include "gdl/assembly.hpp"
+#include "gdl/sim/collision.hpp"
 #include "gdl/sim/foot_placement.hpp"
 #include "gdl/sim/gait.hpp"
 #include "gdl/sim/ground_truth.hpp"
@@ -18,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -36,6 +38,10 @@ struct SimSettings {
     std::string placement = "improved";
     std::uint64_t seed = 0;    // recorded; the simulation itself draws no random numbers
     bool ground_truth = true;  // measure every touchdown against the dense truth
+    // Collisions of the whole robot (gdl/sim/collision.hpp): "off", "report"
+    // (checked and reported, the walk unchanged) or "avoid" (the robot stops
+    // before a collision would happen).
+    std::string collisions = "report";
 };
 
 struct FootState {
@@ -59,6 +65,10 @@ struct FrameRecord {
     std::array<FootState, 6> feet{};
     double stability_margin_cm = 0;
     int feet_in_contact = 6;
+    // With collisions checked: the pairs in contact this frame and the
+    // clearances (CollisionFrame).
+    bool collisions_checked = false;
+    CollisionFrame collisions;
 };
 
 // One foot set down, measured against the true terrain.
@@ -83,6 +93,15 @@ struct SimCounters {
     long ball_joint_limits = 0;  // times a pad came to its ball joint's limit
     long footholds_moved = 0;    // planned footholds moved off a step's edge
     long early_contacts = 0;     // touchdowns whose placement found contact before the swing's end
+    // Collision onsets (a pair entering contact), robot against terrain and
+    // part against part, the earliest one, and the least clearances.
+    long terrain_collisions = 0;
+    long self_collisions = 0;
+    bool first_collision = false;
+    double first_collision_t = 0;
+    std::string first_collision_a, first_collision_b;  // part names; b may be "terrain"
+    double min_terrain_clearance_cm = std::numeric_limits<double>::infinity();
+    double min_self_clearance_cm = std::numeric_limits<double>::infinity();
     double min_stability_margin_cm = 0;
 };
 
@@ -129,6 +148,8 @@ public:
     const std::vector<Segment>& cast_segments(int leg) const;
     const std::vector<Touchdown>& touchdowns() const;
     const SimCounters& counters() const;
+    // The collision checker, or null with collisions off.
+    const RobotCollisions* collisions() const;
 
     struct State;
 
