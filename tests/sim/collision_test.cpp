@@ -146,7 +146,8 @@ TEST_CASE("report leaves the walk as it is with collisions off") {
         a.step();
         b.step();
         REQUIRE(a.frame().body_pos == b.frame().body_pos);
-        for (std::size_t l = 0; l < 6; ++l) REQUIRE(a.frame().feet[l].sole == b.frame().feet[l].sole);
+        for (std::size_t l = 0; l < 6; ++l)
+            REQUIRE(a.frame().feet[l].sole == b.frame().feet[l].sole);
     }
     CHECK_FALSE(a.frame().collisions_checked);
 }

@@ -30,9 +30,11 @@ constexpr int kWidth = 320, kHeight = 180;
 class SimWindow {
 public:
     explicit SimWindow(
-        osgViewer::ViewerBase::ThreadingModel threading = osgViewer::ViewerBase::SingleThreaded) {
+        osgViewer::ViewerBase::ThreadingModel threading = osgViewer::ViewerBase::SingleThreaded,
+        const std::string& terrain = "") {
         ensure_display();
         gv::SimWindowSettings settings;
+        if (!terrain.empty()) settings.sim.world = gdl::sim::WorldFiles{{terrain}, {}, {}, {}};
         settings.width = kWidth;
         settings.height = kHeight;
         settings.quiet = true;
@@ -106,10 +108,11 @@ double difference(const osg::Matrixd& a, const osg::Matrixd& b) {
 }
 
 // Sum of |a pixel - its right neighbour| over the floor right of the robot,
-// above the HUD: high with the sand texture, low without it.
+// above the HUD (rows count from the bottom; the HUD's three lines take the
+// lowest third): high with the sand texture, low without it.
 double floor_detail(const gdl::Image& im) {
     double sum = 0;
-    for (int y = im.height / 4; y < im.height / 2; ++y)
+    for (int y = im.height * 3 / 8; y < im.height / 2; ++y)
         for (int x = im.width * 5 / 8; x + 1 < im.width; ++x)
             for (int c = 0; c < 3; ++c)
                 sum += std::abs(int(pixel(im, x, y)[c]) - int(pixel(im, x + 1, y)[c]));
@@ -125,6 +128,18 @@ std::size_t overlay_pixels(const gdl::Image& im) {
             const bool yellow = p[0] > 235 && p[1] > 195 && p[1] < 235 && p[2] < 50;
             const bool red = p[0] > 235 && p[1] < 60 && p[2] < 60;
             n += yellow || red;
+        }
+    return n;
+}
+
+// Pixels in the collision warning's red (a lit part: red high, green and
+// blue low).
+std::size_t warning_pixels(const gdl::Image& im) {
+    std::size_t n = 0;
+    for (int y = 0; y < im.height; ++y)
+        for (int x = 0; x < im.width; ++x) {
+            const std::uint8_t* p = pixel(im, x, y);
+            n += p[0] > 150 && p[1] < 70 && p[2] < 60;
         }
     return n;
 }
@@ -306,4 +321,27 @@ TEST_CASE("every key works while a draw thread draws, as in aquasim's window") {
     CHECK(w.status_says("placement 1994"));
     w.press('r');
     CHECK(w.status_says("t 0.0 s"));
+}
+
+TEST_CASE(
+    "a part in contact is drawn in the warning colour and the HUD counts collisions and names the "
+    "last pair") {
+    SimWindow w(osgViewer::ViewerBase::SingleThreaded,
+                std::string(GDL_SOURCE_DIR) + "/tests/sim/data/overhang.gdl");
+    w.viewer().frame();
+    CHECK(w.status_says("collisions 0"));
+    const std::size_t before = warning_pixels(w.picture());
+    // Walking under the overhang, leg 1's lower leg meets its underside.
+    w.scene().run_for(15.8);
+    w.viewer().frame();
+    INFO(w.status());
+    CHECK(w.status_says("collisions 1  last: leg1.knee + terrain"));
+    CHECK(w.scene().drawn_as_colliding("leg1.knee"));
+    CHECK_FALSE(w.scene().drawn_as_colliding("leg2.knee"));
+    CHECK(warning_pixels(w.picture()) > before + 30);
+    // Back at the start nothing is in contact, and the count starts again.
+    w.press('r');
+    w.viewer().frame();
+    CHECK(w.status_says("collisions 0"));
+    CHECK_FALSE(w.scene().drawn_as_colliding("leg1.knee"));
 }

@@ -3,10 +3,12 @@
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
+#include <osg/Material>
 #include <osg/Point>
 #include <osgText/Text>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 
@@ -108,7 +110,80 @@ SimScene::SimScene(const SimWindowSettings& settings)
     fog_ = make_fog(b, 250.0, kWater);
     fog_->setStart(50.f);
     fog_->setEnd(1200.f);
+    find_part_geometry();
     update();
+}
+
+void SimScene::find_part_geometry() {
+    const sim::RobotCollisions* c = sim_->collisions();
+    if (!c || !robot_) return;  // a converted robot is drawn as converted
+    warning_ = new osg::StateSet;
+    osg::ref_ptr<osg::Material> m = new osg::Material;
+    m->setColorMode(osg::Material::OFF);
+    m->setAmbient(osg::Material::FRONT_AND_BACK, {0.6f, 0.05f, 0.02f, 1.f});
+    m->setDiffuse(osg::Material::FRONT_AND_BACK, {1.f, 0.12f, 0.05f, 1.f});
+    m->setEmission(osg::Material::FRONT_AND_BACK, {0.45f, 0.03f, 0.f, 1.f});
+    warning_->setAttributeAndModes(m.get(),
+                                   osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+    const Assembly& a = sim_->assembly();
+    std::map<const osg::Node*, int> frame_of;
+    for (std::size_t f = 0; f < a.frames.size(); ++f) frame_of[robot_->frame(int(f))] = int(f);
+    part_geometry_.resize(c->part_names().size());
+    warned_.assign(part_geometry_.size(), false);
+    for (std::size_t p = 0; p < part_geometry_.size(); ++p) {
+        // The link's frame and its static frames below it, not the moving
+        // frames that hang from them (their parts are their own).
+        std::vector<osg::Group*> todo{robot_->frame(c->part_frame(int(p)))};
+        while (!todo.empty()) {
+            osg::Group* g = todo.back();
+            todo.pop_back();
+            for (unsigned i = 0; i < g->getNumChildren(); ++i) {
+                osg::Node* child = g->getChild(i);
+                auto f = frame_of.find(child);
+                if (f == frame_of.end())
+                    part_geometry_[p].push_back({child, child->getStateSet()});
+                else if (a.frames[std::size_t(f->second)].kind == FrameKind::Static)
+                    todo.push_back(child->asGroup());
+            }
+        }
+    }
+}
+
+void SimScene::update_collisions() {
+    const sim::RobotCollisions* c = sim_->collisions();
+    if (!c) return;
+    const sim::CollisionFrame& f = sim_->frame().collisions;
+    std::vector<bool> now(warned_.size(), false);
+    for (const sim::PartPair& p : f.contacts) {
+        if (std::size_t(p.a) < now.size()) now[std::size_t(p.a)] = true;
+        if (p.b >= 0 && std::size_t(p.b) < now.size()) now[std::size_t(p.b)] = true;
+    }
+    if (!f.contacts.empty())
+        last_pair_ = c->name(f.contacts.back().a) + " + " + c->name(f.contacts.back().b);
+    for (std::size_t p = 0; p < warned_.size(); ++p) {
+        if (now[p] == warned_[p]) continue;
+        warned_[p] = now[p];
+        for (Drawn& d : part_geometry_[p]) {
+            if (now[p]) {
+                // The warning's material over the node's own state.
+                osg::ref_ptr<osg::StateSet> warned =
+                    d.own ? new osg::StateSet(*d.own, osg::CopyOp::SHALLOW_COPY)
+                          : new osg::StateSet;
+                warned->merge(*warning_);
+                d.node->setStateSet(warned.get());
+            } else {
+                d.node->setStateSet(d.own.get());
+            }
+        }
+    }
+}
+
+bool SimScene::drawn_as_colliding(const std::string& name) const {
+    const sim::RobotCollisions* c = sim_->collisions();
+    if (!c) return false;
+    const auto& names = c->part_names();
+    auto it = std::find(names.begin(), names.end(), name);
+    return it != names.end() && warned_.at(std::size_t(it - names.begin()));
 }
 
 void SimScene::advance_to(double seconds) {
@@ -138,6 +213,7 @@ void SimScene::update() {
     else
         converted_robot_->set_posture(p);
     if (feet_on_) update_feet();
+    update_collisions();
     // osgText lays the glyphs out again and re-uploads them on every
     // setText: only when the line changes (every 0.1 s of the walk).
     std::string status = status_line();
@@ -194,13 +270,19 @@ std::string SimScene::status_line() const {
     for (int leg = 0; leg < 6; ++leg)
         if (f.feet[std::size_t(leg)].in_water)
             water += (water.empty() ? "" : ",") + std::to_string(leg + 1);
-    char buf[400];
+    std::string collisions;
+    if (sim_->collisions()) {
+        const sim::SimCounters& c = sim_->counters();
+        collisions = "\ncollisions " + std::to_string(c.terrain_collisions + c.self_collisions) +
+                     (last_pair_.empty() ? "" : "  last: " + last_pair_);
+    }
+    char buf[600];
     std::snprintf(buf, sizeof buf,
                   "t %.1f s  speed %.0f%%  turn %.0f deg/s  gait %s  placement %s\n"
-                  "feet in contact %d/6  stability margin %.1f cm  water: %s%s",
+                  "feet in contact %d/6  stability margin %.1f cm  water: %s%s%s",
                   sim_->time(), 100 * speed_, turn_, sim_->gait().name().c_str(),
                   sim_->placement().name().c_str(), f.feet_in_contact, f.stability_margin_cm,
-                  water.empty() ? "no foot" : ("feet " + water).c_str(),
+                  water.empty() ? "no foot" : ("feet " + water).c_str(), collisions.c_str(),
                   sim_->stopped() ? ("\nstopped: " + sim_->stop_reason()).c_str() : "");
     return buf;
 }
@@ -266,6 +348,7 @@ void SimScene::next_placement() {
 
 void SimScene::reset() {
     sim_->reset();
+    last_pair_.clear();
     start_ = -1;
     update();
 }

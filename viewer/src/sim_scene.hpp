@@ -84,6 +84,24 @@ private:
     FollowCamera follow_;
     ModelStats stats_;
     std::string status_;  // the HUD's status line as last set
+    // Collisions: each part's own geometry nodes (by RobotCollisions part),
+    // drawn in the warning colour while the part is in contact; the last
+    // pair seen in contact, for the HUD.
+    void find_part_geometry();
+    void update_collisions();
+    struct Drawn {
+        osg::ref_ptr<osg::Node> node;
+        osg::ref_ptr<osg::StateSet> own;  // its StateSet when not warned
+    };
+    std::vector<std::vector<Drawn>> part_geometry_;
+    std::vector<bool> warned_;
+    osg::ref_ptr<osg::StateSet> warning_;
+    std::string last_pair_;
+
+public:
+    // Whether part `name` (a RobotCollisions part) is drawn in the warning
+    // colour now; the key and screenshot tests ask.
+    bool drawn_as_colliding(const std::string& name) const;
 };
 
 }  // namespace gdl::viewer

@@ -29,9 +29,9 @@ CollisionMode parse_collision_mode(std::string_view name) {
 
 const char* to_string(CollisionMode m) {
     switch (m) {
-        case CollisionMode::Off: return "off";
-        case CollisionMode::Report: return "report";
-        case CollisionMode::Avoid: return "avoid";
+    case CollisionMode::Off: return "off";
+    case CollisionMode::Report: return "report";
+    case CollisionMode::Avoid: return "avoid";
     }
     return "?";
 }
@@ -99,7 +99,7 @@ struct RobotCollisions::Impl {
         Mat4d rel = Mat4d::Identity();
         double distance = 0;
     };
-    std::vector<PairMemo> memo;  // by pair
+    std::vector<PairMemo> memo;                                     // by pair
     double last_terrain = std::numeric_limits<double>::infinity();  // last check's clearance
 
     explicit Impl(const World& world) : terrain(world) {}
@@ -164,7 +164,8 @@ RobotCollisions::RobotCollisions(const Assembly& assembly, const LegKinematics& 
             });
     }
     for (std::size_t pi = 0; pi < m.parts.size(); ++pi) {
-        if (tris[pi].empty()) throw Error("assembly part '" + m.parts[pi].name + "' has no triangles");
+        if (tris[pi].empty())
+            throw Error("assembly part '" + m.parts[pi].name + "' has no triangles");
         m.parts[pi].mesh = collision::make_mesh(verts[pi], tris[pi]);
     }
     // Adjacency: a link and its parent link; a pad and the link holding its

@@ -127,10 +127,10 @@ double TerrainTiles::distance(const Mesh& mesh, const fcl::Transform3d& pose, co
         for (std::int64_t k = k0; k <= k1; ++k) {
             // A tile farther from the box on the ground plane than the best
             // distance so far cannot hold a nearer triangle.
-            const double gx = std::max({0.0, double(i) * kTile - box.max.x(),
-                                        box.min.x() - double(i + 1) * kTile});
-            const double gz = std::max({0.0, double(k) * kTile - box.max.z(),
-                                        box.min.z() - double(k + 1) * kTile});
+            const double gx = std::max(
+                {0.0, double(i) * kTile - box.max.x(), box.min.x() - double(i + 1) * kTile});
+            const double gz = std::max(
+                {0.0, double(k) * kTile - box.max.z(), box.min.z() - double(k + 1) * kTile});
             if (std::hypot(gx, gz) >= best) continue;
             if (Tile* t = tile(i, k)) consider(*t);
         }

@@ -59,9 +59,9 @@ public:
 
 private:
     struct Tile {
-        std::vector<std::uint32_t> triangles;  // into triangles_
+        std::vector<std::uint32_t> triangles;                   // into triangles_
         double top = -std::numeric_limits<double>::infinity();  // highest vertex
-        std::shared_ptr<Mesh> mesh;                              // built on first use
+        std::shared_ptr<Mesh> mesh;                             // built on first use
     };
     Tile* tile(std::int64_t i, std::int64_t k);
     const Mesh& mesh_of(Tile& t);

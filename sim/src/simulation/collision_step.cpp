@@ -23,8 +23,8 @@ std::vector<PartPair> check_collisions(Simulation::State& s) {
     c.min_self_clearance_cm = std::min(c.min_self_clearance_cm, r.collisions.self_clearance_cm);
     // Onsets: the pairs in contact now that were not in the last frame.
     std::vector<PartPair> onsets;
-    std::set_difference(r.collisions.contacts.begin(), r.collisions.contacts.end(),
-                        before.begin(), before.end(), std::back_inserter(onsets));
+    std::set_difference(r.collisions.contacts.begin(), r.collisions.contacts.end(), before.begin(),
+                        before.end(), std::back_inserter(onsets));
     for (const PartPair& p : onsets) {
         (p.b == PartPair::kTerrain ? c.terrain_collisions : c.self_collisions) += 1;
         if (!c.first_collision) {
