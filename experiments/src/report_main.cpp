@@ -230,7 +230,9 @@ int write_report(const ReportOptions& o) {
             "p95 orientation error by placement mode", "degrees"),
         distance(t),
         box(t, "ik", "ik_failures", "IK failures per run", "count"),
-        box(t, "fps", "frames_per_second", "Simulated frames per second of wall time", "frames/s")};
+        box(t, "fps", "frames_per_second", "Simulated frames per second of wall time", "frames/s"),
+        box(t, "collisions", "collisions_robot_terrain", "Terrain collisions per run", "count"),
+        box(t, "self_collisions", "collisions_self", "Self collisions per run", "count")};
     const std::vector<std::pair<std::string, std::string>> p95 = {
         {"penetration_cm_p95", "pen."},
         {"gap_cm_p95", "gap"},
@@ -307,6 +309,20 @@ int write_report(const ReportOptions& o) {
     figure(figs[3]);
     section("IK failures");
     figure(figs[4]);
+    section("Collisions");
+    if (t.column("collisions_robot_terrain") >= 0) {
+        para(
+            "Medians per world and placement mode of the collisions each run counted (a pair "
+            "of parts, or a part and the terrain, coming into contact) and of the least "
+            "clearance to the terrain (cm) of a part that is not a stance pad.");
+        table(side_by_side(t, {{"collisions_robot_terrain", "terrain"},
+                               {"collisions_self", "self"},
+                               {"clearance_cm_terrain_min", "clearance"}}));
+        figure(figs[6]);
+        figure(figs[7]);
+    } else {
+        para("The runs checked no collisions (`--collisions off`).");
+    }
     section("Speed of the simulation");
     figure(figs[5]);
     if (!fail.empty()) {

@@ -12,8 +12,8 @@
 
 namespace gdl::experiments {
 
-const std::vector<std::string> kSweepOptions = {"duration", "dt",   "speed",     "heading",
-                                                "turn",     "gait", "placement", "seed"};
+const std::vector<std::string> kSweepOptions = {
+    "duration", "dt", "speed", "heading", "turn", "gait", "placement", "collisions", "seed"};
 
 namespace {
 
@@ -101,6 +101,7 @@ public:
         if (o == "heading" || o == "turn") return number(-inf, inf, "a finite number");
         if (o == "gait") return word({"tripod", "wave", "ripple"});
         if (o == "placement") return word({"1994", "improved"});
+        if (o == "collisions") return word({"off", "report", "avoid"});
         // seed: replicates; each value is mixed into the run's derived seed.
         if (v.kind != Node::Kind::integer || v.integer < 0)
             fail(v, "'seed' takes integers of 0 or more, not " + v.kind_name());

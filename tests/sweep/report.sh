@@ -12,14 +12,15 @@ rc=0
 [ "$rc" = 2 ] || fail "the sweep with a broken world: exit $rc, expected 2"
 
 "$AQUASIM" report out -o report.html || fail "the HTML report failed"
-[ "$(grep -c '<svg ' report.html)" = 6 ] || fail "$(grep -c '<svg ' report.html) plots in report.html, expected 6"
+[ "$(grep -c '<svg ' report.html)" = 8 ] || fail "$(grep -c '<svg ' report.html) plots in report.html, expected 8"
+grep -q '<th>terrain 1994</th><th>terrain improved</th>' report.html || fail "no collision columns side by side"
 grep -q '<th>pen. 1994</th><th>pen. improved</th>' report.html || fail "no 1994/improved columns side by side"
 grep -q '<tr><td>slope</td>' report.html || fail "no row for the slope world"
 grep -q 'broken.gdl:1:' report.html || fail "the failed runs' error is not listed"
 
 mkdir md
 "$AQUASIM" report out -o md/report.md || fail "the Markdown report failed"
-for plot in penetration gap orientation distance ik fps; do
+for plot in penetration gap orientation distance ik collisions self_collisions fps; do
     [ -f "md/report-$plot.svg" ] || fail "no md/report-$plot.svg"
     grep -q "](report-$plot.svg)" md/report.md || fail "report.md does not show report-$plot.svg"
 done
