@@ -78,11 +78,13 @@ TerrainTiles::TerrainTiles(const World& world) {
                 for (std::int64_t k = k0; k <= k1; ++k) {
                     Tile& tl = tiles_[key(i, k)];
                     tl.triangles.push_back(id);
-                    tl.top = std::max(tl.top, b.max.y());
+                    tl.box.extend(b.min);
+                    tl.box.extend(b.max);
                 }
             if (into) {
                 into->triangles.push_back(id);
-                into->top = std::max(into->top, b.max.y());
+                into->box.extend(b.min);
+                into->box.extend(b.max);
             }
         }
     }
@@ -115,25 +117,27 @@ const Mesh& TerrainTiles::mesh_of(Tile& t) {
 
 double TerrainTiles::distance(const Mesh& mesh, const fcl::Transform3d& pose, const Bounds& box,
                               double within) {
-    double best = within;
+    // The tiles near the box, nearest box first: a tile whose triangles' box
+    // is no nearer than the best distance so far cannot hold a nearer one.
+    near_.clear();
     auto consider = [&](Tile& t) {
-        if (t.triangles.empty() || box.min.y() - t.top >= best) return;
-        best = mesh_distance(mesh, pose, mesh_of(t), fcl::Transform3d::Identity(), best);
+        if (t.triangles.empty()) return;
+        const double lower = box.distance(t.box);
+        if (lower < within) near_.emplace_back(lower, &t);
     };
     consider(big_);
-    const std::int64_t i0 = cell(box.min.x() - best), i1 = cell(box.max.x() + best);
-    const std::int64_t k0 = cell(box.min.z() - best), k1 = cell(box.max.z() + best);
+    const std::int64_t i0 = cell(box.min.x() - within), i1 = cell(box.max.x() + within);
+    const std::int64_t k0 = cell(box.min.z() - within), k1 = cell(box.max.z() + within);
     for (std::int64_t i = i0; i <= i1; ++i)
-        for (std::int64_t k = k0; k <= k1; ++k) {
-            // A tile farther from the box on the ground plane than the best
-            // distance so far cannot hold a nearer triangle.
-            const double gx = std::max(
-                {0.0, double(i) * kTile - box.max.x(), box.min.x() - double(i + 1) * kTile});
-            const double gz = std::max(
-                {0.0, double(k) * kTile - box.max.z(), box.min.z() - double(k + 1) * kTile});
-            if (std::hypot(gx, gz) >= best) continue;
+        for (std::int64_t k = k0; k <= k1; ++k)
             if (Tile* t = tile(i, k)) consider(*t);
-        }
+    std::sort(near_.begin(), near_.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    double best = within;
+    for (auto [lower, t] : near_) {
+        if (lower >= best) break;
+        best = mesh_distance(mesh, pose, mesh_of(*t), fcl::Transform3d::Identity(), best);
+    }
     return best;
 }
 

@@ -59,9 +59,9 @@ public:
 
 private:
     struct Tile {
-        std::vector<std::uint32_t> triangles;                   // into triangles_
-        double top = -std::numeric_limits<double>::infinity();  // highest vertex
-        std::shared_ptr<Mesh> mesh;                             // built on first use
+        std::vector<std::uint32_t> triangles;  // into triangles_
+        Bounds box;                            // of its triangles
+        std::shared_ptr<Mesh> mesh;            // built on first use
     };
     Tile* tile(std::int64_t i, std::int64_t k);
     const Mesh& mesh_of(Tile& t);
@@ -70,6 +70,7 @@ private:
     std::vector<std::array<int, 3>> triangles_;
     std::unordered_map<std::uint64_t, Tile> tiles_;
     Tile big_;  // triangles too large to bin (covering more tiles than kMaxTiles)
+    std::vector<std::pair<double, Tile*>> near_;  // per query, reused
 };
 
 }  // namespace gdl::sim::collision
