@@ -153,9 +153,9 @@ TEST_CASE("report leaves the walk as it is with collisions off") {
 }
 
 TEST_CASE(
-    "an obstacle in the path is reported when a part first touches it: a pillar, a wall, a low "
+    "an obstacle in the path is reported when a part first touches it: a pillar, a low "
     "overhang") {
-    for (const char* world : {"pillar", "wall", "overhang"}) {
+    for (const char* world : {"pillar", "overhang"}) {
         INFO(world);
         SimSettings s = on(std::string("tests/sim/data/") + world + ".gdl");
         Simulation sim(s);
@@ -168,8 +168,8 @@ TEST_CASE(
         CHECK(sim.counters().first_collision_b == "terrain");
         CHECK(before > 0);
         CHECK(sim.frame().collisions.terrain_clearance_cm == 0);
-        // The part that touches is at the obstacle (x = 370..430, 400..420,
-        // 400..700): its frame within a limb's length of it.
+        // The part that touches is at the obstacle (x = 370..430, 400..700):
+        // its frame within a limb's length of it.
         const RobotCollisions& c = *sim.collisions();
         const auto& names = c.part_names();
         const int part =
@@ -186,7 +186,7 @@ TEST_CASE(
 TEST_CASE(
     "avoid: no collision happens; before an obstacle the robot stops and names the part and what "
     "it would touch") {
-    for (const char* world : {"pillar", "wall", "overhang"}) {
+    for (const char* world : {"pillar", "overhang"}) {
         INFO(world);
         Walked w = walk(on(std::string("tests/sim/data/") + world + ".gdl", "avoid"), 30);
         CHECK(w.terrain == 0);
@@ -197,10 +197,18 @@ TEST_CASE(
         CHECK_THAT(w.stop_reason, Catch::Contains(" would touch terrain"));
         CHECK(w.distance > 100);
     }
-    // Where nothing is in the way it walks on.
-    Walked flat = walk(on("tests/sim/data/flat.gdl", "avoid"), 30);
-    CHECK_FALSE(flat.stopped);
-    CHECK(flat.distance > 0.9 * 0.6 * kMaxSpeed * 30);
+    // Where nothing is in the way it walks on; a 45 cm wall, 20 cm thick,
+    // its legs step over.
+    for (const char* world : {"flat", "wall"}) {
+        INFO(world);
+        for (const char* mode : {"avoid", "report"}) {
+            Walked w = walk(on(std::string("tests/sim/data/") + world + ".gdl", mode), 30);
+            INFO(mode << ": " << w.stop_reason);
+            CHECK_FALSE(w.stopped);
+            CHECK(w.terrain + w.self == 0);
+            CHECK(w.distance > 0.9 * 0.6 * kMaxSpeed * 30);
+        }
+    }
 }
 
 TEST_CASE("an unknown collision mode is an error naming the known ones") {

@@ -232,8 +232,10 @@ bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, dou
     double bx = gx, bz = gz;
     // Rings of candidates, nearest first; on each, beyond the goal (a moved
     // foothold then shortens the coming stance rather than lengthening it
-    // past the leg's limits), short of it, then to either side.
-    for (double step = 4; step <= kPad.radius + 8; step += 4) {
+    // past the leg's limits), short of it, then to either side. Out to a pad
+    // diameter and a bit: a ledge or a wall up to that thick is stepped over
+    // or onto, not straddled.
+    for (double step = 4; step <= 2 * kPad.radius + 8; step += 4) {
         for (auto [along, across] :
              {std::pair{1.0, 0.0}, std::pair{-1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{0.0, 1.0},
               std::pair{-0.7071, -0.7071}, std::pair{-0.7071, 0.7071}, std::pair{0.7071, -0.7071},
