@@ -9,6 +9,7 @@
 #include "gdl/scene_geometry.hpp"
 #include "gdl/sim/leg_kinematics.hpp"
 
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
@@ -45,8 +46,9 @@ constexpr double kTerrainSearch = 200.0;
 // gives 0 where triangles cross, and float noise around that.
 constexpr double kTouching = 1e-6;
 // How far beyond last frame's terrain clearance this frame's is looked for
-// first (cm): more than any part moves in a frame.
-constexpr double kCoherence = 10.0;
+// first (cm): more than any part moves in a frame at 30 frames a second (a
+// swinging foot at full speed moves 2.3 cm).
+constexpr double kCoherence = 5.0;
 
 struct Part {
     std::string name;
@@ -55,6 +57,12 @@ struct Part {
     int leg = -1;     // the leg whose pad this is, -1 for other parts
     std::shared_ptr<Mesh> mesh;
     Bounds local;  // the mesh's box in its frame
+    // Against the terrain a pad is its bounding cylinder (a pad is a disc:
+    // the cylinder is its shape to a few millimetres, and FCL finds a
+    // cylinder's distance to a dense terrain many times sooner than a
+    // 558-triangle mesh's), placed by `shape_offset` in the pad's frame.
+    std::shared_ptr<fcl::CollisionGeometryd> terrain_shape;
+    fcl::Transform3d shape_offset = fcl::Transform3d::Identity();
 };
 
 // The link a frame belongs to: itself when it moves (a joint or free frame),
@@ -101,6 +109,7 @@ struct RobotCollisions::Impl {
     };
     std::vector<PairMemo> memo;                                     // by pair
     double last_terrain = std::numeric_limits<double>::infinity();  // last check's clearance
+    std::vector<double> last_part;  // by part: what last check's terrain query gave
 
     explicit Impl(const World& world) : terrain(world) {}
 };
@@ -180,7 +189,25 @@ RobotCollisions::RobotCollisions(const Assembly& assembly, const LegKinematics& 
         auto pad = part_of_frame.find(link_of(assembly, kin.foot_frame(leg)));
         auto ball = part_of_frame.find(link_of(assembly, kin.ankle_frame(leg)));
         if (pad == part_of_frame.end()) continue;
-        m.parts[pad->second].leg = leg;
+        Part& p = m.parts[pad->second];
+        p.leg = leg;
+        // The cylinder about the box's thinnest axis, through its centre.
+        const Vec3d size = p.local.max - p.local.min, centre = (p.local.max + p.local.min) / 2;
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (size[k] < size[axis]) axis = k;
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        p.terrain_shape =
+            std::make_shared<fcl::Cylinderd>(std::max(size[u], size[v]) / 2, size[axis]);
+        p.shape_offset.translation() = centre;
+        // FCL's cylinder stands along its own z.
+        if (axis != 2) {
+            Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+            r.col(2) = Vec3d::Unit(axis);
+            r.col(0) = Vec3d::Unit(u);
+            r.col(1) = Vec3d::Unit(v);
+            p.shape_offset.linear() = r;
+        }
         if (ball != part_of_frame.end()) m.parts[pad->second].parent = int(ball->second);
     }
     const std::size_t n = m.parts.size();
@@ -196,6 +223,7 @@ RobotCollisions::RobotCollisions(const Assembly& assembly, const LegKinematics& 
     m.boxes.resize(n);
     m.poses.resize(n);
     m.memo.resize(m.pairs.size());
+    m.last_part.assign(n, std::numeric_limits<double>::infinity());
 }
 
 RobotCollisions::~RobotCollisions() = default;
@@ -214,24 +242,30 @@ bool RobotCollisions::adjacent(int a, int b) const {
 
 namespace {
 
-// Every part that is not a stance pad against the terrain, the lowest boxes
-// first so that the best distance found early prunes the rest; none farther
-// than `search`.
+// Every part that is not a stance pad against the terrain, none farther than
+// `search`: those nearest the terrain last frame first (then the lowest
+// boxes), so that the best distance found early prunes the rest.
 void terrain_pass(RobotCollisions::Impl& m, const std::array<bool, 6>& stance, double search,
                   CollisionFrame& out) {
     m.order.clear();
     for (std::size_t i = 0; i < m.parts.size(); ++i) {
         const Part& p = m.parts[i];
         if (p.leg >= 0 && stance[std::size_t(p.leg)]) continue;  // a stance sole is contact
-        m.order.emplace_back(m.boxes[i].min.y(), i);
+        m.order.emplace_back(std::min(m.last_part[i], m.boxes[i].min.y() + kTerrainSearch), i);
     }
     std::sort(m.order.begin(), m.order.end());
-    for (auto [low, i] : m.order) {
-        (void)low;
+    for (auto [key, i] : m.order) {
+        (void)key;
         const double within = std::min(search, out.terrain_clearance_cm);
         // Parts in contact are all wanted, not only the nearest.
-        const double d = m.terrain.distance(*m.parts[i].mesh, m.poses[i], m.boxes[i],
-                                            std::max(within, 2 * kTouching));
+        const Part& part = m.parts[i];
+        const double d =
+            part.terrain_shape
+                ? m.terrain.distance(*part.terrain_shape, m.poses[i] * part.shape_offset,
+                                     m.boxes[i], std::max(within, 2 * kTouching))
+                : m.terrain.distance(*part.mesh, m.poses[i], m.boxes[i],
+                                     std::max(within, 2 * kTouching));
+        m.last_part[i] = d;  // its distance, or a bound below it: an order, not a figure
         if (d <= kTouching) out.contacts.push_back({int(i), PartPair::kTerrain});
         if (d < within) out.terrain_clearance_cm = std::max(0.0, d);
     }

@@ -22,8 +22,8 @@ std::int64_t cell(double v) { return std::int64_t(std::floor(v / TerrainTiles::k
 
 }  // namespace
 
-double mesh_distance(const Mesh& a, const fcl::Transform3d& pa, const Mesh& b,
-                     const fcl::Transform3d& pb, double within) {
+double mesh_distance(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pa,
+                     const fcl::CollisionGeometryd& b, const fcl::Transform3d& pb, double within) {
     // FCL's traversal prunes every pair of bounding volumes farther apart
     // than the result's distance so far: seeded with `within`, it looks no
     // farther. It may also stop refining once the distance is known within
@@ -115,8 +115,8 @@ const Mesh& TerrainTiles::mesh_of(Tile& t) {
     return *t.mesh;
 }
 
-double TerrainTiles::distance(const Mesh& mesh, const fcl::Transform3d& pose, const Bounds& box,
-                              double within) {
+double TerrainTiles::distance(const fcl::CollisionGeometryd& part, const fcl::Transform3d& pose,
+                              const Bounds& box, double within) {
     // The tiles near the box, nearest box first: a tile whose triangles' box
     // is no nearer than the best distance so far cannot hold a nearer one.
     near_.clear();
@@ -136,7 +136,7 @@ double TerrainTiles::distance(const Mesh& mesh, const fcl::Transform3d& pose, co
     double best = within;
     for (auto [lower, t] : near_) {
         if (lower >= best) break;
-        best = mesh_distance(mesh, pose, mesh_of(*t), fcl::Transform3d::Identity(), best);
+        best = mesh_distance(part, pose, mesh_of(*t), fcl::Transform3d::Identity(), best);
     }
     return best;
 }

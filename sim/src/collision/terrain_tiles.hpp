@@ -38,8 +38,8 @@ struct Bounds {
 // `within` when they are no nearer than that: to within kAbsolute +
 // kRelative of itself away from contact, exact near it.
 inline constexpr double kAbsolute = 0.05, kRelative = 0.02;
-double mesh_distance(const Mesh& a, const fcl::Transform3d& pa, const Mesh& b,
-                     const fcl::Transform3d& pb,
+double mesh_distance(const fcl::CollisionGeometryd& a, const fcl::Transform3d& pa,
+                     const fcl::CollisionGeometryd& b, const fcl::Transform3d& pb,
                      double within = std::numeric_limits<double>::infinity());
 
 std::shared_ptr<Mesh> make_mesh(const std::vector<Vec3d>& vertices,
@@ -54,8 +54,8 @@ public:
     // The least distance (cm) from `mesh` posed by `pose` (its world box
     // `box`) to the terrain, looking no farther than `within`; `within`
     // itself when nothing is nearer.
-    double distance(const Mesh& mesh, const fcl::Transform3d& pose, const Bounds& box,
-                    double within);
+    double distance(const fcl::CollisionGeometryd& part, const fcl::Transform3d& pose,
+                    const Bounds& box, double within);
 
 private:
     struct Tile {
