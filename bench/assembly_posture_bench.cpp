@@ -7,17 +7,15 @@
 #include "gdl/assembly_scene.hpp"
 
 #include "gdl/command_line.hpp"
+#include "bench_clock.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <iostream>
-#include <sys/resource.h>
+#include <optional>
 
 namespace {
 
@@ -31,28 +29,17 @@ struct Samples {
     std::vector<double> wall_s, cpu_s;  // per operation, one entry a round
 };
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
-
-double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;  // KiB on Linux
-}
+using gdl::bench::median;
+using gdl::bench::peak_rss_mb;
 
 // Times `count` calls of `op`; appends the mean wall and CPU seconds a call.
 template <typename Op>
 void time_calls(Samples& s, int count, Op&& op) {
-    const std::clock_t c0 = std::clock();
-    const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = gdl::bench::cpu_now(), t0 = gdl::bench::wall_now();
     for (int i = 0; i < count; ++i) op(i);
-    const auto t1 = std::chrono::steady_clock::now();
-    const std::clock_t c1 = std::clock();
-    s.wall_s.push_back(std::chrono::duration<double>(t1 - t0).count() / count);
-    s.cpu_s.push_back(double(c1 - c0) / CLOCKS_PER_SEC / count);
+    const double t1 = gdl::bench::wall_now(), c1 = gdl::bench::cpu_now();
+    s.wall_s.push_back((t1 - t0) / count);
+    s.cpu_s.push_back((c1 - c0) / count);
 }
 
 // A gait-like posture for step i: every joint swings within its limits.
@@ -97,7 +84,11 @@ int run(const Settings& settings) {
     const double rss = peak_rss_mb();
     const double pose_us = median(pose.wall_s) * 1e6;
     const double rebuild_ms = median(rebuild.wall_s) * 1e3;
-    const double ratio = median(rebuild.wall_s) / median(pose.wall_s);
+    // A pose's time is a round's over `poses` calls: its clock's step is the
+    // round's, divided as much.
+    const std::optional<double> ratio =
+        gdl::bench::ratio(median(rebuild.wall_s), median(pose.wall_s),
+                          gdl::bench::wall_resolution() / poses, gdl::bench::wall_resolution());
     const std::string frames = std::to_string(a.frames.size()) + " frames";
 
     std::printf("assembly_posture_bench: %s (%s, %zu parts), %d rounds, medians\n", a.name.c_str(),
@@ -106,7 +97,8 @@ int run(const Settings& settings) {
                 pose_us, median(pose.cpu_s) * 1e6);
     std::printf("  %-52s %10.2f ms  (cpu %.2f ms)\n", "build_scene rebuild (parts reloaded)",
                 rebuild_ms, median(rebuild.cpu_s) * 1e3);
-    std::printf("  %-52s %10.0f x   (target >= 100)\n", "rebuild / set_posture", ratio);
+    std::printf("  %-52s %10.0f x   (target >= 100)\n", "rebuild / set_posture",
+                ratio.value_or(NAN));
     std::printf("  peak RSS %.1f MB, checksum %g\n", rss, checksum);
 
     if (!settings.json.empty()) {
@@ -117,10 +109,8 @@ int run(const Settings& settings) {
             result("set_posture + every frame's world transform (" + frames + ")", pose_us, "us",
                    pose, rss),
             result("build_scene rebuild of the same assembly", rebuild_ms, "ms", rebuild, rss)};
-        j["targets"] = {{{"name", "build_scene rebuild vs set_posture + world transforms"},
-                         {"value", ratio},
-                         {"target", ">= 100"},
-                         {"pass", ratio >= 100}}};
+        j["targets"] = {gdl::bench::target<nlohmann::json>(
+            "build_scene rebuild vs set_posture + world transforms", ratio, ">=", 100)};
         std::ofstream out(settings.json);
         out << j.dump(2) << "\n";
         if (!out) {

@@ -126,6 +126,21 @@ ge() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a >= b) }'; }
 
 mib() { calc "$1 / 1024"; }   # KiB -> MiB as a number
 
+# The step of what measure() records: wall time to 0.1 ms ("%.4f"), CPU time
+# to 10 ms (GNU time's %U and %S).
+WALL_RES=0.0001 CPU_RES=0.01
+# ratio NUM DEN RES: NUM / DEN, or "not measurable" when DEN (or NUM) is below
+# RES, the step of what measured it: benchkit/measure.py's ratio, the one rule.
+ratio() {
+  python3 - "$bench_dir" "$@" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+from benchkit.measure import NOT_MEASURABLE, ratio
+r = ratio(float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]))
+print(NOT_MEASURABLE if r is None else "%.4f" % r)
+PY
+}
+
 machine_header() {
   local cpu
   cpu="$(lscpu 2>/dev/null | sed -n 's/^Model name: *//p' | head -1)"

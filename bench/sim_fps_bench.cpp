@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace fs = std::filesystem;
 using namespace gdl::sim;
@@ -115,13 +116,16 @@ int main(int argc, char** argv) {
         std::printf("\n%-34s %12s %10s %10s %8s\n", "simulation, tripod, improved", "frames/s",
                     "frames", "touchdowns", "IK fail");
         for (const Mode& m : modes) {
-            const double fps = double(m.frames) / median(m.cpu);
+            std::optional<double> fps =
+                gdl::bench::ratio(double(m.frames), median(m.cpu), gdl::bench::cpu_resolution(), 0);
+            if (fps) fps = std::round(*fps);
             const std::string label = "headless frames, " + tris + " tris, dense truth " +
                                       (m.truth ? "on" : "off") + ", collisions " + m.collisions;
-            std::printf("%-34s %12.0f %10ld %10ld %8ld\n", label.c_str(), fps, m.frames,
-                        m.touchdowns, m.ik_failures);
+            std::printf("%-34s %12s %10ld %10ld %8ld\n", label.c_str(),
+                        fps ? std::to_string(long(*fps)).c_str() : gdl::bench::kNotMeasurable,
+                        m.frames, m.touchdowns, m.ik_failures);
             results.push_back({{"label", label},
-                               {"value", std::round(fps)},
+                               {"value", gdl::bench::measured<nlohmann::ordered_json>(fps)},
                                {"unit", "frames/s"},
                                {"wall_s", m.wall},
                                {"cpu_s", m.cpu},
@@ -131,12 +135,10 @@ int main(int argc, char** argv) {
                                {"ik_failures", m.ik_failures}});
             // Without collisions the old target; with them checked the issue's.
             const double want = m.collisions == "off" ? 10000 : 5000;
-            targets.push_back({{"name", "headless frames per second on one core, " + tris +
-                                            " triangles, dense truth " + (m.truth ? "on" : "off") +
-                                            ", collisions " + m.collisions},
-                               {"value", std::round(fps)},
-                               {"target", ">= " + std::to_string(int(want))},
-                               {"pass", fps >= want}});
+            targets.push_back(gdl::bench::target<nlohmann::ordered_json>(
+                "headless frames per second on one core, " + tris + " triangles, dense truth " +
+                    (m.truth ? "on" : "off") + ", collisions " + m.collisions,
+                fps, ">=", want));
         }
         // The collision check's own cost a frame: reported less off, truth on both.
         const double off_s = median(modes[0].cpu) / double(modes[0].frames);

@@ -267,17 +267,20 @@ std::string size_label(std::uint64_t n) {
 // Prints one size's rows and adds its results and targets to the JSON.
 void report_size(const SizeResult& r, nlohmann::json& results, nlohmann::json& targets,
                  nlohmann::json& sizes) {
-    std::vector<double> rate;
+    using gdl::bench::ratio;
+    const double cpu_res = gdl::bench::cpu_resolution();
+    std::vector<double> cpus;
     for (const Method& m : r.methods) {
         // CPU time of this single-threaded process: on a machine shared
         // with other jobs the wall clock measures them too.
         const double cpu = median(m.timing.cpu), wall = median(m.timing.wall);
-        rate.push_back(double(r.segments) / cpu);
+        cpus.push_back(cpu);
+        const std::optional<double> rate = ratio(double(r.segments), cpu, cpu_res, 0);
         std::printf("%-6s %-38s %14.4g %10.4f %10.4f %9.4f %8zu %8.3f\n", r.label.c_str(),
-                    m.name.c_str(), rate.back(), cpu, wall, 1e6 * cpu / double(r.segments), m.hits,
-                    m.build.cpu);
+                    m.name.c_str(), rate.value_or(NAN), cpu, wall, 1e6 * cpu / double(r.segments),
+                    m.hits, m.build.cpu);
         results.push_back({{"label", m.name + ", " + r.label + " tris"},
-                           {"value", rate.back()},
+                           {"value", gdl::bench::measured<nlohmann::json>(rate)},
                            {"unit", "segments/s"},
                            {"method", m.name},
                            {"triangles", r.triangles},
@@ -296,21 +299,18 @@ void report_size(const SizeResult& r, nlohmann::json& results, nlohmann::json& t
                      {"segments", r.segments},
                      {"world_load_wall_s", r.load.wall},
                      {"world_load_cpu_s", r.load.cpu}});
-    const double vs_osg = rate[0] / rate[2], vs_raw = rate[1] / rate[0];
+    // Rates of the same segments: their ratio is the inverse ratio of the CPU times.
+    const std::optional<double> vs_osg = ratio(cpus[2], cpus[0], cpu_res),
+                                vs_raw = ratio(cpus[0], cpus[1], cpu_res);
     std::printf(
         "%-6s ours/OSG %.2fx (target >= 4), raw/ours %.3fx (target <= 1.25), hits %s; "
         "World::load %.2f s cpu\n",
-        r.label.c_str(), vs_osg, vs_raw,
+        r.label.c_str(), vs_osg.value_or(NAN), vs_raw.value_or(NAN),
         r.methods[0].hits == r.methods[1].hits ? "equal to raw" : "DIFFER from raw", r.load.cpu);
-    targets.push_back(
-        {{"name", "terrain queries vs OSG LineSegmentIntersector+KdTree (" + r.label + ")"},
-         {"value", vs_osg},
-         {"target", ">= 4"},
-         {"pass", vs_osg >= 4}});
-    targets.push_back({{"name", "terrain queries slowdown vs raw rtcIntersect1 (" + r.label + ")"},
-                       {"value", vs_raw},
-                       {"target", "<= 1.25"},
-                       {"pass", vs_raw <= 1.25}});
+    targets.push_back(gdl::bench::target<nlohmann::json>(
+        "terrain queries vs OSG LineSegmentIntersector+KdTree (" + r.label + ")", vs_osg, ">=", 4));
+    targets.push_back(gdl::bench::target<nlohmann::json>(
+        "terrain queries slowdown vs raw rtcIntersect1 (" + r.label + ")", vs_raw, "<=", 1.25));
 }
 
 }  // namespace

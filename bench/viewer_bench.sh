@@ -62,7 +62,7 @@ done
 fps="$(sort -g "$work/res/fps" | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }')"
 g_wall="$(median_wall gdlview_first)" o_wall="$(median_wall osgviewer_first)"
 g_cpu="$(median_cpu gdlview_first)" o_cpu="$(median_cpu osgviewer_first)"
-ratio="$(calc "$o_wall / $g_wall")"
+vs_osg="$(ratio "$o_wall" "$g_wall" "$WALL_RES")"
 
 machine_header
 printf '%-52s %12s %10s %10s\n' "measure" "median" "cpu s" "peak MiB"
@@ -73,12 +73,14 @@ walk_ms="$(sort -g "$work/res/walk_cpu_ms" | awk '{ v[NR] = $1 } END { print (NR
 printf '%-52s %9.1f f/s %7.2f ms cpu a frame (all threads)\n' "the walk in aquasim's window, 1280x720" "$walk_fps" "$walk_ms"
 printf '%-52s %10.2f s %10.2f %10.0f\n' "gdlview t.gdl, to first frame ($triangles tris)" "$g_wall" "$g_cpu" "$(mib "$(median_rss gdlview_first)")"
 printf '%-52s %10.2f s %10.2f %10.0f\n' "osgviewer t.obj, to first frame ($triangles tris)" "$o_wall" "$o_cpu" "$(mib "$(median_rss osgviewer_first)")"
-printf '%-52s %10.2fx\n' "gdlview faster than osgviewer (wall)" "$ratio"
+printf '%-52s %10sx\n' "gdlview faster than osgviewer (wall)" "$vs_osg"
 
 if [ -n "$json" ]; then
-  python3 - "$json" "$work/res" "$fps" "$triangles" "$frames" "$(cut -d' ' -f1-3 /proc/loadavg)" <<'PY'
+  python3 - "$json" "$work/res" "$fps" "$triangles" "$frames" "$(cut -d' ' -f1-3 /proc/loadavg)" "$bench_dir" "$WALL_RES" <<'PY'
 import json, sys
 out, res, fps, tris, frames, load = sys.argv[1], sys.argv[2], float(sys.argv[3]), int(sys.argv[4]), sys.argv[5], sys.argv[6]
+sys.path.insert(0, sys.argv[7])
+from benchkit.measure import NOT_MEASURABLE, ratio
 def rows(name):
     return [list(map(float, l.split())) for l in open(f"{res}/{name}")]
 def median(v):
@@ -90,6 +92,7 @@ walk = [float(l) for l in open(f"{res}/walk_fps") if l.strip()]
 walk_ms = [float(l) for l in open(f"{res}/walk_cpu_ms") if l.strip()]
 g, o = rows("gdlview_first"), rows("osgviewer_first")
 gw, ow = median([r[0] for r in g]), median([r[0] for r in o])
+vs_osg = ratio(ow, gw, float(sys.argv[8]))
 doc = {
   "benchmark": "viewer",
   "machine_note": f"1280x720, Mesa llvmpipe on Xvfb; load average at end {load}",
@@ -107,10 +110,12 @@ doc = {
     {"name": "robot on the bundled world at 1280x720 (gdlview)", "value": fps, "target": ">= 60", "pass": fps >= 60},
     {"name": "the walk on the bundled world at 1280x720 (aquasim)", "value": median(walk), "target": ">= 60",
      "pass": median(walk) >= 60},
-    {"name": f"time to first frame, osgviewer OBJ / gdlview GDL ({tris} triangles)", "value": ow / gw,
-     "target": ">= 1", "pass": ow / gw >= 1},
+    {"name": f"time to first frame, osgviewer OBJ / gdlview GDL ({tris} triangles)", "value": vs_osg,
+     "target": ">= 1", "pass": vs_osg is not None and vs_osg >= 1},
   ],
 }
+if vs_osg is None:
+    doc["targets"][-1]["status"] = NOT_MEASURABLE
 json.dump(doc, open(out, "w"), indent=2)
 PY
   echo "bench: wrote $json"

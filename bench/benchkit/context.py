@@ -4,7 +4,7 @@ reports (tables for a person, targets judged, raw figures for the JSON)."""
 import os
 import subprocess
 
-from .measure import Failure, Recorder, cmdline
+from .measure import NOT_MEASURABLE, Failure, Recorder, cmdline
 
 
 class Bench:
@@ -66,7 +66,14 @@ class Bench:
         return p.stdout
 
     def target(self, suite, name, value, op, bound, unit="x"):
-        """Records a target; judged unless this is a dry run."""
+        """Records a target; judged unless this is a dry run. A value of None
+        (measure.ratio's "not measurable") is shown as such and, in a judged
+        run, is not a target met: nothing was measured that meets it."""
+        if value is None:
+            shown = "%g..%g%s" % (bound[0], bound[1], unit) if op == "in" else "%s %g%s" % (op, bound, unit)
+            self.targets.append({"suite": suite, "name": name, "value": None, "unit": unit, "target": shown,
+                                 "pass": None if self.dry else False, "status": NOT_MEASURABLE})
+            return
         if op == "in":
             ok = bound[0] <= value <= bound[1]
             shown = "%g..%g%s" % (bound[0], bound[1], unit)
@@ -91,6 +98,11 @@ def table(header, rows, right=None):
 
 def f(x, digits=2):
     return "-" if x is None else "%.*f" % (digits, x)
+
+
+def fr(x, digits=2):
+    """A ratio's cell: measure.ratio's None is "not measurable", not "-"."""
+    return NOT_MEASURABLE if x is None else "%.*f" % (digits, x)
 
 
 def mb(path):

@@ -131,5 +131,28 @@ def warm_cache(paths):
                 pass
 
 
-def ratio(a, b):
-    return a / b if b else float("nan")
+# The step of each meter bench/run reads: wall time is rounded to microseconds,
+# GNU time gives CPU time (%U, %S) in 10 ms steps and peak RSS (%M) in KiB.
+WALL_S, CPU_S, RSS_MIB = 1e-6, 0.01, 1 / 1024
+EXACT = 0  # the resolution of a count or a size: never too small to divide by
+NOT_MEASURABLE = "not measurable"
+
+
+def ratio(num, den, resolution, num_resolution=None):
+    """num ÷ den, or None ("not measurable") when den is below `resolution`,
+    the step of the clock or meter that measured it: a tiny input's CPU time
+    reads 0.00 s at GNU time's 10 ms, which says nothing of the ratio. A
+    numerator read by the same meter (the default; EXACT for a count or a
+    size) is not measurable below it either: it bounds the ratio, no more.
+    Every division by a measured figure in bench/ goes through here."""
+    num_resolution = resolution if num_resolution is None else num_resolution
+    if num is None or den is None or den != den or num != num:
+        return None
+    if abs(den) < resolution or den == 0 or abs(num) < num_resolution:
+        return None
+    return num / den
+
+
+def as_json(r):
+    """A ratio for the JSON: the number, or "not measurable"."""
+    return NOT_MEASURABLE if r is None else r

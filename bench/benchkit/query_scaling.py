@@ -8,6 +8,7 @@ fit that beats it would mean a scan. The program measures (its JSON's
 and "sizes"); this only reads, fits and tabulates."""
 from . import fit
 from .context import f, table
+from .measure import EXACT
 
 MODELS = ("linear", "log n")
 
@@ -50,8 +51,10 @@ def run(b, doc):
         return
     rows = []
     for c in curves.values():
-        c["cpu_fit"] = fit.fit(c["triangles"], c["per_query_cpu_us"], MODELS)
-        c["wall_fit"] = fit.fit(c["triangles"], c["per_query_wall_us"], MODELS)
+        # The program's clocks step in nanoseconds; a time it found not
+        # measurable is null in its JSON and left out of the fit.
+        c["cpu_fit"] = fit.fit(c["triangles"], c["per_query_cpu_us"], EXACT, MODELS)
+        c["wall_fit"] = fit.fit(c["triangles"], c["per_query_wall_us"], EXACT, MODELS)
         cf = c["cpu_fit"]
         rows.append([c["label"], " ".join(f(y, 3) for y in c["per_query_cpu_us"]),
                      " ".join(f(y, 3) for y in c["per_query_wall_us"]),

@@ -5,8 +5,8 @@ import os
 import shutil
 
 from . import gltf
-from .context import f, mb, table
-from .measure import ratio, warm_cache
+from .context import f, fr, mb, table
+from .measure import CPU_S, RSS_MIB, WALL_S, as_json, ratio, warm_cache
 
 CONVERTERS = [  # key, label, which input, argv (bin, input, output)
     ("gdl_poly", "**gdl2gltf** (polygons)", "poly", lambda b, i, o: [b.bin["gdl2gltf"], "-q", i, "-o", o]),
@@ -64,8 +64,11 @@ def run(b):
             s.info["glb"] = gltf.contents(vf)
             if key == "obj2gltf":
                 label += " " + b.versions.get("obj2gltf", "")
+            vs = {"wall": ratio(A.wall, s.wall, WALL_S), "cpu": ratio(A.cpu, s.cpu, CPU_S),
+                  "rss": ratio(s.rss, A.rss, RSS_MIB)}
+            s.info["vs_assimp"] = {k: as_json(x) for k, x in vs.items()}
             rows.append([v, label, s.info["input"], f(mb(ins[v][which]), 1), f(s.wall), f(s.cpu), "%.0f" % s.rss,
-                         f(s.runs[-1]["output_bytes"] / 1e6, 1), f(A.wall / s.wall), f(A.cpu / s.cpu), f(s.rss / A.rss),
+                         f(s.runs[-1]["output_bytes"] / 1e6, 1), fr(vs["wall"]), fr(vs["cpu"]), fr(vs["rss"]),
                          gltf.counts(val[vf])])
     shutil.rmtree(keep, ignore_errors=True)
     lines = ["Median of %d runs, %s triangles, interleaved. Validator: errors / warnings / infos / hints."
@@ -81,9 +84,9 @@ def run(b):
         A, O = (b.rec.series["convert.%s.%s" % (v, k)] for k in ("assimp", "obj2gltf"))
         for key, form in (("gdl_poly", "polygons"), ("gdl_tmesh", "tmesh")):
             g = b.rec.series["convert.%s.%s" % (v, key)]
-            b.target("convert", "%s, %s: faster than assimp export (wall)" % (v, form), ratio(A.wall, g.wall), ">=", 4)
-            b.target("convert", "%s, %s: peak memory ÷ assimp export's" % (v, form), ratio(g.rss, A.rss), "<=", 0.5)
-            b.target("convert", "%s, %s: faster than obj2gltf (wall)" % (v, form), ratio(O.wall, g.wall), ">=", 8)
+            b.target("convert", "%s, %s: faster than assimp export (wall)" % (v, form), ratio(A.wall, g.wall, WALL_S), ">=", 4)
+            b.target("convert", "%s, %s: peak memory ÷ assimp export's" % (v, form), ratio(g.rss, A.rss, RSS_MIB), "<=", 0.5)
+            b.target("convert", "%s, %s: faster than obj2gltf (wall)" % (v, form), ratio(O.wall, g.wall, WALL_S), ">=", 8)
     b.clean_glb += [val[p] for p in files if "_gdl_" in os.path.basename(p)]
 
 
@@ -103,11 +106,13 @@ def run_obj(b):
             b.rec.measure("obj." + key, label, argv(ins[which], out), output=out, input=os.path.basename(ins[which]))
             os.remove(out)
     A = b.rec.series["obj.assimp"]
-    rows = [[label, b.rec.series["obj." + k].info["input"], f(b.rec.series["obj." + k].wall),
-             f(b.rec.series["obj." + k].cpu), "%.0f" % b.rec.series["obj." + k].rss,
-             f(b.rec.series["obj." + k].runs[-1]["output_bytes"] / 1e6, 1),
-             f(A.wall / b.rec.series["obj." + k].wall), f(b.rec.series["obj." + k].rss / A.rss)]
-            for k, label, *_ in cmds]
+    rows = []
+    for k, label, *_ in cmds:
+        s = b.rec.series["obj." + k]
+        vs = {"wall": ratio(A.wall, s.wall, WALL_S), "rss": ratio(s.rss, A.rss, RSS_MIB)}
+        s.info["vs_assimp"] = {k: as_json(x) for k, x in vs.items()}
+        rows.append([label, s.info["input"], f(s.wall), f(s.cpu), "%.0f" % s.rss,
+                     f(s.runs[-1]["output_bytes"] / 1e6, 1), fr(vs["wall"]), fr(vs["rss"])])
     lines = ["Median of %d runs, %s triangles (plain), interleaved. No target: shown beside the .glb figures."
              % (runs, format(n, ",")), ""]
     lines += table(["converter", "input", "wall s", "cpu s", "peak RSS MiB", "output MB", "assimp's wall ÷ this",

@@ -83,10 +83,12 @@ def run(b, suite):
     b.section(suite, "%s (%s)" % (doc.get("benchmark", suite), prog), lines)
     if suite in ANALYSES:
         ANALYSES[suite](b, doc)
-    for t in targets:
+    for t in targets:  # a value the program could not measure is null, with "status": "not measurable"
         ok = t.get("pass")
         b.targets.append({"suite": suite, "name": str(t.get("name", "?")), "value": t.get("value"), "unit": "",
                           "target": str(t.get("target", "?")), "pass": None if b.dry else bool(ok)})
+        if t.get("status"):
+            b.targets[-1]["status"] = str(t["status"])
 
 
 def placeholders(b, suite, status):

@@ -5,8 +5,8 @@ on a padded text (issue 2, "Speed")."""
 import os
 import re
 
-from .context import f, mb, table
-from .measure import Failure, ratio, warm_cache
+from .context import f, fr, mb, table
+from .measure import EXACT, RSS_MIB, WALL_S, Failure, ratio, warm_cache
 
 PAD = (b"/* padding padding padding padding padding padding padding padding padding padding padding"
        b" padding padding */\n// a line comment, padding too: padding, padding, padding, padding,"
@@ -71,9 +71,10 @@ def run(b):
     rows = []
     for name, label, _, inp in cmds[:-3]:
         s = S(name)
-        tri = "-" if name in ("cat", "wc") else f(n / 1e6 / s.wall)
-        rows.append([label, inp.rsplit("/", 1)[-1], f(mb(inp), 1), f(s.wall, 3), f(s.cpu), "%.0f" % (mb(inp) / s.wall),
-                     tri, "%.0f" % s.rss, f(s.wall / ref, 3)])
+        tri = "-" if name in ("cat", "wc") else fr(ratio(n / 1e6, s.wall, WALL_S, EXACT))
+        rows.append([label, inp.rsplit("/", 1)[-1], f(mb(inp), 1), f(s.wall, 3), f(s.cpu),
+                     fr(ratio(mb(inp), s.wall, WALL_S, EXACT), 0), tri, "%.0f" % s.rss,
+                     fr(ratio(s.wall, ref, WALL_S), 3)])
     lines = ["Median of %d runs, %s triangles, interleaved." % (runs, format(n, ",")), ""]
     lines += table(["command", "input", "MB", "wall s", "cpu s", "MB/s", "M triangles/s", "peak RSS MiB",
                     "wall ÷ gdlinfo's"], rows, right=range(2, 9))
@@ -86,20 +87,21 @@ def run(b):
         s = S(name)
         per = (lambda v: "%.0f" % v) if tri > 100 else (lambda v: "-")
         mrows.append([what, f(s.info["input_bytes"] / 1e6, 1), tri, f(s.rss, 1), per(s.rss * 1048576 / tri),
-                      per((s.rss - base) * 1048576 / tri)])
+                      per((s.rss - base) * 1048576 / tri)])  # ÷ a count, not a measured figure
     lines += ["", "Memory of gdlinfo (median peak RSS):", ""]
     lines += table(["input", "text MB", "triangles", "peak RSS MiB", "bytes / triangle",
                     "(RSS − baseline) bytes / triangle"], mrows)
     b.section("parse", "Parsing (gdlinfo: parse and lower)", lines)
 
-    b.target("parse", "gdlinfo parses and lowers polygon-heavy NPSGDL2 (MB/s)", mb(poly) / ref, ">=", 100, " MB/s")
+    b.target("parse", "gdlinfo parses and lowers polygon-heavy NPSGDL2 (MB/s)", ratio(mb(poly), ref, WALL_S, EXACT),
+             ">=", 100, " MB/s")
     b.target("parse", "gdlinfo (polygons, %.0f MB) faster than tinyobjloader on the same geometry as OBJ"
-             " (%.0f MB; tinyobjloader's wall ÷ gdlinfo's)" % (mb(poly), mb(obj)), ratio(S("tinyobj").wall, ref), ">", 1)
+             " (%.0f MB; tinyobjloader's wall ÷ gdlinfo's)" % (mb(poly), mb(obj)), ratio(S("tinyobj").wall, ref, WALL_S), ">", 1)
     b.target("parse", "memory follows the model, not the text: %.1fx the text, peak RSS ratio"
-             % (_size(pad) / _size(poly)), ratio(S("gdlinfo_pad").rss, S("gdlinfo").rss), "<=", 1.10)
+             % (_size(pad) / _size(poly)), ratio(S("gdlinfo_pad").rss, S("gdlinfo").rss, RSS_MIB), "<=", 1.10)
     b.target("parse", "memory proportional to the model: %.1fx the triangles, RSS above the baseline grows"
              % (n / n_small),
-             ratio(S("gdlinfo").rss - base, S("gdlinfo_small").rss - base), "in", (3, 5))
+             ratio(S("gdlinfo").rss - base, S("gdlinfo_small").rss - base, RSS_MIB), "in", (3, 5))
 
 
 def _size(p):

@@ -6,8 +6,8 @@ import os
 import sys
 
 from . import gltf
-from .context import f, table
-from .measure import warm_cache
+from .context import f, fr, table
+from .measure import WALL_S, as_json, ratio, warm_cache
 
 
 def run(b):
@@ -35,9 +35,10 @@ def run(b):
     for key, label, inp, _ in cmds:
         s = b.rec.series["parts." + key]
         c = gltf.contents(outs[key])
-        s.info.update(glb=c, validator=val[outs[key]])
+        vs = ratio(A.wall, s.wall, WALL_S)
+        s.info.update(glb=c, validator=val[outs[key]], vs_assimp={"wall": as_json(vs)})
         rows.append([label, os.path.basename(inp), f(s.wall, 3), f(s.cpu, 3), "%.0f" % s.rss, f(c["bytes"] / 1e3, 0),
-                     c["meshes"], c["primitives"], c["materials"], f(A.wall / s.wall), gltf.counts(val[outs[key]])])
+                     c["meshes"], c["primitives"], c["materials"], fr(vs), gltf.counts(val[outs[key]])])
         if key.startswith("gdl2gltf"):
             b.clean_glb.append(val[outs[key]])
     lines = ["%s polygons (quads: %s triangles), median of %d runs. Validator: errors / warnings / infos / hints; "

@@ -5,7 +5,7 @@ import os
 
 from . import fit
 from .context import f, table
-from .measure import warm_cache
+from .measure import RSS_MIB, WALL_S, warm_cache
 from .suite_convert import CONVERTERS
 
 # 2M and 0.5M are the sizes of the convert benchmark: their inputs are made once.
@@ -42,7 +42,7 @@ def run(b):
         ser = [b.rec.series["scaling.%s.%d" % (key, n)] for n in sizes]
         ts, ms = [s.wall for s in ser], [s.rss for s in ser]
         curves[key] = {"label": label.replace("**", ""), "triangles": sizes, "wall_s": ts, "peak_rss_mib": ms,
-                       "time_fit": fit.fit(sizes, ts), "memory_fit": fit.fit(sizes, ms)}
+                       "time_fit": fit.fit(sizes, ts, WALL_S), "memory_fit": fit.fit(sizes, ms, RSS_MIB)}
         c = curves[key]
         tf, mf = c["time_fit"], c["memory_fit"]
         rows.append([label, " ".join(f(t, 3) for t in ts), " ".join("%.0f" % m for m in ms),
@@ -60,6 +60,6 @@ def run(b):
     b.scaling_curves = curves
     b.section("scaling", "Scaling: time and memory against size", lines)
     for key, form in (("gdl_poly", "polygons"), ("gdl_tmesh", "tmesh")):
+        rms = curves[key]["memory_fit"]["linear"]["rel_rms"]
         b.target("scaling", "memory proportional to the model: gdl2gltf (%s) peak RSS against triangles, RMS "
-                 "relative error of one line a + b·n" % form,
-                 100 * curves[key]["memory_fit"]["linear"]["rel_rms"], "<=", 15, "%")
+                 "relative error of one line a + b·n" % form, None if rms != rms else 100 * rms, "<=", 15, "%")
