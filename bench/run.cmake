@@ -18,5 +18,5 @@ if(GDL_BUILD_TESTS)
            COMMAND ${PROJECT_SOURCE_DIR}/bench/run --quick --dry-run
                    --build-dir ${PROJECT_BINARY_DIR} --json ${CMAKE_CURRENT_BINARY_DIR}/dry-run.json
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(bench_run_dry PROPERTIES TIMEOUT 600 LABELS bench)
+  gdl_test_timeout(bench_run_dry 1800 LABELS bench)
 endif()

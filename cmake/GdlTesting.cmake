@@ -1,4 +1,5 @@
 # gdl_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS l ...] [TIMEOUT s])
+# (TIMEOUT: seconds in a Release build, default 300; see "Timeouts" below)
 # One Catch2 executable registered with CTest. The working directory is the
 # source tree's root, so tests name data as "tests/data/x.gdl", "models/...".
 # Catch2 v2 (Debian 12) is header-only: catch_main.cpp provides main().
@@ -11,6 +12,33 @@ if(NOT TARGET gdl_catch_main)
     GDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GDL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 endif()
 
+# Timeouts. No test asserts how fast something runs (bench/run measures that);
+# a timeout only stops a test that hangs. Each is at least 20 times what the
+# test takes in a Release build under `ctest -j2` on a 2-core virtual machine
+# beside two other builds (load 9; the longest then: bench_run_dry 33 s,
+# bad_inputs 17 s, sweep_slurm 15 s, viewer_sim_keys_test 13 s,
+# converters_validator 12 s), and never under 60 s. Builds that run slower
+# multiply them by GDL_TEST_TIMEOUT_FACTOR: 5 under the sanitizers (the
+# sanitize and tsan presets) and in a Debug build, else 1.
+set(_gdl_timeout_factor 1)
+if(GDL_SANITIZE OR CMAKE_CXX_FLAGS MATCHES "-fsanitize" OR CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_gdl_timeout_factor 5)
+endif()
+set(GDL_TEST_TIMEOUT_FACTOR ${_gdl_timeout_factor} CACHE STRING
+    "multiplies every test's timeout (default 5 with sanitizers or Debug, else 1)")
+
+# gdl_test_timeout(test seconds [LABELS ...]): a test's timeout (seconds for a
+# Release build, times GDL_TEST_TIMEOUT_FACTOR) and its labels, for tests
+# registered with add_test directly (scripts, the fuzzers' replays, bench/run).
+function(gdl_test_timeout test seconds)
+  math(EXPR _timeout "${seconds} * ${GDL_TEST_TIMEOUT_FACTOR}")
+  set_tests_properties(${test} PROPERTIES TIMEOUT ${_timeout})
+  if(ARGN)
+    cmake_parse_arguments(T "" "" "LABELS" ${ARGN})
+    set_tests_properties(${test} PROPERTIES LABELS "${T_LABELS}")
+  endif()
+endfunction()
+
 function(gdl_add_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_TIMEOUT)
@@ -20,5 +48,5 @@ function(gdl_add_test)
   target_link_libraries(${T_NAME} PRIVATE gdl_catch_main ${T_LIBS})
   add_test(NAME ${T_NAME} COMMAND ${T_NAME} --reporter compact
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "${T_LABELS}")
+  gdl_test_timeout(${T_NAME} ${T_TIMEOUT} LABELS ${T_LABELS})
 endfunction()

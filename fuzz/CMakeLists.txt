@@ -38,7 +38,8 @@ foreach(_t ${_gdl_fuzz_targets})
              COMMAND ${_t}_replay ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${${_t}_SEEDS}
                      ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${_area}
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(${_t}_replay PROPERTIES TIMEOUT 300 LABELS "fuzz;hardening"
+    gdl_test_timeout(${_t}_replay 300 LABELS fuzz hardening)
+    set_tests_properties(${_t}_replay PROPERTIES
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
   endif()
 endforeach()

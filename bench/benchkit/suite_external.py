@@ -21,6 +21,9 @@ PROGRAMS = {
     "viewer": ("viewer_bench", ["bench/viewer_bench", "@bench/viewer_bench.sh", "@bench/viewer_bench.py"],
                ["viewer frame rate and time to first frame (targets from its issue)"]),
 }
+# What a script in the source tree runs from the build: without them it is
+# "not built", as a program that is absent (a build without the viewer).
+SCRIPT_NEEDS = {"viewer": ["viewer/gdlview", "tools/gdl_terrain_gen", "sim/tools/aquasim"]}
 # What a program is given in a --dry-run instead of --quick: tiny inputs, one
 # round, but every size of its curve, so that the fit and the plot run too.
 DRY_ARGS = {"terrain_query": ["--triangles", "200,800,3200,12800,51200", "--feet", "100", "--rounds", "1"]}
@@ -35,7 +38,8 @@ def find(b, suite):
     for place in places:
         if place.startswith("@"):
             p = os.path.join(b.repo, place[1:])
-            if os.access(p, os.X_OK):
+            built = all(os.access(os.path.join(b.build, n), os.X_OK) for n in SCRIPT_NEEDS.get(suite, []))
+            if os.access(p, os.X_OK) and built:
                 return p
         else:
             p = os.path.join(b.build, place)

@@ -11,9 +11,12 @@ if(TARGET aquasim)
     add_test(NAME sweep_${_script}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${_script}.sh $<TARGET_FILE:aquasim>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    set_tests_properties(sweep_${_script} PROPERTIES
-      TIMEOUT 300 LABELS "sim;sweep" SKIP_RETURN_CODE 77)
+    gdl_test_timeout(sweep_${_script} 300 LABELS sim sweep)
+    set_tests_properties(sweep_${_script} PROPERTIES SKIP_RETURN_CODE 77)
   endforeach()
+  # The cluster's start (up to 60 s for its node) and its jobs (up to 600 s,
+  # slurm.sh's own limit, which says what was left) within the timeout.
+  gdl_test_timeout(sweep_slurm 900)
   # One Slurm cluster on the machine at a time (ports and daemons of its own,
   # but CPUs shared); the other sweep tests may run beside it.
   set_tests_properties(sweep_slurm PROPERTIES RESOURCE_LOCK slurm_cluster)
