@@ -294,6 +294,16 @@ private:
             b.prim.indices.push_back(first + 2);
             return;
         }
+        if (private_vertices_ && n == 4 && p.topology == Topology::TriangleStrip &&
+            idx[0] != idx[1] && idx[0] != idx[2] && idx[0] != idx[3] && idx[1] != idx[2] &&
+            idx[1] != idx[3] && idx[2] != idx[3]) {
+            // A quad's strip (0 1 2, then 2 1 3): the general path below
+            // gives its four vertices in this order and these six indices.
+            const std::uint32_t first = append_vertex(b, idx[0], lift);
+            for (int k = 1; k < 4; ++k) append_vertex(b, idx[k], lift);
+            for (std::uint32_t k : {0u, 1u, 2u, 2u, 1u, 3u}) b.prim.indices.push_back(first + k);
+            return;
+        }
         if (private_vertices_ && n > 0) {
             const auto [lo, hi] = std::minmax_element(idx, idx + n);
             local_base_ = *lo;

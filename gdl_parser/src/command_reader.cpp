@@ -1,5 +1,7 @@
 #include "command_reader.hpp"
 
+#include "primitive_parser.hpp"
+
 #include <string_view>
 #include <tuple>
 
@@ -58,8 +60,25 @@ bool CommandReader::next(ast::Command& cmd, const char*& start) {
     skip();
     if (p_ == end) return false;
     start = p_;
-    if (!x3::phrase_parse(p_, end, grammar, parser::skipper_parser{}, cmd,
-                          x3::skip_flag::dont_post_skip)) {
+    // Primitives are nearly all of a large model's commands: read in place
+    // by the parser X3 would call for them (the first of its alternatives),
+    // without the temporary attribute X3 reads into and then moves into the
+    // variant, a few hundred bytes each. Positions as X3's on_success sets.
+    const char* q = p_;
+    ast::PrimitiveKind kind;
+    if (parser::primitive_parser::read_kind(q, end, kind)) {
+        auto* prim = std::get_if<ast::Primitive>(&cmd);
+        if (prim)
+            *prim = ast::Primitive();
+        else
+            prim = &cmd.emplace<ast::Primitive>();
+        prim->kind = kind;
+        parser::primitive_parser::read_body(q, end, gs_, *prim);
+        prim->id_first = int(start - src_.begin());
+        prim->id_last = int(q - src_.begin());
+        p_ = q;
+    } else if (!x3::phrase_parse(p_, end, grammar, parser::skipper_parser{}, cmd,
+                                 x3::skip_flag::dont_post_skip)) {
         no_command_at_ = start;
         throw parser::SyntaxError{start, {}};
     }

@@ -92,6 +92,30 @@ private:
                 const char* kind, typename Table::value_type item);
 
     void lower(ast::Primitive&);
+    // A polygon of at most kPlainPolygon vertices, without texcoords, colors
+    // or texgen: the terrains' polygons (lower_primitive.cpp).
+    static constexpr std::uint32_t kPlainPolygon = 8;
+    void lower_plain_polygon(ast::Primitive&);
+    // How many times the text read so far (up to `p`) the node's whole text
+    // is, for growing its arrays once (lower_primitive.cpp, grow()); 0 while
+    // too little of it is read to tell.
+    double expected_growth(const ast::Primitive& p) const;
+    // What every primitive's record starts with: kind, state, count, source
+    // position (counted here if the reader did not), decal layer.
+    Primitive start_primitive(ast::Primitive&);
+    // The error for vertex i whose position (or texcoords, colors) leaves float.
+    [[noreturn]] void beyond_float(const ast::Primitive&, std::uint32_t i,
+                                   const Eigen::Vector3d& pos, bool texgen) const;
+    struct PolygonFaces {
+        Eigen::Vector3d face;  // the unit facet normal (Newell's)
+        bool planar = true;
+        Topology topology = Topology::TriangleStrip;
+    };
+    // A polygon's facet normal, planarity and triangles (into `local`, its
+    // own vertex indices); errors for a degenerate one, warnings for one
+    // that is not planar or not simple.
+    PolygonFaces polygon_faces(const ast::Primitive&, const Eigen::Vector3d* pos,
+                               std::vector<std::uint32_t>& local) const;
     void lower(const ast::PushMatrix&);
     void lower(const ast::PopMatrix&);
     void lower(const ast::LocalMatrix&) { stack_.reset_level(); }

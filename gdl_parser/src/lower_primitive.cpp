@@ -36,10 +36,39 @@ bool fits_float(const V& v) {
     return (v.array().abs() <= double(FLT_MAX)).all();  // false for NaN too
 }
 
-double diameter(const std::vector<VertexIn>& v, std::size_t first, std::size_t n) {
+double diameter(const Eigen::Vector3d* pos, std::size_t n) {
     Box b;
-    for (std::size_t i = 0; i < n; ++i) b.extend(v[first + i].pos);
+    for (std::size_t i = 0; i < n; ++i) b.extend(pos[i]);
     return (b.max - b.min).norm();
+}
+
+// Room in a node's array for `more` elements. It grows geometrically:
+// reserving the exact size per primitive would copy the whole node on every
+// primitive (quadratic). `expect` > 0 (Lowerer::expected_growth) is how many
+// times the text read so far the whole text is: the array then grows at once
+// to what that text will need, extrapolated. Each doubling instead copies the
+// array into fresh pages, which on a virtual machine cost about 2 ns a byte
+// to have zeroed (bench/README.md, "Where the time goes"), and the copies
+// together touch as much again as the array. A guess too large costs address
+// space only: pages never written are never touched.
+template <typename Vec>
+void grow(Vec& a, std::size_t more, double expect = 0) {
+    const std::size_t need = a.size() + more;
+    if (need <= a.capacity()) return;
+    // A guess that fell short grows by half: copies stay linear in all.
+    const std::size_t cap = expect > 0
+                                ? std::max({need, a.capacity() + a.capacity() / 2,
+                                            std::size_t(double(a.size()) * expect * 1.05) + more})
+                                : std::max(need, 2 * a.capacity());
+    a.reserve(cap);
+}
+
+// Scratch reused across primitives: a terrain of millions of small polygons
+// would otherwise allocate and free a vector for each.
+std::vector<std::uint32_t>& local_indices() {
+    thread_local std::vector<std::uint32_t> local;
+    local.clear();
+    return local;
 }
 
 // Appends vertices and indices to a node, keeping its optional arrays
@@ -69,20 +98,20 @@ public:
             n_.colors.push_back(col_ ? Vec4f(v.color.cast<float>()) : Vec4f::Ones());
         return i;
     }
-    // Room for `verts` more, growing geometrically: reserving the exact size
-    // per primitive would copy the whole node on every primitive (quadratic).
-    void reserve(std::size_t verts) {
-        grow(n_.positions, verts);
-        grow(n_.normals, verts);
+    // A vertex of a primitive without texcoords or colors, into a node that
+    // has none either (plain() says so): no VertexIn to fill.
+    bool plain() const { return !tc_ && !col_ && n_.texcoords.empty() && n_.colors.empty(); }
+    void add_plain(const Eigen::Vector3d& pos, const Eigen::Vector3d& normal) {
+        n_.positions.push_back(pos.cast<float>());
+        n_.normals.push_back(normal.cast<float>());
+    }
+    // Room for `verts` more (see grow()).
+    void reserve(std::size_t verts, double expect = 0) {
+        grow(n_.positions, verts, expect);
+        grow(n_.normals, verts, expect);
     }
 
 private:
-    template <typename Vec>
-    static void grow(Vec& a, std::size_t more) {
-        const std::size_t need = a.size() + more;
-        if (need > a.capacity()) a.reserve(std::max(need, 2 * a.capacity()));
-    }
-
     // IRIS GL's sphere map for a viewer at infinity looking down -Z, the
     // model's own axes taken as the eye's: the reflection of the view ray
     // about unit normal n gives s = nx / 2 + 1/2, t = ny / 2 + 1/2. A viewer
@@ -123,16 +152,19 @@ void Lowerer::lower(ast::Primitive& p) {
         break;
     }
 
+    if (p.kind == K::Polygon && n <= kPlainPolygon && !p.texcoords && !p.colors &&
+        state_.texgen.mode == TexGenMode::Off && node().texcoords.empty() && node().colors.empty())
+        return lower_plain_polygon(p);
+
     // Read and transform the vertices.
     const RowMat4& m = stack_.current();
     const Eigen::Matrix3d& nm = stack_.normal_matrix();
     const TexGen& g = state_.texgen;
     const bool gen = g.mode == TexGenMode::Linear || g.mode == TexGenMode::Contour;
     // Scratch reused across primitives: a terrain of millions of small
-    // polygons would otherwise allocate and free three vectors for each.
+    // polygons would otherwise allocate and free two vectors for each.
     thread_local std::vector<VertexIn> v;
     thread_local std::vector<Eigen::Vector3d> pos;
-    thread_local std::vector<std::uint32_t> local;
     v.assign(n, VertexIn{});
     const std::uint32_t stride = p.stride();
     const bool given_normals = p.vertex_normals || p.normal;
@@ -162,31 +194,14 @@ void Lowerer::lower(ast::Primitive& p) {
             Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
             o.tc = {g.s_plane.dot(h), g.t_plane.dot(h)};
         }
-        if (!fits_float(o.pos) || !fits_float(o.tc) || !fits_float(o.color)) {
-            char where[96];
-            std::snprintf(where, sizeof where, "%g %g %g", o.pos.x(), o.pos.y(), o.pos.z());
-            error(p.offset(), "vertex " + std::to_string(i + 1) + " of the " + word + " (at " +
-                                  where + " after the matrix stack" + (gen ? ", texgen" : "") +
-                                  ") has a value beyond single precision (about 3.4e38)");
-        }
+        if (!fits_float(o.pos) || !fits_float(o.tc) || !fits_float(o.color))
+            beyond_float(p, i, o.pos, gen);
     }
 
-    Primitive out;
-    out.kind = static_cast<PrimitiveKind>(p.kind);
-    out.state = s_.intern(state_);
-    out.source_vertices = n;
+    Primitive out = start_primitive(p);
     const bool sphere = g.mode == TexGenMode::SphereMap;
     out.has_texcoords = p.texcoords || gen || sphere;
     out.has_colors = p.colors;
-    if (p.line > 0)
-        src_.seek_line(p.offset(), p.line, p.column);
-    else
-        std::tie(p.line, p.column) = src_.line_column(p.offset());
-    out.loc = {src_.file_index, p.line, p.column};
-    if (in_decal_) {
-        out.decal_set = decal_set_;
-        out.decal_layer = decal_layer_++;
-    }
     Node& nd = node();
     NodeWriter w(nd, out.has_texcoords, out.has_colors, sphere);
     out.first_index = std::uint32_t(nd.indices.size());
@@ -196,34 +211,13 @@ void Lowerer::lower(ast::Primitive& p) {
     case K::Polygon: {
         pos.resize(n);
         for (std::uint32_t i = 0; i < n; ++i) pos[i] = v[i].pos;
-        const Eigen::Vector3d newell = newell_normal(pos.data(), n);
-        const double size = diameter(v, 0, n);
-        if (!(newell.norm() > 1e-12 * size * size) || size == 0)
-            error(p.offset(), "degenerate polygon: its area is zero");
-        const Eigen::Vector3d face = newell.normalized();
-        bool planar = true;
-        if (n > 3) {
-            double off = planarity_error(pos.data(), n, face);
-            planar = off <= 1e-4 * size;
-            if (!planar)
-                warning(p.offset(), "polygon is not planar: a vertex lies " + std::to_string(off) +
-                                        " off its plane");
-        }
-        out.flat = !given_normals && planar;
+        std::vector<std::uint32_t>& local = local_indices();
+        const PolygonFaces f = polygon_faces(p, pos.data(), local);
+        out.flat = !given_normals && f.planar;
+        out.topology = f.topology;
         w.reserve(n);
         const std::uint32_t base = std::uint32_t(nd.positions.size());
-        for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], given_normals ? v[i].normal : face);
-        local.clear();
-        out.topology = Topology::TriangleStrip;
-        // A non-degenerate triangle is convex.
-        if (n > 3 && !is_convex(pos.data(), n, face)) {
-            if (ear_clip(pos.data(), n, face, local))
-                out.topology = Topology::Triangles;
-            else
-                warning(p.offset(),
-                        "polygon is self-intersecting; kept as the 1994 loader's strip");
-        }
-        if (out.topology == Topology::TriangleStrip) strip_order(n, local);
+        for (std::uint32_t i = 0; i < n; ++i) w.add(v[i], given_normals ? v[i].normal : f.face);
         for (auto i : local) idx.push_back(base + i);
         break;
     }
@@ -337,6 +331,109 @@ void Lowerer::lower(ast::Primitive& p) {
     }
     out.index_count = std::uint32_t(idx.size() - out.first_index);
     nd.primitives.push_back(out);
+}
+
+Primitive Lowerer::start_primitive(ast::Primitive& p) {
+    Primitive out;
+    out.kind = static_cast<PrimitiveKind>(p.kind);
+    out.state = s_.intern(state_);
+    out.source_vertices = p.count.value;
+    if (p.line > 0)
+        src_.seek_line(p.offset(), p.line, p.column);
+    else
+        std::tie(p.line, p.column) = src_.line_column(p.offset());
+    out.loc = {src_.file_index, p.line, p.column};
+    if (in_decal_) {
+        out.decal_set = decal_set_;
+        out.decal_layer = decal_layer_++;
+    }
+    return out;
+}
+
+void Lowerer::beyond_float(const ast::Primitive& p, std::uint32_t i, const Eigen::Vector3d& pos,
+                           bool texgen) const {
+    char where[96];
+    std::snprintf(where, sizeof where, "%g %g %g", pos.x(), pos.y(), pos.z());
+    error(p.offset(), "vertex " + std::to_string(i + 1) + " of the " + ast::kind_word(p.kind) +
+                          " (at " + where + " after the matrix stack" + (texgen ? ", texgen" : "") +
+                          ") has a value beyond single precision (about 3.4e38)");
+}
+
+Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eigen::Vector3d* pos,
+                                             std::vector<std::uint32_t>& local) const {
+    const std::uint32_t n = p.count.value;
+    const Eigen::Vector3d newell = newell_normal(pos, n);
+    const double size = diameter(pos, n);
+    if (!(newell.norm() > 1e-12 * size * size) || size == 0)
+        error(p.offset(), "degenerate polygon: its area is zero");
+    PolygonFaces f;
+    f.face = newell.normalized();
+    if (n > 3) {
+        double off = planarity_error(pos, n, f.face);
+        f.planar = off <= 1e-4 * size;
+        if (!f.planar)
+            warning(p.offset(), "polygon is not planar: a vertex lies " + std::to_string(off) +
+                                    " off its plane");
+    }
+    // A non-degenerate triangle is convex.
+    if (n > 3 && !is_convex(pos, n, f.face)) {
+        if (ear_clip(pos, n, f.face, local))
+            f.topology = Topology::Triangles;
+        else
+            warning(p.offset(), "polygon is self-intersecting; kept as the 1994 loader's strip");
+    }
+    if (f.topology == Topology::TriangleStrip) strip_order(n, local);
+    return f;
+}
+
+// The polygons of a terrain: a few vertices with at most normals, in a node
+// without texcoords or colors. The general path's result, without filling a
+// VertexIn (texcoords, colors, the untransformed copy) for each vertex.
+void Lowerer::lower_plain_polygon(ast::Primitive& p) {
+    const std::uint32_t n = p.count.value;
+    const RowMat4& m = stack_.current();
+    const Eigen::Matrix3d& nm = stack_.normal_matrix();
+    const std::uint32_t stride = p.stride();
+    const bool given_normals = p.vertex_normals || p.normal;
+    Eigen::Vector3d pos[kPlainPolygon], normal[kPlainPolygon];
+    Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
+    if (p.normal && !p.vertex_normals)
+        shared_normal = unit_or_zero(
+            (Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        pos[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        normal[i] = p.vertex_normals
+                        ? unit_or_zero((Eigen::RowVector3d(d[3], d[4], d[5]) * nm).transpose())
+                        : shared_normal;
+        if (!fits_float(pos[i])) beyond_float(p, i, pos[i], false);
+    }
+    Primitive out = start_primitive(p);
+    Node& nd = node();
+    NodeWriter w(nd, false, false);
+    out.first_index = std::uint32_t(nd.indices.size());
+    std::vector<std::uint32_t>& local = local_indices();
+    const PolygonFaces f = polygon_faces(p, pos, local);
+    out.flat = !given_normals && f.planar;
+    out.topology = f.topology;
+    const double expect = expected_growth(p);
+    w.reserve(n, expect);
+    const std::uint32_t base = std::uint32_t(nd.positions.size());
+    for (std::uint32_t i = 0; i < n; ++i) w.add_plain(pos[i], given_normals ? normal[i] : f.face);
+    grow(nd.indices, local.size(), expect);
+    for (auto i : local) nd.indices.push_back(base + i);
+    out.index_count = std::uint32_t(nd.indices.size() - out.first_index);
+    grow(nd.primitives, 1, expect);
+    nd.primitives.push_back(out);
+}
+
+double Lowerer::expected_growth(const ast::Primitive& p) const {
+    // Extrapolated from a sixty-fourth of the text at least, so that the
+    // guess is at most what a text of that size made of this part would
+    // need: a large file's head alone says little about its tail.
+    const std::size_t read = p.offset(), total = src_.size();
+    if (read < (std::size_t(1) << 20) || read < total / 64) return 0;
+    return double(total) / double(read);
 }
 
 }  // namespace gdl::detail

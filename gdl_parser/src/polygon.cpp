@@ -34,13 +34,18 @@ double planarity_error(const Eigen::Vector3d* v, std::size_t n,
 namespace {
 
 // 2D coordinates in the polygon's plane, oriented so that counter-clockwise
-// about the normal is counter-clockwise in 2D.
-std::vector<Eigen::Vector2d> project(const Eigen::Vector3d* v, std::size_t n,
-                                     const Eigen::Vector3d& normal) {
+// about the normal is counter-clockwise in 2D, into p[0..n).
+void project(const Eigen::Vector3d* v, std::size_t n, const Eigen::Vector3d& normal,
+             Eigen::Vector2d* p) {
     Eigen::Vector3d u = normal.unitOrthogonal();
     Eigen::Vector3d w = normal.cross(u);
-    std::vector<Eigen::Vector2d> p(n);
     for (std::size_t i = 0; i < n; ++i) p[i] = {(v[i] - v[0]).dot(u), (v[i] - v[0]).dot(w)};
+}
+
+std::vector<Eigen::Vector2d> project(const Eigen::Vector3d* v, std::size_t n,
+                                     const Eigen::Vector3d& normal) {
+    std::vector<Eigen::Vector2d> p(n);
+    project(v, n, normal, p.data());
     return p;
 }
 
@@ -51,21 +56,44 @@ double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::V
 }  // namespace
 
 bool is_convex(const Eigen::Vector3d* v, std::size_t n, const Eigen::Vector3d& unit_normal) {
-    auto p = project(v, n, unit_normal);
+    // A terrain of a million quads asks for each: no allocation below 9.
+    constexpr std::size_t kOnStack = 8;
+    Eigen::Vector2d on_stack[kOnStack];
+    std::vector<Eigen::Vector2d> on_heap;
+    Eigen::Vector2d* p = on_stack;
+    if (n > kOnStack) {
+        on_heap.resize(n);
+        p = on_heap.data();
+    }
+    project(v, n, unit_normal, p);
     double scale = 0;
-    for (auto& q : p) scale = std::max(scale, q.cwiseAbs().maxCoeff());
+    for (std::size_t i = 0; i < n; ++i) scale = std::max(scale, p[i].cwiseAbs().maxCoeff());
     const double eps = 1e-12 * scale * scale;
+    for (std::size_t i = 0; i < n; ++i)
+        if (cross2(p[(i + n - 1) % n], p[i], p[(i + 1) % n]) < -eps) return false;
+    // Turning one way only, it must also go around once only: a pentagram
+    // turns one way too, but twice around. The turns of a closed polygon
+    // add up to 2 pi k. A quad without a zero-length edge, turning no more
+    // than pi at each corner, goes around twice only if every turn is pi:
+    // one corner whose edges do not point back (a dot product >= 0, a turn
+    // of at most pi / 2) settles it without the four atan2 below, the same
+    // answer they give.
+    bool all_back = true, zero_edge = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d d1 = p[i] - p[(i + n - 1) % n], d2 = p[(i + 1) % n] - p[i];
+        zero_edge = zero_edge || d1.squaredNorm() == 0 || d2.squaredNorm() == 0;
+        all_back = all_back && d1.dot(d2) < 0;
+    }
+    if (n == 4 && !zero_edge && !all_back) return true;
     double turning = 0;
     for (std::size_t i = 0; i < n; ++i) {
         const auto& a = p[(i + n - 1) % n];
         const auto& b = p[i];
         const auto& c = p[(i + 1) % n];
-        if (cross2(a, b, c) < -eps) return false;
         Eigen::Vector2d d1 = b - a, d2 = c - b;
         if (d1.squaredNorm() == 0 || d2.squaredNorm() == 0) continue;
         turning += std::atan2(d1.x() * d2.y() - d1.y() * d2.x(), d1.dot(d2));
     }
-    // A pentagram turns one way too, but twice around.
     return turning < 2 * M_PI + 1e-6;
 }
 
