@@ -6,6 +6,7 @@
 #include "gdl/scene_geometry.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace gdl {
 namespace {
@@ -108,6 +109,17 @@ Vec4f ExportModel::color(const ExportNode& n, const ExportPrimitive& p, std::siz
 void ExportModel::positions(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
                             std::size_t count, float* out) const {
     const VertexSource src(*scene, n, p, scale);
+    if (count > 0 && p.vertices.is_range() && p.lift.empty()) {
+        static_assert(sizeof(Vec3f) == 3 * sizeof(float), "Vec3f arrays are float triples");
+        // The parser's nodes: a primitive's vertices are one stretch of the
+        // node's. x * 1.f is x to the bit, so an unscaled stretch is copied.
+        const float* from = src.node.positions[p.vertices[first]].data();
+        if (scale == 1.f)
+            std::memcpy(out, from, 3 * count * sizeof(float));
+        else
+            for (std::size_t k = 0; k < 3 * count; ++k) out[k] = from[k] * scale;
+        return;
+    }
     pack<3>(first, count, out, [&](std::size_t i) { return src.position(i); });
 }
 

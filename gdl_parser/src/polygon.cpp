@@ -12,7 +12,8 @@ Eigen::Vector3d newell_normal(const Eigen::Vector3d* v, std::size_t n) {
     // coordinates would cancel catastrophically.
     const Eigen::Vector3d o = v[0];
     for (std::size_t i = 0; i < n; ++i) {
-        Eigen::Vector3d a = v[i] - o, b = v[(i + 1) % n] - o;
+        // i + 1 wrapped without a division: a terrain asks this per triangle.
+        Eigen::Vector3d a = v[i] - o, b = v[i + 1 == n ? 0 : i + 1] - o;
         sum.x() += (a.y() - b.y()) * (a.z() + b.z());
         sum.y() += (a.z() - b.z()) * (a.x() + b.x());
         sum.z() += (a.x() - b.x()) * (a.y() + b.y());

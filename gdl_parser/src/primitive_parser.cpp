@@ -44,6 +44,8 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
     // Layout words, in any order, each at most once.
     for (;;) {
         p = skipper_parser::skip(p, end);
+        // Mostly the first vertex's number: no word to try.
+        if (p == end || unsigned((*p | 0x20) - 'a') >= 26) break;
         const char* at = p;
         auto once = [&](bool& flag, const char* w) {
             if (flag) throw SyntaxError{at, std::string("'") + w + "' given twice"};

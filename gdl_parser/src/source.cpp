@@ -127,6 +127,16 @@ std::pair<std::uint32_t, std::uint32_t> LineCursor::at(const char* text, std::si
     }
     const char* p = text + offset_;
     const char* stop = text + offset;
+    if (stop - p < 256) {
+        // A stretch of a few lines (from one polygon to the next): a call
+        // of memchr for each line costs more than the bytes it looks at.
+        for (; p < stop; ++p)
+            if (*p == '\n') {
+                ++line_;
+                line_start_ = std::size_t(p + 1 - text);
+            }
+        p = stop;
+    }
     while (p < stop) {
         const void* nl = std::memchr(p, '\n', std::size_t(stop - p));
         if (!nl) break;
