@@ -65,14 +65,14 @@ class Bench:
             raise Failure("%s failed (exit %d): %s\n%s" % (what, p.returncode, cmdline(argv), p.stdout[-2000:]))
         return p.stdout
 
-    def target(self, suite, name, value, op, bound, unit="x"):
+    def target(self, suite, name, value, op, bound, unit="x", **extra):
         """Records a target; judged unless this is a dry run. A value of None
         (measure.ratio's "not measurable") is shown as such and, in a judged
         run, is not a target met: nothing was measured that meets it."""
         if value is None:
             shown = "%g..%g%s" % (bound[0], bound[1], unit) if op == "in" else "%s %g%s" % (op, bound, unit)
-            self.targets.append({"suite": suite, "name": name, "value": None, "unit": unit, "target": shown,
-                                 "pass": None if self.dry else False, "status": NOT_MEASURABLE})
+            self.targets.append(dict({"suite": suite, "name": name, "value": None, "unit": unit, "target": shown,
+                                      "pass": None if self.dry else False, "status": NOT_MEASURABLE}, **extra))
             return
         if op == "in":
             ok = bound[0] <= value <= bound[1]
@@ -80,8 +80,8 @@ class Bench:
         else:
             ok = {">=": value >= bound, "<=": value <= bound, ">": value > bound, "=": value == bound}[op]
             shown = "%s %g%s" % (op, bound, unit)
-        self.targets.append({"suite": suite, "name": name, "value": value, "unit": unit,
-                             "target": shown, "pass": None if self.dry else bool(ok)})
+        self.targets.append(dict({"suite": suite, "name": name, "value": value, "unit": unit,
+                                  "target": shown, "pass": None if self.dry else bool(ok)}, **extra))
 
     def section(self, suite, title, lines):
         self.sections.append((suite, title, lines))

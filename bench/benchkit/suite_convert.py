@@ -16,6 +16,17 @@ CONVERTERS = [  # key, label, which input, argv (bin, input, output)
 ]
 
 
+def POLYGON_TARGETS(cores):
+    """The polygon form against assimp export (issue 18): wall time at least
+    8x on 2 cores, 10x on 4 or more (more readers), at most 0.3x its peak memory."""
+    return (10 if cores >= 4 else 8), 0.3
+
+
+def MACHINE(m):
+    """What a target's figure was measured on, kept beside it in the JSON."""
+    return {"cores": m["cores"], "cpu_model": m["cpu_model"]}
+
+
 def inputs(b, n, normals):
     poly, obj = b.terrain(n, "polygons", normals, obj=True)
     tmesh, _ = b.terrain(n, "tmesh", normals)
@@ -80,12 +91,18 @@ def run(b):
         "%s %s %s" % (v, k, " ".join("%.2f" % x["wall_s"] for x in b.rec.series["convert.%s.%s" % (v, k)].runs))
         for v in variants for k, *_ in CONVERTERS)]
     b.section("convert", "Conversion to .glb", lines)
+    m = b.info["machine"]
+    cores = m["cores"] or 1
+    where = "%d cores, %s" % (cores, m["cpu_model"])
     for v in variants:
         A, O = (b.rec.series["convert.%s.%s" % (v, k)] for k in ("assimp", "obj2gltf"))
         for key, form in (("gdl_poly", "polygons"), ("gdl_tmesh", "tmesh")):
             g = b.rec.series["convert.%s.%s" % (v, key)]
-            b.target("convert", "%s, %s: faster than assimp export (wall)" % (v, form), ratio(A.wall, g.wall, WALL_S), ">=", 4)
-            b.target("convert", "%s, %s: peak memory ÷ assimp export's" % (v, form), ratio(g.rss, A.rss, RSS_MIB), "<=", 0.5)
+            speed, memory = POLYGON_TARGETS(cores) if form == "polygons" else (4, 0.5)
+            b.target("convert", "%s, %s: faster than assimp export (wall; %s)" % (v, form, where),
+                     ratio(A.wall, g.wall, WALL_S), ">=", speed, machine=MACHINE(m))
+            b.target("convert", "%s, %s: peak memory ÷ assimp export's (%s)" % (v, form, where),
+                     ratio(g.rss, A.rss, RSS_MIB), "<=", memory, machine=MACHINE(m))
             b.target("convert", "%s, %s: faster than obj2gltf (wall)" % (v, form), ratio(O.wall, g.wall, WALL_S), ">=", 8)
     b.clean_glb += [val[p] for p in files if "_gdl_" in os.path.basename(p)]
 
