@@ -28,6 +28,19 @@ Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
     return n > 0 && std::isfinite(n) ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
 }
 
+// A normal as written, through the normal matrix, made unit (zero stays zero).
+Eigen::Vector3d placed_normal(const Eigen::Matrix3d& nm, const double* d) {
+    return unit_or_zero((Eigen::RowVector3d(d[0], d[1], d[2]) * nm).transpose());
+}
+
+// The one `normal` a primitive gives all its vertices, placed; zero when it
+// gives none, or one for each vertex.
+Eigen::Vector3d shared_normal(const ast::Primitive& p, const Eigen::Matrix3d& nm) {
+    if (!p.normal || p.vertex_normals) return Eigen::Vector3d::Zero();
+    const double d[3] = {p.normal->x, p.normal->y, p.normal->z};
+    return placed_normal(nm, d);
+}
+
 // The scene model stores single precision. A value beyond it (as written, or
 // after the matrix stack or texgen) would reach the writers as infinity, and
 // glTF bounds as null: an error at its primitive instead.
@@ -168,10 +181,7 @@ void Lowerer::lower(ast::Primitive& p) {
     v.assign(n, VertexIn{});
     const std::uint32_t stride = p.stride();
     const bool given_normals = p.vertex_normals || p.normal;
-    Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
-    if (p.normal && !p.vertex_normals)
-        shared_normal = unit_or_zero(
-            (Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
+    const Eigen::Vector3d shared = shared_normal(p, nm);
     for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         VertexIn& o = v[i];
@@ -179,10 +189,10 @@ void Lowerer::lower(ast::Primitive& p) {
         o.pos = transform_point(m, o.raw);
         d += 3;
         if (p.vertex_normals) {
-            o.normal = unit_or_zero((Eigen::RowVector3d(d[0], d[1], d[2]) * nm).transpose());
+            o.normal = placed_normal(nm, d);
             d += 3;
         } else {
-            o.normal = shared_normal;
+            o.normal = shared;
         }
         if (p.texcoords) {
             o.tc = {d[0], d[1]};
@@ -396,16 +406,11 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     const std::uint32_t stride = p.stride();
     const bool given_normals = p.vertex_normals || p.normal;
     Eigen::Vector3d pos[kPlainPolygon], normal[kPlainPolygon];
-    Eigen::Vector3d shared_normal = Eigen::Vector3d::Zero();
-    if (p.normal && !p.vertex_normals)
-        shared_normal = unit_or_zero(
-            (Eigen::RowVector3d(p.normal->x, p.normal->y, p.normal->z) * nm).transpose());
+    const Eigen::Vector3d shared = shared_normal(p, nm);
     for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         pos[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
-        normal[i] = p.vertex_normals
-                        ? unit_or_zero((Eigen::RowVector3d(d[3], d[4], d[5]) * nm).transpose())
-                        : shared_normal;
+        normal[i] = p.vertex_normals ? placed_normal(nm, d + 3) : shared;
         if (!fits_float(pos[i])) beyond_float(p, i, pos[i], false);
     }
     Primitive out = start_primitive(p);
