@@ -21,6 +21,8 @@
 #include <system_error>
 #include <thread>
 #include <tuple>
+#include <type_traits>
+#include <variant>
 
 namespace gdl::detail {
 
@@ -183,8 +185,13 @@ private:
                     break;
                 }
                 // Read straight into the batch: a command is a few hundred
-                // bytes, and millions of them are read.
-                batch.commands.emplace_back();
+                // bytes, and millions of them are read. In place as a
+                // Primitive: emplace_back() would value-initialize the
+                // variant, whose default constructor is not user-provided,
+                // and so zero all 320 bytes before constructing it.
+                static_assert(
+                    std::is_same_v<std::variant_alternative_t<0, ast::Command>, ast::Primitive>);
+                batch.commands.emplace_back(std::in_place_index<0>);
                 reading = true;
                 const char* start = nullptr;
                 reader.next(batch.commands.back(), start);

@@ -126,23 +126,26 @@ std::pair<std::uint32_t, std::uint32_t> LineCursor::at(const char* text, std::si
         line_ = 1;
     }
     const char* p = text + offset_;
-    const char* stop = text + offset;
-    if (stop - p < 256) {
-        // A stretch of a few lines (from one polygon to the next): a call
-        // of memchr for each line costs more than the bytes it looks at.
-        for (; p < stop; ++p)
-            if (*p == '\n') {
-                ++line_;
-                line_start_ = std::size_t(p + 1 - text);
-            }
-        p = stop;
+    const std::size_t n = offset - offset_;
+    // The newlines counted eight bytes at a time, the last one found by
+    // memrchr: a parser asks once per command, a few lines on, where a
+    // memchr call per line cost more than the bytes it looked at.
+    std::size_t lines = 0, i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, p + i, 8);
+        w ^= 0x0A0A0A0A0A0A0A0Aull;  // a newline's byte is now zero
+        // The high bit of each byte that is zero, exactly (no borrow
+        // from a neighbour): 0x7F + (b & 0x7F) carries into bit 7 unless b is 0.
+        const std::uint64_t low = (w & 0x7F7F7F7F7F7F7F7Full) + 0x7F7F7F7F7F7F7F7Full;
+        const std::uint64_t zero = (~(low | w) & 0x8080808080808080ull) >> 7;
+        lines += std::size_t((zero * 0x0101010101010101ull) >> 56);  // its bytes' sum
     }
-    while (p < stop) {
-        const void* nl = std::memchr(p, '\n', std::size_t(stop - p));
-        if (!nl) break;
-        p = static_cast<const char*>(nl) + 1;
-        ++line_;
-        line_start_ = std::size_t(p - text);
+    for (; i < n; ++i) lines += p[i] == '\n';
+    if (lines > 0) {
+        line_ += std::uint32_t(lines);
+        const auto* last = static_cast<const char*>(::memrchr(p, '\n', n));
+        line_start_ = std::size_t(last + 1 - text);
     }
     offset_ = offset;
     return {line_, std::uint32_t(offset - line_start_ + 1)};
