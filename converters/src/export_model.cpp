@@ -286,6 +286,15 @@ private:
         if (private_vertices_ && n == 3 && !lines) {
             // A lone triangle (most polygons): its three vertices, in order.
             if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) return;
+            if (lift == 0.f && b.prim.lift.empty() && idx[1] == idx[0] + 1 &&
+                idx[2] == idx[0] + 2) {
+                // Three consecutive node vertices (the parser's triangles): the
+                // same lists as append_vertex and push_back each would make.
+                const auto first = std::uint32_t(b.prim.vertices.size());
+                b.prim.vertices.push_range(idx[0], 3);
+                b.prim.indices.push_range(first, 3);
+                return;
+            }
             const std::uint32_t first = append_vertex(b, idx[0], lift);
             append_vertex(b, idx[1], lift);
             append_vertex(b, idx[2], lift);

@@ -67,6 +67,16 @@ public:
         }
         values_.push_back(v);
     }
+    // first, first + 1, ..., first + count - 1, as push_back of each: a
+    // range that they continue only grows.
+    void push_range(std::uint32_t first, std::uint32_t count) {
+        if (!stored_ && count > 0 && (count_ == 0 || first == first_ + count_)) {
+            if (count_ == 0) first_ = first;
+            count_ += count;
+            return;
+        }
+        for (std::uint32_t k = 0; k < count; ++k) push_back(first + k);
+    }
     // As std::vector's; a range only notes the capacity to take once stored.
     std::size_t capacity() const {
         return stored_ ? values_.capacity() : std::max(reserved_, count_);
