@@ -33,11 +33,13 @@ bool primitive_parser::read_kind(const char*& p, const char* end, ast::Primitive
 
 void primitive_parser::read_body(const char*& p, const char* end, const GrammarSource& src,
                                  ast::Primitive& prim) {
-    const char* word = ast::kind_word(prim.kind);
+    // For the messages only: not looked up for each of millions of polygons.
+    auto word = [&prim] { return ast::kind_word(prim.kind); };
     p = skipper_parser::skip(p, end);
     const char* count_at = p;
     if (!count_parser::read(p, end, prim.count.value))
-        expected(p, end, std::string("a vertex count (an unsigned integer) after '") + word + "'");
+        expected(p, end,
+                 std::string("a vertex count (an unsigned integer) after '") + word() + "'");
     prim.count.id_first = int(count_at - src.begin);
     prim.count.id_last = int(p - src.begin);
 
@@ -94,7 +96,7 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
             if (!number_parser::read(p, end, *out++))
                 expected(p, end,
                          "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
-                             " of the " + word + ")");
+                             " of the " + word() + ")");
         }
     }
     if (tmesh) {
