@@ -4,7 +4,7 @@ reports (tables for a person, targets judged, raw figures for the JSON)."""
 import os
 import subprocess
 
-from .measure import Failure, Recorder, cmdline
+from .measure import NOT_MEASURABLE, Failure, Recorder, cmdline
 
 
 class Bench:
@@ -65,16 +65,23 @@ class Bench:
             raise Failure("%s failed (exit %d): %s\n%s" % (what, p.returncode, cmdline(argv), p.stdout[-2000:]))
         return p.stdout
 
-    def target(self, suite, name, value, op, bound, unit="x"):
-        """Records a target; judged unless this is a dry run."""
+    def target(self, suite, name, value, op, bound, unit="x", **extra):
+        """Records a target; judged unless this is a dry run. A value of None
+        (measure.ratio's "not measurable") is shown as such and, in a judged
+        run, is not a target met: nothing was measured that meets it."""
+        if value is None:
+            shown = "%g..%g%s" % (bound[0], bound[1], unit) if op == "in" else "%s %g%s" % (op, bound, unit)
+            self.targets.append(dict({"suite": suite, "name": name, "value": None, "unit": unit, "target": shown,
+                                      "pass": None if self.dry else False, "status": NOT_MEASURABLE}, **extra))
+            return
         if op == "in":
             ok = bound[0] <= value <= bound[1]
             shown = "%g..%g%s" % (bound[0], bound[1], unit)
         else:
             ok = {">=": value >= bound, "<=": value <= bound, ">": value > bound, "=": value == bound}[op]
             shown = "%s %g%s" % (op, bound, unit)
-        self.targets.append({"suite": suite, "name": name, "value": value, "unit": unit,
-                             "target": shown, "pass": None if self.dry else bool(ok)})
+        self.targets.append(dict({"suite": suite, "name": name, "value": value, "unit": unit,
+                                  "target": shown, "pass": None if self.dry else bool(ok)}, **extra))
 
     def section(self, suite, title, lines):
         self.sections.append((suite, title, lines))
@@ -91,6 +98,11 @@ def table(header, rows, right=None):
 
 def f(x, digits=2):
     return "-" if x is None else "%.*f" % (digits, x)
+
+
+def fr(x, digits=2):
+    """A ratio's cell: measure.ratio's None is "not measurable", not "-"."""
+    return NOT_MEASURABLE if x is None else "%.*f" % (digits, x)
 
 
 def mb(path):

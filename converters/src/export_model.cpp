@@ -286,12 +286,31 @@ private:
         if (private_vertices_ && n == 3 && !lines) {
             // A lone triangle (most polygons): its three vertices, in order.
             if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2]) return;
+            if (lift == 0.f && b.prim.lift.empty() && idx[1] == idx[0] + 1 &&
+                idx[2] == idx[0] + 2) {
+                // Three consecutive node vertices (the parser's triangles): the
+                // same lists as append_vertex and push_back each would make.
+                const auto first = std::uint32_t(b.prim.vertices.size());
+                b.prim.vertices.push_range(idx[0], 3);
+                b.prim.indices.push_range(first, 3);
+                return;
+            }
             const std::uint32_t first = append_vertex(b, idx[0], lift);
             append_vertex(b, idx[1], lift);
             append_vertex(b, idx[2], lift);
             b.prim.indices.push_back(first);
             b.prim.indices.push_back(first + 1);
             b.prim.indices.push_back(first + 2);
+            return;
+        }
+        if (private_vertices_ && n == 4 && p.topology == Topology::TriangleStrip &&
+            idx[0] != idx[1] && idx[0] != idx[2] && idx[0] != idx[3] && idx[1] != idx[2] &&
+            idx[1] != idx[3] && idx[2] != idx[3]) {
+            // A quad's strip (0 1 2, then 2 1 3): the general path below
+            // gives its four vertices in this order and these six indices.
+            const std::uint32_t first = append_vertex(b, idx[0], lift);
+            for (int k = 1; k < 4; ++k) append_vertex(b, idx[k], lift);
+            for (std::uint32_t k : {0u, 1u, 2u, 2u, 1u, 3u}) b.prim.indices.push_back(first + k);
             return;
         }
         if (private_vertices_ && n > 0) {

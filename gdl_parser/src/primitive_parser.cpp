@@ -33,17 +33,21 @@ bool primitive_parser::read_kind(const char*& p, const char* end, ast::Primitive
 
 void primitive_parser::read_body(const char*& p, const char* end, const GrammarSource& src,
                                  ast::Primitive& prim) {
-    const char* word = ast::kind_word(prim.kind);
+    // For the messages only: not looked up for each of millions of polygons.
+    auto word = [&prim] { return ast::kind_word(prim.kind); };
     p = skipper_parser::skip(p, end);
     const char* count_at = p;
     if (!count_parser::read(p, end, prim.count.value))
-        expected(p, end, std::string("a vertex count (an unsigned integer) after '") + word + "'");
+        expected(p, end,
+                 std::string("a vertex count (an unsigned integer) after '") + word() + "'");
     prim.count.id_first = int(count_at - src.begin);
     prim.count.id_last = int(p - src.begin);
 
     // Layout words, in any order, each at most once.
     for (;;) {
         p = skipper_parser::skip(p, end);
+        // Mostly the first vertex's number: no word to try.
+        if (p == end || unsigned((*p | 0x20) - 'a') >= 26) break;
         const char* at = p;
         auto once = [&](bool& flag, const char* w) {
             if (flag) throw SyntaxError{at, std::string("'") + w + "' given twice"};
@@ -92,7 +96,7 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
             if (!number_parser::read(p, end, *out++))
                 expected(p, end,
                          "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
-                             " of the " + word + ")");
+                             " of the " + word() + ")");
         }
     }
     if (tmesh) {
