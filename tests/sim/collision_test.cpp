@@ -29,6 +29,7 @@ struct Walked {
     std::string stop_reason;
     double distance = 0;
     bool any_contact_seen = false;  // a frame listing a pair in contact
+    long ik_failures = 0;
 };
 
 Walked walk(const SimSettings& s, double seconds) {
@@ -45,6 +46,7 @@ Walked walk(const SimSettings& s, double seconds) {
     w.first_a = c.first_collision_a, w.first_b = c.first_collision_b;
     w.terrain_min = c.min_terrain_clearance_cm, w.self_min = c.min_self_clearance_cm;
     w.stopped = sim.stopped(), w.stop_reason = sim.stop_reason();
+    w.ik_failures = c.ik_failures;
     const gdl::Vec3d end = sim.frame().body_pos;
     w.distance = std::hypot(end.x() - start.x(), end.z() - start.z());
     return w;
@@ -108,19 +110,14 @@ TEST_CASE("two pads set onto each other are reported as the pair, and only they"
 }
 
 TEST_CASE(
-    "on flat ground the gaits walk with no collision: full speed, turning on the spot at the "
-    "largest rate, and turning while walking") {
+    "on flat ground the gaits walk with no collision and no IK failure: full speed, turning on "
+    "the spot at the largest rate, and turning while walking") {
     for (const char* gait : {"tripod", "ripple", "wave"}) {
         struct Command {
             double speed, turn;
         };
         for (Command c : {Command{1.0, 0}, Command{0, kMaxTurn}, Command{0, -kMaxTurn},
-                          Command{0.6, 15}, Command{0.6, -15}}) {
-            // Known (sim/README.md, "Collisions"): the ripple's first steps
-            // turning right at 60% leave leg 2 beyond its reach for 11
-            // frames; it holds its angles, its pad slides, and its lower leg
-            // meets leg 3's landing pad. Reported, not yet fixed.
-            if (std::string(gait) == "ripple" && c.turn == -15) continue;
+                          Command{0.6, 15}, Command{0.6, -15}, Command{1.0, -10}}) {
             INFO(gait << " at " << c.speed * 100 << "%, turning " << c.turn << " deg/s");
             SimSettings s = on("tests/sim/data/flat.gdl");
             s.gait = gait;
@@ -133,6 +130,7 @@ TEST_CASE(
             CHECK_FALSE(w.any_contact_seen);
             CHECK(w.self_min > 0);
             CHECK(w.terrain_min > 0);
+            CHECK(w.ik_failures == 0);
         }
     }
 }

@@ -90,7 +90,17 @@ PlanarPose GroupGait::moving_body_goal(const GaitView& v, const std::vector<int>
     return advance(v.body, v.command, step_s);
 }
 
-std::optional<StepPlan> GroupGait::plan(const GaitView& v) {
+std::optional<StepPlan> GroupGait::plan(const GaitView& view) {
+    // A command whose feet would move faster than at MAX_SPEED (a speed and a
+    // turn together: the feet's arc at FOOT_RADIUS adds to the body's
+    // travel) walks the same arc at MAX_SPEED: its stroke stays within
+    // MAX_SPEED x STRIDE_TIME (robot_globals.h), which the legs' reach allows.
+    GaitView v = view;
+    const double feet = v.command.speed_cm_s + kFootRadius * std::abs(v.command.turn_deg_s) * kDeg;
+    if (feet > kMaxSpeed) {
+        v.command.speed_cm_s *= kMaxSpeed / feet;
+        v.command.turn_deg_s *= kMaxSpeed / feet;
+    }
     const double groups = double(groups_.size());
     const double step_s = kStrideTime / (groups - 1);
     StepPlan p;
