@@ -12,6 +12,7 @@ endif()
 option(GDL_BUILD_VIEWER "Build the OpenSceneGraph viewer" ON)
 option(GDL_BUILD_SIM "Build the Aquarobot simulation" ON)
 option(GDL_BUILD_TESTS "Build the Catch2 tests" ON)
+option(GDL_BUILD_PYTHON "Build the aquasim Python module (needs pybind11)" ON)
 option(GDL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(GDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
@@ -64,6 +65,12 @@ endif()
 # enable_testing(), so that their tests are registered.
 if(GDL_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
+endif()
+# The aquasim Python module over the simulation (python/, docs/python.md);
+# python/ returns when pybind11 is not installed. After enable_testing(), for
+# its pytest suites.
+if(GDL_BUILD_SIM AND GDL_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 # libFuzzer targets (GDL_BUILD_FUZZERS), and in every test build the replay of
 # their seed and regression inputs through the same entry points.

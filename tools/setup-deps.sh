@@ -15,6 +15,7 @@ packages=(
   xvfb xauth mesa-utils libgl1-mesa-dri f3d fonts-dejavu-core
   clang libclang-rt-14-dev clang-format ccache
   time libtinyobjloader-dev python3 python3-matplotlib
+  pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-setuptools python3-venv
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,70 @@
+// The Simulation as Python drives it: a gdl::sim::Simulation with the frames
+// it has walked (the --csv rows to be), the time spent stepping (the
+// summary's frames_per_second) and a lock, so that two threads may share one
+// object without a crash while each object runs with the GIL released.
+#pragma once
+
+#include "bindings.hpp"
+
+#include "gdl/sim/simulation.hpp"
+
+#include <pybind11/pybind11.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace aquasim {
+
+class PythonSimulation {
+public:
+    // Loads the world and the assembly with the GIL released. `gait`: an
+    // aquasim.Gait to walk with instead of settings.gait, or None.
+    PythonSimulation(const gdl::sim::SimSettings& settings, py::handle gait, bool record_frames);
+    ~PythonSimulation();
+
+    void step();               // one frame (nothing once stopped)
+    long run(double seconds);  // the frames of `seconds`, the GIL released; frames stepped
+    void reset();              // back to rest at the origin, time 0, no frames
+    double time();
+
+    // Called with the object locked (Lease).
+    class Lease;
+    Lease lease();
+    gdl::sim::Simulation& sim() { return *sim_; }
+    const std::vector<gdl::sim::FrameRecord>& frames() const { return frames_; }
+    bool records_frames() const { return record_frames_; }
+    // The summary JSON text the command line writes for the same walk.
+    std::string summary_json() const;
+
+private:
+    void timed_step();
+
+    std::unique_ptr<gdl::sim::Simulation> sim_;
+    std::vector<gdl::sim::FrameRecord> frames_;
+    bool record_frames_ = true;
+    gdl::Vec3d start_ = gdl::Vec3d::Zero();
+    double stepping_s_ = 0;  // seconds in Simulation::step, as the command line counts them
+    std::mutex mutex_;
+    std::atomic<std::thread::id> owner_{};
+};
+
+// Holds a PythonSimulation's lock; waits for it with the GIL released (the
+// holder may be running a Python gait that needs the GIL). A call from the
+// thread that holds it already (a gait stepping its own simulation) raises
+// RuntimeError instead of deadlocking.
+class PythonSimulation::Lease {
+public:
+    explicit Lease(PythonSimulation& s);
+    Lease(Lease&&) = default;
+    ~Lease();
+
+private:
+    PythonSimulation* s_;
+    std::unique_lock<std::mutex> lock_;
+};
+
+}  // namespace aquasim

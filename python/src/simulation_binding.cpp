@@ -1,0 +1,249 @@
+// aquasim.Simulation: the keyword arguments made SimSettings with the
+// command line's checks, the frame's state as numpy arrays, the commands of
+// the window's keys, and the run outputs (summary, frames) through the
+// command line's own writers.
+#include "bindings.hpp"
+#include "frame_columns.hpp"
+#include "python_simulation.hpp"
+
+#include "gdl/sim/headless.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <optional>
+
+namespace aquasim {
+
+using namespace gdl::sim;
+
+namespace {
+
+// None, a path (str or os.PathLike) or an iterable of paths.
+std::vector<std::string> paths(py::handle value, const char* what) {
+    std::vector<std::string> out;
+    if (value.is_none()) return out;
+    py::object fspath = py::module_::import("os").attr("fspath");
+    if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__")) {
+        out.push_back(py::str(fspath(value)));
+        return out;
+    }
+    if (!py::isinstance<py::iterable>(value))
+        throw py::type_error(std::string(what) + " must be None, a path or a list of paths");
+    for (py::handle p : value) out.push_back(py::str(fspath(p)));
+    return out;
+}
+
+// The command line's checks of its option values (check_headless_settings),
+// with Python's keyword names in the message. A Gait object passes as the
+// first built-in name: the check is of names only.
+void check_values(SimSettings s, bool gait_is_object) {
+    HeadlessSettings h;
+    h.sim = std::move(s);
+    h.duration_s = 1;
+    if (gait_is_object) h.sim.gait = gait_names().front();
+    if (std::string problem = check_headless_settings(h); !problem.empty())
+        throw py::value_error(as_keywords(problem));
+}
+
+std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle water,
+                                                  py::handle libraries, py::handle assembly,
+                                                  py::handle gait, const std::string& placement,
+                                                  double speed, double heading, double turn,
+                                                  double dt, std::uint64_t seed, bool ground_truth,
+                                                  bool record_frames) {
+    SimSettings s;
+    // As aquasim's options: a terrain or water replaces the bundled world;
+    // libraries add to whichever world it is.
+    std::vector<std::string> t = paths(terrain, "terrain"), w = paths(water, "water");
+    if (!t.empty() || !w.empty()) {
+        s.world = WorldFiles{};
+        s.world.terrain = t;
+        s.world.water = w;
+    }
+    for (auto& l : paths(libraries, "libraries")) s.world.libraries.push_back(l);
+    if (!assembly.is_none())
+        s.assembly_path = py::str(py::module_::import("os").attr("fspath")(assembly));
+    const bool gait_is_name = py::isinstance<py::str>(gait);
+    if (gait_is_name) s.gait = gait.cast<std::string>();
+    s.placement = placement;
+    s.speed = speed;
+    s.heading_deg = heading;
+    s.turn_deg_per_s = turn;
+    s.dt = dt;
+    s.seed = seed;
+    s.ground_truth = ground_truth;
+    check_values(s, !gait_is_name);
+    return std::make_unique<PythonSimulation>(s, gait_is_name ? py::none() : gait, record_frames);
+}
+
+// The window's keys' calls (viewer/src/sim_keys.cpp through SimScene):
+// set_speed, set_heading, set_turn, set_gait, set_placement; all checked
+// before any is made, so that a bad value changes nothing.
+void set_command(PythonSimulation& p, std::optional<double> speed, std::optional<double> heading,
+                 std::optional<double> turn, py::handle gait,
+                 std::optional<std::string> placement) {
+    PythonSimulation::Lease held = p.lease();
+    Simulation& sim = p.sim();
+    SimSettings s = sim.settings();
+    if (speed) s.speed = *speed;
+    if (heading) s.heading_deg = *heading;
+    if (turn) s.turn_deg_per_s = *turn;
+    const bool gait_is_name = py::isinstance<py::str>(gait);
+    if (gait_is_name) s.gait = gait.cast<std::string>();
+    if (placement) s.placement = *placement;
+    check_values(s, !gait_is_name);
+    std::unique_ptr<Gait> lent = gait.is_none() || gait_is_name ? nullptr : lend_gait(gait);
+    if (speed) sim.set_speed(*speed);
+    if (heading) sim.set_heading(*heading);
+    if (turn) sim.set_turn(*turn);
+    if (gait_is_name) sim.set_gait(s.gait);
+    if (lent) sim.set_gait(std::move(lent));
+    if (placement) sim.set_placement(*placement);
+}
+
+py::array_t<double> body_of(const FrameRecord& f) {
+    py::array_t<double> a(6);
+    auto w = a.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < 3; ++i) w(i) = f.body_pos[i], w(i + 3) = f.body_rpy_deg[i];
+    return a;
+}
+
+template <class T, class Get>
+py::array_t<T> per_foot(const FrameRecord& f, py::ssize_t width, Get get) {
+    py::array_t<T> a(width == 1 ? std::vector<py::ssize_t>{6} : std::vector<py::ssize_t>{6, width});
+    T* out = a.mutable_data();
+    for (const FootState& foot : f.feet) out = get(foot, out);
+    return a;
+}
+
+const char* kSimulationDoc =
+    "The Aquarobot walking over a world, one fixed time step after another (the simulation "
+    "of `aquasim --headless`). None for terrain, water, assembly: the bundled world and robot. "
+    "terrain/water/libraries: a path or a list of paths. gait: a name (gait_names()) or an "
+    "aquasim.Gait. speed: fraction of MAX_SPEED, 0..1; heading: degrees of travel relative to "
+    "the body; turn: degrees per second; dt: seconds a frame, (0, 1]; seed: recorded in the "
+    "summary. ground_truth: measure every touchdown against the dense terrain (the summary's "
+    "penetration and gap). record_frames: keep every frame for frames(). Raises aquasim.Error "
+    "for a bad world or assembly, ValueError for a bad number or name.";
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+    py::class_<PythonSimulation>(m, "Simulation", kSimulationDoc)
+        .def(py::init(&make_simulation), py::kw_only(), py::arg("terrain") = py::none(),
+             py::arg("water") = py::none(), py::arg("libraries") = py::none(),
+             py::arg("assembly") = py::none(), py::arg("gait") = "tripod",
+             py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
+             py::arg("turn") = 0.0, py::arg("dt") = 1.0 / 30, py::arg("seed") = 0,
+             py::arg("ground_truth") = true, py::arg("record_frames") = true)
+        .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")
+        .def("run", &PythonSimulation::run, py::arg("seconds"),
+             "Steps round(seconds / dt) frames in C++ with the GIL released, fewer if the robot "
+             "stops; returns the number of frames stepped. An exception raised by a Python gait "
+             "comes out of run() as itself.")
+        .def("reset", &PythonSimulation::reset,
+             "Back to rest at the origin, time 0, no frames, counters cleared; the commands "
+             "given since stay.")
+        .def_property_readonly("t", &PythonSimulation::time, "Simulated seconds.")
+        .def_property_readonly(
+            "body",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return body_of(p.sim().frame());
+            },
+            "numpy (6,): x, y, z cm (the torso origin), roll, pitch, yaw degrees.")
+        .def_property_readonly(
+            "feet",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return per_foot<double>(p.sim().frame(), 3, [](const FootState& f, double* o) {
+                    for (int i = 0; i < 3; ++i) *o++ = f.sole[i];
+                    return o;
+                });
+            },
+            "numpy (6, 3): the soles' centres, world cm.")
+        .def_property_readonly(
+            "contact",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return per_foot<bool>(p.sim().frame(), 1, [](const FootState& f, bool* o) {
+                    *o = f.contact;
+                    return o + 1;
+                });
+            },
+            "numpy (6,) bool: each foot on the ground.")
+        .def_property_readonly(
+            "joint_angles",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                py::array_t<double> a({6, 3});
+                double* o = a.mutable_data();
+                for (const LegAngles& q : p.sim().frame().legs)
+                    *o++ = q.yaw, *o++ = q.pitch, *o++ = q.knee;
+                return a;
+            },
+            "numpy (6, 3): each leg's yaw, pitch, knee, degrees.")
+        .def_property_readonly(
+            "stopped",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return p.sim().stopped();
+            },
+            "The robot stopped for good (stop_reason says why).")
+        .def_property_readonly(
+            "stop_reason",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return p.sim().stop_reason();
+            },
+            "Why the robot stopped, in a sentence; empty while it can walk.")
+        .def_property_readonly(
+            "gait",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                return p.sim().gait().name();
+            },
+            "The name of the gait walking (or taking over at the next step).")
+        .def("set_command", &set_command, py::kw_only(), py::arg("speed") = py::none(),
+             py::arg("heading") = py::none(), py::arg("turn") = py::none(),
+             py::arg("gait") = py::none(), py::arg("placement") = py::none(),
+             "Changes the command as the window's keys do; None leaves a value as it is. The "
+             "gait reads speed, heading and turn between steps, and a new gait takes over "
+             "between steps.")
+        .def(
+            "summary",
+            [](PythonSimulation& p) {
+                std::string text;
+                {
+                    auto held = p.lease();
+                    text = p.summary_json();
+                }
+                return py::module_::import("json").attr("loads")(text);
+            },
+            "dict: the keys and values of `aquasim --headless --summary`'s JSON for the walk "
+            "so far (duration_s the simulated time; frames_per_second over step() and run()).")
+        .def(
+            "frames",
+            [](PythonSimulation& p) {
+                auto held = p.lease();
+                if (!p.records_frames())
+                    throw py::value_error(
+                        "frames(): this Simulation was made with "
+                        "record_frames=False");
+                return frame_columns(p.frames(), p.sim().frame());
+            },
+            "dict: column name -> numpy array, the columns and values of `aquasim --headless "
+            "--csv`, a row for each frame stepped since the start or reset().")
+        .def("__repr__", [](PythonSimulation& p) {
+            auto held = p.lease();
+            const Simulation& s = p.sim();
+            char b[160];
+            std::snprintf(b, sizeof b, "<aquasim.Simulation t=%.3f s, %s gait, %s placement%s>",
+                          s.time(), s.gait().name().c_str(), s.placement().name().c_str(),
+                          s.stopped() ? ", stopped" : "");
+            return std::string(b);
+        });
+}
+
+}  // namespace aquasim
