@@ -67,8 +67,8 @@ if(GDL_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
 # The aquasim Python module over the simulation (python/, docs/python.md);
-# python/ returns when pybind11 is not installed. After enable_testing(), for
-# its pytest suites.
+# python/ returns when pybind11 is not installed. After enable_testing() and the
+# examples, for its pytest suites (they run the C++ example's walk too).
 if(GDL_BUILD_SIM AND GDL_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -41,6 +41,11 @@ if(GDL_BUILD_TESTS)
   # error, 4 usage error, 5 no test collected; every one but 0 fails the test
   # (5 included: a suite that collects nothing tests nothing). The suites find
   # the module and the aquasim program through the environment.
+  set(_aquasim_py_env PYTHONPATH=${CMAKE_BINARY_DIR}/python AQUASIM_CLI=$<TARGET_FILE:aquasim>
+      PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg)
+  if(TARGET free_gait_walk)  # the C++ example the Python one is compared with
+    list(APPEND _aquasim_py_env FREE_GAIT_WALK=$<TARGET_FILE:free_gait_walk>)
+  endif()
   file(GLOB _aquasim_py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
   foreach(_test ${_aquasim_py_tests})
     get_filename_component(_name ${_test} NAME_WE)
@@ -50,6 +55,6 @@ if(GDL_BUILD_TESTS)
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${_name} PROPERTIES
       LABELS python TIMEOUT 300
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;AQUASIM_CLI=$<TARGET_FILE:aquasim>;PYTHONDONTWRITEBYTECODE=1")
+      ENVIRONMENT "${_aquasim_py_env}")
   endforeach()
 endif()

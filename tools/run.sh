@@ -4,7 +4,9 @@
 # (out/*.glb) with the shared material and texture libraries preloaded, walks
 # the Aquarobot 40 s over the bundled world with each foot placement
 # (out/walk-*.csv, .json, .svg, and the walk as animated glTF out/walk.glb),
-# and, where a display can be had (Xvfb), renders the walk (out/walk.png).
+# sweeps the speed from Python over two worlds (out/speed_sweep.png, through
+# the aquasim module in build/python), and, where a display can be had
+# (Xvfb), renders the walk (out/walk.png).
 # Safe to run again.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -53,6 +55,13 @@ print("   p95 penetration %.3f cm, gap %.4f cm, orientation error %.2f deg" % (
     s["penetration_cm"]["p95"], s["gap_cm"]["p95"], s["orientation_error_deg"]["p95"]))
 PY
   done
+  # The same simulation from Python (python/, docs/python.md): a speed sweep
+  # over the bundled world and the slope, plotted.
+  if ls "$build"/python/aquasim*.so >/dev/null 2>&1; then
+    echo "== python: import aquasim; speed sweep over two worlds -> out/speed_sweep.png"
+    PYTHONPATH="$build/python" /usr/bin/python3 examples/speed_sweep/speed_sweep.py -o out/speed_sweep.png |
+      tail -n 1
+  fi
   if command -v xvfb-run >/dev/null 2>&1; then
     echo "== aquasim --screenshot: the walk after 8 s -> out/walk.png"
     xvfb-run -a -s "-screen 0 1280x720x24" "$aquasim" --screenshot out/walk.png --duration 8 -q ||

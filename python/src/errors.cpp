@@ -40,8 +40,9 @@ void bind_errors(py::module_& m) {
             py::object instance =
                 py::reinterpret_borrow<py::object>(error_type)(without_final_newline(e.what()));
             instance.attr("file") = e.file();
-            instance.attr("line") = e.line();
-            instance.attr("column") = e.column();
+            // Line 0: a diagnostic of the whole file (it cannot be opened).
+            instance.attr("line") = e.line() ? py::int_(e.line()) : py::object(py::none());
+            instance.attr("column") = e.line() ? py::int_(e.column()) : py::object(py::none());
             PyErr_SetObject(error_type, instance.ptr());
         } catch (const gdl::Error& e) {
             PyErr_SetString(error_type, without_final_newline(e.what()).c_str());

@@ -1,0 +1,115 @@
+"""aquasim.Simulation as a researcher scripts it: the state of a frame, run
+and step, reset, commands as the window's keys give them, the frames and the
+summary of the walk."""
+import numpy as np
+import pytest
+
+import aquasim
+from conftest import SLOPE
+
+
+def test_the_module_says_its_version_and_what_it_binds():
+    assert aquasim.__version__.count(".") == 2
+    assert issubclass(aquasim.Error, Exception)
+    assert aquasim.placement_names() == ["1994", "improved"]
+
+
+def test_the_robot_starts_at_rest_on_the_ground_under_the_origin():
+    sim = aquasim.Simulation()
+    assert sim.t == 0 and not sim.stopped and sim.stop_reason == ""
+    body = sim.body
+    assert body.shape == (6,) and body.dtype == np.float64
+    assert body[0] == pytest.approx(0) and body[2] == pytest.approx(0)
+    assert body[1] == pytest.approx(aquasim.ROBOT_HEIGHT, abs=10)  # joint 1 over the soles
+    feet, contact = sim.feet, sim.contact
+    assert feet.shape == (6, 3) and contact.shape == (6,) and contact.dtype == np.bool_
+    assert contact.all()
+    radii = np.hypot(feet[:, 0], feet[:, 2])
+    assert radii == pytest.approx(np.full(6, aquasim.FOOT_RADIUS), abs=1)
+    assert sim.joint_angles.shape == (6, 3)
+
+
+def test_run_steps_seconds_of_frames_and_the_robot_walks_along_x():
+    sim = aquasim.Simulation(speed=0.6)
+    assert sim.run(10) == 300
+    assert sim.t == pytest.approx(10)
+    x, y, z = sim.body[:3]
+    # 60% of MAX_SPEED for 10 s, less the start's acceleration.
+    assert 150 < x < 0.6 * aquasim.MAX_SPEED * 10 and abs(z) < 1
+    assert sim.contact.sum() >= 3
+    sim.step()
+    assert sim.t == pytest.approx(10 + 1 / 30)
+
+
+def test_the_walk_stops_at_the_worlds_edge_and_run_returns_the_frames_walked():
+    sim = aquasim.Simulation()
+    frames = sim.run(60)
+    assert sim.stopped and "no terrain under" in sim.stop_reason
+    assert frames < 1800 and frames == sim.summary()["frames"]
+    assert sim.run(5) == 0 and sim.frames()["t"].size == frames
+
+
+def test_reset_walks_the_same_walk_again():
+    sim = aquasim.Simulation(gait="ripple", turn=5.0)
+    sim.run(8)
+    first, body = sim.frames(), sim.body
+    sim.reset()
+    assert sim.t == 0 and sim.frames()["t"].size == 0 and sim.summary()["frames"] == 0
+    sim.run(8)
+    again = sim.frames()
+    assert all(np.array_equal(first[k], again[k]) for k in first)
+    assert np.array_equal(body, sim.body)
+
+
+def test_set_command_changes_the_walk_as_the_windows_keys_do():
+    straight, turning = aquasim.Simulation(), aquasim.Simulation()
+    straight.run(4), turning.run(4)
+    turning.set_command(turn=20.0)
+    straight.run(8), turning.run(8)
+    assert abs(straight.body[5]) < 0.5 and turning.body[5] > 45  # yaw, degrees
+    stop = aquasim.Simulation()
+    stop.run(4)
+    stop.set_command(speed=0.0)
+    stop.run(6)
+    x = stop.body[0]
+    stop.run(3)
+    assert stop.body[0] == pytest.approx(x, abs=0.01)  # standing
+    side = aquasim.Simulation(heading=90.0)
+    side.run(6)
+    assert side.body[2] > 50 and abs(side.body[0]) < 5
+    s = side.summary()["settings"]
+    side.set_command(gait="wave", placement="1994", heading=0.0)
+    s = side.summary()["settings"]
+    assert (s["gait"], s["placement"], s["heading_deg"]) == ("wave", "1994", 0.0)
+
+
+def test_frames_are_the_csv_columns_a_row_a_frame():
+    sim = aquasim.Simulation()
+    empty = sim.frames()
+    sim.run(3)
+    frames = sim.frames()
+    assert list(frames) == list(empty) and len(frames) == 87
+    assert frames["t"] == pytest.approx(np.arange(1, 91) / 30, abs=1e-4)
+    assert frames["body_x"][-1] == pytest.approx(sim.body[0], abs=1e-4)
+    assert frames["foot6_z"][-1] == pytest.approx(sim.feet[5, 2], abs=1e-4)
+    assert frames["foot1_contact"].dtype == np.int64 and empty["foot1_contact"].dtype == np.int64
+    assert set(np.unique(frames["foot1_contact"])) <= {0, 1}
+    assert np.array_equal(frames["feet_in_contact"],
+                          sum(frames["foot%d_contact" % n] for n in range(1, 7)))
+    with pytest.raises(ValueError, match="record_frames=False"):
+        aquasim.Simulation(record_frames=False).frames()
+
+
+def test_the_summary_measures_the_walk_against_the_true_terrain():
+    sim = aquasim.Simulation(terrain=SLOPE, placement="1994")
+    sim.run(20)
+    s = sim.summary()
+    assert s["distance_cm"] > 200 and s["touchdowns"] > 20
+    assert s["penetration_cm"]["p95"] > 0.1  # the 1994 pads sink into the slope
+    assert s["settings"]["terrain"] == [str(SLOPE)]
+    improved = aquasim.Simulation(terrain=SLOPE)
+    improved.run(20)
+    assert improved.summary()["penetration_cm"]["p95"] < s["penetration_cm"]["p95"]
+    off = aquasim.Simulation(ground_truth=False)
+    off.run(5)
+    assert off.summary()["measured_touchdowns"] == 0
