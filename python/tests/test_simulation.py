@@ -113,3 +113,26 @@ def test_the_summary_measures_the_walk_against_the_true_terrain():
     off = aquasim.Simulation(ground_truth=False)
     off.run(5)
     assert off.summary()["measured_touchdowns"] == 0
+
+
+def test_ctrl_c_interrupts_a_long_run(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    script = ("import aquasim\n"
+              "sim = aquasim.Simulation(turn=6.0, record_frames=False)\n"
+              "try:\n"
+              "    print('walking', flush=True)\n"
+              "    sim.run(1e6)\n"
+              "except KeyboardInterrupt:\n"
+              "    print('interrupted at', sim.t)\n")
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
+                         env=dict(os.environ), preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    assert p.stdout.readline().strip() == "walking"
+    time.sleep(0.5)  # into run()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=30)
+    assert p.returncode == 0 and out.startswith("interrupted at")
+    assert 0 < float(out.split()[-1]) < 1e6
