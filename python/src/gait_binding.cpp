@@ -41,6 +41,21 @@ void assign_rows(T* out, py::ssize_t count, py::ssize_t width, const py::handle&
     std::copy(a.data(), a.data() + count * width, out);
 }
 
+// A numpy view property `name` over `rows` x `width` numbers of the object
+// at data(object) (width 1: a flat array); setting it copies an array of
+// that shape in.
+template <class Object, class Data>
+void def_array(py::class_<Object>& c, const char* name, py::ssize_t rows, py::ssize_t width,
+               Data data) {
+    c.def_property(
+        name,
+        [=](py::object self) {
+            auto* p = data(self.cast<Object&>());
+            return width == 1 ? view_of(self, p, {rows}) : view_of(self, p, {rows, width});
+        },
+        [=](Object& o, py::handle a) { assign_rows(data(o), rows, width, a, name); });
+}
+
 std::string number(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", v);
@@ -185,42 +200,27 @@ void bind_pose_and_command(py::module_& m) {
 }
 
 void bind_view_and_plan(py::module_& m) {
-    py::class_<GaitView>(m, "GaitView",
-                         "What a gait sees when it plans a step: body (PlanarPose), feet (6, 3) "
-                         "sole centres in world cm, contact (6,) bool, neutral (6, 2) each "
-                         "foot's rest place in body coordinates (forward, rightward) cm, "
-                         "command (GaitCommand). The arrays are views into the GaitView.")
-        .def(py::init<>())
+    py::class_<GaitView> view(
+        m, "GaitView",
+        "What a gait sees when it plans a step: body (PlanarPose), feet (6, 3) "
+        "sole centres in world cm, contact (6,) bool, neutral (6, 2) each "
+        "foot's rest place in body coordinates (forward, rightward) cm, "
+        "command (GaitCommand). The arrays are views into the GaitView.");
+    view.def(py::init<>())
         .def_readwrite("body", &GaitView::body)
-        .def_readwrite("command", &GaitView::command)
-        .def_property(
-            "feet",
-            [](py::object self) {
-                return view_of(self, self.cast<GaitView&>().feet[0].data(), {6, 3});
-            },
-            [](GaitView& v, py::handle a) { assign_rows(v.feet[0].data(), 6, 3, a, "feet"); })
-        .def_property(
-            "contact",
-            [](py::object self) {
-                return view_of(self, self.cast<GaitView&>().contact.data(), {6});
-            },
-            [](GaitView& v, py::handle a) { assign_rows(v.contact.data(), 6, 1, a, "contact"); })
-        .def_property(
-            "neutral",
-            [](py::object self) {
-                return view_of(self, self.cast<GaitView&>().neutral[0].data(), {6, 2});
-            },
-            [](GaitView& v, py::handle a) {
-                assign_rows(v.neutral[0].data(), 6, 2, a, "neutral");
-            });
+        .def_readwrite("command", &GaitView::command);
+    def_array(view, "feet", 6, 3, [](GaitView& v) { return v.feet[0].data(); });
+    def_array(view, "contact", 6, 1, [](GaitView& v) { return v.contact.data(); });
+    def_array(view, "neutral", 6, 2, [](GaitView& v) { return v.neutral[0].data(); });
 
-    py::class_<StepPlan>(m, "StepPlan",
-                         "One step: legs (0-based) that swing together, the body's goal "
-                         "(PlanarPose), foot_goal (6, 2) x, z of each swinging leg's sole, the "
-                         "body's speed along its path (cm/s), a minimum duration (s) and "
-                         "whether the body comes to rest at the goal. foot_goal is a view into "
-                         "the plan; legs is read as a copy and set whole.")
-        .def(py::init([](const std::vector<int>& legs, const PlanarPose& body_goal,
+    py::class_<StepPlan> plan(
+        m, "StepPlan",
+        "One step: legs (0-based) that swing together, the body's goal "
+        "(PlanarPose), foot_goal (6, 2) x, z of each swinging leg's sole, the "
+        "body's speed along its path (cm/s), a minimum duration (s) and "
+        "whether the body comes to rest at the goal. foot_goal is a view into "
+        "the plan; legs is read as a copy and set whole.");
+    plan.def(py::init([](const std::vector<int>& legs, const PlanarPose& body_goal,
                          py::handle foot_goal, double speed, double min_duration, bool rest) {
                  StepPlan p;
                  p.legs = checked_legs(legs);
@@ -244,14 +244,6 @@ void bind_view_and_plan(py::module_& m) {
             },
             [](StepPlan& p, const std::vector<int>& legs) { p.legs = checked_legs(legs); })
         .def_readwrite("body_goal", &StepPlan::body_goal)
-        .def_property(
-            "foot_goal",
-            [](py::object self) {
-                return view_of(self, self.cast<StepPlan&>().foot_goal[0].data(), {6, 2});
-            },
-            [](StepPlan& p, py::handle a) {
-                assign_rows(p.foot_goal[0].data(), 6, 2, a, "foot_goal");
-            })
         .def_readwrite("speed_cm_s", &StepPlan::speed_cm_s)
         .def_readwrite("min_duration_s", &StepPlan::min_duration_s)
         .def_readwrite("ends_at_rest", &StepPlan::ends_at_rest)
@@ -261,6 +253,7 @@ void bind_view_and_plan(py::module_& m) {
             return "StepPlan(legs=[" + legs + "], body_goal=" + pose_repr(p.body_goal) +
                    ", speed_cm_s=" + number(p.speed_cm_s) + ")";
         });
+    def_array(plan, "foot_goal", 6, 2, [](StepPlan& p) { return p.foot_goal[0].data(); });
 }
 
 void bind_gait_class(py::module_& m) {

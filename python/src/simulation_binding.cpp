@@ -117,6 +117,15 @@ py::array_t<T> per_foot(const FrameRecord& f, py::ssize_t width, Get get) {
     return a;
 }
 
+// A property read under the object's lease, from its Simulation.
+template <class Read>
+auto locked(Read read) {
+    return [read](PythonSimulation& p) {
+        auto held = p.lease();
+        return read(p.sim());
+    };
+}
+
 const char* kSimulationDoc =
     "The Aquarobot walking over a world, one fixed time step after another (the simulation "
     "of `aquasim --headless`). None for terrain, water, assembly: the bundled world and robot. "
@@ -147,64 +156,39 @@ void bind_simulation(py::module_& m) {
              "given since stay.")
         .def_property_readonly("t", &PythonSimulation::time, "Simulated seconds.")
         .def_property_readonly(
-            "body",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return body_of(p.sim().frame());
-            },
+            "body", locked([](Simulation& s) { return body_of(s.frame()); }),
             "numpy (6,): x, y, z cm (the torso origin), roll, pitch, yaw degrees.")
-        .def_property_readonly(
-            "feet",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return per_foot<double>(p.sim().frame(), 3, [](const FootState& f, double* o) {
-                    for (int i = 0; i < 3; ++i) *o++ = f.sole[i];
-                    return o;
-                });
-            },
-            "numpy (6, 3): the soles' centres, world cm.")
-        .def_property_readonly(
-            "contact",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return per_foot<bool>(p.sim().frame(), 1, [](const FootState& f, bool* o) {
-                    *o = f.contact;
-                    return o + 1;
-                });
-            },
-            "numpy (6,) bool: each foot on the ground.")
-        .def_property_readonly(
-            "joint_angles",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                py::array_t<double> a({6, 3});
-                double* o = a.mutable_data();
-                for (const LegAngles& q : p.sim().frame().legs)
-                    *o++ = q.yaw, *o++ = q.pitch, *o++ = q.knee;
-                return a;
-            },
-            "numpy (6, 3): each leg's yaw, pitch, knee, degrees.")
-        .def_property_readonly(
-            "stopped",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return p.sim().stopped();
-            },
-            "The robot stopped for good (stop_reason says why).")
-        .def_property_readonly(
-            "stop_reason",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return p.sim().stop_reason();
-            },
-            "Why the robot stopped, in a sentence; empty while it can walk.")
-        .def_property_readonly(
-            "gait",
-            [](PythonSimulation& p) {
-                auto held = p.lease();
-                return p.sim().gait().name();
-            },
-            "The name of the gait walking (or taking over at the next step).")
+        .def_property_readonly("feet", locked([](Simulation& s) {
+                                   return per_foot<double>(s.frame(), 3,
+                                                           [](const FootState& f, double* o) {
+                                                               for (int i = 0; i < 3; ++i)
+                                                                   *o++ = f.sole[i];
+                                                               return o;
+                                                           });
+                               }),
+                               "numpy (6, 3): the soles' centres, world cm.")
+        .def_property_readonly("contact", locked([](Simulation& s) {
+                                   return per_foot<bool>(s.frame(), 1,
+                                                         [](const FootState& f, bool* o) {
+                                                             *o = f.contact;
+                                                             return o + 1;
+                                                         });
+                               }),
+                               "numpy (6,) bool: each foot on the ground.")
+        .def_property_readonly("joint_angles", locked([](Simulation& s) {
+                                   py::array_t<double> a({6, 3});
+                                   double* o = a.mutable_data();
+                                   for (const LegAngles& q : s.frame().legs)
+                                       *o++ = q.yaw, *o++ = q.pitch, *o++ = q.knee;
+                                   return a;
+                               }),
+                               "numpy (6, 3): each leg's yaw, pitch, knee, degrees.")
+        .def_property_readonly("stopped", locked([](Simulation& s) { return s.stopped(); }),
+                               "The robot stopped for good (stop_reason says why).")
+        .def_property_readonly("stop_reason", locked([](Simulation& s) { return s.stop_reason(); }),
+                               "Why the robot stopped, in a sentence; empty while it can walk.")
+        .def_property_readonly("gait", locked([](Simulation& s) { return s.gait().name(); }),
+                               "The name of the gait walking (or taking over at the next step).")
         .def("set_command", &set_command, py::kw_only(), py::arg("speed") = py::none(),
              py::arg("heading") = py::none(), py::arg("turn") = py::none(),
              py::arg("gait") = py::none(), py::arg("placement") = py::none(),
