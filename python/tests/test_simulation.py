@@ -42,7 +42,7 @@ def test_run_steps_seconds_of_frames_and_the_robot_walks_along_x():
 
 
 def test_the_walk_stops_at_the_worlds_edge_and_run_returns_the_frames_walked():
-    sim = aquasim.Simulation()
+    sim = aquasim.Simulation(terrain=SLOPE)  # it ends at x = 900 cm
     frames = sim.run(60)
     assert sim.stopped and "no terrain under" in sim.stop_reason
     assert frames < 1800 and frames == sim.summary()["frames"]
