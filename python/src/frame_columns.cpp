@@ -15,8 +15,8 @@ using gdl::sim::FrameRecord;
 
 namespace {
 
-std::vector<std::string> header_names() {
-    std::string h = gdl::sim::csv_header();
+std::vector<std::string> header_names(bool collisions) {
+    std::string h = gdl::sim::csv_header(collisions);
     std::vector<std::string> names;
     std::size_t from = 0;
     for (std::size_t i = 0; i <= h.size(); ++i)
@@ -58,8 +58,9 @@ void read_row(const std::string& row, Columns& c) {
 
 }  // namespace
 
-py::dict frame_columns(const std::vector<FrameRecord>& frames, const FrameRecord& sample) {
-    const std::vector<std::string> names = header_names();
+py::dict frame_columns(const std::vector<FrameRecord>& frames, const FrameRecord& sample,
+                       bool collisions) {
+    const std::vector<std::string> names = header_names(collisions);
     Columns c;
     c.values.resize(names.size());
     c.integer.assign(names.size(), true);

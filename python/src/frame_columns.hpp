@@ -13,9 +13,10 @@ namespace aquasim {
 
 // Column name -> numpy array, in the CSV's order: int64 where every value of
 // the column is an integer in the text (the flags, feet_in_contact),
-// float64 elsewhere (with no frames, as `sample`'s row would be). The text
-// work runs with the GIL released.
+// float64 elsewhere (with no frames, as `sample`'s row would be). The
+// collision columns are there when the simulation checks collisions, as in the
+// command line's CSV. The text work runs with the GIL released.
 pybind11::dict frame_columns(const std::vector<gdl::sim::FrameRecord>& frames,
-                             const gdl::sim::FrameRecord& sample);
+                             const gdl::sim::FrameRecord& sample, bool collisions);
 
 }  // namespace aquasim

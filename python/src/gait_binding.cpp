@@ -205,13 +205,17 @@ void bind_view_and_plan(py::module_& m) {
         "What a gait sees when it plans a step: body (PlanarPose), feet (6, 3) "
         "sole centres in world cm, contact (6,) bool, neutral (6, 2) each "
         "foot's rest place in body coordinates (forward, rightward) cm, "
-        "command (GaitCommand). The arrays are views into the GaitView.");
+        "foothold_offset (6, 2) where each foot stands less where its gait planned it (x, z "
+        "cm: the simulation moved it off a step's edge), command (GaitCommand). The arrays are "
+        "views into the GaitView.");
     view.def(py::init<>())
         .def_readwrite("body", &GaitView::body)
         .def_readwrite("command", &GaitView::command);
     def_array(view, "feet", 6, 3, [](GaitView& v) { return v.feet[0].data(); });
     def_array(view, "contact", 6, 1, [](GaitView& v) { return v.contact.data(); });
     def_array(view, "neutral", 6, 2, [](GaitView& v) { return v.neutral[0].data(); });
+    def_array(view, "foothold_offset", 6, 2,
+              [](GaitView& v) { return v.foothold_offset[0].data(); });
 
     py::class_<StepPlan> plan(
         m, "StepPlan",

@@ -51,6 +51,7 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
                                                   py::handle gait, const std::string& placement,
                                                   double speed, double heading, double turn,
                                                   double dt, std::uint64_t seed, bool ground_truth,
+                                                  const std::string& collisions,
                                                   bool record_frames) {
     SimSettings s;
     // As aquasim's options: a terrain or water replaces the bundled world;
@@ -73,6 +74,7 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
     s.dt = dt;
     s.seed = seed;
     s.ground_truth = ground_truth;
+    s.collisions = collisions;
     check_values(s, !gait_is_name);
     return std::make_unique<PythonSimulation>(s, gait_is_name ? py::none() : gait, record_frames);
 }
@@ -133,7 +135,9 @@ const char* kSimulationDoc =
     "aquasim.Gait. speed: fraction of MAX_SPEED, 0..1; heading: degrees of travel relative to "
     "the body; turn: degrees per second; dt: seconds a frame, (0, 1]; seed: recorded in the "
     "summary. ground_truth: measure every touchdown against the dense terrain (the summary's "
-    "penetration and gap). record_frames: keep every frame for frames(). Raises aquasim.Error "
+    "penetration and gap). collisions: 'off', 'report' (every part against the terrain and "
+    "the others, reported) or 'avoid' (the robot stops before a collision). record_frames: keep "
+    "every frame for frames(). Raises aquasim.Error "
     "for a bad world or assembly, ValueError for a bad number or name.";
 
 }  // namespace
@@ -145,7 +149,8 @@ void bind_simulation(py::module_& m) {
              py::arg("assembly") = py::none(), py::arg("gait") = "tripod",
              py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
              py::arg("turn") = 0.0, py::arg("dt") = 1.0 / 30, py::arg("seed") = 0,
-             py::arg("ground_truth") = true, py::arg("record_frames") = true)
+             py::arg("ground_truth") = true, py::arg("collisions") = SimSettings{}.collisions,
+             py::arg("record_frames") = true)
         .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")
         .def("run", &PythonSimulation::run, py::arg("seconds"),
              "Steps round(seconds / dt) frames in C++ with the GIL released, fewer if the robot "
@@ -215,7 +220,7 @@ void bind_simulation(py::module_& m) {
                     throw py::value_error(
                         "frames(): this Simulation was made with "
                         "record_frames=False");
-                return frame_columns(p.frames(), p.sim().frame());
+                return frame_columns(p.frames(), p.sim().frame(), p.sim().collisions() != nullptr);
             },
             "dict: column name -> numpy array, the columns and values of `aquasim --headless "
             "--csv`, a row for each frame stepped since the start or reset().")

@@ -16,6 +16,10 @@ CASES = {
     "slope, wave gait, heading 30": (
         dict(terrain=str(SLOPE), gait="wave", heading=30.0, speed=0.5), 25,
         ["--terrain", SLOPE, "--gait", "wave", "--heading", 30, "--speed", 0.5]),
+    "bundled world, collisions avoided": (dict(collisions="avoid", turn=-4.0), 20,
+                                          ["--collisions", "avoid", "--turn", -4]),
+    "slope, collisions off": (dict(terrain=SLOPE, collisions="off"), 20,
+                              ["--terrain", SLOPE, "--collisions", "off"]),
     "slope, a coarser dt": (dict(terrain=SLOPE, dt=0.05, seed=7), 15,
                             ["--terrain", SLOPE, "--dt", 0.05, "--seed", 7]),
 }

@@ -88,7 +88,9 @@ def test_frames_are_the_csv_columns_a_row_a_frame():
     empty = sim.frames()
     sim.run(3)
     frames = sim.frames()
-    assert list(frames) == list(empty) and len(frames) == 87
+    # 87 columns, and 3 more for the collisions (checked and reported by default).
+    assert list(frames) == list(empty) and len(frames) == 90
+    assert list(frames)[-3:] == ["collisions", "clearance_terrain_cm", "clearance_self_cm"]
     assert frames["t"] == pytest.approx(np.arange(1, 91) / 30, abs=1e-4)
     assert frames["body_x"][-1] == pytest.approx(sim.body[0], abs=1e-4)
     assert frames["foot6_z"][-1] == pytest.approx(sim.feet[5, 2], abs=1e-4)
@@ -136,3 +138,18 @@ def test_ctrl_c_interrupts_a_long_run(tmp_path):
     out, _ = p.communicate(timeout=30)
     assert p.returncode == 0 and out.startswith("interrupted at")
     assert 0 < float(out.split()[-1]) < 1e6
+
+
+def test_collisions_are_checked_reported_or_avoided_as_the_command_line_does():
+    off, report = aquasim.Simulation(collisions="off"), aquasim.Simulation()
+    off.run(5), report.run(5)
+    assert len(off.frames()) == 87 and "collisions" not in off.summary()
+    s = report.summary()
+    assert s["settings"]["collisions"] == "report"
+    assert set(s["collisions"]) >= {"robot_terrain", "self", "first"}
+    assert s["clearance_cm"]["terrain_min"] > 0  # no part but the stance pads touches the floor
+    assert (report.frames()["clearance_terrain_cm"] > 0).all()
+    # Off, the walk is the same; only what is measured differs.
+    assert off.summary()["final_body"] == s["final_body"]
+    with pytest.raises(ValueError, match=r"unknown collision mode 'sometimes' \(known: off, report, avoid\)"):
+        aquasim.Simulation(collisions="sometimes")
