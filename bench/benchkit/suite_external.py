@@ -19,8 +19,8 @@ PROGRAMS = {
                 ["simulation frames per second on the 2M-triangle terrain: >= 10,000"]),
     "assembly_posture": ("assembly_posture_bench", ["bench/assembly_posture_bench"], []),
     "python_sim": ("python_sim_bench", ["@bench/python_sim_bench.py"],
-                   ["Simulation.run() against aquasim --headless: >= 0.5x",
-                    "Python loop of Simulation.step(): >= 2,000 frames/s"]),
+                   ["Simulation.run() against aquasim --headless (collisions off, report): >= 0.5x",
+                    "Python loop of Simulation.step() (collisions off): >= 2,000 frames/s"]),
     "viewer": ("viewer_bench", ["bench/viewer_bench", "@bench/viewer_bench.sh", "@bench/viewer_bench.py"],
                ["viewer frame rate and time to first frame (targets from its issue)"]),
 }
