@@ -9,11 +9,15 @@ namespace aquasim {
 
 using namespace gdl::sim;
 
-PythonSimulation::Lease::Lease(PythonSimulation& s) : s_(&s), lock_(s.mutex_, std::try_to_lock) {
+PythonSimulation::Lease::Lease(PythonSimulation& s, Use use)
+    : s_(&s), lock_(s.mutex_, std::try_to_lock) {
     if (!lock_.owns_lock()) {
-        if (s.owner_.load() == std::this_thread::get_id())
+        if (s.owner_.load() == std::this_thread::get_id()) {
+            if (use == Use::Read) return;  // the holder's own thread, in its gait
             throw std::runtime_error(
-                "this Simulation is busy in this thread (a gait cannot step its own simulation)");
+                "this Simulation is busy in this thread (a gait cannot step, reset or command "
+                "its own simulation while it plans)");
+        }
         py::gil_scoped_release nogil;
         lock_.lock();
     }
@@ -24,7 +28,7 @@ PythonSimulation::Lease::~Lease() {
     if (lock_.owns_lock()) s_->owner_ = std::thread::id();
 }
 
-PythonSimulation::Lease PythonSimulation::lease() { return Lease(*this); }
+PythonSimulation::Lease PythonSimulation::lease(Use use) { return Lease(*this, use); }
 
 PythonSimulation::PythonSimulation(const SimSettings& settings, py::handle gait, bool record_frames)
     : record_frames_(record_frames) {
@@ -51,13 +55,13 @@ void PythonSimulation::timed_step() {
 }
 
 void PythonSimulation::step() {
-    Lease held(*this);
+    Lease held(*this, Use::Change);
     py::gil_scoped_release nogil;
     timed_step();
 }
 
 long PythonSimulation::run(double seconds) {
-    Lease held(*this);
+    Lease held(*this, Use::Change);
     const double dt = sim_->settings().dt;
     if (!std::isfinite(seconds) || seconds < 0 || seconds / dt > 1e9)
         throw py::value_error("seconds must be a finite number >= 0 of at most a billion frames");
@@ -76,7 +80,7 @@ long PythonSimulation::run(double seconds) {
 }
 
 void PythonSimulation::reset() {
-    Lease held(*this);
+    Lease held(*this, Use::Change);
     sim_->reset();
     frames_.clear();
     stepping_s_ = 0;
@@ -84,7 +88,7 @@ void PythonSimulation::reset() {
 }
 
 double PythonSimulation::time() {
-    Lease held(*this);
+    Lease held(*this, Use::Read);
     return sim_->time();
 }
 

@@ -33,7 +33,8 @@ public:
 
     // Called with the object locked (Lease).
     class Lease;
-    Lease lease();
+    enum class Use { Read, Change };
+    Lease lease(Use use);
     gdl::sim::Simulation& sim() { return *sim_; }
     const std::vector<gdl::sim::FrameRecord>& frames() const { return frames_; }
     bool records_frames() const { return record_frames_; }
@@ -53,12 +54,13 @@ private:
 };
 
 // Holds a PythonSimulation's lock; waits for it with the GIL released (the
-// holder may be running a Python gait that needs the GIL). A call from the
-// thread that holds it already (a gait stepping its own simulation) raises
-// RuntimeError instead of deadlocking.
+// holder may be running a Python gait that needs the GIL). From the thread
+// that holds it already (a Python gait planning inside a step of its own
+// simulation), a Read goes ahead (nothing else can change the simulation
+// meanwhile) and a Change raises RuntimeError instead of deadlocking.
 class PythonSimulation::Lease {
 public:
-    explicit Lease(PythonSimulation& s);
+    Lease(PythonSimulation& s, Use use);
     Lease(Lease&&) = default;
     ~Lease();
 

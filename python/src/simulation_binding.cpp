@@ -85,7 +85,7 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
 void set_command(PythonSimulation& p, std::optional<double> speed, std::optional<double> heading,
                  std::optional<double> turn, py::handle gait,
                  std::optional<std::string> placement) {
-    PythonSimulation::Lease held = p.lease();
+    PythonSimulation::Lease held = p.lease(PythonSimulation::Use::Change);
     Simulation& sim = p.sim();
     SimSettings s = sim.settings();
     if (speed) s.speed = *speed;
@@ -123,7 +123,7 @@ py::array_t<T> per_foot(const FrameRecord& f, py::ssize_t width, Get get) {
 template <class Read>
 auto locked(Read read) {
     return [read](PythonSimulation& p) {
-        auto held = p.lease();
+        auto held = p.lease(PythonSimulation::Use::Read);
         return read(p.sim());
     };
 }
@@ -205,7 +205,7 @@ void bind_simulation(py::module_& m) {
             [](PythonSimulation& p) {
                 std::string text;
                 {
-                    auto held = p.lease();
+                    auto held = p.lease(PythonSimulation::Use::Read);
                     text = p.summary_json();
                 }
                 return py::module_::import("json").attr("loads")(text);
@@ -215,7 +215,7 @@ void bind_simulation(py::module_& m) {
         .def(
             "frames",
             [](PythonSimulation& p) {
-                auto held = p.lease();
+                auto held = p.lease(PythonSimulation::Use::Read);
                 if (!p.records_frames())
                     throw py::value_error(
                         "frames(): this Simulation was made with "
@@ -225,7 +225,7 @@ void bind_simulation(py::module_& m) {
             "dict: column name -> numpy array, the columns and values of `aquasim --headless "
             "--csv`, a row for each frame stepped since the start or reset().")
         .def("__repr__", [](PythonSimulation& p) {
-            auto held = p.lease();
+            auto held = p.lease(PythonSimulation::Use::Read);
             const Simulation& s = p.sim();
             char b[160];
             std::snprintf(b, sizeof b, "<aquasim.Simulation t=%.3f s, %s gait, %s placement%s>",

@@ -166,20 +166,25 @@ def test_a_gait_missing_its_methods_or_init_is_an_error_not_a_crash():
         aquasim.Simulation(gait=3)
 
 
-def test_a_gait_cannot_step_its_own_simulation():
-    class Reentrant(aquasim.Gait):
-        sim = None
-
-        def name(self):
-            return "reentrant"
+def test_a_gait_may_read_its_own_simulation_but_not_step_it():
+    class Watching(Forward):
+        sim, seen, change = None, [], None
 
         def plan(self, view):
-            self.sim.step()
+            self.seen.append((self.sim.t, self.sim.body[0], self.sim.summary()["frames"]))
+            if self.change:
+                self.change(self.sim)
+            return super().plan(view)
 
-    gait = Reentrant()
+    gait = Watching()
     gait.sim = aquasim.Simulation(gait=gait)
-    with pytest.raises(RuntimeError, match="busy in this thread"):
-        gait.sim.run(1)
+    gait.sim.run(3)
+    assert len(gait.seen) > 3 and gait.seen[-1][0] > 2 and gait.seen[-1][1] > 10
+    for change in (lambda s: s.step(), lambda s: s.reset(), lambda s: s.run(1),
+                   lambda s: s.set_command(speed=0.1)):
+        gait.change = change
+        with pytest.raises(RuntimeError, match="busy in this thread"):
+            gait.sim.run(1)
     gait.sim = None  # break the cycle
 
 
