@@ -22,6 +22,11 @@ add_library(gdl_converters
   src/key_reduction.cpp
   src/obj_writer.cpp
   src/posture_file.cpp
+  src/robot/mesh_mass.cpp
+  src/robot/mjcf_writer.cpp
+  src/robot/robot_files.cpp
+  src/robot/robot_model.cpp
+  src/robot/urdf_writer.cpp
   src/texture_images.cpp
   src/walk_recording.cpp
   src/world_scene.cpp

@@ -25,6 +25,7 @@ add_library(gdl_parser
   src/output_file.cpp
   src/caching_image_reader.cpp
   src/huge_pages.cpp
+  src/length_unit.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

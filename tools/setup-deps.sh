@@ -15,6 +15,7 @@ packages=(
   xvfb xauth mesa-utils libgl1-mesa-dri f3d fonts-dejavu-core
   clang libclang-rt-14-dev clang-format ccache
   time libtinyobjloader-dev python3 python3-matplotlib
+  liburdfdom-tools liburdfdom-dev libmujoco-dev libqhull-dev
 )
 missing=()
 for p in "${packages[@]}"; do

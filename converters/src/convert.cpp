@@ -6,6 +6,8 @@
 #include "batch.hpp"
 #include "convert_file.hpp"
 
+#include "gdl/assembly.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -69,6 +71,20 @@ ExitCode convert(const Settings& settings) {
     } catch (const Error& e) {
         std::cerr << tool_error(e.what()) << "\n";
         return ExitCode::Usage;
+    }
+    if (is_robot_format(format)) {
+        // A robot description is an assembly's: refused before anything is
+        // read, as a wrong argument.
+        if (batch || !is_assembly_path(settings.inputs[0])) {
+            std::cerr << tool_error(std::string("a ") +
+                                    (format == OutputFormat::Urdf ? "URDF" : "MJCF") +
+                                    " file describes a robot: give one .assembly input and -o "
+                                    "FILE." +
+                                    extension_of(format) +
+                                    (batch ? "" : " ('" + settings.inputs[0] + "' is no assembly)"))
+                      << "\n";
+            return ExitCode::Usage;
+        }
     }
     if (batch) return convert_batch(settings, format);
 

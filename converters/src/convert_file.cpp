@@ -1,7 +1,12 @@
 // One file's conversion: load (a model or an assembly), flatten, write.
 #include "convert_file.hpp"
 
+#include "robot/robot_writers.hpp"
+
+#include "gdl/assembly.hpp"
+#include "gdl/assembly_scene.hpp"
 #include "gdl/caching_image_reader.hpp"
+#include "gdl/length_unit.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/load_model.hpp"
 
@@ -58,15 +63,36 @@ FileReport convert_file(const Settings& settings, const std::string& input,
 
     ExportModel model;
     Scene scene;
+    RobotModel robot;
     try {
-        scene = load_model(input, options, diagnostics, settings.libraries);
-        if (fail_on_warnings()) return report;
         ExportOptions export_options;
         export_options.keep_order = settings.keep_order;
         export_options.scale = settings.scale;
         export_options.images = &images;
-        model = build_export_model(scene, export_options, diagnostics);
-        if (fail_on_warnings()) return report;
+        if (is_robot_format(format)) {
+            // A robot description: its assembly's frames, and its rest
+            // posture flattened in metres.
+            if (!is_assembly_path(input))
+                throw Error("only an .assembly can be exported as URDF or MJCF");
+            const Assembly assembly = read_assembly(input);
+            const std::optional<double> unit = metres_per_unit(assembly.units);
+            if (!unit)
+                throw Error("the assembly's unit '" + assembly.units + "' is not one of " +
+                            known_length_units() + "; URDF and MJCF need metres");
+            AssemblySceneOptions scene_options;
+            scene_options.load = options;
+            scene = AssemblyScene::load(assembly, scene_options, &diagnostics).scene();
+            if (fail_on_warnings()) return report;
+            export_options.scale = *unit;
+            model = build_export_model(scene, export_options, diagnostics);
+            if (fail_on_warnings()) return report;
+            robot = build_robot_model(assembly, model, *unit);
+        } else {
+            scene = load_model(input, options, diagnostics, settings.libraries);
+            if (fail_on_warnings()) return report;
+            model = build_export_model(scene, export_options, diagnostics);
+            if (fail_on_warnings()) return report;
+        }
     } catch (const ParseError& e) {
         print(e.what());  // already `path:line:col: error: ...` with the caret
         report.outcome = Outcome::InputFailed;
@@ -91,7 +117,12 @@ FileReport convert_file(const Settings& settings, const std::string& input,
             print("gdl2gltf: warning: " + input + ": no geometry; the output is an empty scene");
     }
     try {
-        write_model(model, output, format);
+        if (format == OutputFormat::Urdf)
+            write_urdf(robot, output);
+        else if (format == OutputFormat::Mjcf)
+            write_mjcf(robot, output);
+        else
+            write_model(model, output, format);
     } catch (const Error& e) {
         print(tool_error(e.what()));
         report.outcome = Outcome::OutputFailed;

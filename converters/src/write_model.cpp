@@ -12,9 +12,10 @@ struct FormatName {
     OutputFormat format;
 };
 const FormatName kFormats[] = {
-    {"glb", OutputFormat::Glb}, {"gltf", OutputFormat::Gltf},   {"obj", OutputFormat::Obj},
-    {"fbx", OutputFormat::Fbx}, {"dae", OutputFormat::Collada}, {"stl", OutputFormat::Stl},
-    {"ply", OutputFormat::Ply}, {"3mf", OutputFormat::ThreeMf}, {"x3d", OutputFormat::X3d},
+    {"glb", OutputFormat::Glb},   {"gltf", OutputFormat::Gltf},   {"obj", OutputFormat::Obj},
+    {"fbx", OutputFormat::Fbx},   {"dae", OutputFormat::Collada}, {"stl", OutputFormat::Stl},
+    {"ply", OutputFormat::Ply},   {"3mf", OutputFormat::ThreeMf}, {"x3d", OutputFormat::X3d},
+    {"urdf", OutputFormat::Urdf}, {"xml", OutputFormat::Mjcf},    {"mjcf", OutputFormat::Mjcf},
 };
 
 std::string lower(std::string s) {
@@ -29,7 +30,7 @@ OutputFormat format_from_name(const std::string& name) {
     for (const FormatName& f : kFormats)
         if (n == f.name) return f.format;
     throw Error("unknown output format '" + name +
-                "' (expected glb, gltf, obj, fbx, dae, stl, ply, 3mf or x3d)");
+                "' (expected glb, gltf, obj, fbx, dae, stl, ply, 3mf, x3d, urdf or xml)");
 }
 
 OutputFormat format_from_path(const std::string& path) {
@@ -38,6 +39,10 @@ OutputFormat format_from_path(const std::string& path) {
     if (dot == std::string::npos || dot + 1 == base.size())
         throw Error("output '" + path + "' has no extension to tell its format (use --format)");
     return format_from_name(base.substr(dot + 1));
+}
+
+bool is_robot_format(OutputFormat format) {
+    return format == OutputFormat::Urdf || format == OutputFormat::Mjcf;
 }
 
 const char* extension_of(OutputFormat format) {
@@ -78,6 +83,10 @@ void write_model(const ExportModel& model, const std::string& path, OutputFormat
     case OutputFormat::Glb: write_gltf(model, path, true); break;
     case OutputFormat::Gltf: write_gltf(model, path, false); break;
     case OutputFormat::Obj: write_obj(model, path); break;
+    case OutputFormat::Urdf:
+    case OutputFormat::Mjcf:
+        throw OutputError("cannot write '" + path +
+                          "': URDF and MJCF describe an assembly (gdl::write_urdf, write_mjcf)");
     default: write_with_assimp(model, path, format); break;
     }
 }

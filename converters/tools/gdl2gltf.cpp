@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
         "through assimp to fbx, dae, stl, ply, 3mf, x3d.\n\n"
         "  gdl2gltf INPUT.gdl -o OUTPUT.(glb|gltf|obj|...) [-I DIR]... [--library FILE]...\n"
         "  gdl2gltf ROBOT.assembly -o OUTPUT.glb\n"
+        "  gdl2gltf ROBOT.assembly -o robot.urdf | robot.xml   (URDF, or MJCF for MuJoCo;\n"
+        "      SI units, Z up, meshes in the folder robot/)\n"
         "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ [--format glb] [--jobs N]\n"
         "  gdl2gltf DIR_OR_FILES... -o OUTDIR/ --emit-jobs JOBS.txt   (then: parallel < JOBS.txt)\n"
         "  gdl2gltf ROBOT.assembly --animate WALK.json -o WALK.glb [--world TERRAIN.gdl]...\n\n"
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
                    "output file (format from its extension), or a directory (batch mode)")
         ->required();
     app.add_option("--format", s.format,
-                   "glb, gltf, obj, fbx, dae, stl, ply, 3mf or x3d (batch default: glb)");
+                   "glb, gltf, obj, fbx, dae, stl, ply, 3mf, x3d, or for an .assembly urdf or xml "
+                   "(MJCF) (batch default: glb)");
     gdl::add_include_option(app, s.include_dirs);
     app.add_option("--library", s.libraries,
                    "definition file (materials, textures) loaded before each input")

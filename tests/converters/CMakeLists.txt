@@ -28,3 +28,14 @@ gdl_add_test(NAME converters_assembly SOURCES test_assembly.cpp
   LIBS gdl_converter_test_support gdl_assembly assimp::assimp LABELS converters assembly validator TIMEOUT 300)
 add_dependencies(converters_assembly gdl2gltf gdlinfo)
 target_compile_definitions(converters_assembly PRIVATE GDLINFO_EXE="$<TARGET_FILE:gdlinfo>")
+
+# URDF and MJCF (converters/README.md, "URDF and MJCF"): read back by the real
+# tools, urdfdom's check_urdf and parser and MuJoCo's compiler.
+# MuJoCo's CMake package names the qhull headers (libqhull-dev) among its own.
+find_package(mujoco REQUIRED)
+find_package(urdfdom REQUIRED HINTS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/urdfdom/cmake)
+find_program(CHECK_URDF check_urdf REQUIRED)
+gdl_add_test(NAME converters_robot_export SOURCES test_robot_export.cpp
+  LIBS gdl_converter_test_support gdl_assembly mujoco::mujoco urdfdom::urdfdom_model
+  LABELS converters robot cli TIMEOUT 300)
+add_dependencies(converters_robot_export gdl2gltf)

@@ -1,9 +1,12 @@
 #include "support.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cstdio>
@@ -198,6 +201,46 @@ int GltfFile::triangle_count() const {
         if (p.value("mode", 4) == 4)
             n += int(json_["accessors"][std::size_t(p["indices"])]["count"]) / 3;
     return n;
+}
+
+Mat4d gltf_local_matrix(const nlohmann::json& node) {
+    Mat4d m = Mat4d::Identity();
+    if (node.contains("matrix")) {
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) m(r, c) = node["matrix"][c * 4 + r].get<double>();
+        return m;
+    }
+    Eigen::Affine3d a = Eigen::Affine3d::Identity();
+    if (node.contains("translation")) {
+        const auto& t = node["translation"];
+        a.translate(Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>()));
+    }
+    if (node.contains("rotation")) {
+        const auto& q = node["rotation"];  // x, y, z, w
+        a.rotate(Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
+                                    q[2].get<double>()));
+    }
+    if (node.contains("scale")) {
+        const auto& s = node["scale"];
+        a.scale(Eigen::Vector3d(s[0].get<double>(), s[1].get<double>(), s[2].get<double>()));
+    }
+    return a.matrix();
+}
+
+std::map<std::string, Mat4d> gltf_world_matrices(const nlohmann::json& gltf) {
+    const auto& nodes = gltf["nodes"];
+    std::vector<int> parent(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        for (const auto& c : nodes[i].value("children", nlohmann::json::array()))
+            parent[c.get<std::size_t>()] = int(i);
+    auto local_of = [&](int n) { return gltf_local_matrix(nodes[std::size_t(n)]); };
+    auto parent_of = [&](int n) { return parent[std::size_t(n)]; };
+    std::map<std::string, Mat4d> world;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (nodes[i].contains("name"))
+            world[nodes[i]["name"].get<std::string>()] =
+                compose_to_root(local_of(int(i)), parent_of(int(i)), parent_of, local_of);
+    return world;
 }
 
 }  // namespace gdl::test

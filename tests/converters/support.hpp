@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ std::vector<ValidatorReport> validate(const std::vector<std::string>& files);
 
 // The JSON of a .gltf file, or of a .glb's JSON chunk.
 nlohmann::json read_gltf_json(const std::string& path);
+
+// A glTF node's local matrix (column vectors) from `matrix` or TRS.
+Mat4d gltf_local_matrix(const nlohmann::json& node);
+// Every named node's matrix in the scene's root frame, by name.
+std::map<std::string, Mat4d> gltf_world_matrices(const nlohmann::json& gltf);
 
 // Libraries (materials.gdl, textures.gdl) that the models of `dir` expect
 // to be loaded first, as the 1994 simulation did.

@@ -24,31 +24,6 @@ namespace {
 
 const char* const kAssembly = "models/aquarobot/aquarobot.assembly";
 
-// A glTF node's local matrix (column vectors) from `matrix` or TRS.
-gdl::Mat4d local_matrix(const nlohmann::json& node) {
-    gdl::Mat4d m = gdl::Mat4d::Identity();
-    if (node.contains("matrix")) {
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) m(r, c) = node["matrix"][c * 4 + r].get<double>();
-        return m;
-    }
-    Eigen::Affine3d a = Eigen::Affine3d::Identity();
-    if (node.contains("translation")) {
-        const auto& t = node["translation"];
-        a.translate(Eigen::Vector3d(t[0].get<double>(), t[1].get<double>(), t[2].get<double>()));
-    }
-    if (node.contains("rotation")) {
-        const auto& q = node["rotation"];  // x, y, z, w
-        a.rotate(Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
-                                    q[2].get<double>()));
-    }
-    if (node.contains("scale")) {
-        const auto& s = node["scale"];
-        a.scale(Eigen::Vector3d(s[0].get<double>(), s[1].get<double>(), s[2].get<double>()));
-    }
-    return a.matrix();
-}
-
 }  // namespace
 
 TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its frames",
@@ -93,7 +68,7 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
     }
 
     SECTION("each frame's node sits where forward kinematics puts it (within 0.01 mm)") {
-        auto local_of = [&](int n) { return local_matrix(nodes[std::size_t(n)]); };
+        auto local_of = [&](int n) { return gltf_local_matrix(nodes[std::size_t(n)]); };
         auto parent_of = [&](int n) { return parent[std::size_t(n)]; };
         for (std::size_t f = 0; f < assembly.frames.size(); ++f) {
             INFO("frame " << assembly.frames[f].name);

@@ -13,9 +13,14 @@
 
 namespace gdl {
 
-enum class OutputFormat { Glb, Gltf, Obj, Fbx, Collada, Stl, Ply, ThreeMf, X3d };
+// Urdf and Mjcf (".xml") describe an assembly as a robot (converters/README.md,
+// "URDF and MJCF"); the others write any model.
+enum class OutputFormat { Glb, Gltf, Obj, Fbx, Collada, Stl, Ply, ThreeMf, X3d, Urdf, Mjcf };
+// Whether `format` describes a robot (URDF, MJCF): only an assembly can be one.
+bool is_robot_format(OutputFormat format);
 
-// "glb", "gltf", "obj", "fbx", "dae", "stl", "ply", "3mf", "x3d" (any case).
+// "glb", "gltf", "obj", "fbx", "dae", "stl", "ply", "3mf", "x3d", "urdf",
+// "xml" or "mjcf" (MJCF; any case).
 // Throws gdl::Error for any other name.
 OutputFormat format_from_name(const std::string& name);
 // The format of an output path, by its extension; throws gdl::Error if unknown.

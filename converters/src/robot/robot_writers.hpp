@@ -1,0 +1,40 @@
+// The URDF and MJCF writers over a RobotModel, and what they share: the
+// meshes as binary STL in a folder named after the output, and numbers
+// printed the same way every time (reproducible bytes).
+#pragma once
+
+#include "robot_model.hpp"
+
+#include "gdl/output_file.hpp"
+
+#include <string>
+
+namespace gdl {
+
+// The MJCF's servo gain and joint damping, the same for every revolute
+// joint: the Aquarobot's weight shared by a tripod, on a 1 m lever, bends a
+// servo by about a degree (converters/README.md).
+constexpr double kMjcfServoGain = 100000;  // N m / rad
+constexpr double kMjcfJointDamping = 1000;  // N m s / rad
+
+// Both write `path` and its meshes through one OutputSet: everything
+// appears, or nothing. Throw OutputError.
+void write_urdf(const RobotModel& robot, const std::string& path);
+void write_mjcf(const RobotModel& robot, const std::string& path);
+
+// The folder of the meshes beside `path`: its stem ("out/robot.urdf" gives
+// "out/robot"), and the name the model refers to it by ("robot").
+std::string mesh_folder(const std::string& path);
+std::string mesh_folder_name(const std::string& path);
+// Adds each mesh as `<folder>/<name>.stl` (binary STL, metres) to `outputs`,
+// creating the folder.
+void add_meshes(OutputSet& outputs, const RobotModel& robot, const std::string& path);
+
+// A number as the files write it: %.9g, with -0 and values within 1e-12 of
+// zero written as 0.
+std::string number(double v);
+std::string numbers(const Vec3d& v);  // "x y z"
+// An XML attribute value: & < > " escaped.
+std::string xml_escaped(const std::string& s);
+
+}  // namespace gdl
