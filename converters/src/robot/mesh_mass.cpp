@@ -85,8 +85,8 @@ void measure_closed_mesh(RobotMesh& mesh) {
         const Vec3d s = a + b + c;
         volume += v;
         first += v * s / 4.0;
-        second += v / 20.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() +
-                              s * s.transpose());
+        second += v / 20.0 *
+                  (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
     }
     mesh.volume = volume;
     // A flat part (a number plate's decal) or one wound inside out has no

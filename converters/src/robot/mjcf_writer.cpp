@@ -44,8 +44,8 @@ public:
 private:
     void write_geoms(const RobotGeom& g, const std::string& indent) {
         const std::string mesh = xml_escaped(robot_.meshes[std::size_t(g.mesh)].name);
-        out_ << indent << "<geom class=\"visual\" type=\"mesh\" mesh=\"" << mesh
-             << "\" material=\"" << mesh << "\" " << pose(g.origin) << "/>\n";
+        out_ << indent << "<geom class=\"visual\" type=\"mesh\" mesh=\"" << mesh << "\" material=\""
+             << mesh << "\" " << pose(g.origin) << "/>\n";
         if (g.collision)
             out_ << indent << "<geom class=\"collision\" type=\"mesh\" mesh=\"" << mesh << "\" "
                  << pose(g.origin) << "/>\n";
@@ -59,7 +59,9 @@ private:
         const std::string in = indent + "  ";
         switch (l.joint) {
         case RobotJoint::Fixed: break;
-        case RobotJoint::Free: out_ << in << "<freejoint name=\"" << xml_escaped(l.name) << "\"/>\n"; break;
+        case RobotJoint::Free:
+            out_ << in << "<freejoint name=\"" << xml_escaped(l.name) << "\"/>\n";
+            break;
         case RobotJoint::Revolute:
             out_ << in << "<joint name=\"" << xml_escaped(l.name)
                  << "\" type=\"hinge\" axis=\"0 0 1\" ref=\"" << number(l.rest) << "\"";
@@ -133,8 +135,8 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
         out << "    <position name=\"" << xml_escaped(l.name) << "\" joint=\""
             << xml_escaped(l.name) << "\"";
         if (l.limited)
-            out << " ctrllimited=\"true\" ctrlrange=\"" << number(l.lower) << " "
-                << number(l.upper) << "\"";
+            out << " ctrllimited=\"true\" ctrlrange=\"" << number(l.lower) << " " << number(l.upper)
+                << "\"";
         out << "/>\n";
     }
     out << "  </actuator>\n</mujoco>\n";

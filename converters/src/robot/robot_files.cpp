@@ -60,7 +60,8 @@ void add_meshes(OutputSet& outputs, const RobotModel& robot, const std::string& 
             Vec3f n = (b - a).cross(c - a);
             n = n.norm() > 0 ? Vec3f(n.normalized()) : Vec3f(0, 0, 1);
             const Vec3f* corners[] = {&n, &a, &b, &c};
-            for (const Vec3f* v : corners) bytes.append(reinterpret_cast<const char*>(v->data()), 12);
+            for (const Vec3f* v : corners)
+                bytes.append(reinterpret_cast<const char*>(v->data()), 12);
             bytes.append(2, '\0');
         }
         outputs.add(folder + "/" + mesh.name + ".stl").write(bytes);

@@ -29,7 +29,8 @@ void collect_triangles(const ExportModel& model, std::uint32_t n, const Mat4d& t
         if (p.lines) continue;
         for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
             for (int k = 0; k < 3; ++k) {
-                const Vec3d v = model.position(node, p, p.indices[i + std::size_t(k)]).cast<double>();
+                const Vec3d v =
+                    model.position(node, p, p.indices[i + std::size_t(k)]).cast<double>();
                 mesh.triangles.push_back((r * v + t).cast<float>());
             }
             ++per_material[p.material];
@@ -176,8 +177,8 @@ RobotModel build_robot_model(const Assembly& a, const ExportModel& model, double
             if (frame.has_tilt_limit) {
                 link.joint = RobotJoint::Ball;
                 link.tilt_limit = radians(frame.tilt_limit);
-                link.origin = world[std::size_t(parent[std::size_t(f)])].inverse() *
-                              world[std::size_t(f)];
+                link.origin =
+                    world[std::size_t(parent[std::size_t(f)])].inverse() * world[std::size_t(f)];
             } else {
                 link.joint = RobotJoint::Free;
                 link.origin = frame.offset;

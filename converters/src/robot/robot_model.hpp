@@ -22,8 +22,8 @@ using Mat3d = Eigen::Matrix3d;
 // One part (or the fixed level of a lod), as a triangle soup in the part's
 // own coordinates, metres. Hung on several frames, it is written once.
 struct RobotMesh {
-    std::string name;             // the part's (or lod's) name in the assembly
-    std::vector<Vec3f> triangles;  // three positions a triangle
+    std::string name;                    // the part's (or lod's) name in the assembly
+    std::vector<Vec3f> triangles;        // three positions a triangle
     Vec4f color{0.8f, 0.8f, 0.8f, 1.f};  // the base colour covering most triangles
     // Whether the part bounds a solid (volume above 1 cm^3) once its holes
     // are capped: a flat cap over each boundary loop, a fan from the loop's
@@ -31,9 +31,9 @@ struct RobotMesh {
     // A part that bounds none (a decal plate) gives no mass.
     bool closed = false;
     std::size_t capped_loops = 0;
-    double volume = 0;                      // m^3
-    Vec3d centroid = Vec3d::Zero();         // centre of volume
-    Mat3d unit_inertia = Mat3d::Zero();     // about the centroid, per kg/m^3 of density
+    double volume = 0;                   // m^3
+    Vec3d centroid = Vec3d::Zero();      // centre of volume
+    Mat3d unit_inertia = Mat3d::Zero();  // about the centroid, per kg/m^3 of density
 };
 
 enum class RobotJoint {
@@ -44,9 +44,9 @@ enum class RobotJoint {
 };
 
 struct RobotGeom {
-    int mesh = -1;                       // RobotModel::meshes index
-    Mat4d origin = Mat4d::Identity();    // in the link's frame, metres
-    bool collision = false;              // pads and limbs collide
+    int mesh = -1;                     // RobotModel::meshes index
+    Mat4d origin = Mat4d::Identity();  // in the link's frame, metres
+    bool collision = false;            // pads and limbs collide
 };
 
 struct RobotLink {
@@ -63,17 +63,17 @@ struct RobotLink {
     double tilt_limit = 0;  // Ball: radians
     bool actuated = false;  // a leg joint (or a boom joint): gets a position actuator
     std::vector<RobotGeom> geoms;
-    double mass = 0;                  // kg, of its closed parts
-    Vec3d com = Vec3d::Zero();        // in the link's frame
-    Mat3d inertia = Mat3d::Zero();    // about com, in the link's axes
-    int frame = -1;                   // Assembly::frames index
+    double mass = 0;                // kg, of its closed parts
+    Vec3d com = Vec3d::Zero();      // in the link's frame
+    Mat3d inertia = Mat3d::Zero();  // about com, in the link's axes
+    int frame = -1;                 // Assembly::frames index
 };
 
 struct RobotModel {
     std::string name;
-    std::string source;     // the assembly file
-    double density = 0;     // kg/m^3, of every closed part
-    double unit = 0.01;     // metres per assembly unit
+    std::string source;            // the assembly file
+    double density = 0;            // kg/m^3, of every closed part
+    double unit = 0.01;            // metres per assembly unit
     std::vector<RobotLink> links;  // parents first; links[0] is the root (Z up)
     std::vector<RobotMesh> meshes;
 

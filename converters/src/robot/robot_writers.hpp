@@ -14,7 +14,7 @@ namespace gdl {
 // The MJCF's servo gain and joint damping, the same for every revolute
 // joint: the Aquarobot's weight shared by a tripod, on a 1 m lever, bends a
 // servo by about a degree (converters/README.md).
-constexpr double kMjcfServoGain = 100000;  // N m / rad
+constexpr double kMjcfServoGain = 100000;   // N m / rad
 constexpr double kMjcfJointDamping = 1000;  // N m s / rad
 
 // Both write `path` and its meshes through one OutputSet: everything

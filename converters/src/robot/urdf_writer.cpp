@@ -37,8 +37,8 @@ void write_link(std::ostringstream& out, const RobotModel& robot, const RobotLin
         for (const char* kind : {"visual", "collision"}) {
             if (kind[0] == 'c' && !g.collision) continue;
             out << "    <" << kind << ">\n      " << origin(g.origin) << "\n"
-                << "      <geometry><mesh filename=\"" << xml_escaped(dir) << "/" << xml_escaped(mesh.name)
-                << ".stl\"/></geometry>\n";
+                << "      <geometry><mesh filename=\"" << xml_escaped(dir) << "/"
+                << xml_escaped(mesh.name) << ".stl\"/></geometry>\n";
             if (kind[0] == 'v') out << "      <material name=\"" << material_name(mesh) << "\"/>\n";
             out << "    </" << kind << ">\n";
         }
@@ -83,8 +83,8 @@ void write_urdf(const RobotModel& robot, const std::string& path) {
             const RobotMesh& mesh = robot.meshes[std::size_t(g.mesh)];
             const Vec4f& c = mesh.color;
             out << "  <material name=\"" << material_name(mesh) << "\"><color rgba=\""
-                << number(c[0]) << " " << number(c[1]) << " " << number(c[2]) << " "
-                << number(c[3]) << "\"/></material>\n";
+                << number(c[0]) << " " << number(c[1]) << " " << number(c[2]) << " " << number(c[3])
+                << "\"/></material>\n";
         }
     for (const RobotLink& link : robot.links) {
         if (link.parent < 0) {
@@ -104,8 +104,8 @@ void write_urdf(const RobotModel& robot, const std::string& path) {
         case RobotJoint::Revolute:
             out << "  <!-- " << xml_escaped(link.name) << ": rest angle " << number(link.rest)
                 << " rad -->\n";
-            write_joint(out, link.name, link.limited ? "revolute" : "continuous", parent,
-                        link.name, link.origin, "0 0 1", link.lower, link.upper, link.limited);
+            write_joint(out, link.name, link.limited ? "revolute" : "continuous", parent, link.name,
+                        link.origin, "0 0 1", link.lower, link.upper, link.limited);
             break;
         case RobotJoint::Ball: {
             const std::string middle = link.name + ".tilt_x";
