@@ -27,6 +27,7 @@ add_library(gdl_converters
   src/robot/robot_files.cpp
   src/robot/robot_model.cpp
   src/robot/urdf_writer.cpp
+  src/source_unit.cpp
   src/texture_images.cpp
   src/walk_recording.cpp
   src/world_scene.cpp

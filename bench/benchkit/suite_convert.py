@@ -64,8 +64,9 @@ def run(b):
             s.info["glb"] = gltf.contents(vf)
             if key == "obj2gltf":
                 label += " " + b.versions.get("obj2gltf", "")
+            # /usr/bin/time counts CPU in 10 ms: a dry run's small conversion may show 0.
             rows.append([v, label, s.info["input"], f(mb(ins[v][which]), 1), f(s.wall), f(s.cpu), "%.0f" % s.rss,
-                         f(s.runs[-1]["output_bytes"] / 1e6, 1), f(A.wall / s.wall), f(A.cpu / s.cpu), f(s.rss / A.rss),
+                         f(s.runs[-1]["output_bytes"] / 1e6, 1), f(A.wall / s.wall), (f(A.cpu / s.cpu) if s.cpu > 0 else "n/a"), f(s.rss / A.rss),
                          gltf.counts(val[vf])])
     shutil.rmtree(keep, ignore_errors=True)
     lines = ["Median of %d runs, %s triangles, interleaved. Validator: errors / warnings / infos / hints."

@@ -99,6 +99,7 @@ std::string job_line(const Settings& s, const std::string& program, OutputFormat
         std::snprintf(scale, sizeof scale, "%.17g", s.scale);
         line += std::string(" --scale ") + scale;
     }
+    if (!s.unit.empty()) line += " --unit " + shell_word(s.unit);
     if (s.werror) line += " --werror";
     if (s.quiet) line += " --quiet";
     if (s.max_warnings != 20) line += " --max-warnings " + std::to_string(s.max_warnings);

@@ -7,6 +7,7 @@
 #include "convert_file.hpp"
 
 #include "gdl/assembly.hpp"
+#include "gdl/length_unit.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -40,6 +41,12 @@ ExitCode convert(const Settings& settings) {
     }
     if (!(settings.scale > 0) || !std::isfinite(settings.scale)) {
         std::cerr << tool_error("--scale must be a positive number") << "\n";
+        return ExitCode::Usage;
+    }
+    if (!settings.unit.empty() && !metres_per_unit(settings.unit)) {
+        std::cerr << tool_error("--unit '" + settings.unit + "' is not one of " +
+                                known_length_units())
+                  << "\n";
         return ExitCode::Usage;
     }
     OutputFormat format = OutputFormat::Glb;

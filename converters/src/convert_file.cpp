@@ -2,6 +2,7 @@
 #include "convert_file.hpp"
 
 #include "robot/robot_writers.hpp"
+#include "source_unit.hpp"
 
 #include "gdl/assembly.hpp"
 #include "gdl/assembly_scene.hpp"
@@ -69,6 +70,21 @@ FileReport convert_file(const Settings& settings, const std::string& input,
         export_options.keep_order = settings.keep_order;
         export_options.scale = settings.scale;
         export_options.images = &images;
+        // glTF is in metres (the other formats declare no unit and keep the
+        // numbers): the unit the user states, or the input declares, gives
+        // the root node's scale.
+        if (format == OutputFormat::Glb || format == OutputFormat::Gltf) {
+            // --scale without --unit is the user's own: the numbers' unit is theirs.
+            const std::string unit = !settings.unit.empty() ? settings.unit
+                                     : settings.scale == 1  ? declared_unit(input)
+                                                            : std::string();
+            if (metres_per_unit(unit)) {
+                export_options.source_unit = unit;
+            } else if (!unit.empty()) {
+                throw Error("the assembly's unit '" + unit + "' is not one of " +
+                            known_length_units() + "; give --unit");
+            }
+        }
         if (is_robot_format(format)) {
             // A robot description: its assembly's frames, and its rest
             // posture flattened in metres.

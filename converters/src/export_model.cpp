@@ -69,6 +69,7 @@ public:
         : scene_(scene), options_(options), diagnostics_(diagnostics) {
         model_.scene = &scene;
         model_.scale = float(options.scale);
+        model_.source_unit = options.source_unit;
     }
 
     // Decal layers are pushed along their normals by a step that a 24-bit

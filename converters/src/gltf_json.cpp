@@ -2,6 +2,8 @@
 
 #include "writers.hpp"
 
+#include "gdl/length_unit.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -64,6 +66,13 @@ double short_float(float f) {
 GltfDocument::GltfDocument(const ExportModel& model, const std::string& path, bool binary)
     : model_(model), path_(path), binary_(binary), mesh_of_node_(model.nodes.size(), -1) {
     root_["asset"] = {{"version", "2.0"}, {"generator", "gdl2gltf (NPSGDL2 toolchain)"}};
+    // glTF's lengths are metres: a root node scales the input's numbers to
+    // them (finish). An input of unknown unit keeps its numbers unscaled,
+    // and says so, so that a reader can take them as written.
+    if (metres_per_unit(model.source_unit))
+        root_["asset"]["extras"] = {{"gdl", {{"unit", "m"}, {"source_unit", model.source_unit}}}};
+    else
+        root_["asset"]["extras"] = {{"gdl", {{"unit", "unknown"}}}};
 }
 
 std::size_t GltfDocument::add_buffer_view(std::size_t offset, std::size_t length, int target) {
@@ -287,7 +296,18 @@ void GltfDocument::finish(std::size_t bin_length) {
     std::string name = base_name(path_);
     name = name.substr(0, name.find_last_of('.'));
     json scene = {{"name", name}};
-    if (!model_.roots.empty()) scene["nodes"] = model_.roots;
+    const double metres = metres_per_unit(model_.source_unit).value_or(1.0);
+    if (!model_.roots.empty() && metres != 1.0) {
+        // The numbers stay the input's (a reader that knows the unit gets
+        // them back exactly); this node makes the scene metres.
+        nodes_.push_back(
+            {{"name", unit_node_name(model_.source_unit)},
+             {"matrix", {metres, 0, 0, 0, 0, metres, 0, 0, 0, 0, metres, 0, 0, 0, 0, 1}},
+             {"children", model_.roots}});
+        scene["nodes"] = {nodes_.size() - 1};
+    } else if (!model_.roots.empty()) {
+        scene["nodes"] = model_.roots;
+    }
     root_["scene"] = 0;
     root_["scenes"] = json::array({std::move(scene)});
     auto put = [this](const char* key, json& array) {

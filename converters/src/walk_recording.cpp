@@ -5,6 +5,7 @@
 
 #include "gdl/convert.hpp"
 #include "gdl/imageio.hpp"
+#include "gdl/length_unit.hpp"
 #include "gltf_animation.hpp"
 #include "key_reduction.hpp"
 #include "world_scene.hpp"
@@ -127,6 +128,10 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
     export_options.scale = options.scale;
     export_options.images = scene_options.load.images;
     export_options.decal_extent = scene.bounding_box();
+    // In metres, as gdl2gltf's conversion of the assembly (a world beside it
+    // is taken to share its unit), unless the caller scales the numbers
+    // itself: then they are its, of unknown unit.
+    if (options.scale == 1 && metres_per_unit(a.units)) export_options.source_unit = a.units;
     if (options.world) {
         for (const Scene* w : options.world->scenes) append_scene(scene, *w);
         for (const TriangleSurface& s : options.world->surfaces)

@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
                  "material)");
     app.add_option("--scale", s.scale, "scale factor, e.g. 0.01 for centimetres to metres")
         ->check(CLI::PositiveNumber);
+    app.add_option("--unit", s.unit,
+                   "the input's length unit (m, cm, mm, km, in, ft): the output is written in "
+                   "metres (default: the numbers kept, and a glTF says its unit is unknown)");
     app.add_option("-j,--jobs", s.jobs, "parallel conversions in batch mode (default: all cores)");
     app.add_flag("--werror", s.werror, "treat warnings as errors (no output, exit 2)");
     app.add_flag("-q,--quiet", s.quiet, "print errors only");

@@ -58,7 +58,13 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
             REQUIRE(by_name.count(f.name) == 1);
             const int n = by_name[f.name];
             if (f.parent < 0) {
-                CHECK(parent[std::size_t(n)] == -1);
+                // The root frame hangs under the one node that makes the
+                // assembly's centimetres metres.
+                REQUIRE(parent[std::size_t(n)] >= 0);
+                const auto& unit = nodes[std::size_t(parent[std::size_t(n)])];
+                CHECK(unit["name"] == "gdl2gltf unit: cm");
+                CHECK(unit["matrix"][0] == 0.01);
+                CHECK(j["scenes"][0]["nodes"] == nlohmann::json::array({parent[std::size_t(n)]}));
             } else {
                 REQUIRE(parent[std::size_t(n)] >= 0);
                 CHECK(nodes[std::size_t(parent[std::size_t(n)])]["name"] ==
@@ -73,8 +79,9 @@ TEST_CASE("an assembly converts to one validator-clean glTF whose nodes are its 
         for (std::size_t f = 0; f < assembly.frames.size(); ++f) {
             INFO("frame " << assembly.frames[f].name);
             const int n = by_name.at(assembly.frames[f].name);
-            const gdl::Mat4d got =
-                gdl::compose_to_root(local_of(n), parent_of(n), parent_of, local_of);
+            // In the scene's metres: the assembly's centimetres / 100.
+            gdl::Mat4d got = gdl::compose_to_root(local_of(n), parent_of(n), parent_of, local_of);
+            got.topLeftCorner<3, 4>() *= 100;
             CHECK((got - world[f]).cwiseAbs().maxCoeff() < 1e-3);  // cm
         }
     }
@@ -130,8 +137,11 @@ TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY,
     const std::string dir = scratch_dir("converters/assembly-flat");
     const std::string glb = dir + "/robot.glb";
     REQUIRE(run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb)).exit_code == 0);
-    const auto want = assimp_bounds(glb);
-    CHECK(want.second.y - want.first.y > 150);  // a standing robot, in centimetres
+    // The glb is metres (a root node scales the centimetres); the formats
+    // without a unit keep the assembly's numbers: centimetres.
+    auto want = assimp_bounds(glb);
+    CHECK(want.second.y - want.first.y > 1.5f);  // a standing robot, in metres
+    want = {want.first * 100.f, want.second * 100.f};
     for (const char* ext : {".stl", ".ply", ".3mf"}) {
         INFO(ext);
         const std::string out = dir + "/robot" + ext;
@@ -139,8 +149,8 @@ TEST_CASE("formats without node transforms get the assembly assembled (STL, PLY,
         INFO(r.output);
         REQUIRE(r.exit_code == 0);
         const auto got = assimp_bounds(out);
-        CHECK((got.first - want.first).Length() < 0.01f);
-        CHECK((got.second - want.second).Length() < 0.01f);
+        CHECK((got.first - want.first).Length() < 0.02f);
+        CHECK((got.second - want.second).Length() < 0.02f);
     }
 }
 

@@ -166,3 +166,73 @@ TEST_CASE("batch mode takes --format, and a clean batch exits 0") {
     CHECK(listing(dir) ==
           std::vector<std::string>{"decals.mtl", "decals.obj", "materials.mtl", "materials.obj"});
 }
+
+TEST_CASE("--unit converts a model's numbers to glTF's metres and the file says which unit",
+          "[cli][unit]") {
+    const std::string dir = scratch_dir("converters/cli-unit");
+    const std::string input = data("decals.gdl");  // a 4 x 4 base
+    const RunResult kept =
+        run(quote(GDL2GLTF_EXE) + " " + quote(input) + " -q -o " + quote(dir + "/kept.glb"));
+    const RunResult cm = run(quote(GDL2GLTF_EXE) + " " + quote(input) + " -q --unit cm -o " +
+                             quote(dir + "/cm.glb"));
+    INFO(kept.output << cm.output);
+    REQUIRE(kept.exit_code == 0);
+    REQUIRE(cm.exit_code == 0);
+    const nlohmann::json k = read_gltf_json(dir + "/kept.glb");
+    const nlohmann::json m = read_gltf_json(dir + "/cm.glb");
+    CHECK(k["asset"]["extras"]["gdl"]["unit"] == "unknown");
+    CHECK(m["asset"]["extras"]["gdl"]["unit"] == "m");
+    CHECK(m["asset"]["extras"]["gdl"]["source_unit"] == "cm");
+    // The numbers stay the model's; one root node makes the scene metres.
+    CHECK(k["accessors"] == m["accessors"]);
+    CHECK(k["scenes"][0]["nodes"] == nlohmann::json::array({0}));
+    const int unit = m["scenes"][0]["nodes"][0].get<int>();
+    CHECK(m["nodes"][unit]["name"] == "gdl2gltf unit: cm");
+    CHECK(m["nodes"][unit]["matrix"] ==
+          nlohmann::json::array({0.01, 0, 0, 0, 0, 0.01, 0, 0, 0, 0, 0.01, 0, 0, 0, 0, 1}));
+    CHECK(m["nodes"][unit]["children"] == nlohmann::json::array({0}));
+    for (const ValidatorReport& v : validate({dir + "/cm.glb"})) {
+        INFO(v.messages);
+        CHECK(v.total() == 0);
+    }
+
+    const RunResult bad = run(quote(GDL2GLTF_EXE) + " " + quote(input) + " --unit furlong -o " +
+                              quote(dir + "/bad.glb"));
+    CHECK(bad.exit_code == 1);
+    CHECK(bad.output.find("--unit 'furlong' is not one of m, cm, mm, km, in, ft") !=
+          std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/bad.glb"));
+}
+
+TEST_CASE(
+    "a gdl-unit file states the unit of the models below it; a bad one is an error at "
+    "its line",
+    "[cli][unit]") {
+    const std::string dir = scratch_dir("converters/cli-gdl-unit");
+    std::filesystem::create_directories(dir + "/models/sub");
+    std::ofstream(dir + "/models/sub/square.gdl") << "polygon 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+    std::ofstream(dir + "/models/gdl-unit") << "# the unit of the models below\nmm\n";
+    const RunResult r = run(quote(GDL2GLTF_EXE) + " " + quote(dir + "/models/sub/square.gdl") +
+                            " -q -o " + quote(dir + "/square.glb"));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    const nlohmann::json j = read_gltf_json(dir + "/square.glb");
+    CHECK(j["asset"]["extras"]["gdl"]["source_unit"] == "mm");
+    CHECK(j["nodes"][j["scenes"][0]["nodes"][0].get<int>()]["matrix"][0] == 0.001);
+    // The bundled models say centimetres.
+    const RunResult pad =
+        run(quote(GDL2GLTF_EXE) +
+            " models/aquarobot/foot_pad.gdl --library models/aquarobot/materials.gdl"
+            " -q -o " +
+            quote(dir + "/pad.glb"));
+    REQUIRE(pad.exit_code == 0);
+    CHECK(read_gltf_json(dir + "/pad.glb")["asset"]["extras"]["gdl"]["source_unit"] == "cm");
+
+    std::ofstream(dir + "/models/gdl-unit") << "# the unit\n  furlongs\n";
+    const RunResult bad = run(quote(GDL2GLTF_EXE) + " " + quote(dir + "/models/sub/square.gdl") +
+                              " -o " + quote(dir + "/bad.glb"));
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.output.find("gdl-unit:2:3: expected a length unit (m, cm, mm, km, in, ft), found "
+                          "'furlongs'") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir + "/bad.glb"));
+}

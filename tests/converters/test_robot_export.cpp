@@ -41,10 +41,10 @@ std::map<std::string, gdl::Vec3d> glb_origins_z_up(const std::string& dir) {
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     const nlohmann::json j = read_gltf_json(glb);
-    const double metres_per_glb_unit = 0.01;  // the .glb keeps the assembly's centimetres
+    REQUIRE(j["asset"]["extras"]["gdl"]["unit"] == "m");  // converted from the assembly's cm
     std::map<std::string, gdl::Vec3d> out;
     for (const auto& [name, m] : gltf_world_matrices(j)) {
-        const gdl::Vec3d p = m.topRightCorner<3, 1>() * metres_per_glb_unit;
+        const gdl::Vec3d p = m.topRightCorner<3, 1>();
         out[name] = gdl::Vec3d(p.x(), -p.z(), p.y());
     }
     return out;
@@ -59,9 +59,10 @@ Eigen::Isometry3d pose_of(const urdf::Pose& p) {
 
 }  // namespace
 
-TEST_CASE("an assembly exports as URDF that check_urdf accepts, each frame a link where the "
-          ".glb puts it",
-          "[robot][urdf][cli]") {
+TEST_CASE(
+    "an assembly exports as URDF that check_urdf accepts, each frame a link where the "
+    ".glb puts it",
+    "[robot][urdf][cli]") {
     const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
     const std::string dir = scratch_dir("converters/robot-urdf");
     const std::string urdf = dir + "/robot.urdf";
@@ -125,9 +126,10 @@ TEST_CASE("an assembly exports as URDF that check_urdf accepts, each frame a lin
     CHECK(model->getLink("leg1.foot")->inertial->mass > 1);
 }
 
-TEST_CASE("an assembly exports as MJCF that MuJoCo compiles, each frame a body where the .glb "
-          "puts it",
-          "[robot][mjcf][cli]") {
+TEST_CASE(
+    "an assembly exports as MJCF that MuJoCo compiles, each frame a body where the .glb "
+    "puts it",
+    "[robot][mjcf][cli]") {
     const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
     const std::string dir = scratch_dir("converters/robot-mjcf");
     const std::string xml = dir + "/robot.xml";
@@ -216,12 +218,11 @@ TEST_CASE("an assembly exports as MJCF that MuJoCo compiles, each frame a body w
     mj_deleteModel(m);
 }
 
-TEST_CASE("URDF and MJCF exports are reproducible and refuse what is no assembly",
-          "[robot][cli]") {
+TEST_CASE("URDF and MJCF exports are reproducible and refuse what is no assembly", "[robot][cli]") {
     const std::string dir = scratch_dir("converters/robot-cli");
     for (const char* name : {"a.xml", "b.xml", "a.urdf", "b.urdf"}) {
-        const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -q -o " +
-                                quote(dir + "/" + name));
+        const RunResult r =
+            run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -q -o " + quote(dir + "/" + name));
         INFO(r.output);
         REQUIRE(r.exit_code == 0);
     }
@@ -232,8 +233,8 @@ TEST_CASE("URDF and MJCF exports are reproducible and refuse what is no assembly
     CHECK(slurp(dir + "/a/foot_pad.stl") == slurp(dir + "/b/foot_pad.stl"));
 
     // An NPSGDL2 model is no robot: a usage error, and nothing written.
-    const RunResult gdl = run(quote(GDL2GLTF_EXE) + " models/aquarobot/foot_pad.gdl -o " +
-                              quote(dir + "/pad.urdf"));
+    const RunResult gdl =
+        run(quote(GDL2GLTF_EXE) + " models/aquarobot/foot_pad.gdl -o " + quote(dir + "/pad.urdf"));
     CHECK(gdl.exit_code == 1);
     CHECK(gdl.output.find("describes a robot: give one .assembly input") != std::string::npos);
     CHECK(!std::filesystem::exists(dir + "/pad.urdf"));

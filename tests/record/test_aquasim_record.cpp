@@ -58,9 +58,9 @@ TEST_CASE("aquasim --record writes the walk it simulated, frame for frame",
     CHECK(file.keys(body, false) == t.size() + 1);
     double body_error = 0, knee_error = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        const Mat4d w = file.world(body, t[i]);
+        const Mat4d w = file.world(body, t[i]);  // metres, the CSV centimetres
         const Vec3d want(log.at("body_x")[i], log.at("body_y")[i], log.at("body_z")[i]);
-        body_error = std::max(body_error, (w.block<3, 1>(0, 3) - want).norm());
+        body_error = std::max(body_error, (100 * w.block<3, 1>(0, 3) - want).norm());
         for (int leg = 1; leg <= 6; ++leg) {
             const std::string n = "leg" + std::to_string(leg);
             const Mat4d k = file.local(file.node(n + ".knee"), t[i]);

@@ -45,7 +45,9 @@ std::pair<double, double> playback_error(const Assembly& a, const std::vector<Po
         for (std::size_t f = 0; f < a.frames.size(); ++f) {
             const int n = file.node(a.frames[f].name);
             if (n < 0) continue;
-            const Mat4d got = file.world(n, s.time - walk.front().time);
+            // The file is metres (its root node scales the assembly's cm).
+            Mat4d got = file.world(n, s.time - walk.front().time);
+            got.topRows<3>() *= 100;
             angle = std::max(angle, angle_deg(got, expected[f]));
             distance =
                 std::max(distance, (got.block<3, 1>(0, 3) - expected[f].block<3, 1>(0, 3)).norm());
@@ -195,7 +197,10 @@ TEST_CASE("a recording with a world holds the terrain and water beside the robot
     const AnimatedGltf with(dir + "/walk_world.glb"), without(dir + "/walk.glb");
     CHECK(with.node("test_floor") >= 0);
     CHECK(with.node("pool") >= 0);
-    CHECK(with.parent(with.node("pool")) == -1);
+    // A root of the scene beside the robot, under the one node that makes
+    // both metres.
+    CHECK(with.file().json()["nodes"][with.parent(with.node("pool"))]["name"] ==
+          "gdl2gltf unit: cm");
     // The robot is as without the world: its decals (the number plates)
     // are lifted by the robot's size, not the world's.
     const int plate = without.node("leg2.plate:numplate2");

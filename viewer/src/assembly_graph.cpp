@@ -43,9 +43,12 @@ AssemblyGraph::AssemblyGraph(Assembly assembly, const Posture& posture,
 }
 
 void pose_frames(const std::vector<osg::ref_ptr<osg::MatrixTransform>>& frames,
-                 const Assembly& assembly, const Posture& posture) {
-    for (std::size_t f = 0; f < frames.size(); ++f)
-        frames[f]->setMatrix(to_osg(local_transform(assembly, posture, int(f))));
+                 const Assembly& assembly, const Posture& posture, double numbers_per_unit) {
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+        Mat4d m = local_transform(assembly, posture, int(f));
+        if (numbers_per_unit != 1) m.topRightCorner<3, 1>() *= numbers_per_unit;
+        frames[f]->setMatrix(to_osg(m));
+    }
 }
 
 void AssemblyGraph::set_posture(const Posture& posture) {

@@ -4,6 +4,7 @@
 #include "gdl/viewer/foreign_model.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/length_unit.hpp"
 
 #include <assimp/GltfMaterial.h>
 #include <assimp/Importer.hpp>
@@ -299,6 +300,16 @@ ForeignModel read_with_assimp(const std::string& path) {
     if (!s || !s->mRootNode) throw Error(path + ": " + importer.GetErrorString());
     ForeignModel m = Converter(*s, osgDB::getFilePath(path), gdl_materials(path)).run();
     m.root->setName(path);
+    m.scale = model_file_scale(path, 0.01);
+    if (m.scale != 1) {  // a glTF in metres, drawn in the models' centimetres
+        osg::ref_ptr<osg::MatrixTransform> to_cm =
+            new osg::MatrixTransform(osg::Matrixd::scale(m.scale, m.scale, m.scale));
+        to_cm->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);
+        for (unsigned c = 0; c < m.root->getNumChildren(); ++c)
+            to_cm->addChild(m.root->getChild(c));
+        m.root->removeChildren(0, m.root->getNumChildren());
+        m.root->addChild(to_cm);
+    }
     return m;
 }
 

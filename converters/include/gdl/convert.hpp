@@ -39,6 +39,10 @@ struct Settings {
     std::vector<std::string> libraries;  // loaded before each input
     bool keep_order = false;
     double scale = 1.0;
+    // The input's length unit (gdl/length_unit.hpp: m, cm, mm, ...). Given, a
+    // glTF is written in metres; empty: the numbers are kept as written and
+    // asset.extras.gdl.unit says "unknown".
+    std::string unit;
     unsigned jobs = 0;  // batch workers; 0: one per core
     bool werror = false;
     std::size_t max_warnings = 20;  // printed per input file; 0: all (all are counted)

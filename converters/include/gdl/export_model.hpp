@@ -21,8 +21,13 @@ namespace gdl {
 struct ExportOptions {
     bool keep_order = false;  // one primitive per state run, as the 1994 loader grouped
     double scale = 1.0;       // applied to positions, translations, bounds, lights
+    // The unit of the input's numbers (gdl/length_unit.hpp), stated by the
+    // user or declared by the input; empty when unknown. glTF is in metres:
+    // its numbers stay the input's, under one root node that scales them to
+    // metres (and asset.extras.gdl says which unit they are).
     // Decodes the textures' images. Null: textures are dropped, with a warning.
     const ImageReader* images = nullptr;
+    std::string source_unit;
     // The box whose diagonal sets the decal layers' lift (1/2000 of it per
     // layer). Empty: the scene's own bounding box. A recording passes the
     // robot's, so a world added beside it does not lift the robot's decals.
@@ -163,6 +168,7 @@ struct ExportNode {
 struct ExportModel {
     const Scene* scene = nullptr;
     float scale = 1.f;
+    std::string source_unit;  // ExportOptions::source_unit
     std::vector<ExportMaterial> materials;
     std::vector<ExportImage> images;
     std::vector<ExportNode> nodes;

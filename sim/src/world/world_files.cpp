@@ -3,6 +3,7 @@
 #include "world/world_files.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/length_unit.hpp"
 #include "gdl/session.hpp"
 
 #include <assimp/Importer.hpp>
@@ -144,7 +145,20 @@ FileTriangles read_asset_file(const std::string& path) {
         throw gdl::Error(path +
                          ": error: cannot read the world file: " + importer.GetErrorString());
     FileTriangles out;
-    add_ai_node(*scene, *scene->mRootNode, Mat4d::Identity(), out);
+    // The world is in centimetres, a glTF in metres (gdl/length_unit.hpp).
+    // gdl2gltf keeps a model's own numbers under a root node that makes them
+    // metres: without that node, centimetres come back exactly.
+    const aiNode& root = *scene->mRootNode;
+    const std::string unit = unit_of_unit_node(root.mName.C_Str());
+    Mat4d to_world = Mat4d::Identity();
+    if (model_file_scale(path, 0.01) != 1 && !unit.empty()) {
+        to_world.topLeftCorner<3, 3>() *= *metres_per_unit(unit) / 0.01;
+        for (unsigned c = 0; c < root.mNumChildren; ++c)
+            add_ai_node(*scene, *root.mChildren[c], to_world, out);
+        return out;
+    }
+    to_world.topLeftCorner<3, 3>() *= model_file_scale(path, 0.01);
+    add_ai_node(*scene, root, to_world, out);
     return out;
 }
 

@@ -180,3 +180,32 @@ TEST_CASE("a broken or missing asset, or an empty world, is an error naming the 
                       Catch::Contains("empty_world.gdl: error: the world has no triangles"));
     CHECK_THROWS_WITH(World::load(WorldFiles{}), Catch::Contains("no terrain or water files"));
 }
+
+TEST_CASE(
+    "a glTF world is read in its unit: gdl2gltf's kept numbers as written, metres as "
+    "metres",
+    "[sim][world][unit]") {
+    // tests/sim/data declares no unit (no gdl-unit file above it): the .glb
+    // keeps the numbers and says its unit is unknown, so they read back as
+    // written; stated as metres (--unit m), the same numbers are metres,
+    // and the world, in centimetres, is a hundred times larger.
+    const World source = World::load(terrain_file(kData + "slope_20.gdl"));
+    auto convert = [](const std::string& unit, const std::string& name) {
+        gdl::Settings s;
+        s.inputs = {kData + "slope_20.gdl"};
+        s.output = scratch_dir() + "/" + name;
+        s.unit = unit;
+        s.quiet = true;
+        REQUIRE(gdl::convert(s) == gdl::ExitCode::Ok);
+        return s.output;
+    };
+    const World kept = World::load(terrain_file(convert("", "slope_kept.glb")));
+    const World metres = World::load(terrain_file(convert("m", "slope_m.glb")));
+    const World cm = World::load(terrain_file(convert("cm", "slope_cm.glb")));
+    REQUIRE(kept.surfaces().size() == source.surfaces().size());
+    CHECK(kept.surfaces()[0].vertices == source.surfaces()[0].vertices);
+    CHECK(cm.surfaces()[0].vertices == source.surfaces()[0].vertices);  // exactly, not * 100 / 100
+    const gdl::Box a = source.bounds(), b = metres.bounds();
+    CHECK(b.max.x() - b.min.x() == Approx(100 * (a.max.x() - a.min.x())));
+    CHECK(b.max.y() - b.min.y() == Approx(100 * (a.max.y() - a.min.y())));
+}

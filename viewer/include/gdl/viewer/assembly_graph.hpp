@@ -17,8 +17,10 @@ namespace gdl::viewer {
 
 // Sets frames[f]'s matrix to Assembly::frames[f]'s relative to its parent
 // in `posture`: how AssemblyGraph and ConvertedAssembly pose their graphs.
+// `numbers_per_unit` scales the translations: the graph's numbers per
+// assembly unit (a conversion in metres of a centimetre assembly: 0.01).
 void pose_frames(const std::vector<osg::ref_ptr<osg::MatrixTransform>>& frames,
-                 const Assembly& assembly, const Posture& posture);
+                 const Assembly& assembly, const Posture& posture, double numbers_per_unit = 1);
 
 class AssemblyGraph {
 public:

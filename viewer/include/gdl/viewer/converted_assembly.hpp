@@ -35,6 +35,9 @@ private:
     Assembly assembly_;
     ForeignModel model_;
     std::vector<osg::ref_ptr<osg::MatrixTransform>> frames_;
+    // The file's numbers per assembly unit: 1 when it kept the assembly's
+    // numbers, 0.01 for a glTF whose frames are metres of a centimetre one.
+    double numbers_per_unit_ = 1;
 };
 
 }  // namespace gdl::viewer
