@@ -26,6 +26,7 @@ add_library(gdl_parser
   src/caching_image_reader.cpp
   src/huge_pages.cpp
   src/length_unit.cpp
+  src/xml_text.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -2,6 +2,8 @@
 // browser, rsvg-convert and a Markdown viewer all draw them the same.
 #include "report.hpp"
 
+#include "gdl/xml_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -110,19 +112,7 @@ double jitter(std::size_t i) {
 
 }  // namespace
 
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '&': out += "&amp;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
-        }
-    }
-    return out;
-}
+std::string xml_escape(const std::string& s) { return xml_escaped(s); }
 
 Quartiles quartiles(std::vector<double> v) {
     std::sort(v.begin(), v.end());

@@ -35,8 +35,9 @@ std::string slurp(const std::string& path) {
 
 // Each frame's origin as the .glb places it, turned Z up (a quarter turn
 // about X), metres: where a robot description must put the frame's link.
-std::map<std::string, gdl::Vec3d> glb_origins_z_up(const std::string& dir) {
-    const std::string glb = dir + "/aquarobot.glb";
+// The .glb goes beside `model`.
+std::map<std::string, gdl::Vec3d> glb_origins_z_up(const std::string& model) {
+    const std::string glb = (std::filesystem::path(model).parent_path() / "aquarobot.glb").string();
     const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(glb));
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
@@ -48,6 +49,15 @@ std::map<std::string, gdl::Vec3d> glb_origins_z_up(const std::string& dir) {
         out[name] = gdl::Vec3d(p.x(), -p.z(), p.y());
     }
     return out;
+}
+
+// gdl2gltf's export of the Aquarobot to `file` in a fresh scratch directory.
+std::string export_robot(const std::string& scratch, const std::string& file) {
+    const std::string path = scratch_dir(scratch) + "/" + file;
+    const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(path));
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    return path;
 }
 
 Eigen::Isometry3d pose_of(const urdf::Pose& p) {
@@ -64,11 +74,8 @@ TEST_CASE(
     ".glb puts it",
     "[robot][urdf][cli]") {
     const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
-    const std::string dir = scratch_dir("converters/robot-urdf");
-    const std::string urdf = dir + "/robot.urdf";
-    const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(urdf));
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
+    const std::string urdf = export_robot("converters/robot-urdf", "robot.urdf");
+    const std::string dir = std::filesystem::path(urdf).parent_path().string();
     CHECK(std::filesystem::is_regular_file(dir + "/robot/foot_pad.stl"));
     CHECK(std::filesystem::is_regular_file(dir + "/robot/torso_h.stl"));
 
@@ -79,7 +86,7 @@ TEST_CASE(
 
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf);
     REQUIRE(model);
-    const auto origins = glb_origins_z_up(dir);
+    const auto origins = glb_origins_z_up(urdf);
 
     // Forward kinematics in the rest posture: each joint at its rest angle.
     const gdl::Posture rest_angles = gdl::rest_posture(assembly);
@@ -130,20 +137,15 @@ TEST_CASE(
     "an assembly exports as MJCF that MuJoCo compiles, each frame a body where the .glb "
     "puts it",
     "[robot][mjcf][cli]") {
-    const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
-    const std::string dir = scratch_dir("converters/robot-mjcf");
-    const std::string xml = dir + "/robot.xml";
-    const RunResult r = run(quote(GDL2GLTF_EXE) + " " + kAssembly + " -o " + quote(xml));
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
-
+    const std::string xml = export_robot("converters/robot-mjcf", "robot.xml");
     char error[1000] = "";
     mjModel* m = mj_loadXML(xml.c_str(), nullptr, error, sizeof error);
     INFO(error);
     REQUIRE(m != nullptr);
+    const gdl::Assembly assembly = gdl::read_assembly(kAssembly);
     mjData* d = mj_makeData(m);
     mj_forward(m, d);
-    const auto origins = glb_origins_z_up(dir);
+    const auto origins = glb_origins_z_up(xml);
 
     SECTION("every frame is a body at its .glb position (within 1 micrometre)") {
         for (const gdl::AssemblyFrame& f : assembly.frames) {

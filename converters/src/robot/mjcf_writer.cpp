@@ -141,10 +141,7 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
     }
     out << "  </actuator>\n</mujoco>\n";
 
-    OutputSet outputs;
-    add_meshes(outputs, robot, path);
-    outputs.add(path).write(out.str());
-    outputs.commit();
+    commit_robot_files(robot, path, out.str());
 }
 
 }  // namespace gdl

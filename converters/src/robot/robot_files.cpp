@@ -19,18 +19,6 @@ std::string numbers(const Vec3d& v) {
     return number(v.x()) + " " + number(v.y()) + " " + number(v.z());
 }
 
-std::string xml_escaped(const std::string& s) {
-    std::string out;
-    for (char c : s) switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
-        }
-    return out;
-}
-
 std::string mesh_folder(const std::string& path) {
     const std::filesystem::path p(path);
     return (p.parent_path() / p.stem()).string();
@@ -39,6 +27,8 @@ std::string mesh_folder(const std::string& path) {
 std::string mesh_folder_name(const std::string& path) {
     return std::filesystem::path(path).stem().string();
 }
+
+namespace {
 
 void add_meshes(OutputSet& outputs, const RobotModel& robot, const std::string& path) {
     const std::string folder = mesh_folder(path);
@@ -66,6 +56,15 @@ void add_meshes(OutputSet& outputs, const RobotModel& robot, const std::string& 
         }
         outputs.add(folder + "/" + mesh.name + ".stl").write(bytes);
     }
+}
+
+}  // namespace
+
+void commit_robot_files(const RobotModel& robot, const std::string& path, const std::string& text) {
+    OutputSet outputs;
+    add_meshes(outputs, robot, path);
+    outputs.add(path).write(text);
+    outputs.commit();
 }
 
 }  // namespace gdl

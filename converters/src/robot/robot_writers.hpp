@@ -6,6 +6,7 @@
 #include "robot_model.hpp"
 
 #include "gdl/output_file.hpp"
+#include "gdl/xml_text.hpp"
 
 #include <string>
 
@@ -26,15 +27,13 @@ void write_mjcf(const RobotModel& robot, const std::string& path);
 // "out/robot"), and the name the model refers to it by ("robot").
 std::string mesh_folder(const std::string& path);
 std::string mesh_folder_name(const std::string& path);
-// Adds each mesh as `<folder>/<name>.stl` (binary STL, metres) to `outputs`,
-// creating the folder.
-void add_meshes(OutputSet& outputs, const RobotModel& robot, const std::string& path);
+// Writes `text` to `path` and each mesh as `<folder>/<name>.stl` (binary
+// STL, metres), creating the folder, through one OutputSet.
+void commit_robot_files(const RobotModel& robot, const std::string& path, const std::string& text);
 
 // A number as the files write it: %.9g, with -0 and values within 1e-12 of
 // zero written as 0.
 std::string number(double v);
 std::string numbers(const Vec3d& v);  // "x y z"
-// An XML attribute value: & < > " escaped.
-std::string xml_escaped(const std::string& s);
 
 }  // namespace gdl

@@ -121,10 +121,7 @@ void write_urdf(const RobotModel& robot, const std::string& path) {
     }
     out << "</robot>\n";
 
-    OutputSet outputs;
-    add_meshes(outputs, robot, path);
-    outputs.add(path).write(out.str());
-    outputs.commit();
+    commit_robot_files(robot, path, out.str());
 }
 
 }  // namespace gdl
