@@ -50,6 +50,7 @@ if(GDL_BUILD_SIM)
   # The simulation library, the experiments over it (sweeps, reports), and the
   # aquasim program that wires them and the viewer's window together.
   add_subdirectory(sim)
+  add_subdirectory(physics)
   add_subdirectory(experiments)
   add_subdirectory(aquasim)
 endif()

@@ -116,7 +116,7 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
         << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" "
            "group=\"1\"/></default>\n"
         << "    <default class=\"collision\"><geom contype=\"1\" conaffinity=\"1\" group=\"3\" "
-           "friction=\"0.8 0.005 0.0001\" rgba=\"0.5 0.5 0.9 0.4\"/></default>\n"
+           "friction=\"1.5 0.005 0.0001\" rgba=\"0.5 0.5 0.9 0.4\"/></default>\n"
         << "  </default>\n  <asset>\n";
     for (const RobotMesh& mesh : robot.meshes) {
         const std::string name = xml_escaped(mesh.name);

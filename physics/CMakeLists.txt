@@ -1,0 +1,7 @@
+# gdl_physics: the kinematic walk under MuJoCo 2.2.2 (Debian libmujoco-dev).
+# MuJoCo's CMake package names the qhull headers (libqhull-dev) among its own.
+find_package(mujoco REQUIRED)
+
+add_library(gdl_physics src/mujoco_walk.cpp)
+target_include_directories(gdl_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(gdl_physics PUBLIC gdl_assembly PRIVATE mujoco::mujoco)

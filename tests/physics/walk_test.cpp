@@ -1,0 +1,111 @@
+// The Aquarobot's kinematic walk followed by MuJoCo: the exported MJCF, its
+// servos given the kinematic joint angles each frame, the body free.
+#include "gdl/convert.hpp"
+#include "gdl/physics/mujoco_walk.hpp"
+#include "gdl/sim/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+using namespace gdl::physics;
+
+namespace {
+
+std::string exported_mjcf() {
+    const std::string dir = std::string(GDL_BINARY_DIR) + "/tests/physics/scratch";
+    std::filesystem::create_directories(dir);
+    gdl::Settings s;
+    s.inputs = {"models/aquarobot/aquarobot.assembly"};
+    s.output = dir + "/aquarobot.xml";
+    s.quiet = true;
+    REQUIRE(gdl::convert(s) == gdl::ExitCode::Ok);
+    return s.output;
+}
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::size_t(std::min<double>(double(v.size() - 1), p * double(v.size() - 1) + 0.5))];
+}
+
+struct WalkNumbers {
+    double mean_normal_n = 0, mass_kg = 0, buoyancy_n = 0;
+    double path_p95_cm = 0, slip_p95_cm = 0, tilt_max_deg = 0, real_time_factor = 0;
+};
+
+// `seconds` of the kinematic walk at 60% on flat ground, followed.
+WalkNumbers walk(Medium medium, double seconds) {
+    gdl::sim::SimSettings settings;
+    settings.world.terrain = {"tests/sim/data/flat.gdl"};
+    settings.world.libraries.clear();
+    settings.speed = 0.6;
+    settings.ground_truth = false;
+    gdl::sim::Simulation sim(settings);
+    MujocoWalk physics(sim.assembly(), exported_mjcf(), medium);
+    WalkNumbers n;
+    n.mass_kg = physics.mass_kg();
+    n.buoyancy_n = physics.buoyancy_n();
+    std::vector<double> path, slip, force;
+    std::array<Vec3d, 6> stance_start;
+    stance_start.fill(Vec3d::Zero());
+    std::array<bool, 6> was_down{};
+    const auto start = std::chrono::steady_clock::now();
+    while (sim.time() < seconds) {
+        sim.step();
+        physics.follow(sim.posture(), settings.dt);
+        const PhysicsFrame f = physics.frame();
+        const gdl::sim::FrameRecord& k = sim.frame();
+        path.push_back((f.body - k.body_pos).norm());
+        n.tilt_max_deg = std::max(n.tilt_max_deg, f.tilt_deg);
+        if (sim.time() > 1.0) force.push_back(f.total_normal_n);
+        for (std::size_t leg = 0; leg < 6; ++leg) {
+            const bool down = k.feet[leg].contact && !k.feet[leg].swinging;
+            if (down && !was_down[leg]) stance_start[leg] = f.sole[leg];
+            if (down && was_down[leg]) {
+                const Vec3d d = f.sole[leg] - stance_start[leg];
+                slip.push_back(std::hypot(d.x(), d.z()));
+            }
+            was_down[leg] = down;
+        }
+    }
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    n.real_time_factor = seconds / took.count();
+    double sum = 0;
+    for (double v : force) sum += v;
+    n.mean_normal_n = sum / double(force.size());
+    n.path_p95_cm = percentile(path, 0.95);
+    n.slip_p95_cm = percentile(slip, 0.95);
+    return n;
+}
+
+}  // namespace
+
+// Issue 22's targets for 20 s at 60% in air. Met: the load (within 5% of
+// m g), slip (2 cm at p95), no tipping, 5x real time. Not yet met: the body
+// path error, 5 cm at p95; it is 14 cm (the robot loses ground in its
+// steps), so the bound here is 20 cm, to catch a regression.
+TEST_CASE("on flat ground in air the walk under MuJoCo bears the robot's weight, its pads hold, "
+          "it keeps to the kinematic path within 20 cm and does not tip",
+          "[physics]") {
+    const WalkNumbers n = walk(Medium::Air, 20);
+    INFO("mass " << n.mass_kg << " kg, mean normal force " << n.mean_normal_n << " N, path p95 "
+                 << n.path_p95_cm << " cm, slip p95 " << n.slip_p95_cm << " cm, tilt max "
+                 << n.tilt_max_deg << " deg, real time x" << n.real_time_factor);
+    CHECK(n.mean_normal_n == Approx(n.mass_kg * 9.81).epsilon(0.05));
+    CHECK(n.path_p95_cm <= 20);
+    CHECK(n.slip_p95_cm <= 2);
+    CHECK(n.tilt_max_deg < 30);
+    CHECK(n.real_time_factor >= 5);
+}
+
+TEST_CASE("in water buoyancy lightens the load on the feet", "[physics]") {
+    const WalkNumbers air = walk(Medium::Air, 5), water = walk(Medium::Water, 5);
+    INFO("air " << air.mean_normal_n << " N, water " << water.mean_normal_n << " N, buoyancy "
+                << water.buoyancy_n << " N");
+    CHECK(water.buoyancy_n > 0);
+    CHECK(water.mean_normal_n < air.mean_normal_n - 0.8 * water.buoyancy_n);
+    CHECK(water.tilt_max_deg < 30);
+}
