@@ -2,6 +2,7 @@
 // without a window (gdl::sim::run_headless); `aquasim sweep|report ...` hand
 // over to the experiments (gdl::experiments::sweep_main / report_main); with
 // the viewer built, the rest opens the window (gdl::viewer::run_sim_window).
+#include "gdl/physics/physics_run.hpp"
 #include "gdl/sim/headless.hpp"
 
 #include "gdl/experiments/sweep.hpp"
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     gdl::sim::SimSettings& s = h.sim;
     bool headless = false;
     std::vector<std::string> terrain, water, libraries;
-    std::string robot;
+    std::string robot, physics, medium = "water";
     CLI::App app{
         "aquasim: the Aquarobot, a six-legged underwater walker (Goetz 1994), walking over a\n"
         "world of NPSGDL2 (or .glb/.gltf/.obj) terrain and water.\n\n"
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
         "          [--csv FILE] [--summary FILE.json] [--plot FILE.svg] [--seed N] [-q]\n"
         "          [--record WALK.glb [--record-world] [--record-angle-tolerance DEG]\n"
         "                             [--record-position-tolerance CM]]\n"
+        "          [--physics mujoco [--medium water|air]]\n"
         "  aquasim sweep SPEC -o DIR ...     aquasim report DIR ...\n\n"
         "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used;\n"
         "without --robot the bundled robot (models/aquarobot/aquarobot.assembly).\n"
@@ -82,6 +84,10 @@ int main(int argc, char** argv) {
     app.add_option("--seed", s.seed,
                    "recorded in the summary (the simulation draws no random numbers)");
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
+    app.add_option("--physics", physics,
+                   "with --headless: follow the walk in a physics engine: mujoco (MuJoCo 2.2.2; "
+                   "flat ground at y = 0 only, physics/README.md)");
+    app.add_option("--medium", medium, "with --physics: water (default) or air");
 #ifdef AQUASIM_WINDOW
     std::string screenshot, size;
     bool fog = false, show_feet = false;
@@ -164,6 +170,17 @@ int main(int argc, char** argv) {
                     "-90..90 degrees and a distance above 0 cm");
         }
 #endif
+        std::unique_ptr<gdl::physics::PhysicsRun> follower;
+        if (!physics.empty()) {
+            if (physics != "mujoco")
+                throw gdl::UsageError("--physics " + physics + ": the engine is mujoco");
+            if (!headless) throw gdl::UsageError("--physics needs --headless (for now)");
+            if (medium != "water" && medium != "air")
+                throw gdl::UsageError("--medium " + medium + ": expected water or air");
+            follower =
+                std::make_unique<gdl::physics::PhysicsRun>(gdl::physics::medium_from_name(medium));
+            h.follower = follower.get();
+        }
         if (headless) return gdl::ExitCode(gdl::sim::run_headless(h));
 #ifdef AQUASIM_WINDOW
         gdl::viewer::SimWindowSettings w;

@@ -103,7 +103,8 @@ PhysicsFrame MujocoWalk::frame() const {
         mjtNum force[6];
         mj_contactForce(m, d, c, force);
         f.total_normal_n += force[0];
-        const int b1 = m->geom_bodyid[d->contact[c].geom1], b2 = m->geom_bodyid[d->contact[c].geom2];
+        const int b1 = m->geom_bodyid[d->contact[c].geom1],
+                  b2 = m->geom_bodyid[d->contact[c].geom2];
         for (int leg = 0; leg < 6; ++leg)
             if (b1 == s_->pads[std::size_t(leg)] || b2 == s_->pads[std::size_t(leg)])
                 f.normal_n[std::size_t(leg)] += force[0];

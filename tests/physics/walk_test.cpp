@@ -8,7 +8,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 using namespace gdl::physics;
 
@@ -87,9 +91,10 @@ WalkNumbers walk(Medium medium, double seconds) {
 // m g), slip (2 cm at p95), no tipping, 5x real time. Not yet met: the body
 // path error, 5 cm at p95; it is 14 cm (the robot loses ground in its
 // steps), so the bound here is 20 cm, to catch a regression.
-TEST_CASE("on flat ground in air the walk under MuJoCo bears the robot's weight, its pads hold, "
-          "it keeps to the kinematic path within 20 cm and does not tip",
-          "[physics]") {
+TEST_CASE(
+    "on flat ground in air the walk under MuJoCo bears the robot's weight, its pads hold, "
+    "it keeps to the kinematic path within 20 cm and does not tip",
+    "[physics]") {
     const WalkNumbers n = walk(Medium::Air, 20);
     INFO("mass " << n.mass_kg << " kg, mean normal force " << n.mean_normal_n << " N, path p95 "
                  << n.path_p95_cm << " cm, slip p95 " << n.slip_p95_cm << " cm, tilt max "
@@ -108,4 +113,55 @@ TEST_CASE("in water buoyancy lightens the load on the feet", "[physics]") {
     CHECK(water.buoyancy_n > 0);
     CHECK(water.mean_normal_n < air.mean_normal_n - 0.8 * water.buoyancy_n);
     CHECK(water.tilt_max_deg < 30);
+}
+
+namespace {
+
+nlohmann::json physics_summary(const std::string& medium, const std::string& name) {
+    const std::string dir = std::string(GDL_BINARY_DIR) + "/tests/physics/scratch";
+    std::filesystem::create_directories(dir);
+    const std::string summary = dir + "/" + name + ".json", csv = dir + "/" + name + ".csv";
+    const std::string command = std::string(AQUASIM_EXE) +
+                                " --headless -q --duration 6 --physics mujoco --medium " + medium +
+                                " --terrain tests/sim/data/flat.gdl --summary '" + summary +
+                                "' --csv '" + csv + "'";
+    REQUIRE(std::system(command.c_str()) == 0);
+    std::ifstream in(summary);
+    nlohmann::json j = nlohmann::json::parse(in);
+    std::ifstream rows(csv);
+    std::string header;
+    std::getline(rows, header);
+    j["csv_header"] = header;
+    return j;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "aquasim --physics mujoco adds the physics to the summary and the CSV, the same every "
+    "run but for the wall time",
+    "[physics][cli]") {
+    nlohmann::json a = physics_summary("air", "air_a"), b = physics_summary("air", "air_b");
+    const nlohmann::json water = physics_summary("water", "water");
+    const nlohmann::json& p = a["physics"];
+    CHECK(p["engine"] == "MuJoCo 2.2.2");
+    CHECK(p["medium"] == "air");
+    CHECK(p["mass_kg"].get<double>() == Approx(654.971).margin(0.01));
+    CHECK(p["mean_normal_force_n"].get<double>() ==
+          Approx(p["mass_kg"].get<double>() * 9.81).epsilon(0.05));
+    CHECK(p["tipped"] == false);
+    for (const char* key : {"body_path_error_cm", "body_tilt_deg", "foot_slip_cm"})
+        for (const char* stat : {"p50", "p95", "max"}) CHECK(p[key][stat].is_number());
+    CHECK(p["real_time_factor"].get<double>() >= 5);
+    CHECK(a["csv_header"].get<std::string>().find(",foot1_normal_n,foot1_slip_cm,") !=
+          std::string::npos);
+    // In water buoyancy takes most of the load off the feet.
+    CHECK(water["physics"]["medium"] == "water");
+    CHECK(water["physics"]["mean_normal_force_n"].get<double>() <
+          0.5 * p["mean_normal_force_n"].get<double>());
+    for (nlohmann::json* j : {&a, &b}) {
+        j->erase("frames_per_second");
+        (*j)["physics"].erase("real_time_factor");
+    }
+    CHECK(a == b);
 }

@@ -8,6 +8,8 @@
 #include "gdl/walk_recording.hpp"
 #include "run/recorded_world.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +19,13 @@
 
 namespace gdl::sim {
 namespace {
+
+// The summary with a follower's object added last, in the same layout.
+std::string with_key(const std::string& summary, const std::string& key, const std::string& json) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(summary);
+    j[key] = nlohmann::ordered_json::parse(json);
+    return j.dump(2) + "\n";
+}
 
 bool known(const std::vector<std::string>& names, const std::string& n) {
     for (const auto& k : names)
@@ -98,6 +107,7 @@ int run_headless(const HeadlessSettings& h) {
     std::unique_ptr<Simulation> sim;
     try {
         sim = std::make_unique<Simulation>(h.sim);
+        if (h.follower) h.follower->start(*sim);
     } catch (const ParseError& e) {
         std::cerr << e.what()
                   << (std::string(e.what()).empty() || std::string(e.what()).back() == '\n' ? ""
@@ -115,7 +125,9 @@ int run_headless(const HeadlessSettings& h) {
         OutputFile* plot = h.plot_path.empty() ? nullptr : &outputs.add(h.plot_path);
 
         std::string rows;
+        RunFollower* follower = h.follower;
         if (csv) rows = csv_header();
+        if (csv && follower) rows.insert(rows.size() - 1, follower->csv_columns());
         std::vector<PlotSample> samples;
         // The recording holds every frame's posture, the start's included.
         std::optional<WalkRecorder> recorder;
@@ -134,8 +146,10 @@ int run_headless(const HeadlessSettings& h) {
             sim->step();
             auto b = clock::now();
             busy += std::chrono::duration<double>(b - a).count();
+            if (follower) follower->follow(*sim);
             if (csv) {
                 append_csv_row(rows, sim->frame());
+                if (follower) rows.insert(rows.size() - 1, follower->csv_values());
                 if (rows.size() > (1u << 20)) {
                     csv->write(rows);
                     rows.clear();
@@ -155,7 +169,11 @@ int run_headless(const HeadlessSettings& h) {
         const Vec3d end = sim->frame().body_pos;
         const double distance = std::hypot(end.x() - start.x(), end.z() - start.z());
         std::string reason = sim->stopped() ? sim->stop_reason() : "the duration was reached";
-        if (summary) summary->write(summary_json(*sim, h, distance, fps, reason));
+        if (summary && follower)
+            summary->write(with_key(summary_json(*sim, h, distance, fps, reason),
+                                    follower->summary_key(), follower->summary_json()));
+        else if (summary)
+            summary->write(summary_json(*sim, h, distance, fps, reason));
         if (plot) {
             char title[256];
             std::snprintf(

@@ -43,6 +43,8 @@ double round3(double x) { return std::round(x * 1e3) / 1e3; }
 
 }  // namespace
 
+std::string percentiles_json(std::vector<double> values) { return stats(std::move(values)).dump(); }
+
 std::string csv_header() {
     std::string h = "t,body_x,body_y,body_z,body_roll_deg,body_pitch_deg,body_yaw_deg";
     for (int n = 1; n <= 6; ++n)

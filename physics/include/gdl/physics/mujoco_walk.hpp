@@ -42,8 +42,8 @@ public:
     // Sets every servo's target to `posture`'s joint angle and advances `dt`.
     void follow(const Posture& posture, double dt);
     PhysicsFrame frame() const;
-    double mass_kg() const;       // as MuJoCo reads the model
-    double buoyancy_n() const;    // the upward force buoyancy adds in water (0 in air)
+    double mass_kg() const;     // as MuJoCo reads the model
+    double buoyancy_n() const;  // the upward force buoyancy adds in water (0 in air)
     double timestep_s() const;
 
 private:

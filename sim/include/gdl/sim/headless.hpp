@@ -10,6 +10,22 @@
 
 namespace gdl::sim {
 
+// Something that follows a headless run frame by frame and adds to its
+// outputs (aquasim --physics: gdl_physics). It must write the same text for
+// the same run.
+class RunFollower {
+public:
+    virtual ~RunFollower() = default;
+    // Once the simulation is loaded, at rest; throws gdl::Error when it
+    // cannot follow this one (the run then exits BadInput).
+    virtual void start(const Simulation& sim) = 0;
+    virtual void follow(const Simulation& sim) = 0;  // after each step
+    virtual std::string csv_columns() const = 0;     // ",name,...", after the CSV's own
+    virtual std::string csv_values() const = 0;      // ",value,..." of the last frame
+    virtual std::string summary_key() const = 0;     // its key in the summary
+    virtual std::string summary_json() const = 0;    // a JSON object
+};
+
 struct HeadlessSettings {
     SimSettings sim;
     double duration_s = 60;
@@ -20,6 +36,7 @@ struct HeadlessSettings {
     double record_angle_tolerance = 0;     // key reduction, degrees; 0: a key per frame
     double record_position_tolerance = 0;  // key reduction, cm; 0: a key per frame
     bool quiet = false;                    // no progress on stderr
+    RunFollower* follower = nullptr;       // not owned; null: none
 };
 
 // Runs the simulation and writes the outputs, each whole or not at all (a
@@ -52,6 +69,10 @@ struct PlotSample {
 // One SVG: the gait diagram (feet down over time), foot heights against the
 // terrain under them, the static stability margin. `title` heads it.
 std::string svg_plot(const std::vector<PlotSample>& samples, const std::string& title);
+
+// {"p50", "p95", "max"} of `values` as the summary writes them (nearest
+// rank, rounded to 1e-6; nulls when there are none), as JSON text.
+std::string percentiles_json(std::vector<double> values);
 
 // The summary of a finished run as JSON text (keys in a fixed order; the
 // same run gives the same text apart from frames_per_second).

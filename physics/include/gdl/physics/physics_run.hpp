@@ -1,0 +1,45 @@
+// `aquasim --headless --physics mujoco [--medium water|air]`: the headless
+// run followed by MuJoCo (MujocoWalk), its summary's "physics" object and
+// its CSV's per-foot normal force and slip. physics/README.md.
+#pragma once
+
+#include "gdl/physics/mujoco_walk.hpp"
+#include "gdl/sim/headless.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gdl::physics {
+
+// "water" or "air"; throws gdl::Error for anything else.
+Medium medium_from_name(const std::string& name);
+
+class PhysicsRun : public sim::RunFollower {
+public:
+    explicit PhysicsRun(Medium medium) : medium_(medium) {}
+    ~PhysicsRun() override;
+
+    // Exports the assembly's MJCF (gdl2gltf's writer) into a temporary
+    // folder, loads it and removes it. Throws gdl::Error when the world is
+    // not flat ground at y = 0: the terrain does not go into MuJoCo yet.
+    void start(const sim::Simulation& sim) override;
+    void follow(const sim::Simulation& sim) override;
+    std::string csv_columns() const override;
+    std::string csv_values() const override;
+    std::string summary_key() const override { return "physics"; }
+    std::string summary_json() const override;
+
+private:
+    Medium medium_;
+    std::unique_ptr<MujocoWalk> walk_;
+    double wall_s_ = 0, sim_s_ = 0, force_sum_ = 0;
+    long frames_ = 0;
+    std::vector<double> path_cm_, tilt_deg_, slip_cm_;
+    std::array<Vec3d, 6> stance_start_;
+    std::array<bool, 6> down_{};
+    std::array<double, 6> slip_now_{};
+    PhysicsFrame last_;
+};
+
+}  // namespace gdl::physics

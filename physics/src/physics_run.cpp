@@ -1,0 +1,128 @@
+#include "gdl/physics/physics_run.hpp"
+
+#include "gdl/convert.hpp"
+#include "gdl/diagnostics.hpp"
+#include "gdl/sim/simulation.hpp"
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace gdl::physics {
+namespace {
+
+// A body tilted this far has fallen over.
+constexpr double kTippedDeg = 45;
+
+nlohmann::ordered_json stats(std::vector<double> v) {
+    return nlohmann::ordered_json::parse(sim::percentiles_json(std::move(v)));
+}
+
+std::string exported_mjcf(const sim::Simulation& sim, const std::string& dir) {
+    Settings s;
+    s.inputs = {sim.assembly().file};
+    s.output = dir + "/robot.xml";
+    s.quiet = true;
+    if (convert(s) != ExitCode::Ok)
+        throw Error("cannot export '" + sim.assembly().file + "' as MJCF for MuJoCo");
+    return s.output;
+}
+
+}  // namespace
+
+Medium medium_from_name(const std::string& name) {
+    if (name == "water") return Medium::Water;
+    if (name == "air") return Medium::Air;
+    throw Error("unknown medium '" + name + "' (expected water or air)");
+}
+
+void PhysicsRun::start(const sim::Simulation& sim) {
+    const Box b = sim.world().bounds();
+    if (!(std::abs(b.min.y()) < 1e-9 && std::abs(b.max.y()) < 1e-9))
+        throw Error("--physics mujoco walks on flat ground at y = 0 only for now (this world spans "
+                    "y = " +
+                    std::to_string(b.min.y()) + " .. " + std::to_string(b.max.y()) +
+                    " cm); the terrain does not go into MuJoCo yet");
+    namespace fs = std::filesystem;
+    const fs::path dir =
+        fs::temp_directory_path() / ("aquasim-physics-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    try {
+        walk_ = std::make_unique<MujocoWalk>(sim.assembly(), exported_mjcf(sim, dir.string()),
+                                             medium_);
+    } catch (...) {
+        fs::remove_all(dir);
+        throw;
+    }
+    fs::remove_all(dir);  // MuJoCo has read the model and its meshes
+    stance_start_.fill(Vec3d::Zero());
+}
+
+PhysicsRun::~PhysicsRun() = default;
+
+void PhysicsRun::follow(const sim::Simulation& sim) {
+    const auto a = std::chrono::steady_clock::now();
+    walk_->follow(sim.posture(), sim.settings().dt);
+    wall_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    sim_s_ += sim.settings().dt;
+    last_ = walk_->frame();
+    const sim::FrameRecord& k = sim.frame();
+    path_cm_.push_back((last_.body - k.body_pos).norm());
+    tilt_deg_.push_back(last_.tilt_deg);
+    force_sum_ += last_.total_normal_n;
+    ++frames_;
+    for (std::size_t leg = 0; leg < 6; ++leg) {
+        const bool down = k.feet[leg].contact && !k.feet[leg].swinging;
+        slip_now_[leg] = 0;
+        if (down && !down_[leg]) stance_start_[leg] = last_.sole[leg];
+        if (down && down_[leg]) {
+            const Vec3d d = last_.sole[leg] - stance_start_[leg];
+            slip_now_[leg] = std::hypot(d.x(), d.z());
+            slip_cm_.push_back(slip_now_[leg]);
+        }
+        down_[leg] = down;
+    }
+}
+
+std::string PhysicsRun::csv_columns() const {
+    std::string h;
+    for (int n = 1; n <= 6; ++n)
+        h += ",foot" + std::to_string(n) + "_normal_n,foot" + std::to_string(n) + "_slip_cm";
+    return h;
+}
+
+std::string PhysicsRun::csv_values() const {
+    std::string out;
+    char b[64];
+    for (std::size_t leg = 0; leg < 6; ++leg) {
+        std::snprintf(b, sizeof b, ",%.2f,%.4f", last_.normal_n[leg], slip_now_[leg]);
+        out += b;
+    }
+    return out;
+}
+
+std::string PhysicsRun::summary_json() const {
+    nlohmann::ordered_json j;
+    j["engine"] = "MuJoCo " + std::string(mj_versionString());
+    j["medium"] = medium_ == Medium::Water ? "water" : "air";
+    j["mass_kg"] = std::round(walk_->mass_kg() * 1000) / 1000;
+    j["buoyancy_n"] = std::round(walk_->buoyancy_n() * 10) / 10;
+    j["mean_normal_force_n"] =
+        frames_ > 0 ? std::round(force_sum_ / double(frames_) * 10) / 10 : 0.0;
+    j["body_path_error_cm"] = stats(path_cm_);
+    j["body_tilt_deg"] = stats(tilt_deg_);
+    j["foot_slip_cm"] = stats(slip_cm_);
+    j["tipped"] = !tilt_deg_.empty() && *std::max_element(tilt_deg_.begin(), tilt_deg_.end()) >
+                                            kTippedDeg;
+    // Wall time: the one number that differs between runs (as frames_per_second).
+    j["real_time_factor"] = wall_s_ > 0 ? std::round(sim_s_ / wall_s_ * 10) / 10 : 0.0;
+    return j.dump();
+}
+
+}  // namespace gdl::physics
