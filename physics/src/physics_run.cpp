@@ -45,17 +45,18 @@ Medium medium_from_name(const std::string& name) {
 void PhysicsRun::start(const sim::Simulation& sim) {
     const Box b = sim.world().bounds();
     if (!(std::abs(b.min.y()) < 1e-9 && std::abs(b.max.y()) < 1e-9))
-        throw Error("--physics mujoco walks on flat ground at y = 0 only for now (this world spans "
-                    "y = " +
-                    std::to_string(b.min.y()) + " .. " + std::to_string(b.max.y()) +
-                    " cm); the terrain does not go into MuJoCo yet");
+        throw Error(
+            "--physics mujoco walks on flat ground at y = 0 only for now (this world spans "
+            "y = " +
+            std::to_string(b.min.y()) + " .. " + std::to_string(b.max.y()) +
+            " cm); the terrain does not go into MuJoCo yet");
     namespace fs = std::filesystem;
     const fs::path dir =
         fs::temp_directory_path() / ("aquasim-physics-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     try {
-        walk_ = std::make_unique<MujocoWalk>(sim.assembly(), exported_mjcf(sim, dir.string()),
-                                             medium_);
+        walk_ =
+            std::make_unique<MujocoWalk>(sim.assembly(), exported_mjcf(sim, dir.string()), medium_);
     } catch (...) {
         fs::remove_all(dir);
         throw;
@@ -118,8 +119,8 @@ std::string PhysicsRun::summary_json() const {
     j["body_path_error_cm"] = stats(path_cm_);
     j["body_tilt_deg"] = stats(tilt_deg_);
     j["foot_slip_cm"] = stats(slip_cm_);
-    j["tipped"] = !tilt_deg_.empty() && *std::max_element(tilt_deg_.begin(), tilt_deg_.end()) >
-                                            kTippedDeg;
+    j["tipped"] =
+        !tilt_deg_.empty() && *std::max_element(tilt_deg_.begin(), tilt_deg_.end()) > kTippedDeg;
     // Wall time: the one number that differs between runs (as frames_per_second).
     j["real_time_factor"] = wall_s_ > 0 ? std::round(sim_s_ / wall_s_ * 10) / 10 : 0.0;
     return j.dump();
