@@ -16,6 +16,7 @@ packages=(
   clang libclang-rt-14-dev clang-format ccache
   time libtinyobjloader-dev python3 python3-matplotlib
   pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-setuptools python3-venv
+  liburdfdom-tools liburdfdom-dev libmujoco-dev libqhull-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -6,6 +6,9 @@
 #include "batch.hpp"
 #include "convert_file.hpp"
 
+#include "gdl/assembly.hpp"
+#include "gdl/length_unit.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +43,12 @@ ExitCode convert(const Settings& settings) {
         std::cerr << tool_error("--scale must be a positive number") << "\n";
         return ExitCode::Usage;
     }
+    if (!settings.unit.empty() && !metres_per_unit(settings.unit)) {
+        std::cerr << tool_error("--unit '" + settings.unit + "' is not one of " +
+                                known_length_units())
+                  << "\n";
+        return ExitCode::Usage;
+    }
     OutputFormat format = OutputFormat::Glb;
     const bool batch = is_batch(settings);
     if (!settings.animate.empty()) {
@@ -69,6 +78,20 @@ ExitCode convert(const Settings& settings) {
     } catch (const Error& e) {
         std::cerr << tool_error(e.what()) << "\n";
         return ExitCode::Usage;
+    }
+    if (is_robot_format(format)) {
+        // A robot description is an assembly's: refused before anything is
+        // read, as a wrong argument.
+        if (batch || !is_assembly_path(settings.inputs[0])) {
+            std::cerr << tool_error(std::string("a ") +
+                                    (format == OutputFormat::Urdf ? "URDF" : "MJCF") +
+                                    " file describes a robot: give one .assembly input and -o "
+                                    "FILE." +
+                                    extension_of(format) +
+                                    (batch ? "" : " ('" + settings.inputs[0] + "' is no assembly)"))
+                      << "\n";
+            return ExitCode::Usage;
+        }
     }
     if (batch) return convert_batch(settings, format);
 
