@@ -26,7 +26,7 @@ PROGRAMS = {
 }
 # What a script in the source tree runs from the build: without them it is
 # "not built", as a program that is absent (a build without the viewer).
-SCRIPT_NEEDS = {"viewer": ["viewer/gdlview", "tools/gdl_terrain_gen", "sim/tools/aquasim"]}
+SCRIPT_NEEDS = {"viewer": ["viewer/gdlview", "tools/gdl_terrain_gen", "aquasim/aquasim"]}
 # What a program is given in a --dry-run instead of --quick: tiny inputs, one
 # round, but every size of its curve, so that the fit and the plot run too.
 DRY_ARGS = {"terrain_query": ["--triangles", "200,800,3200,12800,51200", "--feet", "100", "--rounds", "1"]}

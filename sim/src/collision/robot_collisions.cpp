@@ -273,6 +273,18 @@ void terrain_pass(RobotCollisions::Impl& m, const std::array<bool, 6>& stance, d
 
 }  // namespace
 
+double RobotCollisions::pad_terrain_distance(const std::vector<Mat4d>& world, int leg,
+                                             double within) {
+    Impl& m = *impl_;
+    for (const Part& p : m.parts) {
+        if (p.leg != leg) continue;
+        const Mat4d& w = world[std::size_t(p.frame)];
+        return m.terrain.distance(*p.terrain_shape, pose_of(w) * p.shape_offset,
+                                  world_box(p.local, w), within);
+    }
+    return within;
+}
+
 void RobotCollisions::check(const std::vector<Mat4d>& world, const std::array<bool, 6>& stance,
                             CollisionFrame& out) {
     Impl& m = *impl_;

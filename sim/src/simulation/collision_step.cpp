@@ -10,10 +10,18 @@ namespace gdl::sim {
 std::vector<PartPair> check_collisions(Simulation::State& s) {
     FrameRecord& r = s.frame;
     if (!s.collisions) return {};
-    std::array<bool, 6> stance{};
-    for (std::size_t l = 0; l < 6; ++l) stance[l] = s.feet[l].contact;
     // The pads' frames were placed after the legs' transforms were taken.
     const std::vector<Mat4d> world = world_transforms(s.assembly, s.posture);
+    std::array<bool, 6> stance{};
+    for (std::size_t l = 0; l < 6; ++l) {
+        const bool down = s.feet[l].contact;
+        if (down)
+            s.leaving_ground[l] = false;
+        else if (s.stood[l] || s.leaving_ground[l])
+            s.leaving_ground[l] = s.collisions->pad_terrain_distance(world, int(l), 1.0) <= 1e-6;
+        s.stood[l] = down;
+        stance[l] = down || s.leaving_ground[l];
+    }
     std::vector<PartPair> before = std::move(r.collisions.contacts);
     s.collisions->check(world, stance, r.collisions);
     r.collisions_checked = true;

@@ -82,6 +82,8 @@ void Simulation::reset() {
     for (auto& c : s.cast) c.clear();
     s.foothold_offset = {};
     s.frame.collisions = CollisionFrame{};
+    s.leaving_ground = {};
+    s.stood = {};
 
     // The robot at rest on the ground beneath the origin: each pad placed
     // on the terrain under its rest place, as the thesis dropped the robot

@@ -38,6 +38,11 @@ struct Simulation::State {
     std::unique_ptr<FootPlacement> placement;
     CollisionMode collision_mode = CollisionMode::Report;
     std::unique_ptr<RobotCollisions> collisions;  // null when off
+    // Pads that lifted off while touching the ground (a 1994 pad sunk into a
+    // slope, a pad resting on a step's corner): counted as standing until
+    // they are clear of it, since leaving a contact is not a collision.
+    std::array<bool, 6> leaving_ground{};
+    std::array<bool, 6> stood{};  // each pad in contact in the last checked frame
     GaitCommand command;
     std::array<std::array<double, 2>, 6> neutral{};
 

@@ -88,6 +88,38 @@ Vec3d swing_point(const Swing& w, double s, bool* horizontal_done = nullptr) {
                  w.start.z() + (w.goal_z - w.start.z()) * h);
 }
 
+// --collisions avoid: the pad itself (its collision shape, not only the
+// terrain probes under its sole) along the swing, at 16 points between
+// lift-off and landing, keeps 1 cm from the terrain: where it would not, the
+// swing lifts first, carries higher (in steps of 4 cm, up to MAX_FOOT_LIFT
+// more), and lowers.
+void clear_swing_of_terrain(const Simulation::State& s, int leg, Swing& w) {
+    constexpr double kMargin = 1.0;
+    Posture posture = s.posture;
+    std::vector<Mat4d> world = s.world_tf;
+    const Vec3d land = w.landing ? w.landing->normal : Vec3d::UnitY();
+    auto clear = [&]() {
+        for (int j = 2; j + 2 <= int(kPathSamples); ++j) {
+            const double u = j / kPathSamples;
+            const Vec3d p = swing_point(w, u);
+            const double turned = smooth(u);
+            const Vec3d n = ((1 - turned) * w.start_normal + turned * land).normalized();
+            s.kin->place_foot(world, posture, leg, p + kPad.ankle_height * n, n,
+                              s.body.heading_deg);
+            world[std::size_t(s.kin->foot_frame(leg))] =
+                world[std::size_t(s.assembly.frames[std::size_t(s.kin->foot_frame(leg))].parent)] *
+                local_transform(s.assembly, posture, s.kin->foot_frame(leg));
+            if (s.collisions->pad_terrain_distance(world, leg, kMargin) < kMargin) return false;
+        }
+        return true;
+    };
+    for (double raise = 0; raise <= kMaxFootLift && !clear(); raise += 4) {
+        w.high = true;
+        w.top_y =
+            std::max(w.top_y, std::max(w.start.y(), w.goal_y) + kClearance) + (raise > 0 ? 4 : 0);
+    }
+}
+
 void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     Swing& w = s.swing[std::size_t(leg)];
     FootState& f = s.feet[std::size_t(leg)];
@@ -128,6 +160,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
         carry = std::max(carry, ground + kClearance);
     }
     w.top_y = carry;
+    if (s.collision_mode == CollisionMode::Avoid) clear_swing_of_terrain(s, leg, w);
     f.contact = false;
     f.swinging = true;
     f.moving_down = false;

@@ -12,7 +12,8 @@
 //
 // Not counted: the pairs of adjacent links of one chain (a link and its
 // parent link, a pad and the lower leg of its ball joint), and a stance
-// pad against the terrain (its sole on the ground is contact; the pad's
+// pad against the terrain (the simulation counts a pad lifting off from a
+// contact as standing until it is clear of the ground) (its sole on the ground is contact; the pad's
 // penetration is measured by the foot placement's ground truth).
 //
 // The terrain is every terrain-mask surface of the world (water is no
@@ -81,6 +82,10 @@ public:
     // of the assembly); stance[leg] says that leg's pad stands on the ground.
     void check(const std::vector<Mat4d>& world, const std::array<bool, 6>& stance,
                CollisionFrame& out);
+    // The distance (cm) from leg `leg`'s pad to the terrain in that posture,
+    // or `within` when it is no nearer; `within` too when the assembly has no
+    // pad for that leg.
+    double pad_terrain_distance(const std::vector<Mat4d>& world, int leg, double within);
 
     struct Impl;
 
