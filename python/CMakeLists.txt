@@ -12,6 +12,7 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.6 CONFIG QUIET)
+find_package(nlohmann_json 3 REQUIRED)
 if(NOT pybind11_FOUND)
   message(STATUS "pybind11 not found (Debian pybind11-dev): the aquasim Python module is not built")
   return()
@@ -26,14 +27,14 @@ pybind11_add_module(aquasim_python MODULE NO_EXTRAS
   src/gait_binding.cpp
   src/simulation_binding.cpp
   src/python_simulation.cpp)
-target_link_libraries(aquasim_python PRIVATE gdl_sim)
+target_link_libraries(aquasim_python PRIVATE gdl_sim gdl_physics nlohmann_json::nlohmann_json)
 target_compile_definitions(aquasim_python PRIVATE AQUASIM_VERSION="${PROJECT_VERSION}")
 set_target_properties(aquasim_python PROPERTIES
   OUTPUT_NAME aquasim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 # A shared module takes the static libraries under gdl_sim whole: they must be
 # position-independent (gdl_sim and gdl_parser are already).
-set_target_properties(gdl_converters gdl_imageio gdl_assembly PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(gdl_converters gdl_imageio gdl_assembly gdl_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(GDL_BUILD_TESTS)
   # One CTest test a pytest file, so that ctest -j runs them side by side.

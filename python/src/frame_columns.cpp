@@ -15,8 +15,9 @@ using gdl::sim::FrameRecord;
 
 namespace {
 
-std::vector<std::string> header_names(bool collisions) {
+std::vector<std::string> header_names(bool collisions, const std::string& extra) {
     std::string h = gdl::sim::csv_header(collisions);
+    h.insert(h.size() - 1, extra);
     std::vector<std::string> names;
     std::size_t from = 0;
     for (std::size_t i = 0; i <= h.size(); ++i)
@@ -59,8 +60,9 @@ void read_row(const std::string& row, Columns& c) {
 }  // namespace
 
 py::dict frame_columns(const std::vector<FrameRecord>& frames, const FrameRecord& sample,
-                       bool collisions) {
-    const std::vector<std::string> names = header_names(collisions);
+                       bool collisions, const std::string& extra_header,
+                       const std::vector<std::string>& extra, const std::string& extra_sample) {
+    const std::vector<std::string> names = header_names(collisions, extra_header);
     Columns c;
     c.values.resize(names.size());
     c.integer.assign(names.size(), true);
@@ -69,13 +71,15 @@ py::dict frame_columns(const std::vector<FrameRecord>& frames, const FrameRecord
         std::string row;
         if (frames.empty()) {  // the columns' types still, from a row never logged
             gdl::sim::append_csv_row(row, sample);
+            row.insert(row.size() - 1, extra_sample);
             read_row(row, c);
             for (auto& v : c.values) v.clear();
         }
         for (auto& v : c.values) v.reserve(frames.size());
-        for (const FrameRecord& f : frames) {
+        for (std::size_t i = 0; i < frames.size(); ++i) {
             row.clear();
-            gdl::sim::append_csv_row(row, f);
+            gdl::sim::append_csv_row(row, frames[i]);
+            if (i < extra.size()) row.insert(row.size() - 1, extra[i]);
             read_row(row, c);
         }
     }

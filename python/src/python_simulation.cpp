@@ -1,6 +1,9 @@
 #include "python_simulation.hpp"
 
+#include "gdl/physics/physics_run.hpp"
 #include "gdl/sim/headless.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -30,12 +33,18 @@ PythonSimulation::Lease::~Lease() {
 
 PythonSimulation::Lease PythonSimulation::lease(Use use) { return Lease(*this, use); }
 
-PythonSimulation::PythonSimulation(const SimSettings& settings, py::handle gait, bool record_frames)
-    : record_frames_(record_frames) {
+PythonSimulation::PythonSimulation(const SimSettings& settings, py::handle gait, bool record_frames,
+                                   const std::string& physics, const std::string& medium)
+    : physics_(physics), medium_(medium), record_frames_(record_frames) {
+    if (!physics_.empty() && physics_ != "mujoco")
+        throw py::value_error("physics must be None or 'mujoco', not '" + physics_ + "'");
+    if (!physics_.empty() && medium_ != "water" && medium_ != "air")
+        throw py::value_error("medium must be 'water' or 'air', not '" + medium_ + "'");
     std::unique_ptr<Gait> own = gait.is_none() ? nullptr : lend_gait(gait);
     {
         py::gil_scoped_release nogil;
         sim_ = std::make_unique<Simulation>(settings);
+        start_follower();
     }
     // Taken over at the first step, when every foot is down, as the window's
     // gait key does.
@@ -45,13 +54,33 @@ PythonSimulation::PythonSimulation(const SimSettings& settings, py::handle gait,
 
 PythonSimulation::~PythonSimulation() = default;
 
+void PythonSimulation::start_follower() {
+    // A fresh run each time, as aquasim starts one for each walk.
+    follower_rows_.clear();
+    if (physics_.empty()) return;
+    follower_ = std::make_unique<gdl::physics::PhysicsRun>(gdl::physics::medium_from_name(medium_));
+    follower_->start(*sim_);
+}
+
+std::string PythonSimulation::follower_columns() const {
+    return follower_ ? follower_->csv_columns() : std::string();
+}
+
+std::string PythonSimulation::follower_sample() const {
+    return follower_ ? follower_->csv_values() : std::string();
+}
+
 void PythonSimulation::timed_step() {
     if (sim_->stopped()) return;
     using clock = std::chrono::steady_clock;
     const auto a = clock::now();
     sim_->step();
     stepping_s_ += std::chrono::duration<double>(clock::now() - a).count();
-    if (record_frames_) frames_.push_back(sim_->frame());
+    if (follower_) follower_->follow(*sim_);
+    if (record_frames_) {
+        frames_.push_back(sim_->frame());
+        if (follower_) follower_rows_.push_back(follower_->csv_values());
+    }
 }
 
 void PythonSimulation::step() {
@@ -84,6 +113,7 @@ void PythonSimulation::reset() {
     sim_->reset();
     frames_.clear();
     stepping_s_ = 0;
+    start_follower();
     start_ = sim_->frame().body_pos;
 }
 
@@ -103,7 +133,12 @@ std::string PythonSimulation::summary_json() const {
     const double distance = std::hypot(end.x() - start_.x(), end.z() - start_.z());
     const double fps = stepping_s_ > 0 ? double(sim_->counters().frames) / stepping_s_ : 0.0;
     const std::string reason = sim_->stopped() ? sim_->stop_reason() : "the duration was reached";
-    return gdl::sim::summary_json(*sim_, h, distance, fps, reason);
+    std::string text = gdl::sim::summary_json(*sim_, h, distance, fps, reason);
+    if (!follower_) return text;
+    // As run_headless adds it: the follower's object last, in the same layout.
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+    j[follower_->summary_key()] = nlohmann::ordered_json::parse(follower_->summary_json());
+    return j.dump(2) + "\n";
 }
 
 }  // namespace aquasim

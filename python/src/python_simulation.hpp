@@ -6,6 +6,7 @@
 
 #include "bindings.hpp"
 
+#include "gdl/sim/headless.hpp"
 #include "gdl/sim/simulation.hpp"
 
 #include <pybind11/pybind11.h>
@@ -23,7 +24,10 @@ class PythonSimulation {
 public:
     // Loads the world and the assembly with the GIL released. `gait`: an
     // aquasim.Gait to walk with instead of settings.gait, or None.
-    PythonSimulation(const gdl::sim::SimSettings& settings, py::handle gait, bool record_frames);
+    // `physics`: "" (none) or "mujoco", the walk followed by MuJoCo in
+    // `medium` ("water" or "air"), as aquasim --physics.
+    PythonSimulation(const gdl::sim::SimSettings& settings, py::handle gait, bool record_frames,
+                     const std::string& physics = "", const std::string& medium = "water");
     ~PythonSimulation();
 
     void step();               // one frame (nothing once stopped)
@@ -40,12 +44,22 @@ public:
     bool records_frames() const { return record_frames_; }
     // The summary JSON text the command line writes for the same walk.
     std::string summary_json() const;
+    // The physics run's CSV columns (",name,..."; "" without physics) and
+    // each recorded frame's values (",value,...").
+    std::string follower_columns() const;
+    const std::vector<std::string>& follower_rows() const { return follower_rows_; }
+    std::string follower_sample() const;
 
 private:
     void timed_step();
 
+    void start_follower();
+
     std::unique_ptr<gdl::sim::Simulation> sim_;
+    std::string physics_, medium_;
+    std::unique_ptr<gdl::sim::RunFollower> follower_;  // the physics run, or none
     std::vector<gdl::sim::FrameRecord> frames_;
+    std::vector<std::string> follower_rows_;
     bool record_frames_ = true;
     gdl::Vec3d start_ = gdl::Vec3d::Zero();
     double stepping_s_ = 0;  // seconds in Simulation::step, as the command line counts them

@@ -51,8 +51,8 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
                                                   py::handle gait, const std::string& placement,
                                                   double speed, double heading, double turn,
                                                   double dt, std::uint64_t seed, bool ground_truth,
-                                                  const std::string& collisions,
-                                                  bool record_frames) {
+                                                  const std::string& collisions, bool record_frames,
+                                                  py::handle physics, const std::string& medium) {
     SimSettings s;
     // As aquasim's options: a terrain or water replaces the bundled world;
     // libraries add to whichever world it is.
@@ -76,7 +76,9 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
     s.ground_truth = ground_truth;
     s.collisions = collisions;
     check_values(s, !gait_is_name);
-    return std::make_unique<PythonSimulation>(s, gait_is_name ? py::none() : gait, record_frames);
+    const std::string engine = physics.is_none() ? "" : py::str(physics).cast<std::string>();
+    return std::make_unique<PythonSimulation>(s, gait_is_name ? py::none() : gait, record_frames,
+                                              engine, medium);
 }
 
 // The window's keys' calls (viewer/src/sim_keys.cpp through SimScene):
@@ -137,7 +139,9 @@ const char* kSimulationDoc =
     "summary. ground_truth: measure every touchdown against the dense terrain (the summary's "
     "penetration and gap). collisions: 'off', 'report' (every part against the terrain and "
     "the others, reported) or 'avoid' (the robot stops before a collision). record_frames: keep "
-    "every frame for frames(). Raises aquasim.Error "
+    "every frame for frames(). physics: None or 'mujoco' (the walk followed by MuJoCo 2.2.2, as "
+    "aquasim --physics; flat ground at y = 0 only), medium: 'water' or 'air'; the summary then "
+    "has its 'physics' object and frames() its columns. Raises aquasim.Error "
     "for a bad world or assembly, ValueError for a bad number or name.";
 
 }  // namespace
@@ -150,7 +154,8 @@ void bind_simulation(py::module_& m) {
              py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
              py::arg("turn") = 0.0, py::arg("dt") = 1.0 / 30, py::arg("seed") = 0,
              py::arg("ground_truth") = true, py::arg("collisions") = SimSettings{}.collisions,
-             py::arg("record_frames") = true)
+             py::arg("record_frames") = true, py::arg("physics") = py::none(),
+             py::arg("medium") = "water")
         .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")
         .def("run", &PythonSimulation::run, py::arg("seconds"),
              "Steps round(seconds / dt) frames in C++ with the GIL released, fewer if the robot "
@@ -220,7 +225,8 @@ void bind_simulation(py::module_& m) {
                     throw py::value_error(
                         "frames(): this Simulation was made with "
                         "record_frames=False");
-                return frame_columns(p.frames(), p.sim().frame(), p.sim().collisions() != nullptr);
+                return frame_columns(p.frames(), p.sim().frame(), p.sim().collisions() != nullptr,
+                                     p.follower_columns(), p.follower_rows(), p.follower_sample());
             },
             "dict: column name -> numpy array, the columns and values of `aquasim --headless "
             "--csv`, a row for each frame stepped since the start or reset().")
