@@ -19,6 +19,12 @@ double distance(const std::array<double, 2>& a, double x, double z) {
     return std::hypot(a[0] - x, a[1] - z);
 }
 
+// How fast the feet move along the ground for a command: with the body,
+// and along the turn's arc at FOOT_RADIUS (cm/s).
+double feet_speed(const GaitCommand& c) {
+    return c.speed_cm_s + kFootRadius * std::abs(c.turn_deg_s) * kDeg;
+}
+
 bool at_neutral(const GaitView& v, const PlanarPose& pose, int leg) {
     std::array<double, 2> n = to_world(pose, v.neutral[std::size_t(leg)]);
     const Vec3d& f = v.feet[std::size_t(leg)];
@@ -96,7 +102,7 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& view) {
     // travel) walks the same arc at MAX_SPEED: its stroke stays within
     // MAX_SPEED x STRIDE_TIME (robot_globals.h), which the legs' reach allows.
     GaitView v = view;
-    const double feet = v.command.speed_cm_s + kFootRadius * std::abs(v.command.turn_deg_s) * kDeg;
+    const double feet = feet_speed(v.command);
     if (feet > kMaxSpeed) {
         v.command.speed_cm_s *= kMaxSpeed / feet;
         v.command.turn_deg_s *= kMaxSpeed / feet;
@@ -113,7 +119,7 @@ std::optional<StepPlan> GroupGait::plan(const GaitView& view) {
         // of its coming stance, so the stroke is centred on the rest place.
         PlanarPose mid = advance(p.body_goal, v.command, (groups - 1) * step_s / 2);
         for (int l : group) p.foot_goal[std::size_t(l)] = to_world(mid, v.neutral[std::size_t(l)]);
-        p.speed_cm_s = v.command.speed_cm_s + kFootRadius * std::abs(v.command.turn_deg_s) * kDeg;
+        p.speed_cm_s = feet_speed(v.command);
         p.min_duration_s = step_s / 2;
         // A swing longer than this gait's own (the first after a switch, or
         // after a change of speed) takes longer, and the body slows to match:

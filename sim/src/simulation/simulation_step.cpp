@@ -88,6 +88,15 @@ Vec3d swing_point(const Swing& w, double s, bool* horizontal_done = nullptr) {
                  w.start.z() + (w.goal_z - w.start.z()) * h);
 }
 
+// The pad's normal at progress u of the swing: turned from its lift-off tilt
+// to its landing's (walk.C levelled it at once; a levelled pad's rim would
+// cut into the slope it leaves or lands on).
+Vec3d swing_normal(const Swing& w, double u) {
+    const Vec3d land = w.landing ? w.landing->normal : Vec3d::UnitY();
+    const double turned = smooth(u);
+    return ((1 - turned) * w.start_normal + turned * land).normalized();
+}
+
 // --collisions avoid: the pad itself (its collision shape, not only the
 // terrain probes under its sole) along the swing, at 16 points between
 // lift-off and landing, keeps 1 cm from the terrain: where it would not, the
@@ -97,13 +106,11 @@ void clear_swing_of_terrain(const Simulation::State& s, int leg, Swing& w) {
     constexpr double kMargin = 1.0;
     Posture posture = s.posture;
     std::vector<Mat4d> world = s.world_tf;
-    const Vec3d land = w.landing ? w.landing->normal : Vec3d::UnitY();
     auto clear = [&]() {
         for (int j = 2; j + 2 <= int(kPathSamples); ++j) {
             const double u = j / kPathSamples;
             const Vec3d p = swing_point(w, u);
-            const double turned = smooth(u);
-            const Vec3d n = ((1 - turned) * w.start_normal + turned * land).normalized();
+            const Vec3d n = swing_normal(w, u);
             s.kin->place_foot(world, posture, leg, p + kPad.ankle_height * n, n,
                               s.body.heading_deg);
             world[std::size_t(s.kin->foot_frame(leg))] =
@@ -431,12 +438,7 @@ void advance_swings(Simulation::State& s, double dt) {
         f.moving_down = p.y() < w.last_y - 1e-9;
         w.last_y = p.y();
         f.sole = p;
-        // The pad turns from its lift-off tilt to its landing's along the
-        // swing (walk.C levelled it at once; a levelled pad's rim would cut
-        // into the slope it leaves or lands on).
-        const Vec3d land = w.landing ? w.landing->normal : Vec3d::UnitY();
-        const double turned = smooth(u);
-        f.normal = ((1 - turned) * w.start_normal + turned * land).normalized();
+        f.normal = swing_normal(w, u);
         s.target_sole[std::size_t(leg)] = p;
         s.target_normal[std::size_t(leg)] = f.normal;
         auto g = ground_at(*s.world, p.x(), p.z());
