@@ -30,6 +30,7 @@ struct Walked {
     double distance = 0;
     bool any_contact_seen = false;  // a frame listing a pair in contact
     long ik_failures = 0;
+    int feet_down = 0;  // in the last frame
 };
 
 Walked walk(const SimSettings& s, double seconds) {
@@ -47,6 +48,7 @@ Walked walk(const SimSettings& s, double seconds) {
     w.terrain_min = c.min_terrain_clearance_cm, w.self_min = c.min_self_clearance_cm;
     w.stopped = sim.stopped(), w.stop_reason = sim.stop_reason();
     w.ik_failures = c.ik_failures;
+    w.feet_down = sim.frame().feet_in_contact;
     const gdl::Vec3d end = sim.frame().body_pos;
     w.distance = std::hypot(end.x() - start.x(), end.z() - start.z());
     return w;
@@ -193,8 +195,17 @@ TEST_CASE(
         REQUIRE(w.stopped);
         CHECK_THAT(w.stop_reason, Catch::StartsWith("collision avoided: "));
         CHECK_THAT(w.stop_reason, Catch::Contains(" would touch terrain"));
+        // The step was walked ahead and not taken: it stands on six feet,
+        // with no leg asked for more than it can reach.
+        CHECK_THAT(w.stop_reason, Catch::EndsWith("the step was not taken"));
+        CHECK(w.feet_down == 6);
+        CHECK(w.ik_failures == 0);
         CHECK(w.distance > 100);
     }
+    // The pillar stops a foot (which would meet its face), the overhang the
+    // torso (its lid is 40 cm above the slab's underside).
+    CHECK_THAT(walk(on("tests/sim/data/overhang.gdl", "avoid"), 30).stop_reason,
+               Catch::StartsWith("collision avoided: body would touch terrain"));
     // Where nothing is in the way it walks on; a 45 cm wall, 20 cm thick,
     // its legs step over.
     for (const char* world : {"flat", "wall"}) {
@@ -204,8 +215,41 @@ TEST_CASE(
             INFO(mode << ": " << w.stop_reason);
             CHECK_FALSE(w.stopped);
             CHECK(w.terrain + w.self == 0);
+            CHECK(w.ik_failures == 0);  // the swing over the wall is carried within reach
             CHECK(w.distance > 0.9 * 0.6 * kMaxSpeed * 30);
         }
+    }
+}
+
+TEST_CASE(
+    "avoid walks the bundled world's rocks and steps and the terraces at the commanded speed, in "
+    "both placements") {
+    // Headings 180 and 270 cross the rocks and the blocks where a pad would
+    // land astride a corner (its landing is settled onto the terrain as the
+    // pad's shape meets it).
+    for (const char* placement : {"improved", "1994"})
+        for (double heading : {180.0, 270.0}) {
+            SimSettings s;
+            s.collisions = "avoid";
+            s.placement = placement;
+            s.heading_deg = heading;
+            INFO(placement << ", heading " << heading);
+            Walked w = walk(s, 60);
+            INFO(w.stop_reason);
+            CHECK_FALSE(w.stopped);
+            CHECK(w.terrain + w.self == 0);
+            CHECK(w.distance > 0.95 * 0.6 * kMaxSpeed * 60);
+        }
+    for (double heading : {0.0, 180.0}) {
+        SimSettings s = on("tests/sim/data/terraces.gdl", "avoid");
+        s.heading_deg = heading;
+        s.speed = 1.0;
+        INFO("terraces at full speed, heading " << heading);
+        Walked w = walk(s, 30);
+        INFO(w.stop_reason);
+        CHECK_FALSE(w.stopped);
+        CHECK(w.terrain + w.self == 0);
+        CHECK(w.distance > 0.9 * kMaxSpeed * 30);
     }
 }
 

@@ -331,13 +331,14 @@ TEST_CASE(
     w.viewer().frame();
     CHECK(w.status_says("collisions 0"));
     const std::size_t before = warning_pixels(w.picture());
-    // Walking under the overhang, leg 1's lower leg meets its underside.
-    w.scene().run_for(15.8);
+    // Walking on under the overhang (its underside 150 cm up, the torso's
+    // lid 190 cm), the torso meets the slab's edge; the legs step under it.
+    w.scene().run_for(19.0);
     w.viewer().frame();
     INFO(w.status());
-    CHECK(w.status_says("collisions 1  last: leg1.knee + terrain"));
-    CHECK(w.scene().drawn_as_colliding("leg1.knee"));
-    CHECK_FALSE(w.scene().drawn_as_colliding("leg2.knee"));
+    CHECK(w.status_says("collisions 1  last: body + terrain"));
+    CHECK(w.scene().drawn_as_colliding("body"));
+    CHECK_FALSE(w.scene().drawn_as_colliding("leg1.knee"));
     CHECK(warning_pixels(w.picture()) > before + 30);
     // Back at the start nothing is in contact, and the count starts again.
     w.press('r');

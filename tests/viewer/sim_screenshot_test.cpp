@@ -50,12 +50,12 @@ TEST_CASE("the robot after 8 s of tripod walking renders like its reference, fog
     CHECK(differing_pixels(clear, fog) > std::size_t(clear.width * clear.height / 2));
 }
 
-TEST_CASE("a collision renders like its reference: leg 1's lower leg red against an overhang") {
+TEST_CASE("a collision renders like its reference: the torso red against an overhang") {
     ensure_display();
     const std::string dir = scratch_dir("sim-collision");
     const std::string out = dir + "/collision.png";
-    REQUIRE(run(binary("aquasim/aquasim") +
-                " -q --duration 15.8 --size 480x270 --camera 100,10,500" + " --terrain " +
+    REQUIRE(run(binary("aquasim/aquasim") + " -q --duration 19 --size 480x270 --camera 100,10,500" +
+                " --terrain " +
                 quote(std::string(GDL_SOURCE_DIR) + "/tests/sim/data/overhang.gdl") +
                 " --screenshot " + quote(out)) == 0);
     const gdl::Image shot = gdl::osg_image_reader().read(out);

@@ -55,6 +55,7 @@ struct Part {
     int frame = -1;
     int parent = -1;  // the parent link (a part index), -1 at the chain's root
     int leg = -1;     // the leg whose pad this is, -1 for other parts
+    int chain = -1;   // the leg whose chain holds this link or pad, -1 for the body and others
     std::shared_ptr<Mesh> mesh;
     Bounds local;  // the mesh's box in its frame
     // Against the terrain a pad is its bounding cylinder (a pad is a disc:
@@ -210,6 +211,12 @@ RobotCollisions::RobotCollisions(const Assembly& assembly, const LegKinematics& 
         }
         if (ball != part_of_frame.end()) m.parts[pad->second].parent = int(ball->second);
     }
+    for (Part& p : m.parts) {
+        for (int f = p.frame; f > 0 && p.chain < 0; f = assembly.frames[std::size_t(f)].parent)
+            for (int leg = 0; leg < LegKinematics::kLegs; ++leg)
+                if (f == kin.joint_frame(leg, 0) || f == kin.foot_frame(leg)) p.chain = leg;
+        if (p.leg >= 0) p.chain = p.leg;
+    }
     const std::size_t n = m.parts.size();
     m.adjacent.assign(n, std::vector<bool>(n, false));
     for (std::size_t i = 0; i < n; ++i) {
@@ -272,6 +279,20 @@ void terrain_pass(RobotCollisions::Impl& m, const std::array<bool, 6>& stance, d
 }
 
 }  // namespace
+
+int RobotCollisions::part_leg(int part) const { return impl_->parts.at(std::size_t(part)).chain; }
+
+double RobotCollisions::limb_terrain_distance(const std::vector<Mat4d>& world, int leg,
+                                              double within) {
+    Impl& m = *impl_;
+    double best = within;
+    for (const Part& p : m.parts) {
+        if (p.chain != leg || p.leg >= 0) continue;
+        const Mat4d& w = world[std::size_t(p.frame)];
+        best = std::min(best, m.terrain.distance(*p.mesh, pose_of(w), world_box(p.local, w), best));
+    }
+    return best;
+}
 
 double RobotCollisions::pad_terrain_distance(const std::vector<Mat4d>& world, int leg,
                                              double within) {

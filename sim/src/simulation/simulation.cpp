@@ -120,30 +120,39 @@ void Simulation::reset() {
 void Simulation::step() {
     State& s = *s_;
     if (s.stopped) return;
-    // --collisions avoid: a frame that would bring two parts, or a part and
-    // the terrain, into contact is not taken; the robot stops as it was.
+    // --collisions avoid: a step is walked ahead before it is taken (a swing
+    // that would touch the terrain is lifted, a step that would still
+    // collide is not taken), and a frame that would bring two parts, or a
+    // part and the terrain, into contact is not taken: the robot stops as
+    // it was.
     std::optional<RobotSnapshot> before;
     if (s.collision_mode == CollisionMode::Avoid) before = snapshot(s);
     s.t += s.settings.dt;
     for (auto& c : s.cast) c.clear();
-    if (!s.in_step) begin_frame_step(s);
-    if (!s.stopped) {
-        advance_body(s, s.settings.dt);
-        advance_swings(s, s.settings.dt);
-        settle_body(s, s.settings.dt, false);
-        solve_legs(s);
+    std::optional<std::string> blocked;
+    if (!s.in_step) {
+        begin_frame_step(s);
+        if (before && s.in_step && !s.stopped) blocked = look_ahead(s);
     }
+    if (!s.stopped && !blocked) move_robot(s);
     ++s.counters.frames;
     finish_frame(s);
-    const std::vector<PartPair> onsets = check_collisions(s);
-    if (before && !onsets.empty()) {
-        const PartPair& p = onsets.front();
-        const std::string what = s.collisions->name(p.a), with = s.collisions->name(p.b);
+    const std::vector<PartPair> onsets = blocked ? std::vector<PartPair>{} : check_collisions(s);
+    if (before && (blocked || !onsets.empty())) {
+        std::string why;
+        if (blocked) {
+            why = *blocked + ": the step was not taken";
+        } else {
+            const PartPair& p = onsets.front();
+            why = s.collisions->name(p.a) + " would touch " + s.collisions->name(p.b) +
+                  (p.b == PartPair::kTerrain ? "" : " (self)") + ": the robot stopped";
+        }
+        const double t = s.t;
         restore(s, *before);
+        s.t = t;
         ++s.counters.frames;
         s.frame.t = s.t;
-        stop(s, "collision avoided: " + what + " would touch " + with +
-                    (p.b == PartPair::kTerrain ? "" : " (self)") + ": the robot stopped");
+        stop(s, "collision avoided: " + why);
     }
 }
 

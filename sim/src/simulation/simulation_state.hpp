@@ -4,6 +4,7 @@
 #include "gdl/sim/simulation.hpp"
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -72,19 +73,32 @@ struct Simulation::State {
     std::array<std::array<double, 2>, 6> foothold_offset{};  // see GaitView
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;  // the posture's world transforms this frame
+    bool looking_ahead = false;   // look_ahead's frames: the gait is not told of them
 };
 
-// What one frame changes of the robot as it is seen (the outputs, the
-// window): --collisions avoid takes a frame back when it would collide.
+// Everything a frame changes: --collisions avoid takes a frame back when it
+// would collide, and walks a step ahead before it takes it.
 struct RobotSnapshot {
+    double t = 0;
     FrameRecord frame;
     SimCounters counters;
     std::size_t touchdowns = 0;
+    std::array<std::vector<Segment>, 6> cast;
+    bool stopped = false;
+    std::string stop_reason;
+    std::array<bool, 6> leaving_ground{}, stood{};
     Posture posture;
     PlanarPose body;
-    double body_y = 0, pitch = 0, roll = 0;
+    double body_y = 0, pitch = 0, roll = 0, body_speed = 0;
+    bool in_step = false;
+    StepPlan plan;
+    PlanarPose step_start;
+    double path_length = 0, path_done = 0, step_time = 0;
+    std::array<Swing, 6> swing;
     std::array<FootState, 6> feet;
     std::array<Vec3d, 6> target_sole{}, target_normal{};
+    std::array<double, 6> foot_heading{};
+    std::array<std::array<double, 2>, 6> foothold_offset{};
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;
 };
@@ -102,8 +116,15 @@ void advance_swings(Simulation::State& s, double dt);
 void settle_body(Simulation::State& s, double dt, bool immediate);
 void solve_legs(Simulation::State& s);
 void finish_frame(Simulation::State& s);
+// advance_body, advance_swings, settle_body and solve_legs, at the settings' dt.
+void move_robot(Simulation::State& s);
 // Returns the pairs that came into contact this frame.
 std::vector<PartPair> check_collisions(Simulation::State& s);
+// --collisions avoid, just after begin_frame_step planned a step: walks the
+// step ahead, frame by frame, on the robot's geometry, and lifts a swing
+// that would touch the terrain. Returns what the step would still collide
+// with ("leg1.knee would touch terrain"), or nothing when it is clear.
+std::optional<std::string> look_ahead(Simulation::State& s);
 
 // Ground-plane geometry (support.cpp).
 // Signed distance (cm) from `point` to the nearest edge of the convex hull of
@@ -120,6 +141,7 @@ void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg,
 // The highest terrain under a pad of `radius` centred at (x, z): the centre
 // and eight points on a circle a little beyond the rim. NaN where none of
 // them finds ground.
-double terrain_top(const World& world, double x, double z, double radius);
+double terrain_top(const World& world, double x, double z, double radius,
+                   double below = std::numeric_limits<double>::infinity());
 
 }  // namespace gdl::sim

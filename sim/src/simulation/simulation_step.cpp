@@ -42,12 +42,18 @@ std::string cm(double v) {
 // not a crack between two triangles. (EmbreeTerrain's scene is watertight
 // now; this costs one query where there is ground, and keeps the walker
 // safe over a TerrainQuery of another make.)
-std::optional<SegmentHit> ground_at(const World& world, double x, double z) {
-    if (auto g = world.ground_below(x, z)) return g;
+// Below `below` (cm): the ground a walker sees is under its body, not the
+// top of an overhang it stands beneath.
+std::optional<SegmentHit> ground_at(const World& world, double x, double z, double below) {
+    if (auto g = world.ground_below(x, z, kTerrainMask, below)) return g;
     for (auto [dx, dz] : {std::pair{0.1, 0.07}, std::pair{-0.07, 0.1}, std::pair{-0.1, -0.07},
                           std::pair{0.07, -0.1}})
-        if (auto g = world.ground_below(x + dx, z + dz)) return g;
+        if (auto g = world.ground_below(x + dx, z + dz, kTerrainMask, below)) return g;
     return std::nullopt;
+}
+
+std::optional<SegmentHit> ground_at(const Simulation::State& s, double x, double z) {
+    return ground_at(*s.world, x, z, s.body_y);
 }
 
 GaitView make_view(const Simulation::State& s) {
@@ -97,26 +103,65 @@ Vec3d swing_normal(const Swing& w, double u) {
     return ((1 - turned) * w.start_normal + turned * land).normalized();
 }
 
+// The distance (up to `within`) from the terrain to `leg`'s pad with its
+// sole's centre at `sole`, facing `normal`.
+double pad_clearance(const Simulation::State& s, int leg, Posture& posture,
+                     std::vector<Mat4d>& world, const Vec3d& sole, const Vec3d& normal,
+                     double within) {
+    const int foot = s.kin->foot_frame(leg);
+    s.kin->place_foot(world, posture, leg, sole + kPad.ankle_height * normal, normal,
+                      s.body.heading_deg);
+    world[std::size_t(foot)] = world[std::size_t(s.assembly.frames[std::size_t(foot)].parent)] *
+                               local_transform(s.assembly, posture, foot);
+    return s.collisions->pad_terrain_distance(world, leg, within);
+}
+
+// --collisions avoid: the placement's pad rests on its samples of the
+// terrain, and an edge or a point between them may still reach into the pad
+// (up to a few millimetres a degree of tilt across a step's corner). The
+// landing is raised along the vertical onto the terrain as the pad's own
+// shape meets it: the least lift, to a twentieth of a millimetre, at which
+// FCL finds the pad clear; the descent onto it then touches nothing.
+void settle_landing(const Simulation::State& s, int leg, Posture& posture,
+                    std::vector<Mat4d>& world, PadContact& landing) {
+    constexpr double kResolution = 0.005;
+    // No higher than the top of the terrain under the pad and a little.
+    const double top = terrain_top(*s.world, landing.sole_center.x(), landing.sole_center.z(),
+                                   kPad.radius + 1, s.body_y);
+    const double kMaxRaise =
+        std::max(kMaxFootLift, (std::isnan(top) ? 0.0 : top - landing.sole_center.y()) + 2);
+    auto clear_at = [&](double raise) {
+        return pad_clearance(s, leg, posture, world, landing.sole_center + Vec3d(0, raise, 0),
+                             landing.normal, 1.0) > 0;
+    };
+    if (clear_at(0) || !clear_at(kMaxRaise)) return;
+    double low = 0, high = kMaxRaise;
+    while (high - low > kResolution) {
+        const double mid = (low + high) / 2;
+        (clear_at(mid) ? high : low) = mid;
+    }
+    landing.sole_center.y() += high;
+}
+
 // --collisions avoid: the pad itself (its collision shape, not only the
 // terrain probes under its sole) along the swing, at 16 points between
 // lift-off and landing, keeps 1 cm from the terrain: where it would not, the
 // swing lifts first, carries higher (in steps of 4 cm, up to MAX_FOOT_LIFT
-// more), and lowers.
+// more), and lowers. The landing is settled first.
 void clear_swing_of_terrain(const Simulation::State& s, int leg, Swing& w) {
     constexpr double kMargin = 1.0;
     Posture posture = s.posture;
     std::vector<Mat4d> world = s.world_tf;
+    if (w.landing) {
+        settle_landing(s, leg, posture, world, *w.landing);
+        w.goal_y = w.landing->sole_center.y();
+    }
     auto clear = [&]() {
         for (int j = 2; j + 2 <= int(kPathSamples); ++j) {
             const double u = j / kPathSamples;
-            const Vec3d p = swing_point(w, u);
-            const Vec3d n = swing_normal(w, u);
-            s.kin->place_foot(world, posture, leg, p + kPad.ankle_height * n, n,
-                              s.body.heading_deg);
-            world[std::size_t(s.kin->foot_frame(leg))] =
-                world[std::size_t(s.assembly.frames[std::size_t(s.kin->foot_frame(leg))].parent)] *
-                local_transform(s.assembly, posture, s.kin->foot_frame(leg));
-            if (s.collisions->pad_terrain_distance(world, leg, kMargin) < kMargin) return false;
+            if (pad_clearance(s, leg, posture, world, swing_point(w, u), swing_normal(w, u),
+                              kMargin) < kMargin)
+                return false;
         }
         return true;
     };
@@ -125,6 +170,47 @@ void clear_swing_of_terrain(const Simulation::State& s, int leg, Swing& w) {
         w.top_y =
             std::max(w.top_y, std::max(w.start.y(), w.goal_y) + kClearance) + (raise > 0 ? 4 : 0);
     }
+}
+
+// A high swing carries no higher than the leg can reach: the ball joint at
+// every point of the carry within the leg's joint limits, with the body where
+// it will be then along the step (its height and attitude as they are now).
+// Where the carry asked for is out of reach, it is lowered to the highest
+// height that is not, to a millimetre; the leg then travels there instead of
+// holding its last angles below it.
+void fit_carry_to_reach(const Simulation::State& s, int leg, Swing& w) {
+    if (!w.high) return;
+    constexpr int kSamples = 8;
+    const PlanarPose &a = s.body, &b = s.plan.body_goal;
+    Posture posture = s.posture;
+    std::array<std::vector<Mat4d>, kSamples + 1> world;
+    std::array<double, kSamples + 1> at{};
+    for (int j = 0; j <= kSamples; ++j) {
+        // The carry's horizontal travel, from its start to its end.
+        const double u = kHighLift + (1 - 2 * kHighLift) * j / kSamples;
+        at[std::size_t(j)] = u;
+        s.kin->set_body_pose(posture, Vec3d(a.x + (b.x - a.x) * u, s.body_y, a.z + (b.z - a.z) * u),
+                             a.heading_deg + (b.heading_deg - a.heading_deg) * u, s.pitch, s.roll);
+        world[std::size_t(j)] = world_transforms(s.assembly, posture);
+    }
+    auto reachable = [&](double top) {
+        Swing trial = w;
+        trial.top_y = top;
+        for (int j = 0; j <= kSamples; ++j) {
+            const double u = at[std::size_t(j)];
+            const Vec3d ankle = swing_point(trial, u) + kPad.ankle_height * swing_normal(trial, u);
+            if (!s.kin->solve_limited(world[std::size_t(j)], leg, ankle).ok()) return false;
+        }
+        return true;
+    };
+    if (reachable(w.top_y)) return;
+    double low = std::max(w.start.y(), w.goal_y), high = w.top_y;
+    if (!reachable(low)) return;  // out of reach at any height: the swing as it was
+    while (high - low > 0.1) {
+        const double mid = (low + high) / 2;
+        (reachable(mid) ? low : high) = mid;
+    }
+    w.top_y = low;
 }
 
 void start_swing(Simulation::State& s, int leg, double gx, double gz) {
@@ -138,7 +224,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     // the step's end (the body's heading then): the swing comes down along
     // walk.C's sine onto it. The probe starts at the highest terrain under
     // the pad, so that every segment starts above the ground.
-    double top = terrain_top(*s.world, gx, gz, kPad.radius);
+    double top = terrain_top(*s.world, gx, gz, kPad.radius, s.body_y);
     if (!std::isnan(top)) {
         FootProbe probe{Vec3d(gx, top, gz), -s.plan.body_goal.heading_deg, true, false};
         w.landing = s.placement->place(s.world->query(), probe);
@@ -148,7 +234,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     } else {
         // Nothing the placement can fit here: aim at the ground under the
         // pad's centre, and let the placement find the ground on the way down.
-        auto centre = ground_at(*s.world, gx, gz);
+        auto centre = ground_at(s, gx, gz);
         w.goal_y = centre ? centre->point.y() : top;
     }
     w.travel = std::hypot(gx - w.start.x(), gz - w.start.z());
@@ -159,8 +245,9 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     for (int j = 1; j < int(kPathSamples); ++j) {
         double u = j / kPathSamples;
         Vec3d p = swing_point(w, u);
-        double ground = terrain_top(*s.world, w.start.x() + (gx - w.start.x()) * u,
-                                    w.start.z() + (gz - w.start.z()) * u, kPad.radius + 2);
+        double ground =
+            terrain_top(*s.world, w.start.x() + (gx - w.start.x()) * u,
+                        w.start.z() + (gz - w.start.z()) * u, kPad.radius + 2, s.body_y);
         if (std::isnan(ground)) continue;
         // The clearance asked for grows from nothing at lift-off and landing.
         if (ground + kClearance * std::sin(kPi * u) > p.y()) w.high = true;
@@ -168,6 +255,7 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
     }
     w.top_y = carry;
     if (s.collision_mode == CollisionMode::Avoid) clear_swing_of_terrain(s, leg, w);
+    fit_carry_to_reach(s, leg, w);
     f.contact = false;
     f.swinging = true;
     f.moving_down = false;
@@ -177,11 +265,11 @@ void start_swing(Simulation::State& s, int leg, double gx, double gz) {
 // (cm): small on flat ground, slopes and hills; large across a step's edge,
 // where a pad would rest on the corner. Infinite where part of it has no
 // terrain.
-double foothold_roughness(const World& world, double x, double z) {
+double foothold_roughness(const World& world, double x, double z, double below) {
     std::vector<Vec3d> pts;
     pts.reserve(17);
     auto probe = [&](double px, double pz) {
-        if (auto h = ground_at(world, px, pz)) pts.push_back(h->point);
+        if (auto h = ground_at(world, px, pz, below)) pts.push_back(h->point);
     };
     probe(x, z);
     for (int i = 0; i < 8; ++i) {
@@ -207,7 +295,7 @@ double foothold_roughness(const World& world, double x, double z) {
 // past that middle. `plane` is the footholds' ground plane (y = a x + b z + c).
 bool holds_through_stance(const Simulation::State& s, int leg, double x, double z,
                           const std::array<double, 3>& plane) {
-    auto ground = ground_at(*s.world, x, z);
+    auto ground = ground_at(s, x, z);
     if (!ground) return false;
     const std::size_t l = std::size_t(leg);
     const PlanarPose& start = s.plan.body_goal;
@@ -263,9 +351,12 @@ bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, dou
     const World& world = *s.world;
     const double heading_deg = s.body.heading_deg;
     const bool planned_clear = clear(gx, gz);
-    double best =
-        planned_clear ? foothold_roughness(world, gx, gz) : std::numeric_limits<double>::infinity();
-    if (best <= kFlatEnough) return false;
+    double best = planned_clear ? foothold_roughness(world, gx, gz, s.body_y)
+                                : std::numeric_limits<double>::infinity();
+    // A flat foothold the leg cannot hold (the top of a pillar, the floor
+    // far below a ledge) is no foothold.
+    if (best <= kFlatEnough && holds_through_stance(s, leg, gx, gz, plane)) return false;
+    if (best <= kFlatEnough) best = std::numeric_limits<double>::infinity();
     double dx = gx - from.x(), dz = gz - from.z(), len = std::hypot(dx, dz);
     if (len < 1) dx = std::cos(heading_deg * kDeg), dz = std::sin(heading_deg * kDeg), len = 1;
     dx /= len, dz /= len;
@@ -283,7 +374,7 @@ bool choose_foothold(const Simulation::State& s, int leg, const Vec3d& from, dou
             double x = gx + step * (along * dx - across * dz),
                    z = gz + step * (along * dz + across * dx);
             if (!clear(x, z)) continue;
-            double r = foothold_roughness(world, x, z);
+            double r = foothold_roughness(world, x, z, s.body_y);
             if (r < best && holds_through_stance(s, leg, x, z, plane)) best = r, bx = x, bz = z;
         }
         if (best <= kFlatEnough) break;
@@ -304,7 +395,7 @@ void touch_down(Simulation::State& s, int leg, const PadContact& c, double early
     s.target_sole[std::size_t(leg)] = c.sole_center;
     s.target_normal[std::size_t(leg)] = c.normal;
     s.foot_heading[std::size_t(leg)] = s.body.heading_deg;
-    auto g = ground_at(*s.world, c.sole_center.x(), c.sole_center.z());
+    auto g = ground_at(s, c.sole_center.x(), c.sole_center.z());
     f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
     ++s.counters.touchdowns;
     if (c.in_water) ++s.counters.water_touchdowns;
@@ -334,7 +425,7 @@ void begin_frame_step(Simulation::State& s) {
     // Where the ground ends under a planned foothold, the step is not taken.
     for (int leg : plan->legs) {
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
-        if (!ground_at(*s.world, gx, gz)) {
+        if (!ground_at(s, gx, gz)) {
             stop(s, "no terrain under leg " + std::to_string(leg + 1) + "'s planned foothold at (" +
                         cm(gx) + ", " + cm(gz) + ") cm: the step was not taken");
             return;
@@ -354,7 +445,7 @@ void begin_frame_step(Simulation::State& s) {
     for (int leg = 0; leg < 6; ++leg) {
         auto swings = std::find(plan->legs.begin(), plan->legs.end(), leg) != plan->legs.end();
         auto [gx, gz] = plan->foot_goal[std::size_t(leg)];
-        auto g = swings ? ground_at(*s.world, gx, gz) : std::nullopt;
+        auto g = swings ? ground_at(s, gx, gz) : std::nullopt;
         footholds.push_back(g ? g->point : s.feet[std::size_t(leg)].sole);
     }
     std::array<double, 3> plane{0, 0, s.body_y - kRobotHeight};
@@ -441,7 +532,7 @@ void advance_swings(Simulation::State& s, double dt) {
         f.normal = swing_normal(w, u);
         s.target_sole[std::size_t(leg)] = p;
         s.target_normal[std::size_t(leg)] = f.normal;
-        auto g = ground_at(*s.world, p.x(), p.z());
+        auto g = ground_at(s, p.x(), p.z());
         f.ground_y = g ? g->point.y() : std::numeric_limits<double>::quiet_NaN();
         f.in_water = false;
         if (auto wsurf = s.world->ground_below(p.x(), p.z(), kWaterMask))
@@ -533,12 +624,20 @@ void solve_legs(Simulation::State& s) {
         f.sole = ankle - kPad.ankle_height * n;
         if (limited && f.contact && !f.ball_joint_limited) {
             ++s.counters.ball_joint_limits;
-            s.gait->ball_joint_limited(leg, f.sole);
+            if (!s.looking_ahead) s.gait->ball_joint_limited(leg, f.sole);
         }
         f.ball_joint_limited = limited;
         double heading = f.contact ? s.foot_heading[std::size_t(leg)] : s.body.heading_deg;
         kin.place_foot(s.world_tf, s.posture, leg, ankle, n, heading);
     }
+}
+
+void move_robot(Simulation::State& s) {
+    const double dt = s.settings.dt;
+    advance_body(s, dt);
+    advance_swings(s, dt);
+    settle_body(s, dt, false);
+    solve_legs(s);
 }
 
 void finish_frame(Simulation::State& s) {

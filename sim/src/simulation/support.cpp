@@ -96,10 +96,10 @@ void attitude_from_normal(const Vec3d& up, double heading_deg, double& roll_deg,
     pitch_deg = std::atan2(-bx, -bz) / kDeg;
 }
 
-double terrain_top(const World& world, double x, double z, double radius) {
+double terrain_top(const World& world, double x, double z, double radius, double below) {
     double top = std::numeric_limits<double>::quiet_NaN();
     auto probe = [&](double px, double pz) {
-        if (auto h = world.ground_below(px, pz))
+        if (auto h = world.ground_below(px, pz, kTerrainMask, below))
             top = std::isnan(top) ? h->point.y() : std::max(top, h->point.y());
     };
     probe(x, z);

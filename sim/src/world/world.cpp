@@ -3,6 +3,8 @@
 #include "gdl/sim/world.hpp"
 
 #include "gdl/diagnostics.hpp"
+
+#include <algorithm>
 #include "gdl/sim/embree_terrain.hpp"
 #include "world/world_files.hpp"
 
@@ -64,9 +66,12 @@ WorldFiles World::bundled() {
 
 const TerrainQuery& World::query() const { return *impl_->terrain; }
 
-std::optional<SegmentHit> World::ground_below(double x, double z, std::uint32_t mask) const {
+std::optional<SegmentHit> World::ground_below(double x, double z, std::uint32_t mask,
+                                              double below) const {
     const gdl::Box b = impl_->terrain->bounds();
-    const Segment down{Vec3d(x, b.max.y() + 1.0, z), Vec3d(x, b.min.y() - 1.0, z)};
+    const double top = std::min(b.max.y() + 1.0, below);
+    if (!(top > b.min.y() - 1.0)) return std::nullopt;
+    const Segment down{Vec3d(x, top, z), Vec3d(x, b.min.y() - 1.0, z)};
     SegmentHit hit = impl_->terrain->intersect(down, mask);
     if (!hit.hit) return std::nullopt;
     return hit;

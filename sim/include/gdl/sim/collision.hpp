@@ -82,6 +82,12 @@ public:
     // of the assembly); stance[leg] says that leg's pad stands on the ground.
     void check(const std::vector<Mat4d>& world, const std::array<bool, 6>& stance,
                CollisionFrame& out);
+    // The leg whose chain holds the part (its links and its pad), -1 for the
+    // body and the parts on no leg.
+    int part_leg(int part) const;
+    // The least distance (cm) from the terrain to leg `leg`'s links above its
+    // pad in that posture, or `within` when none is nearer.
+    double limb_terrain_distance(const std::vector<Mat4d>& world, int leg, double within);
     // The distance (cm) from leg `leg`'s pad to the terrain in that posture,
     // or `within` when it is no nearer; `within` too when the assembly has no
     // pad for that leg.

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -50,10 +51,12 @@ public:
     ~World();
 
     const TerrainQuery& query() const;  // Embree 3 backed
-    // The highest surface of `mask` at (x, z), or nullopt where there is none
-    // (the world ends there).
-    std::optional<SegmentHit> ground_below(double x, double z,
-                                           std::uint32_t mask = kTerrainMask) const;
+    // The highest surface of `mask` at (x, z) below height `below` (cm; by
+    // default any height), or nullopt where there is none (the world ends
+    // there). The walker looks below its body: the floor under an overhang.
+    std::optional<SegmentHit> ground_below(
+        double x, double z, std::uint32_t mask = kTerrainMask,
+        double below = std::numeric_limits<double>::infinity()) const;
     const std::vector<Surface>& surfaces() const;
     gdl::Box bounds() const;
     std::size_t triangle_count(std::uint32_t mask = kTerrainMask | kWaterMask) const;
