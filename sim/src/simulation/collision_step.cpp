@@ -105,8 +105,8 @@ struct StepOutcome {
     long long ik_failures = 0;      // in the step's frames
 };
 
-bool swings(const Simulation::State& s, int leg) {
-    return std::find(s.plan.legs.begin(), s.plan.legs.end(), leg) != s.plan.legs.end();
+bool swings(const StepPlan& plan, int leg) {
+    return std::find(plan.legs.begin(), plan.legs.end(), leg) != plan.legs.end();
 }
 
 // The step's frames from this one (begin_frame_step has planned it) to the
@@ -138,7 +138,7 @@ StepOutcome walk_step(Simulation::State& s, double margin) {
                 const FootState& f = s.feet[std::size_t(leg)];
                 const Swing& w = s.swing[std::size_t(leg)];
                 const double above = f.sole.y() - std::max(w.start.y(), w.goal_y);
-                if (swings(s, leg) && !f.contact && above > kCarried &&
+                if (swings(s.plan, leg) && !f.contact && above > kCarried &&
                     s.collisions->limb_terrain_distance(s.world_tf, leg, margin) < margin)
                     o.tight[std::size_t(leg)] = true;
             }
@@ -170,13 +170,14 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
     s.looking_ahead = true;
     std::optional<std::string> blocked;
     for (;;) {
+        restore(s, start);  // the step as planned, with the swings lifted so far
         const StepOutcome o = walk_step(s, kMargin);
-        restore(s, start);
         bool lifted = false;
         if (o.onset) {
             const int leg =
                 o.onset->b == PartPair::kTerrain ? s.collisions->part_leg(o.onset->a) : -1;
-            if (!clear && leg >= 0 && swings(s, leg) && raised[std::size_t(leg)] < kRaises) {
+            if (!clear && leg >= 0 && swings(start.plan, leg) &&
+                raised[std::size_t(leg)] < kRaises) {
                 raise_swing(start.swing[std::size_t(leg)]);
                 ++raised[std::size_t(leg)];
                 lifted = true;
@@ -198,7 +199,7 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
         if (!lifted) break;
     }
     s.looking_ahead = false;
-    if (clear) restore(s, *clear);
+    restore(s, clear ? *clear : start);
     return blocked;
 }
 

@@ -632,12 +632,67 @@ void solve_legs(Simulation::State& s) {
     }
 }
 
+// --collisions avoid: a pad coming down onto its foothold stops where its
+// shape first meets the terrain, and stands there (walk.C's foot stopped at
+// its first contact too). Its landing was settled onto the terrain with the
+// tilt the placement gave; where the ball joint's limit tilts the pad
+// otherwise (a leg reaching down a steep slope), its rim meets the ground
+// first. The pad is raised back to the height where it touches, to a
+// twentieth of a millimetre, and its leg solved for that.
+void land_on_contact(Simulation::State& s) {
+    constexpr double kNear = 6.0;  // cm from its foothold, across and above: the landing
+    constexpr double kStepBack = 6.0, kResolution = 0.005;
+    bool posed = false;
+    for (int leg : s.plan.legs) {
+        FootState& f = s.feet[std::size_t(leg)];
+        const Swing& w = s.swing[std::size_t(leg)];
+        if (f.contact || !f.swinging || !f.moving_down) continue;
+        // Over its foothold, and near the landing found for it (without one,
+        // the foot comes down until the placement finds the ground).
+        if (std::hypot(f.sole.x() - w.goal_x, f.sole.z() - w.goal_z) > kNear ||
+            (w.landing && f.sole.y() - w.goal_y > kNear))
+            continue;
+        // solve_legs placed the pads in the posture, after its transforms.
+        if (!posed) s.world_tf = world_transforms(s.assembly, s.posture), posed = true;
+        if (s.collisions->pad_terrain_distance(s.world_tf, leg, 1.0) > 0) continue;
+        Posture posture = s.posture;
+        std::vector<Mat4d> world = s.world_tf;
+        auto clear_at = [&](double raise) {
+            return pad_clearance(s, leg, posture, world, f.sole + Vec3d(0, raise, 0), f.normal,
+                                 1.0) > 0;
+        };
+        double high = 0;
+        if (clear_at(kStepBack)) {
+            double low = 0;
+            high = kStepBack;
+            while (high - low > kResolution) {
+                const double mid = (low + high) / 2;
+                (clear_at(mid) ? high : low) = mid;
+            }
+        }
+        PadContact c;
+        c.sole_center = f.sole + Vec3d(0, high, 0);
+        c.normal = f.normal;
+        c.in_water = f.in_water;
+        c.contact = true;
+        const Vec3d ankle = c.sole_center + kPad.ankle_height * c.normal;
+        const LegSolution sol = s.kin->solve_limited(s.world_tf, leg, ankle);
+        if (!sol.ok()) continue;  // the pad stays in the air this frame: the frame guard stops it
+        s.angles[std::size_t(leg)] = sol.angles;
+        s.kin->set_angles(s.posture, leg, sol.angles);
+        s.kin->place_foot(s.world_tf, s.posture, leg, ankle, c.normal, s.body.heading_deg);
+        s.world_tf = world_transforms(s.assembly, s.posture);
+        touch_down(s, leg, c, 0);  // not the placement's early contact
+    }
+}
+
 void move_robot(Simulation::State& s) {
     const double dt = s.settings.dt;
     advance_body(s, dt);
     advance_swings(s, dt);
     settle_body(s, dt, false);
     solve_legs(s);
+    if (s.collision_mode == CollisionMode::Avoid && s.in_step) land_on_contact(s);
 }
 
 void finish_frame(Simulation::State& s) {
