@@ -42,9 +42,7 @@ namespace {
 // A terrain distance is looked for this far at most (cm): beyond it, a
 // part's clearance is not needed (the lowest parts are always nearer).
 constexpr double kTerrainSearch = 200.0;
-// Two meshes this close count as touching (cm): FCL's triangle distance
-// gives 0 where triangles cross, and float noise around that.
-constexpr double kTouching = 1e-6;
+constexpr double kTouching = kTouchingCm;
 // How far beyond last frame's terrain clearance this frame's is looked for
 // first (cm): more than any part moves in a frame at 30 frames a second (a
 // swinging foot at full speed moves 2.3 cm).

@@ -19,7 +19,8 @@ std::vector<PartPair> check_collisions(Simulation::State& s) {
         if (down)
             s.leaving_ground[l] = false;
         else if (s.stood[l] || s.leaving_ground[l])
-            s.leaving_ground[l] = s.collisions->pad_terrain_distance(world, int(l), 1.0) <= 1e-6;
+            s.leaving_ground[l] =
+                s.collisions->pad_terrain_distance(world, int(l), 1.0) <= kTouchingCm;
         s.stood[l] = down;
         stance[l] = down || s.leaving_ground[l];
     }
@@ -111,7 +112,8 @@ bool swings(const StepPlan& plan, int leg) {
 
 // The step's frames from this one (begin_frame_step has planned it) to the
 // last, as Simulation::step runs them; the state is left as they leave it.
-StepOutcome walk_step(Simulation::State& s, double margin) {
+StepOutcome walk_step(Simulation::State& s, double margin,
+                      std::vector<Simulation::State::Ahead>& frames) {
     constexpr double kCarried = 5.0;  // cm above lift-off and landing: the carry
     StepOutcome o;
     const long long ik = s.counters.ik_failures;
@@ -126,6 +128,8 @@ StepOutcome walk_step(Simulation::State& s, double margin) {
         ++s.counters.frames;
         finish_frame(s);
         const std::vector<PartPair> onsets = check_collisions(s);
+        frames.push_back({snapshot(s), std::move(s.limits_seen)});
+        s.limits_seen.clear();
         if (!onsets.empty()) {
             o.onset = onsets.front();
             break;
@@ -165,13 +169,15 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
     constexpr int kRaises = 6;
     RobotSnapshot start = snapshot(s);
     std::optional<RobotSnapshot> clear;  // the last clear version of the step
+    std::vector<Simulation::State::Ahead> frames, clear_frames;  // and its frames
     long long clear_ik = 0;
     std::array<int, 6> raised{};
     s.looking_ahead = true;
     std::optional<std::string> blocked;
     for (;;) {
         restore(s, start);  // the step as planned, with the swings lifted so far
-        const StepOutcome o = walk_step(s, kMargin);
+        frames.clear();
+        const StepOutcome o = walk_step(s, kMargin, frames);
         bool lifted = false;
         if (o.onset) {
             const int leg =
@@ -188,6 +194,8 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
             }
         } else if (!clear || o.ik_failures <= clear_ik) {
             clear = start;
+            clear_frames = std::move(frames);
+            frames = {};
             clear_ik = o.ik_failures;
             for (int leg = 0; leg < 6; ++leg)
                 if (o.tight[std::size_t(leg)] && raised[std::size_t(leg)] < kRaises) {
@@ -200,7 +208,18 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
     }
     s.looking_ahead = false;
     restore(s, clear ? *clear : start);
+    s.ahead = std::move(clear_frames);
+    s.ahead_next = 0;
     return blocked;
+}
+
+bool take_frame_ahead(Simulation::State& s) {
+    if (s.ahead_next >= s.ahead.size()) return false;
+    const Simulation::State::Ahead& a = s.ahead[s.ahead_next++];
+    restore(s, a.state);
+    for (const auto& [leg, sole] : a.limits) s.gait->ball_joint_limited(leg, sole);
+    if (s.ahead_next == s.ahead.size()) s.ahead.clear(), s.ahead_next = 0;
+    return true;
 }
 
 }  // namespace gdl::sim

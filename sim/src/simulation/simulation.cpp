@@ -68,6 +68,8 @@ void Simulation::reset() {
     s.counters = SimCounters{};
     s.counters.min_stability_margin_cm = std::numeric_limits<double>::infinity();
     s.touchdowns.clear();
+    s.ahead.clear();
+    s.ahead_next = 0;
     s.stopped = false;
     s.stop_reason.clear();
     s.in_step = false;
@@ -120,6 +122,7 @@ void Simulation::reset() {
 void Simulation::step() {
     State& s = *s_;
     if (s.stopped) return;
+    if (take_frame_ahead(s)) return;
     // --collisions avoid: a step is walked ahead before it is taken (a swing
     // that would touch the terrain is lifted, a step that would still
     // collide is not taken), and a frame that would bring two parts, or a
@@ -132,7 +135,11 @@ void Simulation::step() {
     std::optional<std::string> blocked;
     if (!s.in_step) {
         begin_frame_step(s);
-        if (before && s.in_step && !s.stopped) blocked = look_ahead(s);
+        if (before && s.in_step && !s.stopped) {
+            blocked = look_ahead(s);
+            // This frame is the first look_ahead walked.
+            if (!blocked && take_frame_ahead(s)) return;
+        }
     }
     if (!s.stopped && !blocked) move_robot(s);
     ++s.counters.frames;
@@ -211,6 +218,9 @@ void Simulation::set_placement(std::string_view name) { set_placement(make_place
 void Simulation::set_placement(std::unique_ptr<FootPlacement> placement) {
     if (!placement) throw Error("set_placement: no placement given");
     s_->settings.placement = placement->name();
+    // A step walked ahead with the other placement is walked on with this one.
+    s_->ahead.clear();
+    s_->ahead_next = 0;
     s_->placement = std::move(placement);
 }
 

@@ -73,7 +73,15 @@ struct Simulation::State {
     std::array<std::array<double, 2>, 6> foothold_offset{};  // see GaitView
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;  // the posture's world transforms this frame
-    bool looking_ahead = false;   // look_ahead's frames: the gait is not told of them
+    // look_ahead's frames: the gait is not told of them, the ball-joint
+    // limits met are kept in `limits_seen`.
+    bool looking_ahead = false;
+    std::vector<std::pair<int, Vec3d>> limits_seen;
+    // The frames of the step look_ahead took, as it walked them: Simulation::step
+    // takes them one by one instead of computing them again.
+    struct Ahead;
+    std::vector<Ahead> ahead;
+    std::size_t ahead_next = 0;
 };
 
 // Everything a frame changes: --collisions avoid takes a frame back when it
@@ -102,6 +110,12 @@ struct RobotSnapshot {
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;
 };
+// A frame look_ahead walked, and the ball-joint limits the gait is told of
+// when it is taken (leg, sole).
+struct Simulation::State::Ahead {
+    RobotSnapshot state;
+    std::vector<std::pair<int, Vec3d>> limits;
+};
 RobotSnapshot snapshot(const Simulation::State& s);
 void restore(Simulation::State& s, const RobotSnapshot& was);
 
@@ -125,6 +139,8 @@ std::vector<PartPair> check_collisions(Simulation::State& s);
 // that would touch the terrain. Returns what the step would still collide
 // with ("leg1.knee would touch terrain"), or nothing when it is clear.
 std::optional<std::string> look_ahead(Simulation::State& s);
+// Takes the next frame look_ahead walked, if any is left: true when it did.
+bool take_frame_ahead(Simulation::State& s);
 
 // Ground-plane geometry (support.cpp).
 // Signed distance (cm) from `point` to the nearest edge of the convex hull of

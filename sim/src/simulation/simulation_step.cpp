@@ -116,6 +116,28 @@ double pad_clearance(const Simulation::State& s, int leg, Posture& posture,
     return s.collisions->pad_terrain_distance(world, leg, within);
 }
 
+// The least lift (cm, to a twentieth of a millimetre) up to `most` at which
+// `clear_at(lift)` holds: 0 where the pad is clear or only touches (reaches
+// in no deeper than that), nothing where it is not clear even at `most`.
+// Most pads only touch: two queries; a pad reaching in brackets its lift
+// from half a centimetre up, then bisects.
+template <class Clear>
+std::optional<double> least_lift(Clear&& clear_at, double most) {
+    constexpr double kResolution = 0.005;
+    if (clear_at(0.0) || clear_at(kResolution)) return 0.0;
+    double low = kResolution, high = std::min(0.5, most);
+    while (!clear_at(high)) {
+        if (high >= most) return std::nullopt;
+        low = high;
+        high = std::min(4 * high, most);
+    }
+    while (high - low > kResolution) {
+        const double mid = (low + high) / 2;
+        (clear_at(mid) ? high : low) = mid;
+    }
+    return high;
+}
+
 // --collisions avoid: the placement's pad rests on its samples of the
 // terrain, and an edge or a point between them may still reach into the pad
 // (up to a few millimetres a degree of tilt across a step's corner). The
@@ -124,7 +146,6 @@ double pad_clearance(const Simulation::State& s, int leg, Posture& posture,
 // FCL finds the pad clear; the descent onto it then touches nothing.
 void settle_landing(const Simulation::State& s, int leg, Posture& posture,
                     std::vector<Mat4d>& world, PadContact& landing) {
-    constexpr double kResolution = 0.005;
     // No higher than the top of the terrain under the pad and a little.
     const double top = terrain_top(*s.world, landing.sole_center.x(), landing.sole_center.z(),
                                    kPad.radius + 1, s.body_y);
@@ -132,15 +153,10 @@ void settle_landing(const Simulation::State& s, int leg, Posture& posture,
         std::max(kMaxFootLift, (std::isnan(top) ? 0.0 : top - landing.sole_center.y()) + 2);
     auto clear_at = [&](double raise) {
         return pad_clearance(s, leg, posture, world, landing.sole_center + Vec3d(0, raise, 0),
-                             landing.normal, 1.0) > 0;
+                             landing.normal, 1.0) > kTouchingCm;
     };
-    if (clear_at(0) || !clear_at(kMaxRaise)) return;
-    double low = 0, high = kMaxRaise;
-    while (high - low > kResolution) {
-        const double mid = (low + high) / 2;
-        (clear_at(mid) ? high : low) = mid;
-    }
-    landing.sole_center.y() += high;
+    if (const std::optional<double> lift = least_lift(clear_at, kMaxRaise))
+        landing.sole_center.y() += *lift;
 }
 
 // --collisions avoid: the pad itself (its collision shape, not only the
@@ -624,7 +640,10 @@ void solve_legs(Simulation::State& s) {
         f.sole = ankle - kPad.ankle_height * n;
         if (limited && f.contact && !f.ball_joint_limited) {
             ++s.counters.ball_joint_limits;
-            if (!s.looking_ahead) s.gait->ball_joint_limited(leg, f.sole);
+            if (s.looking_ahead)
+                s.limits_seen.emplace_back(leg, f.sole);
+            else
+                s.gait->ball_joint_limited(leg, f.sole);
         }
         f.ball_joint_limited = limited;
         double heading = f.contact ? s.foot_heading[std::size_t(leg)] : s.body.heading_deg;
@@ -641,7 +660,7 @@ void solve_legs(Simulation::State& s) {
 // twentieth of a millimetre, and its leg solved for that.
 void land_on_contact(Simulation::State& s) {
     constexpr double kNear = 6.0;  // cm from its foothold, across and above: the landing
-    constexpr double kStepBack = 6.0, kResolution = 0.005;
+    constexpr double kStepBack = 6.0;
     bool posed = false;
     for (int leg : s.plan.legs) {
         FootState& f = s.feet[std::size_t(leg)];
@@ -654,22 +673,14 @@ void land_on_contact(Simulation::State& s) {
             continue;
         // solve_legs placed the pads in the posture, after its transforms.
         if (!posed) s.world_tf = world_transforms(s.assembly, s.posture), posed = true;
-        if (s.collisions->pad_terrain_distance(s.world_tf, leg, 1.0) > 0) continue;
+        if (s.collisions->pad_terrain_distance(s.world_tf, leg, 1.0) > kTouchingCm) continue;
         Posture posture = s.posture;
         std::vector<Mat4d> world = s.world_tf;
         auto clear_at = [&](double raise) {
             return pad_clearance(s, leg, posture, world, f.sole + Vec3d(0, raise, 0), f.normal,
-                                 1.0) > 0;
+                                 1.0) > kTouchingCm;
         };
-        double high = 0;
-        if (clear_at(kStepBack)) {
-            double low = 0;
-            high = kStepBack;
-            while (high - low > kResolution) {
-                const double mid = (low + high) / 2;
-                (clear_at(mid) ? high : low) = mid;
-            }
-        }
+        const double high = least_lift(clear_at, kStepBack).value_or(0.0);
         PadContact c;
         c.sole_center = f.sole + Vec3d(0, high, 0);
         c.normal = f.normal;

@@ -53,6 +53,10 @@ struct PartPair {
     bool operator<(const PartPair& o) const { return a != o.a ? a < o.a : b < o.b; }
 };
 
+// Two shapes this close (cm) are in contact: FCL's triangle distance gives 0
+// where triangles cross, and float noise around that.
+constexpr double kTouchingCm = 1e-6;
+
 struct CollisionFrame {
     std::vector<PartPair> contacts;  // in contact this frame, sorted
     // The least distance (cm) this frame from the terrain to any part that is
