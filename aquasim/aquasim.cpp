@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
                    "foot placement: 1994 (the thesis') or improved (default)");
     app.add_option("--collisions", s.collisions,
                    "off, report (default: every part against the terrain and the others, "
-                   "reported) or avoid (stop before a collision)");
+                   "reported) or avoid (each step walked ahead: swings lifted over the terrain, a "
+                   "step that would collide not taken)");
     app.add_option("--csv", h.csv_path, "per-frame log (CSV, header row)");
     app.add_option("--summary", h.summary_path, "run summary (JSON)");
     app.add_option("--plot", h.plot_path, "gait diagram, foot heights, stability margin (SVG)");

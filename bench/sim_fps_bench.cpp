@@ -133,8 +133,12 @@ int main(int argc, char** argv) {
                                {"frames", m.frames},
                                {"touchdowns", m.touchdowns},
                                {"ik_failures", m.ik_failures}});
-            // Without collisions the old target; with them checked the issue's.
-            const double want = m.collisions == "off" ? 10000 : 5000;
+            // Without collisions the old target; reported, issue 20's; avoided
+            // (each step walked ahead, its planning on top: no target was asked
+            // for), 80 times real time.
+            const double want = m.collisions == "off"      ? 10000
+                                : m.collisions == "report" ? 5000
+                                                           : 2500;
             targets.push_back(gdl::bench::target<nlohmann::ordered_json>(
                 "headless frames per second on one core, " + tris + " triangles, dense truth " +
                     (m.truth ? "on" : "off") + ", collisions " + m.collisions,

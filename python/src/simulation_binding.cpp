@@ -138,8 +138,9 @@ const char* kSimulationDoc =
     "the body; turn: degrees per second; dt: seconds a frame, (0, 1]; seed: recorded in the "
     "summary. ground_truth: measure every touchdown against the dense terrain (the summary's "
     "penetration and gap). collisions: 'off', 'report' (every part against the terrain and "
-    "the others, reported) or 'avoid' (the robot stops before a collision). record_frames: keep "
-    "every frame for frames(). physics: None or 'mujoco' (the walk followed by MuJoCo 2.2.2, as "
+    "the others, reported) or 'avoid' (each step walked ahead: no collision; a step that would "
+    "collide is not taken). record_frames: keep every frame for frames(). physics: None or "
+    "'mujoco' (the walk followed by MuJoCo 2.2.2, as "
     "aquasim --physics; flat ground at y = 0 only), medium: 'water' or 'air'; the summary then "
     "has its 'physics' object and frames() its columns. Raises aquasim.Error "
     "for a bad world or assembly, ValueError for a bad number or name.";
