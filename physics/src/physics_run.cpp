@@ -92,7 +92,7 @@ void PhysicsRun::follow(const sim::Simulation& sim) {
 }
 
 std::string PhysicsRun::csv_columns() const {
-    std::string h;
+    std::string h = ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg";
     for (int n = 1; n <= 6; ++n)
         h += ",foot" + std::to_string(n) + "_normal_n,foot" + std::to_string(n) + "_slip_cm";
     return h;
@@ -100,7 +100,10 @@ std::string PhysicsRun::csv_columns() const {
 
 std::string PhysicsRun::csv_values() const {
     std::string out;
-    char b[64];
+    char b[96];
+    std::snprintf(b, sizeof b, ",%.4f,%.4f,%.4f,%.4f", last_.body.x(), last_.body.y(),
+                  last_.body.z(), last_.tilt_deg);
+    out += b;
     for (std::size_t leg = 0; leg < 6; ++leg) {
         std::snprintf(b, sizeof b, ",%.2f,%.4f", last_.normal_n[leg], slip_now_[leg]);
         out += b;

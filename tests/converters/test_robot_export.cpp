@@ -180,6 +180,9 @@ TEST_CASE(
                 CHECK(m->jnt_type[j] == mjJNT_BALL);
                 CHECK(m->jnt_limited[j] == 1);
                 CHECK(m->jnt_range[2 * j + 1] == Approx(30 * kPi / 180));
+                // The pad turns freely (the terrain orients it): damped far
+                // less than the leg joints, so it does not turn with its shank.
+                CHECK(m->dof_damping[m->jnt_dofadr[j]] == Approx(1));
                 ++balls;
             }
         }
@@ -214,6 +217,14 @@ TEST_CASE(
             d->ctrl[u] = m->qpos0[m->jnt_qposadr[m->actuator_trnid[2 * u]]];
         while (d->time < 2.0) mj_step(m, d);
         CHECK(std::fabs(d->xpos[3 * body + 2] - start) < 0.01);
+        // The pads stand on their soles (3 cm below the ball joints), sunk
+        // into the floor by less than 3 mm.
+        for (int leg = 1; leg <= 6; ++leg) {
+            const std::string pad = "leg" + std::to_string(leg) + ".foot";
+            const int p = mj_name2id(m, mjOBJ_BODY, pad.c_str());
+            INFO(pad);
+            CHECK(d->xpos[3 * p + 2] > 0.027);
+        }
         CHECK(d->ncon >= 6);
     }
     mj_deleteData(d);

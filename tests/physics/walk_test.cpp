@@ -87,20 +87,20 @@ WalkNumbers walk(Medium medium, double seconds) {
 
 }  // namespace
 
-// Issue 22's targets for 20 s at 60% in air. Met: the load (within 5% of
-// m g), slip (2 cm at p95), no tipping, 5x real time. Not yet met: the body
-// path error, 5 cm at p95; it is 14 cm (the robot loses ground in its
-// steps), so the bound here is 20 cm, to catch a regression.
+// Issue 22's targets for 20 s at 60% in air: the load within 5% of m g, the
+// body within 5 cm of the kinematic one and the pads within 2 cm of where
+// they were set down (p95), no tipping, 5x real time. Measured: 1.3 cm and
+// 0.9 cm (physics/README.md).
 TEST_CASE(
     "on flat ground in air the walk under MuJoCo bears the robot's weight, its pads hold, "
-    "it keeps to the kinematic path within 20 cm and does not tip",
+    "it keeps to the kinematic path within 5 cm and does not tip",
     "[physics]") {
     const WalkNumbers n = walk(Medium::Air, 20);
     INFO("mass " << n.mass_kg << " kg, mean normal force " << n.mean_normal_n << " N, path p95 "
                  << n.path_p95_cm << " cm, slip p95 " << n.slip_p95_cm << " cm, tilt max "
                  << n.tilt_max_deg << " deg, real time x" << n.real_time_factor);
     CHECK(n.mean_normal_n == Approx(n.mass_kg * 9.81).epsilon(0.05));
-    CHECK(n.path_p95_cm <= 20);
+    CHECK(n.path_p95_cm <= 5);
     CHECK(n.slip_p95_cm <= 2);
     CHECK(n.tilt_max_deg < 30);
     CHECK(n.real_time_factor >= 5);
@@ -153,8 +153,9 @@ TEST_CASE(
     for (const char* key : {"body_path_error_cm", "body_tilt_deg", "foot_slip_cm"})
         for (const char* stat : {"p50", "p95", "max"}) CHECK(p[key][stat].is_number());
     CHECK(p["real_time_factor"].get<double>() >= 5);
-    CHECK(a["csv_header"].get<std::string>().find(",foot1_normal_n,foot1_slip_cm,") !=
-          std::string::npos);
+    CHECK(a["csv_header"].get<std::string>().find(
+              ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg,foot1_normal_n,"
+              "foot1_slip_cm,") != std::string::npos);
     // In water buoyancy takes most of the load off the feet.
     CHECK(water["physics"]["medium"] == "water");
     CHECK(water["physics"]["mean_normal_force_n"].get<double>() <

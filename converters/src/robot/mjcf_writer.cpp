@@ -73,7 +73,7 @@ private:
         case RobotJoint::Ball:
             out_ << in << "<joint name=\"" << xml_escaped(l.name)
                  << "\" type=\"ball\" limited=\"true\" range=\"0 " << number(l.tilt_limit)
-                 << "\"/>\n";
+                 << "\" damping=\"" << number(kMjcfBallJointDamping) << "\"/>\n";
             break;
         }
         if (l.mass > 0) {
@@ -105,7 +105,8 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
         << number(robot.density) << " kg/m^3, an assumed density.\n"
         << "     Actuators: a position servo per revolute joint, kp " << number(kMjcfServoGain)
         << " N m/rad, the joints damped by " << number(kMjcfJointDamping)
-        << " N m s/rad (converters/README.md). -->\n"
+        << " N m s/rad, the pads' ball joints by " << number(kMjcfBallJointDamping)
+        << " (converters/README.md). -->\n"
         << "<mujoco model=\"" << xml_escaped(robot.name) << "\">\n"
         << "  <compiler angle=\"radian\" meshdir=\"" << xml_escaped(mesh_folder_name(path))
         << "\" inertiafromgeom=\"false\"/>\n"
@@ -116,7 +117,8 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
         << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" "
            "group=\"1\"/></default>\n"
         << "    <default class=\"collision\"><geom contype=\"1\" conaffinity=\"1\" group=\"3\" "
-           "friction=\"1.5 0.005 0.0001\" rgba=\"0.5 0.5 0.9 0.4\"/></default>\n"
+           "friction=\"1.5 0.005 0.0001\" solref=\""
+        << number(kMjcfContactTimeConstant) << " 1\" rgba=\"0.5 0.5 0.9 0.4\"/></default>\n"
         << "  </default>\n  <asset>\n";
     for (const RobotMesh& mesh : robot.meshes) {
         const std::string name = xml_escaped(mesh.name);
@@ -127,7 +129,8 @@ void write_mjcf(const RobotModel& robot, const std::string& path) {
     }
     out << "  </asset>\n  <worldbody>\n"
         << "    <geom name=\"floor\" type=\"plane\" size=\"50 50 0.1\" contype=\"1\" "
-           "conaffinity=\"1\" rgba=\"0.55 0.5 0.4 1\"/>\n";
+           "conaffinity=\"1\" solref=\""
+        << number(kMjcfContactTimeConstant) << " 1\" rgba=\"0.55 0.5 0.4 1\"/>\n";
     MjcfBodies(robot, out).write_world();
     out << "  </worldbody>\n  <actuator>\n";
     for (const RobotLink& l : robot.links) {

@@ -17,6 +17,15 @@ namespace gdl {
 // servo by about a degree (converters/README.md).
 constexpr double kMjcfServoGain = 100000;   // N m / rad
 constexpr double kMjcfJointDamping = 1000;  // N m s / rad
+// A pad's ball joint turns freely, as the assembly's pad, which the terrain
+// alone orients: at the revolute joints' 1000 a 5 kg pad turned with its
+// shank and landed on its rim each step, throwing the body up (the walk lost
+// a centimetre a step, issue 22); this much only stops it ringing.
+constexpr double kMjcfBallJointDamping = 1;  // N m s / rad
+// The collision geoms' contact time constant: MuJoCo's default, 0.02 s, let
+// a 5 kg pad under a third of 655 kg sink 1 cm into the ground; 0.01 s is
+// five of the model's 2 ms steps, as stiff as MuJoCo advises for them.
+constexpr double kMjcfContactTimeConstant = 0.01;  // s
 
 // Both write `path` and its meshes through one OutputSet: everything
 // appears, or nothing. Throw OutputError.
