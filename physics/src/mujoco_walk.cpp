@@ -4,7 +4,11 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace gdl::physics {
@@ -35,11 +39,37 @@ struct MujocoWalk::State {
     }
 };
 
-MujocoWalk::MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, Medium medium)
+MujocoWalk::MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, Medium medium,
+                       const TerrainField* terrain)
     : s_(std::make_unique<State>()) {
+    std::string path = mjcf_path;
+    if (terrain) {
+        std::ifstream in(mjcf_path, std::ios::binary);
+        if (!in) throw Error(mjcf_path + ": cannot read it");
+        std::ostringstream text;
+        text << in.rdbuf();
+        path = mjcf_path + ".terrain.xml";
+        std::ofstream out(path, std::ios::binary);
+        out << mjcf_with_terrain(text.str(), *terrain);
+        if (!out.flush()) throw Error(path + ": cannot write it");
+    }
     char error[1000] = "";
-    s_->m = mj_loadXML(mjcf_path.c_str(), nullptr, error, sizeof error);
-    if (!s_->m) throw Error(mjcf_path + ": MuJoCo cannot load it: " + error);
+    s_->m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+    if (!s_->m) throw Error(path + ": MuJoCo cannot load it: " + error);
+    if (terrain && !is_flat(*terrain)) {
+        const int h = mj_name2id(s_->m, mjOBJ_HFIELD, "terrain");
+        if (h < 0) throw Error(path + ": no hfield named 'terrain'");
+        // MuJoCo's height is the geom's z plus the sample times the
+        // elevation (size[2]): samples in 0..1 over the field's span.
+        const double elevation = s_->m->hfield_size[4 * h + 2];
+        float* data = s_->m->hfield_data + s_->m->hfield_adr[h];
+        for (std::size_t i = 0; i < terrain->height_m.size(); ++i)
+            data[i] = float((terrain->height_m[i] - terrain->min_m) / elevation);
+    }
+    // A pad on the height field touches many cells, each a contact (up to
+    // 50 a pad): more than MuJoCo's default 100 contacts in all.
+    s_->m->nconmax = std::max(s_->m->nconmax, 600);
+    s_->m->njmax = std::max(s_->m->njmax, 4000);
     s_->d = mj_makeData(s_->m);
     s_->medium = medium;
     // Drag and lift from MuJoCo's fluid model; buoyancy is added each step.
@@ -63,8 +93,62 @@ MujocoWalk::MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, M
 
 MujocoWalk::~MujocoWalk() = default;
 
+void MujocoWalk::place(const Assembly& assembly, const Posture& posture) {
+    mjModel* m = s_->m;
+    mjData* d = s_->d;
+    mj_resetData(m, d);
+    const std::vector<Mat4d> world = world_transforms(assembly, posture);
+    // The kinematic world (Y up, cm) in MuJoCo's (Z up, m): (x, y, z) -> (x, -z, y).
+    Eigen::Matrix3d quarter;
+    quarter << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    const auto rotation_of = [&](int frame) {
+        return Eigen::Matrix3d(quarter * world[std::size_t(frame)].topLeftCorner<3, 3>());
+    };
+    const int body = assembly.find_frame("body");
+    const int free = m->body_jntadr[s_->body];
+    if (body >= 0 && free >= 0 && m->jnt_type[free] == mjJNT_FREE) {
+        mjtNum* q = d->qpos + m->jnt_qposadr[free];
+        const Vec3d p = quarter * world[std::size_t(body)].topRightCorner<3, 1>() / 100.0;
+        Eigen::Quaterniond r(rotation_of(body));
+        r.normalize();
+        for (int i = 0; i < 3; ++i) q[i] = p[i];
+        q[3] = r.w(), q[4] = r.x(), q[5] = r.y(), q[6] = r.z();
+    }
+    for (const auto& [a, f] : s_->servos) {
+        const double angle = posture.angles[std::size_t(f)] * kPi / 180;
+        d->qpos[m->jnt_qposadr[m->actuator_trnid[2 * a]]] = angle;
+        d->ctrl[a] = angle;
+    }
+    // Each pad as the kinematic one: its ball joint turns it from where its
+    // ankle holds it (the joint at identity) to the kinematic orientation.
+    mj_kinematics(m, d);
+    for (int leg = 0; leg < 6; ++leg) {
+        const int pad = s_->pads[std::size_t(leg)];
+        const int frame = assembly.find_frame(mj_id2name(m, mjOBJ_BODY, pad));
+        const int ball = m->body_jntadr[pad];
+        if (frame < 0 || ball < 0 || m->jnt_type[ball] != mjJNT_BALL) continue;
+        const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> now(d->xmat + 9 * pad);
+        Eigen::Quaterniond turn(Eigen::Matrix3d(now.transpose() * rotation_of(frame)));
+        turn.normalize();
+        mjtNum* q = d->qpos + m->jnt_qposadr[ball];
+        q[0] = turn.w(), q[1] = turn.x(), q[2] = turn.y(), q[3] = turn.z();
+    }
+    mj_forward(m, d);
+}
+
 double MujocoWalk::mass_kg() const { return mj_getTotalmass(s_->m); }
 double MujocoWalk::timestep_s() const { return s_->m->opt.timestep; }
+
+double MujocoWalk::ground_y_cm(double x_cm, double z_cm) const {
+    constexpr double kAbove = 1000;  // m: over any world
+    const mjtNum from[3] = {x_cm / 100, -z_cm / 100, kAbove}, down[3] = {0, 0, -1};
+    // Group 0 only: the floor or terrain; the robot's geoms are groups 1 and 3.
+    const mjtByte ground_only[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+    int geom = -1;
+    const mjtNum distance = mj_ray(s_->m, s_->d, from, down, ground_only, 1, -1, &geom);
+    if (geom < 0) return std::nan("");
+    return (kAbove - distance) * 100;
+}
 
 double MujocoWalk::buoyancy_n() const {
     if (s_->medium != Medium::Water) return 0;

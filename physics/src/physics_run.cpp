@@ -43,25 +43,25 @@ Medium medium_from_name(const std::string& name) {
 }
 
 void PhysicsRun::start(const sim::Simulation& sim) {
-    const Box b = sim.world().bounds();
-    if (!(std::abs(b.min.y()) < 1e-9 && std::abs(b.max.y()) < 1e-9))
-        throw Error(
-            "--physics mujoco walks on flat ground at y = 0 only for now (this world spans "
-            "y = " +
-            std::to_string(b.min.y()) + " .. " + std::to_string(b.max.y()) +
-            " cm); the terrain does not go into MuJoCo yet");
+    const TerrainField terrain = sample_terrain(sim.world());
     namespace fs = std::filesystem;
     const fs::path dir =
         fs::temp_directory_path() / ("aquasim-physics-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     try {
-        walk_ =
-            std::make_unique<MujocoWalk>(sim.assembly(), exported_mjcf(sim, dir.string()), medium_);
+        walk_ = std::make_unique<MujocoWalk>(sim.assembly(), exported_mjcf(sim, dir.string()),
+                                             medium_, &terrain);
     } catch (...) {
         fs::remove_all(dir);
         throw;
     }
     fs::remove_all(dir);  // MuJoCo has read the model and its meshes
+    walk_->place(sim.assembly(), sim.posture());
+    const bool plane = is_flat(terrain);
+    field_rows_ = plane ? 0 : terrain.rows;
+    field_cols_ = plane ? 0 : terrain.cols;
+    field_cell_cm_ = plane ? 0 : std::round(terrain.cell_m * 1e8) / 1e6;
+    field_height_cm_ = std::round(terrain.min_m * 1e8) / 1e6;
     stance_start_.fill(Vec3d::Zero());
 }
 
@@ -116,6 +116,13 @@ std::string PhysicsRun::summary_json() const {
     j["engine"] = "MuJoCo " + std::string(mj_versionString());
     j["medium"] = medium_ == Medium::Water ? "water" : "air";
     j["mass_kg"] = std::round(walk_->mass_kg() * 1000) / 1000;
+    if (field_rows_ == 0)
+        j["terrain"] = {{"kind", "plane"}, {"height_cm", field_height_cm_}};
+    else
+        j["terrain"] = {{"kind", "height_field"},
+                        {"rows", field_rows_},
+                        {"cols", field_cols_},
+                        {"cell_cm", field_cell_cm_}};
     j["buoyancy_n"] = std::round(walk_->buoyancy_n() * 10) / 10;
     j["mean_normal_force_n"] =
         frames_ > 0 ? std::round(force_sum_ / double(frames_) * 10) / 10 : 0.0;

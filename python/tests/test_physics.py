@@ -41,10 +41,18 @@ def test_reset_follows_the_walk_afresh(tmp_path):
     assert_same_columns(sim.frames(), columns)
 
 
-def test_bad_physics_names_and_worlds_are_errors():
+def test_bad_physics_names_are_errors():
     with pytest.raises(ValueError, match="physics"):
         aquasim.Simulation(terrain=FLAT, physics="bullet")
     with pytest.raises(ValueError, match="medium"):
         aquasim.Simulation(terrain=FLAT, physics="mujoco", medium="oil")
-    with pytest.raises(aquasim.Error, match="flat ground"):
-        aquasim.Simulation(terrain="tests/sim/data/slope_10.gdl", physics="mujoco")
+
+
+def test_a_slope_goes_into_mujoco_as_a_height_field():
+    sim = aquasim.Simulation(terrain="tests/sim/data/slope_10.gdl", physics="mujoco")
+    sim.run(1)
+    physics = sim.summary()["physics"]
+    assert physics["terrain"]["kind"] == "height_field"
+    assert physics["terrain"]["rows"] > 2
+    assert physics["terrain"]["cell_cm"] == 10
+    assert physics["tipped"] is False

@@ -147,6 +147,7 @@ TEST_CASE(
     CHECK(p["engine"] == "MuJoCo 2.2.2");
     CHECK(p["medium"] == "air");
     CHECK(p["mass_kg"].get<double>() == Approx(654.971).margin(0.01));
+    CHECK(p["terrain"]["kind"] == "plane");
     CHECK(p["mean_normal_force_n"].get<double>() ==
           Approx(p["mass_kg"].get<double>() * 9.81).epsilon(0.05));
     CHECK(p["tipped"] == false);

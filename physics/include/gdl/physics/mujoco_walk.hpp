@@ -2,10 +2,12 @@
 // (gdl2gltf ROBOT.assembly -o robot.xml) with the kinematic simulation's
 // joint angles as its position servos' targets, the body free. In water it
 // adds buoyancy (MuJoCo's fluid model gives drag and lift only). A first
-// slice of issue 22's physics: flat ground (the MJCF's floor plane) only.
+// slice of issue 22's physics: flat ground (the MJCF's floor plane) or the
+// world's terrain as a height field (gdl/physics/terrain_field.hpp).
 #pragma once
 
 #include "gdl/assembly.hpp"
+#include "gdl/physics/terrain_field.hpp"
 
 #include <array>
 #include <memory>
@@ -34,17 +36,29 @@ class MujocoWalk {
 public:
     // Loads `mjcf_path`, which gdl2gltf wrote from `assembly`. Throws
     // gdl::Error with MuJoCo's message when it does not compile.
-    MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, Medium medium);
+    // With `terrain`, the MJCF's floor plane gives way to it (the text with
+    // the field is written beside `mjcf_path`, as MJCF_PATH.terrain.xml, so
+    // that its mesh folder resolves).
+    MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, Medium medium,
+               const TerrainField* terrain = nullptr);
     ~MujocoWalk();
     MujocoWalk(const MujocoWalk&) = delete;
     MujocoWalk& operator=(const MujocoWalk&) = delete;
 
+    // Puts the robot in `posture` (the kinematic simulation's at the start):
+    // the body where its frame is, each joint at its angle (servo targets
+    // too), each pad as the terrain orients it; velocities zero.
+    void place(const Assembly& assembly, const Posture& posture);
     // Sets every servo's target to `posture`'s joint angle and advances `dt`.
     void follow(const Posture& posture, double dt);
     PhysicsFrame frame() const;
     double mass_kg() const;     // as MuJoCo reads the model
     double buoyancy_n() const;  // the upward force buoyancy adds in water (0 in air)
     double timestep_s() const;
+    // The height (world cm, Y up) of the ground MuJoCo stands the robot on
+    // at world (x, z): its floor plane or terrain field, by a ray from above;
+    // NaN where the ray meets neither.
+    double ground_y_cm(double x_cm, double z_cm) const;
 
 private:
     struct State;

@@ -21,8 +21,9 @@ public:
     ~PhysicsRun() override;
 
     // Exports the assembly's MJCF (gdl2gltf's writer) into a temporary
-    // folder, loads it and removes it. Throws gdl::Error when the world is
-    // not flat ground at y = 0: the terrain does not go into MuJoCo yet.
+    // folder, puts the world's terrain in it as a height field, loads it and
+    // removes it, and places the robot as the simulation has it at rest.
+    // Throws gdl::Error when the world has no terrain.
     void start(const sim::Simulation& sim) override;
     void follow(const sim::Simulation& sim) override;
     std::string csv_columns() const override;
@@ -35,6 +36,8 @@ private:
     std::unique_ptr<MujocoWalk> walk_;
     double wall_s_ = 0, sim_s_ = 0, force_sum_ = 0;
     long frames_ = 0;
+    int field_rows_ = 0, field_cols_ = 0;  // 0: the floor plane
+    double field_cell_cm_ = 0, field_height_cm_ = 0;
     std::vector<double> path_cm_, tilt_deg_, slip_cm_;
     std::array<Vec3d, 6> stance_start_;
     std::array<bool, 6> down_{};
