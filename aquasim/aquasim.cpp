@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
     app.add_option("--physics", physics,
                    "with --headless: follow the walk in a physics engine: mujoco (MuJoCo 2.2.2; "
-                   "flat ground at y = 0 only, physics/README.md)");
+                   "the world's terrain as a height field, physics/README.md)");
     app.add_option("--medium", medium, "with --physics: water (default) or air");
 #ifdef AQUASIM_WINDOW
     std::string screenshot, size;

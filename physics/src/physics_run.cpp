@@ -20,6 +20,13 @@ namespace {
 // A body tilted this far has fallen over.
 constexpr double kTippedDeg = 45;
 
+// The kinematic body's up axis from the vertical, from its roll and pitch.
+double kinematic_tilt_deg(const sim::FrameRecord& k) {
+    constexpr double kDeg = 3.14159265358979323846 / 180;
+    const double c = std::cos(k.body_rpy_deg.x() * kDeg) * std::cos(k.body_rpy_deg.y() * kDeg);
+    return std::acos(std::clamp(c, -1.0, 1.0)) / kDeg;
+}
+
 nlohmann::ordered_json stats(std::vector<double> v) {
     return nlohmann::ordered_json::parse(sim::percentiles_json(std::move(v)));
 }
@@ -89,10 +96,25 @@ void PhysicsRun::follow(const sim::Simulation& sim) {
         }
         down_[leg] = down;
     }
+    // Where the static-stability margin and the physics disagree: the
+    // kinematic robot is statically stable, yet MuJoCo's body tips away from
+    // the kinematic one or a standing pad slides off its foothold.
+    const bool tips = last_.tilt_deg - kinematic_tilt_deg(k) > kDisagreeTiltDeg;
+    const bool slides = *std::max_element(slip_now_.begin(), slip_now_.end()) > kDisagreeSlipCm;
+    disagrees_ = k.stability_margin_cm > 0 && (tips || slides);
+    if (k.stability_margin_cm > 0) ++positive_margin_frames_;
+    if (disagrees_) {
+        if (disagree_frames_ == 0) first_disagree_t_ = k.t;
+        ++disagree_frames_;
+        disagree_tilt_frames_ += tips;
+        disagree_slip_frames_ += slides;
+    }
+    if (k.stability_margin_cm <= 0 && !tips && !slides) ++unstable_but_standing_frames_;
 }
 
 std::string PhysicsRun::csv_columns() const {
-    std::string h = ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg";
+    std::string h =
+        ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg,physics_disagrees";
     for (int n = 1; n <= 6; ++n)
         h += ",foot" + std::to_string(n) + "_normal_n,foot" + std::to_string(n) + "_slip_cm";
     return h;
@@ -101,8 +123,8 @@ std::string PhysicsRun::csv_columns() const {
 std::string PhysicsRun::csv_values() const {
     std::string out;
     char b[96];
-    std::snprintf(b, sizeof b, ",%.4f,%.4f,%.4f,%.4f", last_.body.x(), last_.body.y(),
-                  last_.body.z(), last_.tilt_deg);
+    std::snprintf(b, sizeof b, ",%.4f,%.4f,%.4f,%.4f,%d", last_.body.x(), last_.body.y(),
+                  last_.body.z(), last_.tilt_deg, disagrees_ ? 1 : 0);
     out += b;
     for (std::size_t leg = 0; leg < 6; ++leg) {
         std::snprintf(b, sizeof b, ",%.2f,%.4f", last_.normal_n[leg], slip_now_[leg]);
@@ -131,6 +153,18 @@ std::string PhysicsRun::summary_json() const {
     j["foot_slip_cm"] = stats(slip_cm_);
     j["tipped"] =
         !tilt_deg_.empty() && *std::max_element(tilt_deg_.begin(), tilt_deg_.end()) > kTippedDeg;
+    nlohmann::ordered_json m;
+    m["frames"] = disagree_frames_;
+    m["first_t"] = disagree_frames_ > 0
+                       ? nlohmann::ordered_json(std::round(first_disagree_t_ * 1e6) / 1e6)
+                       : nlohmann::ordered_json(nullptr);
+    m["tipping_frames"] = disagree_tilt_frames_;
+    m["sliding_frames"] = disagree_slip_frames_;
+    m["positive_margin_frames"] = positive_margin_frames_;
+    m["unstable_but_standing_frames"] = unstable_but_standing_frames_;
+    m["tilt_threshold_deg"] = kDisagreeTiltDeg;
+    m["slip_threshold_cm"] = kDisagreeSlipCm;
+    j["margin_disagreement"] = m;
     // Wall time: the one number that differs between runs (as frames_per_second).
     j["real_time_factor"] = wall_s_ > 0 ? std::round(sim_s_ / wall_s_ * 10) / 10 : 0.0;
     return j.dump();

@@ -29,8 +29,11 @@ gdl::Box terrain_bounds(const sim::World& world) {
 // micrometre off to each side before the point counts as a hole.
 std::optional<sim::SegmentHit> ground_at(const sim::World& world, double x, double z) {
     constexpr double kNudge = 1e-4;  // cm
-    for (const auto& [dx, dz] : {std::pair{0.0, 0.0}, {kNudge, kNudge / 3}, {-kNudge, -kNudge / 3},
-                                 {kNudge / 3, -kNudge}, {-kNudge / 3, kNudge}})
+    for (const auto& [dx, dz] : {std::pair{0.0, 0.0},
+                                 {kNudge, kNudge / 3},
+                                 {-kNudge, -kNudge / 3},
+                                 {kNudge / 3, -kNudge},
+                                 {-kNudge / 3, kNudge}})
         if (auto hit = world.ground_below(x + dx, z + dz, sim::kTerrainMask)) return hit;
     return std::nullopt;
 }

@@ -116,11 +116,12 @@ TEST_CASE("a world without terrain gives MuJoCo nothing to stand on: an error th
 
 namespace {
 
-nlohmann::json physics_summary(const std::string& terrain, const std::string& name) {
+nlohmann::json physics_summary(const std::string& terrain, const std::string& name,
+                               double seconds = 3) {
     const std::string summary = scratch() + "/" + name + ".json";
-    const std::string command = std::string(AQUASIM_EXE) +
-                                " --headless -q --duration 4 --physics mujoco --terrain " +
-                                terrain + " --summary '" + summary + "'";
+    const std::string command = std::string(AQUASIM_EXE) + " --headless -q --duration " +
+                                std::to_string(seconds) + " --physics mujoco --terrain " + terrain +
+                                " --summary '" + summary + "'";
     REQUIRE(std::system(command.c_str()) == 0);
     std::ifstream in(summary);
     return nlohmann::json::parse(in)["physics"];
@@ -143,4 +144,19 @@ TEST_CASE("in water the walk under MuJoCo does not tip on a 10-degree slope or o
         CHECK(p["foot_slip_cm"]["p95"].get<double>() < 5);
         CHECK(p["mean_normal_force_n"].get<double>() > 0.5 * (6425 - 4391));
     }
+}
+
+TEST_CASE(
+    "on a 20-degree slope in water the pads slide while the static-stability margin says the "
+    "robot stands: the summary counts those frames",
+    "[physics][terrain][cli]") {
+    const nlohmann::json m =
+        physics_summary("tests/sim/data/slope_20.gdl", "slope_20", 2)["margin_disagreement"];
+    INFO(m.dump());
+    CHECK(m["positive_margin_frames"].get<int>() == 60);
+    CHECK(m["sliding_frames"].get<int>() > 10);
+    CHECK(m["frames"].get<int>() >= m["sliding_frames"].get<int>());
+    CHECK(m["first_t"].get<double>() > 0);
+    CHECK(m["first_t"].get<double>() < 2);
+    CHECK(m["tipping_frames"] == 0);
 }

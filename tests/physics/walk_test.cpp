@@ -151,11 +151,16 @@ TEST_CASE(
     CHECK(p["mean_normal_force_n"].get<double>() ==
           Approx(p["mass_kg"].get<double>() * 9.81).epsilon(0.05));
     CHECK(p["tipped"] == false);
+    // Statically stable every frame, and the physics agrees.
+    CHECK(p["margin_disagreement"]["frames"] == 0);
+    CHECK(p["margin_disagreement"]["first_t"].is_null());
+    CHECK(p["margin_disagreement"]["positive_margin_frames"] == 180);
     for (const char* key : {"body_path_error_cm", "body_tilt_deg", "foot_slip_cm"})
         for (const char* stat : {"p50", "p95", "max"}) CHECK(p[key][stat].is_number());
     CHECK(p["real_time_factor"].get<double>() >= 5);
     CHECK(a["csv_header"].get<std::string>().find(
-              ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg,foot1_normal_n,"
+              ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg,physics_disagrees,"
+              "foot1_normal_n,"
               "foot1_slip_cm,") != std::string::npos);
     // In water buoyancy takes most of the load off the feet.
     CHECK(water["physics"]["medium"] == "water");

@@ -12,6 +12,13 @@
 
 namespace gdl::physics {
 
+// A frame where the kinematic static-stability margin is positive but the
+// physics disagrees: MuJoCo's body tilts this much further from the vertical
+// than the kinematic body, or a standing pad is this far from where it was
+// set down (issue 22's slip bound).
+constexpr double kDisagreeTiltDeg = 5;
+constexpr double kDisagreeSlipCm = 2;
+
 // "water" or "air"; throws gdl::Error for anything else.
 Medium medium_from_name(const std::string& name);
 
@@ -43,6 +50,10 @@ private:
     std::array<bool, 6> down_{};
     std::array<double, 6> slip_now_{};
     PhysicsFrame last_;
+    bool disagrees_ = false;
+    long disagree_frames_ = 0, disagree_tilt_frames_ = 0, disagree_slip_frames_ = 0;
+    long positive_margin_frames_ = 0, unstable_but_standing_frames_ = 0;
+    double first_disagree_t_ = 0;
 };
 
 }  // namespace gdl::physics
