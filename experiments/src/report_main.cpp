@@ -55,10 +55,14 @@ std::vector<std::string> series_of(const Table& t) {
 }
 
 // The values of `column` (worlds, gaits) in the order the sweep ran them.
+// `physics_world` is empty for the runs MuJoCo did not follow: not a group.
 std::vector<std::string> values_of(const Table& t, const std::string& column = "world") {
     std::vector<std::string> w;
-    for (std::size_t r = 0; r < t.rows.size(); ++r)
-        if (std::find(w.begin(), w.end(), t.at(r, column)) == w.end()) w.push_back(t.at(r, column));
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const std::string& v = t.at(r, column);
+        if (v.empty() && column == "physics_world") continue;
+        if (std::find(w.begin(), w.end(), v) == w.end()) w.push_back(v);
+    }
     return w;
 }
 
@@ -79,13 +83,13 @@ Grouped group(const Table& t, const std::string& column, const std::string& by =
 }
 
 Figure box(const Table& t, const std::string& name, const std::string& column,
-           const std::string& title, const std::string& unit) {
+           const std::string& title, const std::string& unit, const std::string& by = "world") {
     Figure f{name, title, "", ""};
     if (t.column(column) < 0) {
         f.caption = "results.csv has no column `" + column + "`.";
         return f;
     }
-    f.svg = box_plot(title, unit, group(t, column));
+    f.svg = box_plot(title, unit, group(t, column, by));
     f.caption = "Each dot is one run (`" + column +
                 "`); boxes span the quartiles, the thick line is "
                 "the median, whiskers reach the extremes.";
@@ -203,6 +207,29 @@ std::string html_table(const std::string& md) {
     return out + "</table>\n";
 }
 
+// Columns for the physics section: `physics_world`, each world with its
+// medium ("slope, water"), and `physics_load_ratio`, the mean normal force
+// over the robot's weight less buoyancy (1: the pads bear the robot).
+void add_physics_columns(Table& t) {
+    t.columns.push_back("physics_world");
+    t.columns.push_back("physics_load_ratio");
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const std::string medium = t.at(r, "physics_medium");
+        auto force = t.number(r, "physics_mean_normal_force_n");
+        auto mass = t.number(r, "physics_mass_kg");
+        auto buoyancy = t.number(r, "physics_buoyancy_n");
+        const double weight = mass ? *mass * 9.81 - buoyancy.value_or(0) : 0;
+        t.rows[r].push_back(medium.empty() ? "" : t.at(r, "world") + ", " + medium);
+        t.rows[r].push_back(force && weight > 0 ? fmt(*force / weight) : "");
+    }
+}
+
+bool has_physics(const Table& t) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r)
+        if (!t.at(r, "physics_medium").empty()) return true;
+    return false;
+}
+
 struct ReportOptions {
     std::string dir, output;
 };
@@ -210,6 +237,7 @@ struct ReportOptions {
 int write_report(const ReportOptions& o) {
     Table t = read_csv(o.dir + "/results.csv");
     add_distance_ratio(t);
+    add_physics_columns(t);
     for (const char* c : {"world", "status", "id", "index"})
         if (t.column(c) < 0)
             throw Error(o.dir + "/results.csv: error: no column '" + c +
@@ -232,7 +260,12 @@ int write_report(const ReportOptions& o) {
         box(t, "ik", "ik_failures", "IK failures per run", "count"),
         box(t, "fps", "frames_per_second", "Simulated frames per second of wall time", "frames/s"),
         box(t, "collisions", "collisions_robot_terrain", "Terrain collisions per run", "count"),
-        box(t, "self_collisions", "collisions_self", "Self collisions per run", "count")};
+        box(t, "self_collisions", "collisions_self", "Self collisions per run", "count"),
+        box(t, "slip", "physics_foot_slip_cm_p95", "p95 pad slip in stance under MuJoCo", "cm",
+            "physics_world"),
+        box(t, "load", "physics_load_ratio",
+            "Mean normal force over weight (less buoyancy) under MuJoCo", "ratio",
+            "physics_world")};
     const std::vector<std::pair<std::string, std::string>> p95 = {
         {"penetration_cm_p95", "pen."},
         {"gap_cm_p95", "gap"},
@@ -322,6 +355,27 @@ int write_report(const ReportOptions& o) {
         figure(figs[7]);
     } else {
         para("The runs checked no collisions (`--collisions off`).");
+    }
+    section("Physics");
+    if (has_physics(t)) {
+        para(
+            "Medians per world, medium and placement mode of the runs followed by MuJoCo "
+            "(`physics = \"mujoco\"`): the p95 of each pad's slip in stance (cm), the mean "
+            "total normal force (N) and that force over the robot's weight less buoyancy, the "
+            "p95 body path error against the kinematic body (cm), and the frames where the "
+            "static-stability margin was positive while the robot tipped or a pad slid "
+            "(physics/README.md). Lower slip is better.");
+        table(side_by_side(t,
+                           {{"physics_foot_slip_cm_p95", "slip"},
+                            {"physics_mean_normal_force_n", "force"},
+                            {"physics_load_ratio", "load"},
+                            {"physics_body_path_error_cm_p95", "path"},
+                            {"physics_margin_disagreement_frames", "disagree"}},
+                           "physics_world"));
+        figure(figs[8]);
+        figure(figs[9]);
+    } else {
+        para("No run was followed by MuJoCo (`physics` not set, or `off`).");
     }
     section("Speed of the simulation");
     figure(figs[5]);

@@ -12,8 +12,9 @@
 
 namespace gdl::experiments {
 
-const std::vector<std::string> kSweepOptions = {
-    "duration", "dt", "speed", "heading", "turn", "gait", "placement", "collisions", "seed"};
+const std::vector<std::string> kSweepOptions = {"duration", "dt",     "speed",     "heading",
+                                                "turn",     "gait",   "placement", "collisions",
+                                                "physics",  "medium", "seed"};
 
 namespace {
 
@@ -102,6 +103,9 @@ public:
         if (o == "gait") return word({"tripod", "wave", "ripple"});
         if (o == "placement") return word({"1994", "improved"});
         if (o == "collisions") return word({"off", "report", "avoid"});
+        // physics off: the kinematic walk alone; mujoco: --physics mujoco.
+        if (o == "physics") return word({"off", "mujoco"});
+        if (o == "medium") return word({"water", "air"});
         // seed: replicates; each value is mixed into the run's derived seed.
         if (v.kind != Node::Kind::integer || v.integer < 0)
             fail(v, "'seed' takes integers of 0 or more, not " + v.kind_name());
@@ -223,6 +227,19 @@ public:
                  "the spec names no worlds (add [[worlds]] with name = \"bundled\" for the bundled "
                  "one)");
         if (!have_options) fail(1, 0, "the spec has no [options] table");
+        const auto axis = [&](const std::string& name) {
+            return std::find_if(s.axes.begin(), s.axes.end(),
+                                [&](const SweepAxis& a) { return a.option == name; });
+        };
+        if (axis("medium") != s.axes.end()) {
+            const auto physics = axis("physics");
+            if (physics == s.axes.end() || std::find(physics->values.begin(), physics->values.end(),
+                                                     "mujoco") == physics->values.end()) {
+                for (const Member& m : root.find("options")->members)
+                    if (m.key == "medium")
+                        fail(m, "'medium' is the physics' medium: it needs physics = \"mujoco\"");
+            }
+        }
         if (s.name.empty()) s.name = fs::path(path_).stem().string();
         return s;
     }
@@ -280,12 +297,27 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
             for (const std::string& f : world.water) r.args.insert(r.args.end(), {"--water", f});
             for (const std::string& f : world.libraries)
                 r.args.insert(r.args.end(), {"--library", f});
+            // A kinematic run (physics off) has no medium: it runs once, for
+            // the medium listed first, and its medium is left empty.
+            bool kinematic = false, repeated = false;
+            for (std::size_t a = 0; a < spec.axes.size(); ++a)
+                kinematic |=
+                    spec.axes[a].option == "physics" && spec.axes[a].values[pick[a]] == "off";
             for (std::size_t a = 0; a < spec.axes.size(); ++a) {
-                const std::string& v = spec.axes[a].values[pick[a]];
-                r.params.emplace_back(spec.axes[a].option, v);
-                key += spec.axes[a].option + "=" + v + "\n";
-                if (spec.axes[a].option != "seed")
-                    r.args.insert(r.args.end(), {"--" + spec.axes[a].option, v});
+                const std::string& option = spec.axes[a].option;
+                std::string v = spec.axes[a].values[pick[a]];
+                if (option == "medium" && kinematic) {
+                    repeated = pick[a] > 0;
+                    v.clear();
+                }
+                r.params.emplace_back(option, v);
+                key += option + "=" + v + "\n";
+                if (option == "seed" || v.empty() || (option == "physics" && v == "off")) continue;
+                r.args.insert(r.args.end(), {"--" + option, v});
+            }
+            if (repeated) {
+                if (!next_combination(pick, spec.axes)) break;
+                continue;
             }
             std::uint64_t h = mix(fnv1a(key));
             // 32 bits: every integer type a --seed option could be read into holds it.

@@ -7,7 +7,7 @@ endif()
 gdl_add_test(NAME sweep_spec_test SOURCES sweep_spec_test.cpp LIBS gdl_experiments LABELS sim sweep)
 
 if(TARGET aquasim)
-  foreach(_script spec_errors resume failing_run emit_jobs report slurm)
+  foreach(_script spec_errors resume failing_run emit_jobs report physics_report slurm)
     add_test(NAME sweep_${_script}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${_script}.sh $<TARGET_FILE:aquasim>
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -158,3 +158,44 @@ TEST_CASE("the example specs in experiments/sweeps load, each world's files foun
     for (const auto& w : quick.worlds)
         for (const auto& f : w.terrain) CHECK(fs::is_regular_file(f));
 }
+
+TEST_CASE(
+    "physics and medium: --physics mujoco --medium per run; a kinematic run once, without "
+    "a medium") {
+    const std::string text =
+        "[options]\nduration = 2\nphysics = [\"off\", \"mujoco\"]\n"
+        "medium = [\"water\", \"air\"]\n[[worlds]]\nname = \"slope\"\n"
+        "terrain = [\"" +
+        kSlope + "\"]\n";
+    auto runs = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("physics.toml", text)));
+    REQUIRE(runs.size() == 3);  // off; mujoco in water; mujoco in air
+    auto args_of = [](const gdl::experiments::SweepRun& r) {
+        return std::vector<std::string>(r.args.begin() + 2, r.args.end() - 2);  // no files, seed
+    };
+    CHECK(args_of(runs[0]) == std::vector<std::string>{"--duration", "2"});
+    CHECK(args_of(runs[1]) ==
+          std::vector<std::string>{"--duration", "2", "--physics", "mujoco", "--medium", "water"});
+    CHECK(args_of(runs[2]) ==
+          std::vector<std::string>{"--duration", "2", "--physics", "mujoco", "--medium", "air"});
+    CHECK(runs[0].params[2] == std::make_pair(std::string("medium"), std::string()));
+    for (std::size_t i = 0; i < runs.size(); ++i) CHECK(runs[i].index == i);
+    CHECK(runs[1].id != runs[2].id);
+}
+
+TEST_CASE("a medium without physics = \"mujoco\" is an error at the medium's line") {
+    const std::string path =
+        write_spec("medium.toml",
+                   "[options]\nduration = 2\nmedium = \"air\"\n[[worlds]]\nname = \"bundled\"\n");
+    try {
+        gdl::experiments::load_sweep_spec(path);
+        FAIL("no error");
+    } catch (const gdl::ParseError& e) {
+        CHECK(e.diagnostic().line == 3);
+        CHECK(std::string(e.what()).find("needs physics = \"mujoco\"") != std::string::npos);
+    }
+    const std::string bad = write_spec(
+        "engine.toml", "[options]\nphysics = \"bullet\"\n[[worlds]]\nname = \"bundled\"\n");
+    CHECK_THROWS_WITH(gdl::experiments::load_sweep_spec(bad),
+                      Catch::Contains("unknown physics 'bullet' (known: off, mujoco)"));
+}
