@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
                    "recorded in the summary (the simulation draws no random numbers)");
     app.add_flag("-q,--quiet", h.quiet, "no progress or result line on stderr");
     app.add_option("--physics", physics,
-                   "with --headless: follow the walk in a physics engine: mujoco (MuJoCo 2.2.2; "
+                   "follow the walk in a physics engine: mujoco (MuJoCo 2.2.2; "
                    "the world's terrain as a height field, physics/README.md)");
     app.add_option("--medium", medium, "with --physics: water (default) or air");
 #ifdef AQUASIM_WINDOW
@@ -178,7 +178,6 @@ int main(int argc, char** argv) {
         if (!physics.empty()) {
             if (physics != "mujoco")
                 throw gdl::UsageError("--physics " + physics + ": the engine is mujoco");
-            if (!headless) throw gdl::UsageError("--physics needs --headless (for now)");
             if (medium != "water" && medium != "air")
                 throw gdl::UsageError("--medium " + medium + ": expected water or air");
             follower =
@@ -198,6 +197,7 @@ int main(int argc, char** argv) {
         w.show_feet = show_feet;
         w.frames = frames;
         w.quiet = h.quiet;
+        w.follower = follower.get();
         if (!size.empty()) gdl::viewer::parse_size(size, w.width, w.height);
         return gdl::ExitCode(gdl::viewer::run_sim_window(w));
 #else

@@ -172,6 +172,34 @@ void MujocoWalk::follow(const Posture& posture, double dt) {
     }
 }
 
+void MujocoWalk::posture(const Assembly& assembly, Posture& posture) const {
+    const mjModel* m = s_->m;
+    const mjData* d = s_->d;
+    for (int j = 0; j < m->njnt; ++j) {
+        if (m->jnt_type[j] != mjJNT_HINGE) continue;
+        const int f = assembly.find_frame(mj_id2name(m, mjOBJ_JOINT, j));
+        if (f >= 0) posture.angles[std::size_t(f)] = d->qpos[m->jnt_qposadr[j]] * 180 / kPi;
+    }
+    // A free frame's placement is relative to its parent, whose world
+    // transform the angles above (and the static frames) give.
+    Eigen::Matrix3d quarter;
+    quarter << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    const auto set_free = [&](int body) {
+        const int f = assembly.find_frame(mj_id2name(m, mjOBJ_BODY, body));
+        if (f < 0 || assembly.frames[std::size_t(f)].kind != FrameKind::Free) return;
+        const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r(d->xmat + 9 * body);
+        Mat4d world = Mat4d::Identity();
+        world.topLeftCorner<3, 3>() = quarter.transpose() * Eigen::Matrix3d(r);
+        world.topRightCorner<3, 1>() = to_world_cm(d->xpos + 3 * body);
+        const int parent = assembly.frames[std::size_t(f)].parent;
+        const Mat4d above = parent < 0 ? Mat4d::Identity()
+                                       : world_transforms(assembly, posture)[std::size_t(parent)];
+        posture.placements[std::size_t(f)] = above.inverse() * world;
+    };
+    set_free(s_->body);
+    for (int pad : s_->pads) set_free(pad);
+}
+
 PhysicsFrame MujocoWalk::frame() const {
     const mjModel* m = s_->m;
     const mjData* d = s_->d;

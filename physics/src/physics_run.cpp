@@ -64,6 +64,18 @@ void PhysicsRun::start(const sim::Simulation& sim) {
     }
     fs::remove_all(dir);  // MuJoCo has read the model and its meshes
     walk_->place(sim.assembly(), sim.posture());
+    assembly_ = &sim.assembly();
+    // A run started again (the window's reset) measures afresh.
+    path_cm_.clear();
+    tilt_deg_.clear();
+    slip_cm_.clear();
+    down_.fill(false);
+    slip_now_.fill(0);
+    wall_s_ = sim_s_ = force_sum_ = 0;
+    frames_ = disagree_frames_ = disagree_tilt_frames_ = disagree_slip_frames_ = 0;
+    positive_margin_frames_ = unstable_but_standing_frames_ = 0;
+    disagrees_ = false;
+    last_ = walk_->frame();
     const bool plane = is_flat(terrain);
     field_rows_ = plane ? 0 : terrain.rows;
     field_cols_ = plane ? 0 : terrain.cols;
@@ -110,6 +122,12 @@ void PhysicsRun::follow(const sim::Simulation& sim) {
         disagree_slip_frames_ += slides;
     }
     if (k.stability_margin_cm <= 0 && !tips && !slides) ++unstable_but_standing_frames_;
+}
+
+bool PhysicsRun::pose(gdl::Posture& posture) const {
+    if (!walk_ || !assembly_) return false;
+    walk_->posture(*assembly_, posture);
+    return true;
 }
 
 std::string PhysicsRun::csv_columns() const {

@@ -106,3 +106,35 @@ TEST_CASE("aquasim --robot: a file that is not a conversion of the assembly is a
               log) == 1);
     CHECK(run(aquasim + " --screenshot " + quote(dir + "/x.png") + " --lod fine 2> " + log) == 1);
 }
+
+namespace {
+
+// Pixels of the follower's translucent cyan (blue and green well above red).
+std::size_t cyan_pixels(const gdl::Image& image) {
+    std::size_t n = 0;
+    const int c = image.components;
+    for (std::size_t i = 0; c >= 3 && i + 2 < image.pixels.size(); i += std::size_t(c)) {
+        const int r = image.pixels[i], g = image.pixels[i + 1], b = image.pixels[i + 2];
+        n += b - r > 64 && g - r > 51;
+    }
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "with --physics mujoco the window draws MuJoCo's robot over the kinematic one, translucent "
+    "cyan, where the two part") {
+    ensure_display();
+    const std::string dir = scratch_dir("sim-physics");
+    const std::string slope = quote(std::string(GDL_SOURCE_DIR) + "/tests/sim/data/slope_10.gdl");
+    const gdl::Image kinematic = walk_picture(dir, "kinematic", "--terrain " + slope);
+    const gdl::Image both =
+        walk_picture(dir, "physics", "--terrain " + slope + " --physics mujoco");
+    INFO("cyan pixels: " << cyan_pixels(both) << " with MuJoCo's robot, " << cyan_pixels(kinematic)
+                         << " without; differing pixels " << differing_pixels(kinematic, both));
+    CHECK(cyan_pixels(kinematic) == 0);
+    CHECK(cyan_pixels(both) > 100);
+    // The same robot in nearly the same place: a fringe, not a second robot.
+    CHECK(differing_pixels(kinematic, both) < std::size_t(both.width * both.height / 20));
+}

@@ -3,6 +3,7 @@
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
+#include <osg/BlendFunc>
 #include <osg/Material>
 #include <osg/Point>
 #include <osgText/Text>
@@ -84,11 +85,32 @@ SimScene::SimScene(const SimWindowSettings& settings)
         stats_ += converted_robot_->stats();
     }
 
+    follower_ = settings.follower;
+    if (follower_) {
+        follower_->start(*sim_);
+        Posture p = sim_->posture();
+        if (follower_->pose(p)) {
+            followed_ = std::make_unique<AssemblyGraph>(sim_->assembly(), p, load);
+            // One translucent colour over every part, drawn after the opaque
+            // robot: where the two robots part, the follower's shows.
+            osg::StateSet* ss = followed_->root()->getOrCreateStateSet();
+            osg::ref_ptr<osg::Material> tint = new osg::Material;
+            tint->setDiffuse(osg::Material::FRONT_AND_BACK, {0.2f, 0.9f, 1.f, 0.45f});
+            tint->setAmbient(osg::Material::FRONT_AND_BACK, {0.1f, 0.4f, 0.5f, 0.45f});
+            ss->setAttribute(tint.get(), osg::StateAttribute::ON | osg::StateAttribute::OVERRIDE);
+            ss->setTextureMode(0, GL_TEXTURE_2D,
+                               osg::StateAttribute::OFF | osg::StateAttribute::OVERRIDE);
+            ss->setAttributeAndModes(new osg::BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA));
+            ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
+        }
+    }
+
     lods_ = LodForcing(robot_root());
     lods_.set(settings.lod_level);
     osg::ref_ptr<osg::Node> lit = default_light();
     lit->asGroup()->addChild(world_.get());
     lit->asGroup()->addChild(robot_root());
+    if (followed_) lit->asGroup()->addChild(followed_->root());
     feet_ = new osg::Geode;
     segments_ = dynamic_lines(GL_LINES, {1.f, 0.85f, 0.1f, 1.f});
     contacts_ = dynamic_lines(GL_POINTS, {1.f, 0.15f, 0.15f, 1.f});
@@ -191,15 +213,20 @@ void SimScene::advance_to(double seconds) {
     frame_rate_.tick(seconds);
     const double dt = sim_->settings().dt;
     int budget = std::max(1, int(0.25 / dt));
-    while (sim_->time() + dt <= seconds - start_ && budget-- > 0 && !sim_->stopped()) sim_->step();
+    while (sim_->time() + dt <= seconds - start_ && budget-- > 0 && !sim_->stopped()) step();
     if (budget <= 0) start_ = seconds - sim_->time();  // too slow for real time: let the clock slip
     update();
 }
 
 void SimScene::run_for(double seconds) {
     const long steps = std::lround(seconds / sim_->settings().dt);
-    for (long i = 0; i < steps && !sim_->stopped(); ++i) sim_->step();
+    for (long i = 0; i < steps && !sim_->stopped(); ++i) step();
     update();
+}
+
+void SimScene::step() {
+    sim_->step();
+    if (follower_) follower_->follow(*sim_);
 }
 
 void SimScene::update() {
@@ -212,6 +239,7 @@ void SimScene::update() {
         robot_->set_posture(p);
     else
         converted_robot_->set_posture(p);
+    if (followed_ && follower_->pose(p)) followed_->set_posture(p);
     if (feet_on_) update_feet();
     update_collisions();
     // osgText lays the glyphs out again and re-uploads them on every
@@ -348,6 +376,7 @@ void SimScene::next_placement() {
 
 void SimScene::reset() {
     sim_->reset();
+    if (follower_) follower_->start(*sim_);
     last_pair_.clear();
     start_ = -1;
     update();

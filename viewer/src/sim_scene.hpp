@@ -70,6 +70,9 @@ private:
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<AssemblyGraph> robot_;                // drawn from the assembly's parts
     std::unique_ptr<ConvertedAssembly> converted_robot_;  // or from its conversion
+    sim::RunFollower* follower_ = nullptr;
+    std::unique_ptr<AssemblyGraph> followed_;  // the follower's robot (its pose()), translucent
+    void step();                               // the simulation, then the follower
     osg::ref_ptr<osg::Group> root_, world_;
     Hud hud_;
     osg::ref_ptr<osg::Fog> fog_;

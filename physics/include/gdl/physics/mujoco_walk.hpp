@@ -52,6 +52,10 @@ public:
     // Sets every servo's target to `posture`'s joint angle and advances `dt`.
     void follow(const Posture& posture, double dt);
     PhysicsFrame frame() const;
+    // MuJoCo's robot as an assembly posture: `posture` (the kinematic one)
+    // with the body's and the pads' placements and every hinge's angle
+    // replaced by MuJoCo's.
+    void posture(const Assembly& assembly, Posture& posture) const;
     double mass_kg() const;     // as MuJoCo reads the model
     double buoyancy_n() const;  // the upward force buoyancy adds in water (0 in air)
     double timestep_s() const;

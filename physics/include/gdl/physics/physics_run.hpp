@@ -37,10 +37,13 @@ public:
     std::string csv_values() const override;
     std::string summary_key() const override { return "physics"; }
     std::string summary_json() const override;
+    // MuJoCo's robot, for the window (aquasim --physics mujoco without --headless).
+    bool pose(gdl::Posture& posture) const override;
 
 private:
     Medium medium_;
     std::unique_ptr<MujocoWalk> walk_;
+    const Assembly* assembly_ = nullptr;
     double wall_s_ = 0, sim_s_ = 0, force_sum_ = 0;
     long frames_ = 0;
     int field_rows_ = 0, field_cols_ = 0;  // 0: the floor plane

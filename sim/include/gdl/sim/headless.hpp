@@ -24,6 +24,13 @@ public:
     virtual std::string csv_values() const = 0;      // ",value,..." of the last frame
     virtual std::string summary_key() const = 0;     // its key in the summary
     virtual std::string summary_json() const = 0;    // a JSON object
+    // The followed robot's own pose now, for the window to draw beside the
+    // simulation's: `posture` comes in as the simulation's and is changed
+    // where the follower's robot differs. False: nothing to draw.
+    virtual bool pose(gdl::Posture& posture) const {
+        (void)posture;
+        return false;
+    }
 };
 
 struct HeadlessSettings {

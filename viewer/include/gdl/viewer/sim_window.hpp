@@ -3,6 +3,7 @@
 // the one builder. Keys as in the thesis, chapter VI (sim_window_keys()).
 #pragma once
 
+#include "gdl/sim/headless.hpp"
 #include "gdl/sim/simulation.hpp"
 
 #include <string>
@@ -32,6 +33,10 @@ struct SimWindowSettings {
     bool fog = false;        // start with the underwater look
     bool show_feet = false;  // start with the feet's segments and contact points shown
     bool quiet = false;
+    // Not owned; null: none. Told of the start and of every step as in a
+    // headless run; its pose() (aquasim --physics mujoco: MuJoCo's robot)
+    // is drawn beside the simulation's, translucent.
+    sim::RunFollower* follower = nullptr;
     int frames =
         0;  // > 0: draw this many frames after the first in the window, print the rate, exit
 };
