@@ -61,18 +61,23 @@ TerrainField sample_terrain(const sim::World& world, double cell_cm) {
     const double cell = std::max(cell_cm, span / (kMaxFieldSide - 1));
     TerrainField f;
     f.cell_m = cell / 100;
-    f.cols = std::max(2, int(std::ceil((b.max.x() - b.min.x()) / cell)) + 1);
-    f.rows = std::max(2, int(std::ceil((b.max.z() - b.min.z()) / cell)) + 1);
-    f.x0_m = b.min.x() / 100;
-    f.y0_m = -b.max.z() / 100;  // MuJoCo y = -world z: the first row is the world's largest z
+    // The samples lie half a cell off the terrain's own bounds, which are
+    // where designed worlds put their edges (a step's riser at x = 0): MuJoCo
+    // joins samples by straight lines, so a riser between two samples becomes
+    // a ramp a cell wide centred on it, where a riser on a sample would ramp
+    // a whole cell to one side of it. One sample more each way covers the
+    // bounds; those past them take the height at the bound.
+    f.cols = std::max(2, int(std::ceil((b.max.x() - b.min.x()) / cell)) + 2);
+    f.rows = std::max(2, int(std::ceil((b.max.z() - b.min.z()) / cell)) + 2);
+    f.x0_m = (b.min.x() - cell / 2) / 100;
+    f.y0_m = -(b.max.z() + cell / 2) / 100;  // MuJoCo y = -world z: the first row is the largest z
     f.height_m.assign(std::size_t(f.rows) * std::size_t(f.cols),
                       std::numeric_limits<double>::quiet_NaN());
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (int r = 0; r < f.rows; ++r)
         for (int c = 0; c < f.cols; ++c) {
-            // Samples past the far edge (the grid's rounding up) are clamped onto it.
-            const double x = std::min(b.min.x() + c * cell, b.max.x());
-            const double z = std::max(b.max.z() - r * cell, b.min.z());
+            const double x = std::clamp(b.min.x() + (c - 0.5) * cell, b.min.x(), b.max.x());
+            const double z = std::clamp(b.max.z() - (r - 0.5) * cell, b.min.z(), b.max.z());
             const auto hit = ground_at(world, x, z);
             if (!hit) {
                 ++f.holes;

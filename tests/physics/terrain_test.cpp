@@ -90,6 +90,18 @@ TEST_CASE("MuJoCo's ground is the world's terrain: a slope exactly, rough ground
         CHECK(missing == 0);
         CHECK(worst < 1.0);
     }
+    SECTION("a 10 cm step's riser, on the terrain's bound, ramps half a cell either side of it") {
+        const gdl::sim::World w = world("tests/sim/data/step.gdl");  // the riser at x = 0
+        const TerrainField f = sample_terrain(w);
+        const MujocoWalk physics(assembly, mjcf, Medium::Water, &f);
+        CHECK(physics.ground_y_cm(-6, 20) == Approx(0).margin(0.01));
+        CHECK(physics.ground_y_cm(-2.5, 20) == Approx(2.5).margin(0.01));
+        CHECK(physics.ground_y_cm(0, 20) == Approx(5).margin(0.01));
+        CHECK(physics.ground_y_cm(6, 20) == Approx(10).margin(0.01));
+        // The field covers the terrain to its edges.
+        CHECK(physics.ground_y_cm(-299.9, 299.9) == Approx(0).margin(0.01));
+        CHECK(physics.ground_y_cm(299.9, -299.9) == Approx(10).margin(0.01));
+    }
     SECTION("flat ground keeps MuJoCo's plane, at the ground's height") {
         const gdl::sim::World w = world("tests/sim/data/flat.gdl");
         const TerrainField f = sample_terrain(w);
