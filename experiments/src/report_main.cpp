@@ -263,8 +263,7 @@ int write_report(const ReportOptions& o) {
         box(t, "self_collisions", "collisions_self", "Self collisions per run", "count"),
         box(t, "slip", "physics_foot_slip_cm_p95", "p95 pad slip in stance under MuJoCo", "cm",
             "physics_world"),
-        box(t, "load", "physics_load_ratio",
-            "Mean normal force over weight (less buoyancy) under MuJoCo", "ratio",
+        box(t, "load", "physics_load_ratio", "Normal force over net weight under MuJoCo", "ratio",
             "physics_world")};
     const std::vector<std::pair<std::string, std::string>> p95 = {
         {"penetration_cm_p95", "pen."},
@@ -365,10 +364,11 @@ int write_report(const ReportOptions& o) {
             "p95 body path error against the kinematic body (cm), and the frames where the "
             "static-stability margin was positive while the robot tipped or a pad slid "
             "(physics/README.md). Lower slip is better.");
+        table(side_by_side(
+            t, {{"physics_foot_slip_cm_p95", "slip"}, {"physics_mean_normal_force_n", "force"}},
+            "physics_world"));
         table(side_by_side(t,
-                           {{"physics_foot_slip_cm_p95", "slip"},
-                            {"physics_mean_normal_force_n", "force"},
-                            {"physics_load_ratio", "load"},
+                           {{"physics_load_ratio", "load"},
                             {"physics_body_path_error_cm_p95", "path"},
                             {"physics_margin_disagreement_frames", "disagree"}},
                            "physics_world"));
