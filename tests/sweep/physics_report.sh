@@ -21,8 +21,10 @@ SPEC
  2 off" ] || fail "not two runs each of physics off and mujoco: $(column_of out/results.csv physics)"
 [ "$(column_of out/results.csv physics_medium | sort | tr '\n' ' ')" = "  water water " ] ||
     fail "physics_medium: $(column_of out/results.csv physics_medium | tr '\n' ' ')"
-column_of out/results.csv physics_foot_slip_cm_p95 | grep -qE '^[0-9.]+$' ||
-    fail "no slip figures in results.csv"
+# Read whole before grep: grep -q stops at its first match, and with pipefail
+# the reader's broken pipe would fail the test.
+slips="$(column_of out/results.csv physics_foot_slip_cm_p95)"
+grep -qE '^[0-9.]+$' <<<"$slips" || fail "no slip figures in results.csv: $slips"
 
 "$AQUASIM" report out -o report.html || fail "the HTML report failed"
 grep -q '<h2>Physics</h2>' report.html || fail "no physics section"
