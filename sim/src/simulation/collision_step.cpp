@@ -47,54 +47,49 @@ std::vector<PartPair> check_collisions(Simulation::State& s) {
     return onsets;
 }
 
+namespace {
+
+// What a frame changes, copied from one to the other: the state and its
+// snapshot name their fields alike (the touchdowns apart: the snapshot keeps
+// their count, a frame only appends).
+template <class To, class From>
+void copy_motion(To& to, const From& from) {
+    to.t = from.t;
+    to.frame = from.frame;
+    to.counters = from.counters;
+    to.cast = from.cast;
+    to.stopped = from.stopped, to.stop_reason = from.stop_reason;
+    to.leaving_ground = from.leaving_ground, to.stood = from.stood;
+    to.posture = from.posture;
+    to.body = from.body;
+    to.body_y = from.body_y, to.pitch = from.pitch, to.roll = from.roll;
+    to.body_speed = from.body_speed;
+    to.in_step = from.in_step;
+    to.plan = from.plan;
+    to.step_start = from.step_start;
+    to.path_length = from.path_length, to.path_done = from.path_done;
+    to.step_time = from.step_time;
+    to.swing = from.swing;
+    to.feet = from.feet;
+    to.target_sole = from.target_sole, to.target_normal = from.target_normal;
+    to.foot_heading = from.foot_heading;
+    to.foothold_offset = from.foothold_offset;
+    to.angles = from.angles;
+    to.world_tf = from.world_tf;
+}
+
+}  // namespace
+
 RobotSnapshot snapshot(const Simulation::State& s) {
     RobotSnapshot k;
-    k.t = s.t;
-    k.frame = s.frame;
-    k.counters = s.counters;
+    copy_motion(k, s);
     k.touchdowns = s.touchdowns.size();
-    k.cast = s.cast;
-    k.stopped = s.stopped, k.stop_reason = s.stop_reason;
-    k.leaving_ground = s.leaving_ground, k.stood = s.stood;
-    k.posture = s.posture;
-    k.body = s.body;
-    k.body_y = s.body_y, k.pitch = s.pitch, k.roll = s.roll, k.body_speed = s.body_speed;
-    k.in_step = s.in_step;
-    k.plan = s.plan;
-    k.step_start = s.step_start;
-    k.path_length = s.path_length, k.path_done = s.path_done, k.step_time = s.step_time;
-    k.swing = s.swing;
-    k.feet = s.feet;
-    k.target_sole = s.target_sole, k.target_normal = s.target_normal;
-    k.foot_heading = s.foot_heading;
-    k.foothold_offset = s.foothold_offset;
-    k.angles = s.angles;
-    k.world_tf = s.world_tf;
     return k;
 }
 
 void restore(Simulation::State& s, const RobotSnapshot& k) {
-    s.t = k.t;
-    s.frame = k.frame;
-    s.counters = k.counters;
+    copy_motion(s, k);
     s.touchdowns.resize(k.touchdowns);
-    s.cast = k.cast;
-    s.stopped = k.stopped, s.stop_reason = k.stop_reason;
-    s.leaving_ground = k.leaving_ground, s.stood = k.stood;
-    s.posture = k.posture;
-    s.body = k.body;
-    s.body_y = k.body_y, s.pitch = k.pitch, s.roll = k.roll, s.body_speed = k.body_speed;
-    s.in_step = k.in_step;
-    s.plan = k.plan;
-    s.step_start = k.step_start;
-    s.path_length = k.path_length, s.path_done = k.path_done, s.step_time = k.step_time;
-    s.swing = k.swing;
-    s.feet = k.feet;
-    s.target_sole = k.target_sole, s.target_normal = k.target_normal;
-    s.foot_heading = k.foot_heading;
-    s.foothold_offset = k.foothold_offset;
-    s.angles = k.angles;
-    s.world_tf = k.world_tf;
 }
 
 namespace {
