@@ -129,6 +129,18 @@ TEST_CASE("a world converted by gdl2gltf gives the same triangles and the same h
     }
 }
 
+TEST_CASE("the ground below a height: under the overhang the floor, above it the slab's top",
+          "[sim][world]") {
+    // tests/sim/data/overhang.gdl: a slab from 150 to 170 cm up over x = 400..700.
+    const World world = World::load(terrain_file(kData + "overhang.gdl"));
+    CHECK(world.ground_below(500, 0)->point.y() == Approx(170));
+    CHECK(world.ground_below(500, 0, kTerrainMask, 200)->point.y() == Approx(170));
+    CHECK(world.ground_below(500, 0, kTerrainMask, 102)->point.y() == Approx(0).margin(1e-9));
+    CHECK(world.ground_below(100, 0, kTerrainMask, 102)->point.y() == Approx(0).margin(1e-9));
+    // Below the floor there is no ground.
+    CHECK_FALSE(world.ground_below(500, 0, kTerrainMask, -5).has_value());
+}
+
 TEST_CASE("every triangle of a --water file is water", "[sim][world]") {
     WorldFiles f;
     f.terrain = {kData + "flat.gdl"};
