@@ -104,7 +104,11 @@ FileReport convert_file(const Settings& settings, const std::string& input,
             if (fail_on_warnings()) return report;
             robot = build_robot_model(assembly, model, *unit);
         } else {
-            scene = load_model(input, options, diagnostics, settings.libraries);
+            // glTF leaves flat facets' normals out: a terrain of triangles
+            // need not hold them (nor a record for each triangle).
+            const bool gltf = format == OutputFormat::Glb || format == OutputFormat::Gltf;
+            scene = gltf ? load_model_compact(input, options, diagnostics, settings.libraries)
+                         : load_model(input, options, diagnostics, settings.libraries);
             if (fail_on_warnings()) return report;
             model = build_export_model(scene, export_options, diagnostics);
             if (fail_on_warnings()) return report;

@@ -281,8 +281,23 @@ private:
     void add_primitive(Bucket& b, const Node& node, const Primitive& p) {
         b.all_flat = b.all_flat && p.flat;
         const float lift = p.decal_set > 0 ? decal_step() * float(p.decal_layer) : 0.f;
-        const std::uint32_t* idx = node.indices.data() + p.first_index;
         const std::uint32_t n = p.index_count;
+        if (p.indices_implied && private_vertices_ && lift == 0.f && b.prim.lift.empty() &&
+            p.topology == Topology::Triangles && n % 3 == 0) {
+            // A compact run of triangles (LoadOptions::compact_triangles): what
+            // the lone triangles below give for each of its triangles.
+            const auto first = std::uint32_t(b.prim.vertices.size());
+            b.prim.vertices.push_range(p.first_index, n);
+            b.prim.indices.push_range(first, n);
+            return;
+        }
+        thread_local std::vector<std::uint32_t> implied;
+        if (p.indices_implied) {
+            implied.resize(n);
+            for (std::uint32_t k = 0; k < n; ++k) implied[k] = p.first_index + k;
+        }
+        const std::uint32_t* idx =
+            p.indices_implied ? implied.data() : node.indices.data() + p.first_index;
         const bool lines = p.topology == Topology::LineStrip || p.topology == Topology::LineLoop;
         if (private_vertices_ && n == 3 && !lines) {
             // A lone triangle (most polygons): its three vertices, in order.
@@ -375,7 +390,10 @@ private:
             ++r.count;
             r.vertices += p.index_count;
             r.indices += output_indices(p);
-            if (private_vertices && p.index_count > 0) {
+            if (private_vertices && p.index_count > 0 && p.indices_implied) {
+                if (p.first_index < next) private_vertices = false;
+                next = std::uint64_t(p.first_index) + p.index_count;
+            } else if (private_vertices && p.index_count > 0) {
                 const std::uint32_t* idx = node.indices.data() + p.first_index;
                 const auto [lo, hi] = std::minmax_element(idx, idx + p.index_count);
                 if (*lo < next) private_vertices = false;

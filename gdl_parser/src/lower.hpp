@@ -96,6 +96,11 @@ private:
     // or texgen: the terrains' polygons (lower_primitive.cpp).
     static constexpr std::uint32_t kPlainPolygon = 8;
     void lower_plain_polygon(ast::Primitive&);
+    // A triangle into a node of LoadOptions::compact_triangles; throws
+    // CompactFormUnsupported for what the compact form does not hold.
+    void lower_compact_triangle(ast::Primitive&);
+    // A polygon's unit facet normal (Newell's); the error for a degenerate one.
+    Eigen::Vector3d facet_normal(const ast::Primitive&, const Eigen::Vector3d* pos) const;
     // How many times the text read so far (up to `p`) the node's whole text
     // is, for growing its arrays once (lower_primitive.cpp, grow()); 0 while
     // too little of it is read to tell.

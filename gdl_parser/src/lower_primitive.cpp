@@ -165,6 +165,7 @@ void Lowerer::lower(ast::Primitive& p) {
         break;
     }
 
+    if (s_.options.compact_triangles) return lower_compact_triangle(p);
     if (p.kind == K::Polygon && n <= kPlainPolygon && !p.texcoords && !p.colors &&
         state_.texgen.mode == TexGenMode::Off && node().texcoords.empty() && node().colors.empty())
         return lower_plain_polygon(p);
@@ -372,13 +373,10 @@ void Lowerer::beyond_float(const ast::Primitive& p, std::uint32_t i, const Eigen
 Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eigen::Vector3d* pos,
                                              std::vector<std::uint32_t>& local) const {
     const std::uint32_t n = p.count.value;
-    const Eigen::Vector3d newell = newell_normal(pos, n);
-    const double size = diameter(pos, n);
-    if (!(newell.norm() > 1e-12 * size * size) || size == 0)
-        error(p.offset(), "degenerate polygon: its area is zero");
     PolygonFaces f;
-    f.face = newell.normalized();
+    f.face = facet_normal(p, pos);
     if (n > 3) {
+        const double size = diameter(pos, n);
         double off = planarity_error(pos, n, f.face);
         f.planar = off <= 1e-4 * size;
         if (!f.planar)
@@ -394,6 +392,15 @@ Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eige
     }
     if (f.topology == Topology::TriangleStrip) strip_order(n, local);
     return f;
+}
+
+Eigen::Vector3d Lowerer::facet_normal(const ast::Primitive& p, const Eigen::Vector3d* pos) const {
+    const std::uint32_t n = p.count.value;
+    const Eigen::Vector3d newell = newell_normal(pos, n);
+    const double size = diameter(pos, n);
+    if (!(newell.norm() > 1e-12 * size * size) || size == 0)
+        error(p.offset(), "degenerate polygon: its area is zero");
+    return newell.normalized();
 }
 
 // The polygons of a terrain: a few vertices with at most normals, in a node
@@ -429,6 +436,59 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     for (auto i : local) nd.indices.push_back(base + i);
     out.index_count = std::uint32_t(nd.indices.size() - out.first_index);
     grow(nd.primitives, 1, expect);
+    nd.primitives.push_back(out);
+}
+
+// The general path's triangle (lower_plain_polygon: the same checks, the
+// same positions and given normals), appended to the node's last primitive
+// when that is a compact run it continues.
+void Lowerer::lower_compact_triangle(ast::Primitive& p) {
+    const TexGenMode texgen = state_.texgen.mode;
+    if (p.kind != ast::PrimitiveKind::Polygon || p.count.value != 3 || p.texcoords || p.colors ||
+        texgen != TexGenMode::Off || in_decal_)
+        throw CompactFormUnsupported();
+    Node& nd = node();
+    const bool given_normals = p.vertex_normals || p.normal;
+    // A node holds normals for all its vertices or for none.
+    if (!nd.positions.empty() && (nd.normals.size() == nd.positions.size()) != given_normals)
+        throw CompactFormUnsupported();
+    const RowMat4& m = stack_.current();
+    const Eigen::Matrix3d& nm = stack_.normal_matrix();
+    const std::uint32_t stride = p.stride();
+    Eigen::Vector3d pos[3], normal[3];
+    const Eigen::Vector3d shared = shared_normal(p, nm);
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        pos[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        normal[i] = p.vertex_normals ? placed_normal(nm, d + 3) : shared;
+        if (!fits_float(pos[i])) beyond_float(p, i, pos[i], false);
+    }
+    facet_normal(p, pos);  // the error for a degenerate one
+    const auto base = std::uint32_t(nd.positions.size());
+    const std::uint32_t state = s_.intern(state_);
+    const bool flat = !given_normals;
+    const double expect = expected_growth(p);
+    grow(nd.positions, 3, expect);
+    for (const Eigen::Vector3d& v : pos) nd.positions.push_back(v.cast<float>());
+    if (given_normals) {
+        grow(nd.normals, 3, expect);
+        for (const Eigen::Vector3d& v : normal) nd.normals.push_back(v.cast<float>());
+    }
+    if (!nd.primitives.empty()) {
+        Primitive& last = nd.primitives.back();
+        if (last.indices_implied && last.state == state && last.flat == flat &&
+            last.first_index + last.index_count == base) {
+            last.index_count += 3;
+            last.source_vertices += 3;
+            return;
+        }
+    }
+    Primitive out = start_primitive(p);
+    out.topology = Topology::Triangles;
+    out.flat = flat;
+    out.indices_implied = true;
+    out.first_index = base;
+    out.index_count = 3;
     nd.primitives.push_back(out);
 }
 

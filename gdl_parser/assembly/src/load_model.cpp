@@ -43,4 +43,29 @@ Scene load_model(const std::string& path, const LoadOptions& options, Diagnostic
     return load_models({path}, options, diagnostics, libraries);
 }
 
+Scene load_model_compact(const std::string& path, const LoadOptions& options,
+                         Diagnostics& diagnostics, const std::vector<std::string>& libraries) {
+    if (is_assembly_path(path) || options.compact_triangles)
+        return load_model(path, options, diagnostics, libraries);
+    LoadOptions compact = options;
+    compact.compact_triangles = true;
+    Diagnostics held;
+    std::vector<Diagnostic> made;
+    held.on_report = [&made](const Diagnostic& d) { made.push_back(d); };
+    auto pass_on = [&] {
+        for (Diagnostic& d : made) diagnostics.report(std::move(d));
+    };
+    try {
+        Scene scene = load_model(path, compact, held, libraries);
+        pass_on();
+        return scene;
+    } catch (const CompactFormUnsupported&) {
+        // Read again the general way, which reports its own diagnostics.
+    } catch (...) {
+        pass_on();  // then the error, as load_model would have thrown it
+        throw;
+    }
+    return load_model(path, options, diagnostics, libraries);
+}
+
 }  // namespace gdl

@@ -143,6 +143,10 @@ struct Primitive {
     // Decals: decal_set > 0 groups a base (layer 0) with layers drawn over it.
     std::uint32_t decal_set = 0;
     std::uint32_t decal_layer = 0;
+    // Node::indices holds none of its indices: they are first_index,
+    // first_index + 1, ... (node vertices; LoadOptions::compact_triangles,
+    // whose runs of triangles are one Primitive each, loc the first's).
+    bool indices_implied = false;
     SourceLoc loc;
 
     std::uint32_t triangle_count() const;

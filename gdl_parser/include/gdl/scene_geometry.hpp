@@ -27,6 +27,12 @@ Mat4d rotation(int axis, double degrees);
 // have none. Triangles with a repeated index (zero area) are included.
 template <typename F>
 void for_each_triangle_index(const Node& n, const Primitive& p, F&& f) {
+    if (p.indices_implied) {  // a compact run of triangles (LoadOptions::compact_triangles)
+        if (p.topology == Topology::Triangles)
+            for (std::uint32_t i = p.first_index; i + 2 < p.first_index + p.index_count; i += 3)
+                f(i, i + 1, i + 2);
+        return;
+    }
     const std::uint32_t* idx = n.indices.data() + p.first_index;
     const std::uint32_t count = p.index_count;
     if (p.topology == Topology::TriangleStrip) {

@@ -11,6 +11,7 @@
 #include "gdl/scene.hpp"
 
 #include <cstddef>
+#include <exception>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,24 @@ struct LoadOptions {
     std::size_t max_file_bytes = (std::size_t(1) << 31) - 1;  // one file (offsets are 32-bit)
     std::size_t max_total_bytes = std::size_t(1) << 32;       // everything one session reads
     int max_include_depth = 32;
+    // The compact form of a terrain's triangles, for a writer that leaves
+    // flat facets' normals out (glTF): each run of `polygon 3` of one state
+    // is one Primitive whose indices are implied (Primitive::indices_implied),
+    // and a node of flat facets stores no normals (Node::normals stays
+    // empty; a node of given normals stores them all). The node arrays are
+    // then a third of their size. Any other primitive, a decal, or a
+    // triangle with normals given in a node of flat ones (or the reverse)
+    // throws CompactFormUnsupported: load_model_compact then loads the file
+    // the general way.
+    bool compact_triangles = false;
+};
+
+// Thrown by a session with LoadOptions::compact_triangles at a primitive the
+// compact form does not hold.
+struct CompactFormUnsupported : std::exception {
+    const char* what() const noexcept override {
+        return "a primitive the compact form of the scene does not hold";
+    }
 };
 
 class Session {

@@ -26,6 +26,16 @@ namespace gdl {
 Scene load_model(const std::string& path, const LoadOptions& options, Diagnostics& diagnostics,
                  const std::vector<std::string>& libraries = {});
 
+// load_model for a writer that leaves flat facets' normals out (glTF): an
+// NPSGDL2 file whose primitives are all triangles is loaded in the compact
+// form (LoadOptions::compact_triangles: a third of the memory, a fraction of
+// the lowering); any other file as load_model loads it, after a compact
+// attempt given up at its first other primitive. The same diagnostics as
+// load_model, each once, but passed on when the load ends (those of an
+// attempt given up are dropped), and the same exceptions.
+Scene load_model_compact(const std::string& path, const LoadOptions& options,
+                         Diagnostics& diagnostics, const std::vector<std::string>& libraries = {});
+
 // Several NPSGDL2 files loaded in one session after `libraries`, each a root
 // of the scene (gdlinfo a.gdl b.gdl); or one path alone, as load_model.
 // Throws UsageError (gdl/exit_code.hpp) when an .assembly file is one of
