@@ -3,6 +3,7 @@
 #include "support.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/load_model.hpp"
 #include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
@@ -303,4 +304,94 @@ TEST_CASE("an instance exports as a copy of what it shows; a lod switch as its f
     const gdl::ExportModel all = gdl::build_export_model(s, {}, d);
     CHECK(all.nodes.size() == 6);
     CHECK(all.triangle_count() == 4);
+}
+
+namespace {
+
+std::string file_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+struct BothLoads {
+    gdl::Scene compact, general;
+    std::vector<std::string> compact_messages, general_messages;
+    std::string compact_glb, general_glb;
+};
+
+// `text` loaded by load_model_compact and by load_model, each written as .glb.
+BothLoads load_both(const std::string& name, const std::string& text) {
+    const std::string dir = scratch_dir("converters/compact");
+    const std::string path = dir + "/" + name + ".gdl";
+    std::ofstream(path) << text;
+    BothLoads b;
+    for (bool compact : {true, false}) {
+        gdl::Diagnostics d;
+        std::vector<std::string>& messages = compact ? b.compact_messages : b.general_messages;
+        d.on_report = [&messages](const gdl::Diagnostic& x) { messages.push_back(format(x)); };
+        gdl::Scene& scene = compact ? b.compact : b.general;
+        scene = compact ? gdl::load_model_compact(path, {}, d) : gdl::load_model(path, {}, d);
+        const gdl::ExportModel model = gdl::build_export_model(scene, {}, d);
+        // The same file name (the glTF names its scene after it).
+        const std::string out =
+            scratch_dir(std::string("converters/compact/") + (compact ? "compact" : "general")) +
+            "/" + name + ".glb";
+        gdl::write_model(model, out, gdl::OutputFormat::Glb);
+        (compact ? b.compact_glb : b.general_glb) = file_bytes(out);
+    }
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("a terrain of triangles loads compact for glTF and writes the same bytes") {
+    const std::string tris = "polygon 3 0 0 0 1 0 0 0 1 0\npolygon 3 1 0 0 2 0 0 1 1 0\n";
+    const std::string kRedefined =  // a warning before the first triangle
+        "defmaterial m diffuse 1 0 0 defend\ndefmaterial m diffuse 0 1 0 defend\n";
+    SECTION("flat facets: one primitive a state run, no normals held") {
+        const BothLoads b = load_both("flat", "setcolor 1 0 0\n" + tris + "setcolor 0 1 0\n" +
+                                                  tris + "setcolor 1 0 0\n" + tris);
+        const gdl::Node& n = b.compact.nodes.at(0);
+        CHECK(n.positions.size() == 18);
+        CHECK(n.normals.empty());
+        CHECK(n.indices.empty());
+        REQUIRE(n.primitives.size() == 3);
+        CHECK(n.primitives[0].indices_implied);
+        CHECK(n.primitives[0].index_count == 6);
+        CHECK(n.primitives[0].loc.line == 2);
+        CHECK(b.general.nodes.at(0).primitives.size() == 6);
+        CHECK(b.compact_glb == b.general_glb);
+    }
+    SECTION("given normals are held for every vertex") {
+        const BothLoads b =
+            load_both("normals",
+                      "polygon 3 vertexnormals 0 0 0 0 0 1 1 0 0 0 0 1 0 1 0 0 0 1\n"
+                      "polygon 3 normal 0 0 1 1 0 0 2 0 0 1 1 0\n");
+        CHECK(b.compact.nodes.at(0).normals.size() == 6);
+        CHECK(b.compact.nodes.at(0).primitives.size() == 1);
+        CHECK(b.compact_glb == b.general_glb);
+    }
+    SECTION("anything else is loaded the general way, each warning once") {
+        for (const std::string& other :
+             {std::string("tmesh 3 0 0 1 1 0 1 0 1 1\n"),
+              std::string("polygon 4 0 0 1 1 0 1 1 1 1 0 1 1\n"),
+              std::string("polygon 3 normal 0 0 1 0 0 1 1 0 1 0 1 1\n")}) {
+            const BothLoads b = load_both("other", kRedefined + tris + other);
+            CHECK(b.compact.nodes.at(0).indices.size() == b.general.nodes.at(0).indices.size());
+            CHECK_FALSE(b.compact.nodes.at(0).primitives.at(0).indices_implied);
+            CHECK(b.compact_messages.size() == 1);
+            CHECK(b.compact_messages == b.general_messages);
+            CHECK(b.compact_glb == b.general_glb);
+        }
+    }
+    SECTION("errors are the general load's, after its warnings") {
+        const std::string path = scratch_dir("converters/compact") + "/bad.gdl";
+        std::ofstream(path) << kRedefined + tris + "polygon 3 0 0 0 1 0 0 2 0 0\n";
+        gdl::Diagnostics d;
+        std::vector<std::string> messages;
+        d.on_report = [&messages](const gdl::Diagnostic& x) { messages.push_back(format(x)); };
+        CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
+                          Catch::Contains("bad.gdl:5:1: error: degenerate polygon"));
+        CHECK(messages.size() == 1);
+    }
 }
