@@ -12,6 +12,7 @@ add_library(gdl_parser
   src/diagnostics.cpp
   src/matrix_stack.cpp
   src/polygon.cpp
+  src/terrain_reader.cpp
   src/lower.cpp
   src/lower_primitive.cpp
   src/lower_lights.cpp

@@ -58,6 +58,12 @@ struct Session::Impl {
 
 namespace detail {
 
+// The compact form's triangle `p`: its positions placed by m (and, when
+// `normal` is not null, its given normals by nm), as floats; false where
+// lowering it reports an error (a value beyond float, zero area).
+bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                      Vec3f* pos, Vec3f* normal);
+
 class Lowerer {
 public:
     Lowerer(Session::Impl& session, SourceText& src, std::string base_dir, std::uint32_t node,
@@ -99,6 +105,15 @@ private:
     // A triangle into a node of LoadOptions::compact_triangles; throws
     // CompactFormUnsupported for what the compact form does not hold.
     void lower_compact_triangle(ast::Primitive&);
+
+public:
+    // With LoadOptions::compact_triangles, at the start of the node: the
+    // whole text, when it is a terrain of triangles (terrain_reader.hpp),
+    // read into the node as lower_compact_triangle would lower it; false,
+    // the node untouched, when it is not one.
+    bool lower_terrain();
+
+private:
     // A polygon's unit facet normal (Newell's); the error for a degenerate one.
     Eigen::Vector3d facet_normal(const ast::Primitive&, const Eigen::Vector3d* pos) const;
     // How many times the text read so far (up to `p`) the node's whole text

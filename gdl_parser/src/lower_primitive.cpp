@@ -2,6 +2,7 @@
 // (../shared/NPSGDL2.md §5).
 #include "lower.hpp"
 #include "polygon.hpp"
+#include "terrain_reader.hpp"
 
 #include <Eigen/Geometry>
 
@@ -9,6 +10,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <tuple>
 
 namespace gdl::detail {
@@ -439,6 +441,25 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     nd.primitives.push_back(out);
 }
 
+bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                      Vec3f* pos, Vec3f* normal) {
+    const std::uint32_t stride = p.stride();
+    Eigen::Vector3d v[3];
+    const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        v[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        if (!fits_float(v[i])) return false;
+        pos[i] = v[i].cast<float>();
+        if (normal)
+            normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
+    }
+    // facet_normal's test, without the unit normal a flat facet does not keep.
+    const Eigen::Vector3d newell = newell_normal(v, 3);
+    const double size = diameter(v, 3);
+    return newell.norm() > 1e-12 * size * size && size != 0;
+}
+
 // The general path's triangle (lower_plain_polygon: the same checks, the
 // same positions and given normals), appended to the node's last primitive
 // when that is a compact run it continues.
@@ -454,25 +475,26 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
         throw CompactFormUnsupported();
     const RowMat4& m = stack_.current();
     const Eigen::Matrix3d& nm = stack_.normal_matrix();
-    const std::uint32_t stride = p.stride();
-    Eigen::Vector3d pos[3], normal[3];
-    const Eigen::Vector3d shared = shared_normal(p, nm);
-    for (std::uint32_t i = 0; i < 3; ++i) {
-        const double* d = p.data.data() + std::size_t(i) * stride;
-        pos[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
-        normal[i] = p.vertex_normals ? placed_normal(nm, d + 3) : shared;
-        if (!fits_float(pos[i])) beyond_float(p, i, pos[i], false);
+    Vec3f pos[3], normal[3];
+    if (!compact_triangle(p, m, nm, pos, given_normals ? normal : nullptr)) {
+        // The general path's error, in its order.
+        Eigen::Vector3d v[3];
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            const double* d = p.data.data() + std::size_t(i) * p.stride();
+            v[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+            if (!fits_float(v[i])) beyond_float(p, i, v[i], false);
+        }
+        facet_normal(p, v);
     }
-    facet_normal(p, pos);  // the error for a degenerate one
     const auto base = std::uint32_t(nd.positions.size());
     const std::uint32_t state = s_.intern(state_);
     const bool flat = !given_normals;
     const double expect = expected_growth(p);
     grow(nd.positions, 3, expect);
-    for (const Eigen::Vector3d& v : pos) nd.positions.push_back(v.cast<float>());
+    nd.positions.insert(nd.positions.end(), pos, pos + 3);
     if (given_normals) {
         grow(nd.normals, 3, expect);
-        for (const Eigen::Vector3d& v : normal) nd.normals.push_back(v.cast<float>());
+        nd.normals.insert(nd.normals.end(), normal, normal + 3);
     }
     if (!nd.primitives.empty()) {
         Primitive& last = nd.primitives.back();
@@ -490,6 +512,36 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
     out.first_index = base;
     out.index_count = 3;
     nd.primitives.push_back(out);
+}
+
+bool Lowerer::lower_terrain() {
+    Node& nd = node();
+    if (!s_.options.compact_triangles || state_.texgen.mode != TexGenMode::Off ||
+        !nd.positions.empty() || !nd.primitives.empty())
+        return false;
+    std::size_t first = 0;
+    bool normals = false;
+    if (!read_terrain(src_, stack_.current(), stack_.normal_matrix(), nd.positions, nd.normals,
+                      first, normals) ||
+        nd.positions.size() > std::numeric_limits<std::uint32_t>::max()) {
+        nd.positions.clear();
+        nd.normals.clear();
+        return false;
+    }
+    // What lower_compact_triangle makes of the same file: one run.
+    Primitive out;
+    out.kind = PrimitiveKind::Polygon;
+    out.topology = Topology::Triangles;
+    out.state = s_.intern(state_);
+    out.source_vertices = std::uint32_t(nd.positions.size());
+    const auto [line, column] = src_.line_column(first);
+    out.loc = {src_.file_index, line, column};
+    out.flat = !normals;
+    out.indices_implied = true;
+    out.first_index = 0;
+    out.index_count = std::uint32_t(nd.positions.size());
+    nd.primitives.push_back(out);
+    return true;
 }
 
 double Lowerer::expected_growth(const ast::Primitive& p) const {

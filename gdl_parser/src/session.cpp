@@ -166,7 +166,7 @@ std::uint32_t Session::Impl::load_source(detail::SourceText& src, const std::str
         scene.nodes[std::size_t(parent)].children.push_back(index);
 
     detail::Lowerer lowerer(*this, src, base_dir, index, outer, state);
-    detail::parse_commands(src, [&](ast::Command& c) { lowerer(c); });
+    if (!lowerer.lower_terrain()) detail::parse_commands(src, [&](ast::Command& c) { lowerer(c); });
     lowerer.finish();
     return index;
 }

@@ -1,0 +1,200 @@
+// A terrain's triangles read in pieces of the text, one thread a core,
+// each piece from a guessed command start (the first line in its stretch
+// that starts with `polygon`). The pieces are put together in file order,
+// and a guess holds when the piece before it, read from a start that held,
+// stopped exactly there (as parse_parallel's chunks): then every piece read
+// what one reader would have. A guess that does not hold gives up.
+#include "terrain_reader.hpp"
+
+#include "lower.hpp"
+#include "primitive_parser.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstring>
+#include <mutex>
+#include <system_error>
+#include <thread>
+
+namespace gdl::detail {
+
+namespace {
+
+struct Piece {
+    const char* start = nullptr;
+    const char* stop = nullptr;     // the next piece's start
+    const char* landing = nullptr;  // the first command start at or after stop
+    bool ok = false;
+    bool any = false;  // read a polygon
+    bool normals = false;
+    std::size_t first = 0;  // offset of its first polygon
+    std::vector<Vec3f> positions, normal_list;
+};
+
+bool starts_polygon(const char* p, const char* end) {
+    return parser::keyword_parser::match(p, end, "polygon");
+}
+
+// Piece k's guessed start: in [k * size, (k + 1) * size] of the text, the
+// first line there that starts (after blanks) with `polygon`, else the
+// stretch's end.
+const char* guess_start(const char* begin, const char* end, std::size_t size, std::size_t k) {
+    if (k == 0) return begin;
+    if (std::size_t(end - begin) / size < k) return end;
+    const char* p = begin + k * size;
+    const char* limit = std::size_t(end - p) > size ? p + size : end;
+    while (p < limit) {
+        const auto* nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(limit - p)));
+        if (!nl) break;
+        const char* q = nl + 1;
+        while (q < end && (*q == ' ' || *q == '\t')) ++q;
+        if (starts_polygon(q, end)) return q;
+        p = nl + 1;
+    }
+    return limit;
+}
+
+void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm, Piece& c,
+                const std::atomic<bool>& failed) noexcept {
+    try {
+        const char* const end = src.end();
+        const parser::GrammarSource gs{src.begin(), end};
+        ast::Primitive prim;
+        const char* p = c.start;
+        for (std::uint32_t k = 0;; ++k) {
+            p = parser::skipper_parser::skip(p, end);
+            if (p == end || p >= c.stop) {
+                c.landing = p;
+                break;
+            }
+            const char* q = p;
+            if (!parser::keyword_parser::match(q, end, "polygon")) return;
+            // read_body sets the count and the layout words it reads.
+            prim.kind = ast::PrimitiveKind::Polygon;
+            prim.normal.reset();
+            prim.vertex_normals = prim.texcoords = prim.colors = false;
+            parser::primitive_parser::read_body(q, end, gs, prim);
+            if (prim.count.value != 3 || prim.texcoords || prim.colors || prim.normal) return;
+            if (!c.any) {
+                c.any = true;
+                c.normals = prim.vertex_normals;
+                c.first = std::size_t(p - src.begin());
+            } else if (prim.vertex_normals != c.normals) {
+                return;
+            }
+            Vec3f pos[3], normal[3];
+            if (!compact_triangle(prim, m, nm, pos, c.normals ? normal : nullptr)) return;
+            c.positions.insert(c.positions.end(), pos, pos + 3);
+            if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + 3);
+            p = q;
+            if (k % 4096 == 0 && failed.load(std::memory_order_relaxed)) return;
+        }
+        c.ok = true;
+    } catch (...) {
+        // A syntax error, or memory: the general reading says which.
+    }
+}
+
+}  // namespace
+
+bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
+                  std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
+                  bool& normals_given) {
+    // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
+    // for a text of 4 MiB or more.
+    const std::size_t size =
+        std::clamp(src.size() / 64, std::size_t(256) << 10, std::size_t(4) << 20);
+    const std::size_t count = src.size() / size + 1;
+    std::vector<Piece> pieces(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        pieces[k].start = k == 0 ? src.begin() : pieces[k - 1].stop;
+        pieces[k].stop = guess_start(src.begin(), src.end(), size, k + 1);
+    }
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::mutex mutex;
+    std::condition_variable finished;
+    std::vector<bool> done(count, false);
+    std::vector<Piece*> spare;  // put together: their arrays to read into again
+    auto read_one = [&]() -> bool {
+        const std::size_t k = next++;
+        if (k >= count) return false;
+        Piece& c = pieces[k];
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!spare.empty()) {
+                c.positions.swap(spare.back()->positions);
+                c.normal_list.swap(spare.back()->normal_list);
+                spare.pop_back();
+            }
+        }
+        if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
+        if (!failed) read_piece(src, m, nm, c, failed);
+        if (!c.ok) failed = true;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            done[k] = true;
+        }
+        finished.notify_all();
+        return true;
+    };
+    const unsigned cores = std::thread::hardware_concurrency();
+    const unsigned helpers =
+        src.size() >= (std::size_t(4) << 20) && cores > 1 ? std::min(cores, 4u) - 1 : 0;
+    std::vector<std::thread> threads;
+    for (unsigned i = 0; i < helpers; ++i) {
+        try {
+            threads.emplace_back([&] {
+                while (read_one()) {}
+            });
+        } catch (const std::system_error&) {
+            break;  // no more threads: this one reads the rest
+        }
+    }
+    struct Join {
+        std::vector<std::thread>& threads;
+        std::atomic<bool>& failed;
+        ~Join() {
+            failed = true;  // the others stop early, whatever this one does
+            for (std::thread& t : threads) t.join();
+        }
+    } join{threads, failed};
+
+    bool any = false;
+    for (std::size_t k = 0; k < count; ++k) {
+        // Read pieces while the next one to put together is not read.
+        for (;;) {
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                if (done[k]) break;
+            }
+            if (!read_one()) {
+                std::unique_lock<std::mutex> lock(mutex);
+                finished.wait(lock, [&] { return bool(done[k]); });
+                break;
+            }
+        }
+        Piece& c = pieces[k];
+        if (!c.ok || failed || (k > 0 && pieces[k - 1].landing != c.start)) return false;
+        if (c.any) {
+            if (!any) {
+                any = true;
+                normals_given = c.normals;
+                first = c.first;
+            } else if (c.normals != normals_given) {
+                return false;
+            }
+        }
+        positions.insert(positions.end(), c.positions.begin(), c.positions.end());
+        normals.insert(normals.end(), c.normal_list.begin(), c.normal_list.end());
+        src.release_before(c.landing);
+        c.positions.clear();
+        c.normal_list.clear();
+        std::lock_guard<std::mutex> lock(mutex);
+        spare.push_back(&c);
+    }
+    return any && pieces[count - 1].landing == src.end();
+}
+
+}  // namespace gdl::detail

@@ -1,0 +1,29 @@
+// terrain_reader: a file of nothing but triangles, each `polygon 3` with
+// vertex normals in every one or in none (the 1990s terrain file), read
+// straight into the compact form's node arrays (LoadOptions::
+// compact_triangles) on every core, without the commands and the lowering
+// thread in between. Anything else gives up: the file is then read the
+// general way, which makes the same arrays or says what is wrong.
+#pragma once
+
+#include "matrix_stack.hpp"
+#include "source.hpp"
+
+#include "gdl/scene.hpp"
+
+#include <vector>
+
+namespace gdl::detail {
+
+// Appends every triangle's three positions, placed by `m`, to `positions`
+// (and its vertex normals, placed by `nm`, to `normals`), as the compact
+// lowering would; `first` is where the first polygon starts and `normals_given`
+// whether they have normals. False, with what was appended left for the
+// caller to drop, for a text that is not such a terrain, has no polygon, or
+// has a triangle that lowering reports (a syntax error, a value beyond
+// float, zero area).
+bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
+                  std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
+                  bool& normals_given);
+
+}  // namespace gdl::detail
