@@ -395,3 +395,41 @@ TEST_CASE("a terrain of triangles loads compact for glTF and writes the same byt
         CHECK(messages.size() == 1);
     }
 }
+
+TEST_CASE("a large terrain of triangles is read in pieces on every core, the same bytes") {
+    // 70,000 triangles, about 6 MB: pieces of 256 KiB and more, on threads.
+    auto terrain = [](int triangles, bool normals, const std::string& inside) {
+        std::ostringstream s;
+        s << "/* a terrain */\n";
+        for (int t = 0; t < triangles; ++t) {
+            const int x = t % 500, z = t / 500;
+            s << (t % 3 ? "polygon 3" : "POLYGON 3") << (normals ? " vertexnormals" : "") << "\n";
+            for (int k = 0; k < 3; ++k) {
+                s << "  " << x + (k == 1) << ".00 " << (x * 7 + z * 3 + k) % 11 << ".25 "
+                  << z + (k == 2) << ".00" << (normals ? " 0.0000 1.0000 0.0000" : "") << "\n";
+            }
+            if (t == triangles / 2) s << inside;
+        }
+        return s.str();
+    };
+    const std::string comment_of_polygons = [] {
+        std::string c = "/* lines that look like commands\n";
+        for (int i = 0; i < 40000; ++i) c += "polygon 3\n 0 0 0 1 0 0 0 1 0\n";
+        return c + "*/\n";
+    }();
+    for (bool normals : {false, true}) {
+        for (const std::string& inside :
+             {std::string(), std::string("// a line comment\n"), comment_of_polygons,
+              std::string("tmesh 3 0 0 1 1 0 1 0 1 1\n")}) {
+            const BothLoads b = load_both("large", terrain(70000, normals, inside));
+            CHECK(b.compact.nodes.at(0).positions.size() == b.general.nodes.at(0).positions.size());
+            CHECK(b.compact_messages == b.general_messages);
+            CHECK(b.compact_glb == b.general_glb);
+        }
+    }
+    const std::string path = scratch_dir("converters/compact") + "/large_bad.gdl";
+    std::ofstream(path) << terrain(70000, false, "polygon 3 0 0 0 1 0 0 2 0 0\n");
+    gdl::Diagnostics d;
+    CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
+                      Catch::Contains("large_bad.gdl:140006:1: error: degenerate polygon"));
+}
