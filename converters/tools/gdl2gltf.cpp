@@ -1,11 +1,12 @@
 // gdl2gltf: NPSGDL2 models to glTF 2.0, OBJ and the formats assimp exports.
 // Reads the options into gdl::Settings and calls gdl::convert.
 #include "gdl/command_line.hpp"
-#include "gdl/huge_pages.hpp"
 #include "gdl/convert.hpp"
 
 int main(int argc, char** argv) {
-    gdl::use_huge_pages(argv);
+    // No gdl::use_huge_pages: the parser asks for huge pages for the node
+    // arrays itself, and starting again would cost more than it saves on
+    // most files (bench/README.md, "The polygon form on 2 cores").
     gdl::Settings s;
     CLI::App app{
         "gdl2gltf: converts NPSGDL2 models to glTF 2.0 (.glb, .gltf + .bin), OBJ/MTL, or\n"

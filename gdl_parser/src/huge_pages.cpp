@@ -1,11 +1,13 @@
 #include "gdl/huge_pages.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
 
 #if defined(__linux__) && defined(__GLIBC__)
+#include <sys/mman.h>
 #include <unistd.h>
 #define GDL_CAN_REEXEC 1
 #endif
@@ -62,5 +64,18 @@ void use_huge_pages(char** argv) noexcept {
 void use_huge_pages(char**) noexcept {}
 
 #endif
+
+void advise_huge_pages(const void* data, std::size_t bytes) noexcept {
+#if defined(GDL_CAN_REEXEC) && defined(MADV_HUGEPAGE)
+    constexpr std::size_t kHuge = std::size_t(2) << 20;
+    if (data == nullptr || bytes < 2 * kHuge) return;
+    const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) / kHuge * kHuge;
+    const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) / kHuge * kHuge;
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+    (void)data;
+    (void)bytes;
+#endif
+}
 
 }  // namespace gdl

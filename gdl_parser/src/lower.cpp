@@ -1,5 +1,7 @@
 #include "lower.hpp"
 
+#include "gdl/huge_pages.hpp"
+
 #include "tokens.hpp"
 
 #include <algorithm>
@@ -55,6 +57,15 @@ Lowerer::Lowerer(Session::Impl& session, SourceText& src, std::string base_dir, 
         n.normals.reserve(verts);
         n.indices.reserve(verts);
         n.primitives.reserve(verts / 3);
+        // Huge pages for them as glibc.malloc.hugetlb=1 would give (gdl2gltf
+        // does not start itself again for it).
+        auto advise = [](const auto& v) {
+            advise_huge_pages(v.data(), v.capacity() * sizeof(v[0]));
+        };
+        advise(n.positions);
+        advise(n.normals);
+        advise(n.indices);
+        advise(n.primitives);
     }
 }
 

@@ -4,6 +4,8 @@
 #include "polygon.hpp"
 #include "terrain_reader.hpp"
 
+#include "gdl/huge_pages.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -76,6 +78,7 @@ void grow(Vec& a, std::size_t more, double expect = 0) {
                                             std::size_t(double(a.size()) * expect * 1.05) + more})
                                 : std::max(need, 2 * a.capacity());
     a.reserve(cap);
+    advise_huge_pages(a.data(), a.capacity() * sizeof(a[0]));
 }
 
 // Scratch reused across primitives: a terrain of millions of small polygons

@@ -6,6 +6,8 @@
 // from the environment when the program starts.
 #pragma once
 
+#include <cstddef>
+
 namespace gdl {
 
 // Call first in main(). On Linux with glibc, when transparent huge pages can
@@ -17,5 +19,12 @@ namespace gdl {
 // output. Returns without doing anything elsewhere, under a sanitizer, or
 // when the program cannot be executed again.
 void use_huge_pages(char** argv) noexcept;
+
+// Asks for transparent huge pages for the whole 2 MiB pages within
+// [data, data + bytes) (madvise MADV_HUGEPAGE) when that is 4 MiB or more:
+// what glibc.malloc.hugetlb=1 does for a large block, for one block, without
+// starting the program again (which costs a program of many libraries 10 to
+// 15 ms of loading them). Does nothing elsewhere or where it cannot.
+void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
 
 }  // namespace gdl
