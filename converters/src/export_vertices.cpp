@@ -123,6 +123,13 @@ void ExportModel::positions(const ExportNode& n, const ExportPrimitive& p, std::
     pack<3>(first, count, out, [&](std::size_t i) { return src.position(i); });
 }
 
+const float* ExportModel::stored_positions(const ExportNode& n, const ExportPrimitive& p,
+                                           std::size_t first) const {
+    if (scale != 1.f || !p.vertices.is_range() || !p.lift.empty() || first >= p.vertices.size())
+        return nullptr;
+    return scene->nodes[n.node].positions[p.vertices[first]].data();
+}
+
 void ExportModel::normals(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
                           std::size_t count, float* out) const {
     const VertexSource src(*scene, n, p, scale);

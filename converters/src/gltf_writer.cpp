@@ -318,6 +318,10 @@ private:
                 return {staging.bytes.data(), m};
             }
         }
+        if (b.what == Attribute::Position) {
+            // The parser's stretch of positions, written from where it is.
+            if (const float* stored = model_.stored_positions(n, p, first)) return {stored, m * 12};
+        }
         staging.floats.resize(m * element_size(b) / sizeof(float));
         float* f = staging.floats.data();
         switch (b.what) {

@@ -61,8 +61,10 @@ namespace detail {
 // The compact form's triangle `p`: its positions placed by m (and, when
 // `normal` is not null, its given normals by nm), as floats; false where
 // lowering it reports an error (a value beyond float, zero area).
+// `identity`: m is exactly the identity (is_identity), which is then skipped.
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      Vec3f* pos, Vec3f* normal);
+                      bool identity, Vec3f* pos, Vec3f* normal);
+bool is_identity(const RowMat4& m);
 
 class Lowerer {
 public:

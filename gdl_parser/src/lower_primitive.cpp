@@ -12,6 +12,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <tuple>
 
@@ -444,14 +445,23 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     nd.primitives.push_back(out);
 }
 
+bool is_identity(const RowMat4& m) {
+    static const RowMat4 identity = RowMat4::Identity();
+    return std::memcmp(m.data(), identity.data(), sizeof(double) * 16) == 0;
+}
+
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      Vec3f* pos, Vec3f* normal) {
+                      bool identity, Vec3f* pos, Vec3f* normal) {
     const std::uint32_t stride = p.stride();
     Eigen::Vector3d v[3];
     const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
     for (std::uint32_t i = 0; i < 3; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
-        v[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        // Through the identity, transform_point's x * 1 + y * 0 + z * 0 + 0
+        // is x to the bit, but -0 comes out +0 (the last + 0 makes it so,
+        // whatever the signs before): x + 0, exactly.
+        v[i] = identity ? Eigen::Vector3d(d[0] + 0.0, d[1] + 0.0, d[2] + 0.0)
+                        : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
         if (!fits_float(v[i])) return false;
         pos[i] = v[i].cast<float>();
         if (normal)
@@ -479,7 +489,7 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
     const RowMat4& m = stack_.current();
     const Eigen::Matrix3d& nm = stack_.normal_matrix();
     Vec3f pos[3], normal[3];
-    if (!compact_triangle(p, m, nm, pos, given_normals ? normal : nullptr)) {
+    if (!compact_triangle(p, m, nm, false, pos, given_normals ? normal : nullptr)) {
         // The general path's error, in its order.
         Eigen::Vector3d v[3];
         for (std::uint32_t i = 0; i < 3; ++i) {

@@ -61,6 +61,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
         const char* const end = src.end();
         const parser::GrammarSource gs{src.begin(), end};
         ast::Primitive prim;
+        const bool identity = is_identity(m);
         const char* p = c.start;
         for (std::uint32_t k = 0;; ++k) {
             p = parser::skipper_parser::skip(p, end);
@@ -84,7 +85,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 return;
             }
             Vec3f pos[3], normal[3];
-            if (!compact_triangle(prim, m, nm, pos, c.normals ? normal : nullptr)) return;
+            if (!compact_triangle(prim, m, nm, identity, pos, c.normals ? normal : nullptr)) return;
             c.positions.insert(c.positions.end(), pos, pos + 3);
             if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + 3);
             p = q;

@@ -201,6 +201,11 @@ struct ExportModel {
                    std::size_t count, float* out) const;
     void normals(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
                  std::size_t count, float* out) const;
+    // Where positions() would copy output vertices first, first + 1, ...
+    // from unchanged (one stretch of the node's vertices, unscaled, not
+    // lifted): a writer may write them from there. Null otherwise.
+    const float* stored_positions(const ExportNode& n, const ExportPrimitive& p,
+                                  std::size_t first) const;
     void uvs(const ExportNode& n, const ExportPrimitive& p, std::size_t first, std::size_t count,
              float* out) const;
     void colors(const ExportNode& n, const ExportPrimitive& p, std::size_t first, std::size_t count,
