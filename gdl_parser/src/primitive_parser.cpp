@@ -23,12 +23,21 @@ void read_numbers(const char*& p, const char* end, double* out, int n, const cha
 
 bool primitive_parser::read_kind(const char*& p, const char* end, ast::PrimitiveKind& kind) {
     using K = ast::PrimitiveKind;
-    for (K k : {K::Polygon, K::TMesh, K::QStrip, K::Line, K::ClosedLine})
-        if (keyword_parser::match(p, end, ast::kind_word(k))) {
-            kind = k;
-            return true;
-        }
-    return false;
+    if (p == end) return false;
+    // Each kind's word has a first letter of its own.
+    auto is = [&](auto& word, K k) {
+        if (!keyword_parser::match_letters(p, end, word)) return false;
+        kind = k;
+        return true;
+    };
+    switch (*p | 0x20) {
+    case 'p': return is("polygon", K::Polygon);
+    case 't': return is("tmesh", K::TMesh);
+    case 'q': return is("qstrip", K::QStrip);
+    case 'l': return is("line", K::Line);
+    case 'c': return is("closedline", K::ClosedLine);
+    default: return false;
+    }
 }
 
 void primitive_parser::read_body(const char*& p, const char* end, const GrammarSource& src,
@@ -53,16 +62,16 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
             if (flag) throw SyntaxError{at, std::string("'") + w + "' given twice"};
             flag = true;
         };
-        if (keyword_parser::match(p, end, "normal")) {
+        if (keyword_parser::match_letters(p, end, "normal")) {
             if (prim.normal) throw SyntaxError{at, "'normal' given twice"};
             double n[3];
             read_numbers(p, end, n, 3, "a number (the normal's components)");
             prim.normal = ast::Vec3{n[0], n[1], n[2]};
-        } else if (keyword_parser::match(p, end, "vertexnormals")) {
+        } else if (keyword_parser::match_letters(p, end, "vertexnormals")) {
             once(prim.vertex_normals, "vertexnormals");
-        } else if (keyword_parser::match(p, end, "texcoords")) {
+        } else if (keyword_parser::match_letters(p, end, "texcoords")) {
             once(prim.texcoords, "texcoords");
-        } else if (keyword_parser::match(p, end, "colors")) {
+        } else if (keyword_parser::match_letters(p, end, "colors")) {
             once(prim.colors, "colors");
         } else {
             break;

@@ -33,7 +33,7 @@ struct Piece {
 };
 
 bool starts_polygon(const char* p, const char* end) {
-    return parser::keyword_parser::match(p, end, "polygon");
+    return parser::keyword_parser::match_letters(p, end, "polygon");
 }
 
 // Piece k's guessed start: in [k * size, (k + 1) * size] of the text, the
@@ -70,7 +70,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 break;
             }
             const char* q = p;
-            if (!parser::keyword_parser::match(q, end, "polygon")) return;
+            if (!parser::keyword_parser::match_letters(q, end, "polygon")) return;
             // read_body sets the count and the layout words it reads.
             prim.kind = ast::PrimitiveKind::Polygon;
             prim.normal.reset();

@@ -11,6 +11,7 @@
 #include <boost/spirit/home/x3.hpp>
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace gdl::parser {
@@ -82,6 +83,31 @@ struct keyword_parser : x3::parser<keyword_parser> {
     const char* word;  // lower case
     constexpr explicit keyword_parser(const char* w) : word(w) {}
     static bool match(const char*& p, const char* end, const char* word);
+    // match() for a word of lower-case letters only, as the commands' and
+    // layout words are: a byte then matches exactly when it or its lower
+    // case (c | 0x20, for a letter) is the word's, so sixteen bytes are
+    // compared at once where there are that many (a terrain's millions of
+    // `polygon` and `vertexnormals`).
+    template <std::size_t N>
+    static bool match_letters(const char*& p, const char* end, const char (&word)[N]) {
+        constexpr std::size_t n = N - 1;
+        static_assert(n > 0 && n < 16, "a word of 1 to 15 letters");
+        if (end - p < 16) return match(p, end, word);
+        char w[16] = {};
+        std::memcpy(w, word, n);
+        std::uint64_t a0, a1, w0, w1;
+        std::memcpy(&a0, p, 8);
+        std::memcpy(&a1, p + 8, 8);
+        std::memcpy(&w0, w, 8);
+        std::memcpy(&w1, w + 8, 8);
+        constexpr std::uint64_t kLower = 0x2020202020202020ull;
+        constexpr std::uint64_t m0 = n >= 8 ? ~0ull : (std::uint64_t(1) << (8 * n)) - 1;
+        constexpr std::uint64_t m1 = n <= 8 ? 0 : (std::uint64_t(1) << (8 * (n - 8))) - 1;
+        if ((((a0 | kLower) ^ w0) & m0) | (((a1 | kLower) ^ w1) & m1)) return false;
+        if (is_name_char(p[n])) return false;  // n < 16: inside what was read
+        p += n;
+        return true;
+    }
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr&) const {
         x3::skip_over(first, last, ctx);
