@@ -56,8 +56,10 @@ const char* guess_start(const char* begin, const char* end, std::size_t size, st
 }
 
 void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm, Piece& c,
-                const std::atomic<bool>& failed) noexcept {
+                std::size_t size, const std::atomic<bool>& failed) noexcept {
     try {
+        // A vertex takes 16 bytes of text or more.
+        if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
         const char* const end = src.end();
         const parser::GrammarSource gs{src.begin(), end};
         ast::Primitive prim;
@@ -130,8 +132,7 @@ bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
                 spare.pop_back();
             }
         }
-        if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
-        if (!failed) read_piece(src, m, nm, c, failed);
+        if (!failed) read_piece(src, m, nm, c, size, failed);
         if (!c.ok) failed = true;
         {
             std::lock_guard<std::mutex> lock(mutex);
