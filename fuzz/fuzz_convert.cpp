@@ -8,7 +8,9 @@
 // Checks: the load throws only ParseError; the export only gdl::Error; the
 // write never fails; a .glb has a valid header, its length and a JSON chunk
 // that parses, and no accessor bound is null (nlohmann writes NaN and
-// infinity as null, which glTF forbids).
+// infinity as null, which glTF forbids). The compact form of a terrain of
+// triangles (LoadOptions::compact_triangles) gives the general load's error,
+// diagnostics and .glb bytes, or gives up.
 #include "scene_checks.hpp"
 
 #include "gdl/convert.hpp"
@@ -24,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string_view>
 
 namespace {
@@ -72,13 +75,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.include_dirs = {fixtures};
     options.images = &gdl::osg_image_reader();
     options.max_include_depth = 8;
+    // The compact form gdl2gltf loads a terrain of triangles in for glTF
+    // (LoadOptions::compact_triangles) gives up, or the general load's error,
+    // or the general load's diagnostics and .glb bytes (checked below).
+    gdl::LoadOptions compact_options = options;
+    compact_options.compact_triangles = true;
+    std::optional<gdl::Session> compact(std::in_place, compact_options);
+    std::string compact_error;
+    try {
+        compact->load_text(text, name, fixtures);
+    } catch (const gdl::CompactFormUnsupported&) {
+        compact.reset();
+    } catch (const gdl::ParseError& e) {
+        compact_error = e.what();
+        compact.reset();
+    }
     gdl::Session session(options);
     try {
         session.load_text(text, name, fixtures);
     } catch (const gdl::ParseError& e) {
         gdl::fuzz::check_diagnostic(e.diagnostic(), text, name);
+        require(!compact, "the compact form fails where the general load fails");
+        require(compact_error.empty() || compact_error == e.what(),
+                "the compact form's error is the general load's");
         return 0;
     }
+    require(compact_error.empty(), "the compact form fails only where the general load fails");
     gdl::fuzz::check_scene(session.scene());
 
     gdl::ExportOptions export_options;
@@ -117,6 +139,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         require(false, "writing to /dev/shm succeeds");
     }
     const std::vector<char> bytes = slurp(path);
+    if (compact) {
+        std::vector<std::string> general_messages, compact_messages;
+        for (const gdl::Diagnostic& d : session.diagnostics().all())
+            general_messages.push_back(gdl::format(d));
+        for (const gdl::Diagnostic& d : compact->diagnostics().all())
+            compact_messages.push_back(gdl::format(d));
+        require(general_messages == compact_messages,
+                "the compact form's diagnostics are the general load's");
+        const gdl::ExportModel compact_model =
+            gdl::build_export_model(compact->scene(), export_options, compact->diagnostics());
+        // The same file name in two folders: the glTF names its scene after it.
+        for (const char* which : {"general", "compact"}) {
+            std::filesystem::create_directories(dir + "/" + which);
+            gdl::write_model(*which == 'g' ? model : compact_model,
+                             dir + "/" + which + "/model.glb", gdl::OutputFormat::Glb);
+        }
+        require(slurp(dir + "/general/model.glb") == slurp(dir + "/compact/model.glb"),
+                "the compact form writes the general load's .glb");
+        std::filesystem::remove_all(dir + "/general");
+        std::filesystem::remove_all(dir + "/compact");
+    }
     if (format == gdl::OutputFormat::Glb) check_glb(bytes);
     if (format == gdl::OutputFormat::Gltf) check_gltf_json(nlohmann::json::parse(bytes));
     std::error_code ec;
