@@ -2,6 +2,9 @@
 // (../shared/NPSGDL2.md §5).
 #include "lower.hpp"
 #include "polygon.hpp"
+#include "terrain_reader.hpp"
+
+#include "gdl/huge_pages.hpp"
 
 #include <Eigen/Geometry>
 
@@ -9,6 +12,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <limits>
 #include <tuple>
 
 namespace gdl::detail {
@@ -74,6 +79,7 @@ void grow(Vec& a, std::size_t more, double expect = 0) {
                                             std::size_t(double(a.size()) * expect * 1.05) + more})
                                 : std::max(need, 2 * a.capacity());
     a.reserve(cap);
+    advise_huge_pages(a.data(), a.capacity() * sizeof(a[0]));
 }
 
 // Scratch reused across primitives: a terrain of millions of small polygons
@@ -165,6 +171,7 @@ void Lowerer::lower(ast::Primitive& p) {
         break;
     }
 
+    if (s_.options.compact_triangles) return lower_compact_triangle(p);
     if (p.kind == K::Polygon && n <= kPlainPolygon && !p.texcoords && !p.colors &&
         state_.texgen.mode == TexGenMode::Off && node().texcoords.empty() && node().colors.empty())
         return lower_plain_polygon(p);
@@ -372,13 +379,10 @@ void Lowerer::beyond_float(const ast::Primitive& p, std::uint32_t i, const Eigen
 Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eigen::Vector3d* pos,
                                              std::vector<std::uint32_t>& local) const {
     const std::uint32_t n = p.count.value;
-    const Eigen::Vector3d newell = newell_normal(pos, n);
-    const double size = diameter(pos, n);
-    if (!(newell.norm() > 1e-12 * size * size) || size == 0)
-        error(p.offset(), "degenerate polygon: its area is zero");
     PolygonFaces f;
-    f.face = newell.normalized();
+    f.face = facet_normal(p, pos);
     if (n > 3) {
+        const double size = diameter(pos, n);
         double off = planarity_error(pos, n, f.face);
         f.planar = off <= 1e-4 * size;
         if (!f.planar)
@@ -394,6 +398,15 @@ Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eige
     }
     if (f.topology == Topology::TriangleStrip) strip_order(n, local);
     return f;
+}
+
+Eigen::Vector3d Lowerer::facet_normal(const ast::Primitive& p, const Eigen::Vector3d* pos) const {
+    const std::uint32_t n = p.count.value;
+    const Eigen::Vector3d newell = newell_normal(pos, n);
+    const double size = diameter(pos, n);
+    if (!(newell.norm() > 1e-12 * size * size) || size == 0)
+        error(p.offset(), "degenerate polygon: its area is zero");
+    return newell.normalized();
 }
 
 // The polygons of a terrain: a few vertices with at most normals, in a node
@@ -430,6 +443,118 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     out.index_count = std::uint32_t(nd.indices.size() - out.first_index);
     grow(nd.primitives, 1, expect);
     nd.primitives.push_back(out);
+}
+
+bool is_identity(const RowMat4& m) {
+    static const RowMat4 identity = RowMat4::Identity();
+    return std::memcmp(m.data(), identity.data(), sizeof(double) * 16) == 0;
+}
+
+bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                      bool identity, Vec3f* pos, Vec3f* normal) {
+    const std::uint32_t stride = p.stride();
+    Eigen::Vector3d v[3];
+    const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
+    for (std::uint32_t i = 0; i < 3; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        // Through the identity, transform_point's x * 1 + y * 0 + z * 0 + 0
+        // is x to the bit, but -0 comes out +0 (the last + 0 makes it so,
+        // whatever the signs before): x + 0, exactly.
+        v[i] = identity ? Eigen::Vector3d(d[0] + 0.0, d[1] + 0.0, d[2] + 0.0)
+                        : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        if (!fits_float(v[i])) return false;
+        pos[i] = v[i].cast<float>();
+        if (normal)
+            normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
+    }
+    // facet_normal's test, without the unit normal a flat facet does not keep.
+    const Eigen::Vector3d newell = newell_normal(v, 3);
+    const double size = diameter(v, 3);
+    return newell.norm() > 1e-12 * size * size && size != 0;
+}
+
+// The general path's triangle (lower_plain_polygon: the same checks, the
+// same positions and given normals), appended to the node's last primitive
+// when that is a compact run it continues.
+void Lowerer::lower_compact_triangle(ast::Primitive& p) {
+    const TexGenMode texgen = state_.texgen.mode;
+    if (p.kind != ast::PrimitiveKind::Polygon || p.count.value != 3 || p.texcoords || p.colors ||
+        texgen != TexGenMode::Off || in_decal_)
+        throw CompactFormUnsupported();
+    Node& nd = node();
+    const bool given_normals = p.vertex_normals || p.normal;
+    // A node holds normals for all its vertices or for none.
+    if (!nd.positions.empty() && (nd.normals.size() == nd.positions.size()) != given_normals)
+        throw CompactFormUnsupported();
+    const RowMat4& m = stack_.current();
+    const Eigen::Matrix3d& nm = stack_.normal_matrix();
+    Vec3f pos[3], normal[3];
+    if (!compact_triangle(p, m, nm, false, pos, given_normals ? normal : nullptr)) {
+        // The general path's error, in its order.
+        Eigen::Vector3d v[3];
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            const double* d = p.data.data() + std::size_t(i) * p.stride();
+            v[i] = transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+            if (!fits_float(v[i])) beyond_float(p, i, v[i], false);
+        }
+        facet_normal(p, v);
+    }
+    const auto base = std::uint32_t(nd.positions.size());
+    const std::uint32_t state = s_.intern(state_);
+    const bool flat = !given_normals;
+    const double expect = expected_growth(p);
+    grow(nd.positions, 3, expect);
+    nd.positions.insert(nd.positions.end(), pos, pos + 3);
+    if (given_normals) {
+        grow(nd.normals, 3, expect);
+        nd.normals.insert(nd.normals.end(), normal, normal + 3);
+    }
+    if (!nd.primitives.empty()) {
+        Primitive& last = nd.primitives.back();
+        if (last.indices_implied && last.state == state && last.flat == flat &&
+            last.first_index + last.index_count == base) {
+            last.index_count += 3;
+            last.source_vertices += 3;
+            return;
+        }
+    }
+    Primitive out = start_primitive(p);
+    out.topology = Topology::Triangles;
+    out.flat = flat;
+    out.indices_implied = true;
+    out.first_index = base;
+    out.index_count = 3;
+    nd.primitives.push_back(out);
+}
+
+bool Lowerer::lower_terrain() {
+    Node& nd = node();
+    if (!s_.options.compact_triangles || state_.texgen.mode != TexGenMode::Off ||
+        !nd.positions.empty() || !nd.primitives.empty())
+        return false;
+    std::size_t first = 0;
+    bool normals = false;
+    if (!read_terrain(src_, stack_.current(), stack_.normal_matrix(), nd.positions, nd.normals,
+                      first, normals) ||
+        nd.positions.size() > std::numeric_limits<std::uint32_t>::max()) {
+        nd.positions.clear();
+        nd.normals.clear();
+        return false;
+    }
+    // What lower_compact_triangle makes of the same file: one run.
+    Primitive out;
+    out.kind = PrimitiveKind::Polygon;
+    out.topology = Topology::Triangles;
+    out.state = s_.intern(state_);
+    out.source_vertices = std::uint32_t(nd.positions.size());
+    const auto [line, column] = src_.line_column(first);
+    out.loc = {src_.file_index, line, column};
+    out.flat = !normals;
+    out.indices_implied = true;
+    out.first_index = 0;
+    out.index_count = std::uint32_t(nd.positions.size());
+    nd.primitives.push_back(out);
+    return true;
 }
 
 double Lowerer::expected_growth(const ast::Primitive& p) const {
