@@ -61,24 +61,9 @@ bool starts_primitive(const char* p, const char* end) {
     return parser::primitive_parser::read_kind(p, end, ignored);
 }
 
-// Chunk k's guessed start: in [k * size, (k + 1) * size] of the text, the
-// first word of the first line there that starts (after blanks) with a
-// primitive's word, else the stretch's end. Increasing in k, and a stretch
-// is scanned once at most, so guessing is linear in the text.
+// Chunk k's guessed start: at a line that starts with a primitive's word.
 const char* guess_start(const char* begin, const char* end, std::size_t size, std::size_t k) {
-    if (k == 0) return begin;
-    if (std::size_t(end - begin) / size < k) return end;
-    const char* p = begin + k * size;
-    const char* limit = std::size_t(end - p) > size ? p + size : end;
-    while (p < limit) {
-        const auto* nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(limit - p)));
-        if (!nl) break;
-        const char* q = nl + 1;
-        while (q < end && (*q == ' ' || *q == '\t')) ++q;
-        if (starts_primitive(q, end)) return q;
-        p = nl + 1;
-    }
-    return limit;
+    return guess_piece_start(begin, end, size, k, starts_primitive);
 }
 
 class ParallelParse {

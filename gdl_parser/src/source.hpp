@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -84,5 +85,28 @@ struct SourceError {
 
 // How a token at `p` reads in a message: 'word', a number, or "end of file".
 std::string describe_token(const char* p, const char* end);
+
+// Piece k's guessed start when a text is read in pieces of `size` bytes on
+// several threads: in [k * size, (k + 1) * size] of the text, the first word
+// of the first line there that starts (after blanks) with a command
+// `starts(p, end)` accepts, else the stretch's end. Increasing in k, and a
+// stretch is scanned once at most, so guessing is linear in the text.
+template <class Starts>
+const char* guess_piece_start(const char* begin, const char* end, std::size_t size, std::size_t k,
+                              Starts&& starts) {
+    if (k == 0) return begin;
+    if (std::size_t(end - begin) / size < k) return end;
+    const char* p = begin + k * size;
+    const char* limit = std::size_t(end - p) > size ? p + size : end;
+    while (p < limit) {
+        const auto* nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(limit - p)));
+        if (!nl) break;
+        const char* q = nl + 1;
+        while (q < end && (*q == ' ' || *q == '\t')) ++q;
+        if (starts(q, end)) return q;
+        p = nl + 1;
+    }
+    return limit;
+}
 
 }  // namespace gdl::detail

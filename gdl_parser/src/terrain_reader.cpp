@@ -36,23 +36,9 @@ bool starts_polygon(const char* p, const char* end) {
     return parser::keyword_parser::match_letters(p, end, "polygon");
 }
 
-// Piece k's guessed start: in [k * size, (k + 1) * size] of the text, the
-// first line there that starts (after blanks) with `polygon`, else the
-// stretch's end.
+// Piece k's guessed start: at a line that starts with `polygon`.
 const char* guess_start(const char* begin, const char* end, std::size_t size, std::size_t k) {
-    if (k == 0) return begin;
-    if (std::size_t(end - begin) / size < k) return end;
-    const char* p = begin + k * size;
-    const char* limit = std::size_t(end - p) > size ? p + size : end;
-    while (p < limit) {
-        const auto* nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(limit - p)));
-        if (!nl) break;
-        const char* q = nl + 1;
-        while (q < end && (*q == ' ' || *q == '\t')) ++q;
-        if (starts_polygon(q, end)) return q;
-        p = nl + 1;
-    }
-    return limit;
+    return guess_piece_start(begin, end, size, k, starts_polygon);
 }
 
 void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm, Piece& c,
