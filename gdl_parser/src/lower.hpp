@@ -64,6 +64,14 @@ namespace detail {
 // `identity`: m is exactly the identity (is_identity), which is then skipped.
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
                       bool identity, Vec3f* pos, Vec3f* normal);
+// A `polygon 4` of a terrain as lower_plain_polygon lowers it: its
+// positions (and, when `normal` is not null, its given normals, the
+// polygon's `normal` or each vertex's) as floats, in the order written;
+// false where lowering it reports anything (a value beyond float, zero
+// area, a vertex off its plane) or makes other than the strip 0 1 3 2 of
+// a convex quad.
+bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                  bool identity, Vec3f* pos, Vec3f* normal);
 bool is_identity(const RowMat4& m);
 
 class Lowerer {

@@ -473,6 +473,31 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
     return newell.norm() > 1e-12 * size * size && size != 0;
 }
 
+bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                  bool identity, Vec3f* pos, Vec3f* normal) {
+    const std::uint32_t stride = p.stride();
+    Eigen::Vector3d v[4];
+    const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
+    for (std::uint32_t i = 0; i < 4; ++i) {
+        const double* d = p.data.data() + std::size_t(i) * stride;
+        v[i] = identity ? Eigen::Vector3d(d[0] + 0.0, d[1] + 0.0, d[2] + 0.0)
+                        : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
+        if (!fits_float(v[i])) return false;
+        pos[i] = v[i].cast<float>();
+        if (normal)
+            normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
+    }
+    // polygon_faces' tests: facet_normal's area, the planarity warning's
+    // bound, and convexity (else ear clipping or the self-intersection
+    // warning).
+    const Eigen::Vector3d newell = newell_normal(v, 4);
+    const double size = diameter(v, 4);
+    if (!(newell.norm() > 1e-12 * size * size) || size == 0) return false;
+    const Eigen::Vector3d face = newell.normalized();
+    if (!(planarity_error(v, 4, face) <= 1e-4 * size)) return false;
+    return is_convex(v, 4, face);
+}
+
 // The general path's triangle (lower_plain_polygon: the same checks, the
 // same positions and given normals), appended to the node's last primitive
 // when that is a compact run it continues.
@@ -534,25 +559,37 @@ bool Lowerer::lower_terrain() {
         return false;
     std::size_t first = 0;
     bool normals = false;
+    std::uint32_t count = 3;
     if (!read_terrain(src_, stack_.current(), stack_.normal_matrix(), nd.positions, nd.normals,
-                      first, normals) ||
-        nd.positions.size() > std::numeric_limits<std::uint32_t>::max()) {
+                      first, normals, count) ||
+        nd.positions.size() / count * (count == 4 ? 6 : 3) >
+            std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
         nd.normals.clear();
         return false;
+    }
+    const std::size_t verts = nd.positions.size();
+    if (count == 4) {
+        // A convex quad's strip 0 1 3 2 (0 1 3, then 3 1 2): what the general
+        // path's four vertices and strip give the export, as one list of
+        // triangles over the quads' own vertices.
+        nd.indices.reserve(verts / 4 * 6);
+        advise_huge_pages(nd.indices.data(), nd.indices.capacity() * sizeof(std::uint32_t));
+        for (auto q = std::uint32_t(0); q < verts; q += 4)
+            nd.indices.insert(nd.indices.end(), {q, q + 1, q + 3, q + 3, q + 1, q + 2});
     }
     // What lower_compact_triangle makes of the same file: one run.
     Primitive out;
     out.kind = PrimitiveKind::Polygon;
     out.topology = Topology::Triangles;
     out.state = s_.intern(state_);
-    out.source_vertices = std::uint32_t(nd.positions.size());
+    out.source_vertices = std::uint32_t(verts);
     const auto [line, column] = src_.line_column(first);
     out.loc = {src_.file_index, line, column};
     out.flat = !normals;
-    out.indices_implied = true;
+    out.indices_implied = count == 3;
     out.first_index = 0;
-    out.index_count = std::uint32_t(nd.positions.size());
+    out.index_count = std::uint32_t(count == 3 ? verts : nd.indices.size());
     nd.primitives.push_back(out);
     return true;
 }

@@ -28,7 +28,8 @@ struct Piece {
     bool ok = false;
     bool any = false;  // read a polygon
     bool normals = false;
-    std::size_t first = 0;  // offset of its first polygon
+    std::uint32_t count = 0;  // its polygons' vertices: 3 or 4
+    std::size_t first = 0;    // offset of its first polygon
     std::vector<Vec3f> positions, normal_list;
 };
 
@@ -78,18 +79,25 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             prim.normal.reset();
             prim.vertex_normals = prim.texcoords = prim.colors = false;
             parser::primitive_parser::read_body(q, end, gs, prim);
-            if (prim.count.value != 3 || prim.texcoords || prim.colors || prim.normal) return;
+            const std::uint32_t n = prim.count.value;
+            if ((n != 3 && n != 4) || prim.texcoords || prim.colors) return;
+            // The polygon's `normal` or each vertex's: the same arrays.
+            const bool normals = prim.vertex_normals || prim.normal;
             if (!c.any) {
                 c.any = true;
-                c.normals = prim.vertex_normals;
+                c.normals = normals;
+                c.count = n;
                 c.first = std::size_t(p - src.begin());
-            } else if (prim.vertex_normals != c.normals) {
+            } else if (normals != c.normals || n != c.count) {
                 return;
             }
-            Vec3f pos[3], normal[3];
-            if (!compact_triangle(prim, m, nm, identity, pos, c.normals ? normal : nullptr)) return;
-            c.positions.insert(c.positions.end(), pos, pos + 3);
-            if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + 3);
+            Vec3f pos[4], normal[4];
+            Vec3f* const given = c.normals ? normal : nullptr;
+            if (!(n == 3 ? compact_triangle(prim, m, nm, identity, pos, given)
+                         : compact_quad(prim, m, nm, identity, pos, given)))
+                return;
+            c.positions.insert(c.positions.end(), pos, pos + n);
+            if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + n);
             p = q;
             if (k % 4096 == 0 && failed.load(std::memory_order_relaxed)) return;
         }
@@ -103,7 +111,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
 
 bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
                   std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given) {
+                  bool& normals_given, std::uint32_t& vertices) {
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
     const std::size_t size =
@@ -183,8 +191,9 @@ bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
             if (!any) {
                 any = true;
                 normals_given = c.normals;
+                vertices = c.count;
                 first = c.first;
-            } else if (c.normals != normals_given) {
+            } else if (c.normals != normals_given || c.count != vertices) {
                 return false;
             }
         }

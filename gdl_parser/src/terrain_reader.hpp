@@ -1,5 +1,6 @@
-// terrain_reader: a file of nothing but triangles, each `polygon 3` with
-// vertex normals in every one or in none (the 1990s terrain file), read
+// terrain_reader: a file of nothing but triangles, each `polygon 3`, or of
+// nothing but quads, each `polygon 4`, with normals (the polygon's `normal`
+// or each vertex's) in every one or in none (the 1990s terrain file), read
 // straight into the compact form's node arrays (LoadOptions::
 // compact_triangles) on every core, without the commands and the lowering
 // thread in between. Anything else gives up: the file is then read the
@@ -15,15 +16,16 @@
 
 namespace gdl::detail {
 
-// Appends every triangle's three positions, placed by `m`, to `positions`
-// (and its vertex normals, placed by `nm`, to `normals`), as the compact
-// lowering would; `first` is where the first polygon starts and `normals_given`
-// whether they have normals. False, with what was appended left for the
+// Appends every polygon's positions, placed by `m`, to `positions` (and its
+// normals, placed by `nm`, to `normals`), as the compact lowering
+// (compact_triangle, compact_quad) would; `first` is where the first
+// polygon starts, `normals_given` whether they have normals and `vertices`
+// theirs (3 or 4). False, with what was appended left for the
 // caller to drop, for a text that is not such a terrain, has no polygon, or
-// has a triangle that lowering reports (a syntax error, a value beyond
-// float, zero area).
+// has a polygon that lowering reports (a syntax error, a value beyond
+// float, zero area, a warning) or does not make a convex quad's strip.
 bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
                   std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given);
+                  bool& normals_given, std::uint32_t& vertices);
 
 }  // namespace gdl::detail

@@ -433,3 +433,55 @@ TEST_CASE("a large terrain of triangles is read in pieces on every core, the sam
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
                       Catch::Contains("large_bad.gdl:140006:1: error: degenerate polygon"));
 }
+
+TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes") {
+    // 60,000 convex planar quads, about 6 to 9 MB: pieces on threads. Each
+    // quad a face normal (`normal` on the polygon line), none, or each
+    // vertex's; the general path's strip 0 1 3 2 of every quad.
+    enum class Normals { Face, None, Vertex };
+    auto terrain = [](int quads, Normals normals, const std::string& inside) {
+        std::ostringstream s;
+        s << "/* a terrain of quads */\n";
+        for (int q = 0; q < quads; ++q) {
+            const int x = q % 400, z = q / 400, h = (x * 7 + z * 3) % 11;
+            s << (q % 3 ? "polygon 4" : "POLYGON 4")
+              << (normals == Normals::Face     ? " normal -0.0993 0.9951 0.0001"
+                  : normals == Normals::Vertex ? " vertexnormals"
+                                               : "")
+              << "\n";
+            const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
+            for (int k = 0; k < 4; ++k) {
+                s << "  " << x + dx[k] << ".00 " << h << ".25 " << z + dz[k] << ".00"
+                  << (normals == Normals::Vertex ? " 0.0000 1.0000 0.0000" : "") << "\n";
+            }
+            if (q == quads / 2) s << inside;
+        }
+        return s.str();
+    };
+    for (Normals normals : {Normals::Face, Normals::None, Normals::Vertex}) {
+        for (const std::string& inside :
+             {std::string(), std::string("// a line comment\n"),
+              std::string("polygon 3 0 0 0 1 0 0 0 0 1\n"),
+              std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 2 0 2 10 0 0\n"),  // not convex
+              std::string("polygon 4 0 0 0 0 0 10 10 3 10 10 0 0\n"),  // not planar: a warning
+              std::string("polygon 4 normal 0 1 0 0 0 0 10 0 10 0 0 10 20 0 0\n")}) {
+            const BothLoads b = load_both("quads", terrain(60000, normals, inside));
+            const gdl::Node& n = b.compact.nodes.at(0);
+            CHECK(n.positions.size() == b.general.nodes.at(0).positions.size());
+            if (inside.empty()) {  // read directly: one list of triangles
+                REQUIRE(n.primitives.size() == 1);
+                CHECK_FALSE(n.primitives[0].indices_implied);
+                CHECK(n.primitives[0].index_count == 360000);
+                CHECK(n.normals.size() == (normals == Normals::None ? 0 : 240000));
+            }
+            CHECK(b.compact_messages == b.general_messages);
+            CHECK(b.compact_glb == b.general_glb);
+        }
+    }
+    const std::string path = scratch_dir("converters/compact") + "/quads_bad.gdl";
+    std::ofstream(path) << terrain(60000, Normals::Face,
+                                   "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
+    gdl::Diagnostics d;
+    CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
+                      Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
+}
