@@ -67,11 +67,15 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
 // A `polygon 4` of a terrain as lower_plain_polygon lowers it: its
 // positions (and, when `normal` is not null, its given normals, the
 // polygon's `normal` or each vertex's) as floats, in the order written;
-// false where lowering it reports anything (a value beyond float, zero
-// area, a vertex off its plane) or makes other than the strip 0 1 3 2 of
-// a convex quad.
+// `off_plane` how far a vertex lies off its plane when lowering warns that
+// it is not planar (not_planar_warning), else negative. False where
+// lowering reports an error (a value beyond float, zero area), where it
+// makes other than the strip 0 1 3 2 of a convex quad, or where a quad
+// without normals is not planar (its facets then not flat).
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal);
+                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane);
+// The lowering's warning for a polygon whose vertex lies `off` its plane.
+std::string not_planar_warning(double off);
 bool is_identity(const RowMat4& m);
 
 class Lowerer {

@@ -385,9 +385,7 @@ Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eige
         const double size = diameter(pos, n);
         double off = planarity_error(pos, n, f.face);
         f.planar = off <= 1e-4 * size;
-        if (!f.planar)
-            warning(p.offset(), "polygon is not planar: a vertex lies " + std::to_string(off) +
-                                    " off its plane");
+        if (!f.planar) warning(p.offset(), not_planar_warning(off));
     }
     // A non-degenerate triangle is convex.
     if (n > 3 && !is_convex(pos, n, f.face)) {
@@ -473,8 +471,12 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
     return newell.norm() > 1e-12 * size * size && size != 0;
 }
 
+std::string not_planar_warning(double off) {
+    return "polygon is not planar: a vertex lies " + std::to_string(off) + " off its plane";
+}
+
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal) {
+                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane) {
     const std::uint32_t stride = p.stride();
     Eigen::Vector3d v[4];
     const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
@@ -494,7 +496,13 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
     const double size = diameter(v, 4);
     if (!(newell.norm() > 1e-12 * size * size) || size == 0) return false;
     const Eigen::Vector3d face = newell.normalized();
-    if (!(planarity_error(v, 4, face) <= 1e-4 * size)) return false;
+    const double off = planarity_error(v, 4, face);
+    off_plane = -1;
+    if (!(off <= 1e-4 * size)) {
+        // Warned about; without normals, its facets are not flat.
+        if (!normal) return false;
+        off_plane = off;
+    }
     return is_convex(v, 4, face);
 }
 
@@ -560,8 +568,9 @@ bool Lowerer::lower_terrain() {
     std::size_t first = 0;
     bool normals = false;
     std::uint32_t count = 3;
+    std::vector<OffPlane> off_plane;
     if (!read_terrain(src_, stack_.current(), stack_.normal_matrix(), nd.positions, nd.normals,
-                      first, normals, count) ||
+                      first, normals, count, off_plane) ||
         nd.positions.size() / count * (count == 4 ? 6 : 3) >
             std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
@@ -591,6 +600,9 @@ bool Lowerer::lower_terrain() {
     out.first_index = 0;
     out.index_count = std::uint32_t(count == 3 ? verts : nd.indices.size());
     nd.primitives.push_back(out);
+    if (nd.parent < 0 && s_.options.on_terrain_read) s_.options.on_terrain_read(src_.name());
+    // The general path's warnings, in file order.
+    for (const OffPlane& w : off_plane) warning(w.offset, not_planar_warning(w.off));
     return true;
 }
 

@@ -31,6 +31,7 @@ struct Piece {
     std::uint32_t count = 0;  // its polygons' vertices: 3 or 4
     std::size_t first = 0;    // offset of its first polygon
     std::vector<Vec3f> positions, normal_list;
+    std::vector<OffPlane> off_plane;
 };
 
 bool starts_polygon(const char* p, const char* end) {
@@ -93,9 +94,11 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             }
             Vec3f pos[4], normal[4];
             Vec3f* const given = c.normals ? normal : nullptr;
+            double off = -1;
             if (!(n == 3 ? compact_triangle(prim, m, nm, identity, pos, given)
-                         : compact_quad(prim, m, nm, identity, pos, given)))
+                         : compact_quad(prim, m, nm, identity, pos, given, off)))
                 return;
+            if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             c.positions.insert(c.positions.end(), pos, pos + n);
             if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + n);
             p = q;
@@ -111,7 +114,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
 
 bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
                   std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given, std::uint32_t& vertices) {
+                  bool& normals_given, std::uint32_t& vertices, std::vector<OffPlane>& off_plane) {
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
     const std::size_t size =
@@ -199,6 +202,8 @@ bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
         }
         positions.insert(positions.end(), c.positions.begin(), c.positions.end());
         normals.insert(normals.end(), c.normal_list.begin(), c.normal_list.end());
+        off_plane.insert(off_plane.end(), c.off_plane.begin(), c.off_plane.end());
+        c.off_plane = {};
         src.release_before(c.landing);
         c.positions.clear();
         c.normal_list.clear();

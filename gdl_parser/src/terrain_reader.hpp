@@ -24,8 +24,14 @@ namespace gdl::detail {
 // caller to drop, for a text that is not such a terrain, has no polygon, or
 // has a polygon that lowering reports (a syntax error, a value beyond
 // float, zero area, a warning) or does not make a convex quad's strip.
+// A quad the lowering warns is not planar (not_planar_warning) goes to
+// `off_plane`, in file order, when the quads have normals.
+struct OffPlane {
+    std::size_t offset;  // the polygon's
+    double off;          // how far a vertex lies off its plane
+};
 bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
                   std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given, std::uint32_t& vertices);
+                  bool& normals_given, std::uint32_t& vertices, std::vector<OffPlane>& off_plane);
 
 }  // namespace gdl::detail

@@ -464,6 +464,7 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
               std::string("polygon 3 0 0 0 1 0 0 0 0 1\n"),
               std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 2 0 2 10 0 0\n"),  // not convex
               std::string("polygon 4 0 0 0 0 0 10 10 3 10 10 0 0\n"),  // not planar: a warning
+              std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 10 3 10 10 0 0\n"),
               std::string("polygon 4 normal 0 1 0 0 0 0 10 0 10 0 0 10 20 0 0\n")}) {
             const BothLoads b = load_both("quads", terrain(60000, normals, inside));
             const gdl::Node& n = b.compact.nodes.at(0);

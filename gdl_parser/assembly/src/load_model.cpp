@@ -51,9 +51,24 @@ Scene load_model_compact(const std::string& path, const LoadOptions& options,
     compact.compact_triangles = true;
     Diagnostics held;
     std::vector<Diagnostic> made;
-    held.on_report = [&made](const Diagnostic& d) { made.push_back(d); };
+    bool passing = false;  // the compact form can no longer give up
+    held.on_report = [&](const Diagnostic& d) {
+        if (passing)
+            diagnostics.report(d);
+        else
+            made.push_back(d);
+    };
     auto pass_on = [&] {
         for (Diagnostic& d : made) diagnostics.report(std::move(d));
+        made.clear();
+    };
+    // The file itself read whole as a terrain (a terrain of non-planar
+    // quads warns for most of them): what is held goes on, and the rest
+    // goes straight through.
+    compact.on_terrain_read = [&](const std::string& file) {
+        if (file != path) return;
+        pass_on();
+        passing = true;
     };
     try {
         Scene scene = load_model(path, compact, held, libraries);

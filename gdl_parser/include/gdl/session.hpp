@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,8 +38,15 @@ struct LoadOptions {
     // then a third of their size. Any other primitive, a decal, or a
     // triangle with normals given in a node of flat ones (or the reverse)
     // throws CompactFormUnsupported: load_model_compact then loads the file
-    // the general way.
+    // the general way. A file of nothing but `polygon 3`, or of nothing but
+    // convex `polygon 4` (their triangles then listed in Node::indices), is
+    // read directly (the terrain reader).
     bool compact_triangles = false;
+    // With compact_triangles: called with a loaded file's name (not an
+    // include's) when the terrain reader has read it whole, before the
+    // warnings it makes are reported (load_model_compact then stops holding
+    // them back: nothing in that file can give the compact form up).
+    std::function<void(const std::string& file)> on_terrain_read;
 };
 
 // Thrown by a session with LoadOptions::compact_triangles at a primitive the
