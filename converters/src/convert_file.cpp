@@ -33,6 +33,15 @@ FileReport convert_file(const Settings& settings, const std::string& input,
         if (d.severity == Severity::Warning) ++report.warnings;
         if (!settings.quiet || d.severity == Severity::Error) printer(d);
     };
+    // A warning neither printed nor kept is only counted (a terrain of
+    // non-planar quads makes one for most of its polygons).
+    diagnostics.wants = [&](Severity s) {
+        return (!settings.quiet || s == Severity::Error) && printer.shows(s);
+    };
+    diagnostics.on_skipped = [&](Severity s) {
+        if (s == Severity::Warning) ++report.warnings;
+        if (!settings.quiet) printer.skip(s);
+    };
     struct Summary {  // "N more warnings not shown", however the conversion ends
         const DiagnosticPrinter& printer;
         const std::function<void(const std::string&)>& print;

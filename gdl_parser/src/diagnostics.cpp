@@ -49,13 +49,35 @@ void Diagnostics::report(Diagnostic d) {
         ++dropped_;
 }
 
+bool Diagnostics::wanted(Severity s) const {
+    return s == Severity::Error || list_.size() < kKept || (on_report && (!wants || wants(s)));
+}
+
+void Diagnostics::skip(Severity s) {
+    if (s == Severity::Warning) ++warnings_;
+    ++dropped_;
+    if (on_skipped) on_skipped(s);
+}
+
+void Diagnostics::pass_to(Diagnostics& to) {
+    on_report = [&to](const Diagnostic& d) { to.report(d); };
+    wants = [&to](Severity s) { return to.wanted(s); };
+    on_skipped = [&to](Severity s) { to.skip(s); };
+}
+
 void DiagnosticPrinter::operator()(const Diagnostic& d) {
-    if (limit_ == 0 || shown_ < limit_ || d.severity == Severity::Error) {
+    if (shows(d.severity)) {
         ++shown_;
         print_(format(d));
     } else {
         ++held_back_;
     }
+}
+
+void DiagnosticPrinter::attach(Diagnostics& d) {
+    d.on_report = std::ref(*this);
+    d.wants = [this](Severity s) { return shows(s); };
+    d.on_skipped = [this](Severity s) { skip(s); };
 }
 
 std::string DiagnosticPrinter::summary(const std::string& tool) const {

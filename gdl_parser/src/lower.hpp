@@ -101,6 +101,15 @@ private:
     Node& node() { return s_.scene.nodes[node_]; }
     [[noreturn]] void error(std::size_t offset, std::string message) const;
     void warning(std::size_t offset, std::string message) const;
+    // A warning whose text `message()` makes only when it is wanted
+    // (Diagnostics::wanted), else counted: for one a file can make millions of.
+    template <typename Message>
+    void warning_made(std::size_t offset, Message&& message) const {
+        if (s_.diagnostics.wanted(Severity::Warning))
+            warning(offset, message());
+        else
+            s_.diagnostics.skip(Severity::Warning);
+    }
     // The offset of the k-th token after the one at `offset` (k = 0: itself).
     std::size_t token_offset(std::size_t offset, int k) const;
     void check_range(const std::vector<double>& v, std::size_t offset, int first_token, double lo,

@@ -385,7 +385,7 @@ Lowerer::PolygonFaces Lowerer::polygon_faces(const ast::Primitive& p, const Eige
         const double size = diameter(pos, n);
         double off = planarity_error(pos, n, f.face);
         f.planar = off <= 1e-4 * size;
-        if (!f.planar) warning(p.offset(), not_planar_warning(off));
+        if (!f.planar) warning_made(p.offset(), [off] { return not_planar_warning(off); });
     }
     // A non-degenerate triangle is convex.
     if (n > 3 && !is_convex(pos, n, f.face)) {
@@ -602,7 +602,8 @@ bool Lowerer::lower_terrain() {
     nd.primitives.push_back(out);
     if (nd.parent < 0 && s_.options.on_terrain_read) s_.options.on_terrain_read(src_.name());
     // The general path's warnings, in file order.
-    for (const OffPlane& w : off_plane) warning(w.offset, not_planar_warning(w.off));
+    for (const OffPlane& w : off_plane)
+        warning_made(w.offset, [&w] { return not_planar_warning(w.off); });
     return true;
 }
 

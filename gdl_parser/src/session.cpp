@@ -174,7 +174,11 @@ std::uint32_t Session::Impl::load_source(detail::SourceText& src, const std::str
 Scene load_scene(const std::string& path, const std::vector<std::string>& libraries,
                  LoadOptions options, Diagnostics* diagnostics) {
     Session s(std::move(options));
-    if (diagnostics) s.diagnostics().on_report = diagnostics->on_report;
+    if (diagnostics) {
+        s.diagnostics().on_report = diagnostics->on_report;
+        s.diagnostics().wants = diagnostics->wants;
+        s.diagnostics().on_skipped = diagnostics->on_skipped;
+    }
     for (const auto& lib : libraries) s.load(lib);
     s.load(path);
     if (diagnostics)

@@ -486,3 +486,55 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
                       Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
 }
+
+TEST_CASE("a flood of warnings: the first are printed and kept whole, the rest counted",
+          "[export][compact]") {
+    // More non-planar quads than Diagnostics keeps: those neither printed
+    // nor kept are only counted, on the direct path and the general one.
+    const std::size_t quads = gdl::Diagnostics::kKept + 250;
+    std::ostringstream s;
+    for (std::size_t q = 0; q < quads; ++q) {
+        const std::size_t x = q % 100, z = q / 100;
+        s << "polygon 4 normal 0 1 0\n"
+          << x << " 0 " << z << "\n"
+          << x << " 0 " << z + 1 << "\n"
+          << x + 1 << " 1 " << z + 1 << "\n"
+          << x + 1 << " 0 " << z << "\n";
+    }
+    const std::string path = scratch_dir("converters/compact") + "/flood.gdl";
+    std::ofstream(path) << s.str();
+    for (std::size_t limit : {std::size_t(5), std::size_t(0)}) {
+        for (bool compact : {true, false}) {
+            DYNAMIC_SECTION("limit " << limit << (compact ? ", direct" : ", general")) {
+                std::vector<std::string> printed;
+                gdl::DiagnosticPrinter printer(
+                    [&printed](const std::string& line) { printed.push_back(line); }, limit);
+                gdl::Diagnostics d;
+                printer.attach(d);
+                const gdl::Scene scene =
+                    compact ? gdl::load_model_compact(path, {}, d) : gdl::load_model(path, {}, d);
+                CHECK(scene.nodes.at(0).positions.size() == 4 * quads);
+                CHECK(d.warning_count() == quads);
+                REQUIRE(d.all().size() == gdl::Diagnostics::kKept);
+                CHECK(d.dropped() == quads - gdl::Diagnostics::kKept);
+                // The last one kept is whole: its line and its text.
+                const gdl::Diagnostic& last = d.all().back();
+                CHECK(last.line == 5 * (gdl::Diagnostics::kKept - 1) + 1);
+                CHECK_THAT(last.message, Catch::StartsWith("polygon is not planar"));
+                CHECK(last.source_line == "polygon 4 normal 0 1 0");
+                if (limit) {
+                    REQUIRE(printed.size() == limit);
+                    CHECK_THAT(printed.back(), Catch::StartsWith(path + ":21:1: warning: polygon "
+                                                                        "is not planar"));
+                    CHECK(printer.held_back() == quads - limit);
+                } else {
+                    REQUIRE(printed.size() == quads);
+                    CHECK_THAT(printed.back(),
+                               Catch::StartsWith(path + ":" + std::to_string(5 * quads - 4) +
+                                                 ":1: warning: polygon is not planar"));
+                    CHECK(printer.held_back() == 0);
+                }
+            }
+        }
+    }
+}

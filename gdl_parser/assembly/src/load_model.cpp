@@ -30,9 +30,7 @@ Scene load_models(const std::vector<std::string>& paths, const LoadOptions& opti
     // Each diagnostic passes through `diagnostics` as it is made, so that
     // its counts (warnings, those beyond Diagnostics::kKept) are the
     // session's own.
-    session.diagnostics().on_report = [&diagnostics](const Diagnostic& d) {
-        diagnostics.report(d);
-    };
+    session.diagnostics().pass_to(diagnostics);
     for (const std::string& library : libraries) session.load(library);
     for (const std::string& path : paths) session.load(path);
     return std::move(session.scene());
@@ -58,6 +56,10 @@ Scene load_model_compact(const std::string& path, const LoadOptions& options,
         else
             made.push_back(d);
     };
+    // Held back, each is made in full; passed straight on, only those
+    // `diagnostics` wants.
+    held.wants = [&](Severity s) { return !passing || diagnostics.wanted(s); };
+    held.on_skipped = [&](Severity s) { diagnostics.skip(s); };
     auto pass_on = [&] {
         for (Diagnostic& d : made) diagnostics.report(std::move(d));
         made.clear();

@@ -22,7 +22,7 @@ ExitCode print_info(const InfoSettings& s) {
     DiagnosticPrinter printer([](const std::string& line) { std::cerr << line << "\n"; },
                               s.max_warnings);
     Diagnostics diagnostics;
-    diagnostics.on_report = std::ref(printer);
+    printer.attach(diagnostics);
     const Scene scene = load_models(s.inputs, options, diagnostics, s.libraries);
     if (!printer.summary("gdlinfo").empty()) std::cerr << printer.summary("gdlinfo") << "\n";
     const SceneInfo info = summarize(scene);

@@ -54,7 +54,23 @@ class Diagnostics {
 public:
     static constexpr std::size_t kKept = 10000;
     std::function<void(const Diagnostic&)> on_report;
+    // Set beside on_report by a consumer that uses only some diagnostics in
+    // full (a DiagnosticPrinter past its limit): whether it would use one of
+    // this severity now. A diagnostic it would not use, with no room left in
+    // all(), need not be built (wanted()); it then reaches `on_skipped`, with
+    // only its severity, instead of on_report. Set both or neither.
+    std::function<bool(Severity)> wants;
+    std::function<void(Severity)> on_skipped;
     void report(Diagnostic d);
+    // Whether a diagnostic of this severity made now would be kept in all()
+    // or used by on_report. One that makes millions of them (a terrain of
+    // non-planar polygons) asks first, and skip()s one that would not: it is
+    // counted as report() would count it, without its text and source line.
+    bool wanted(Severity s) const;
+    void skip(Severity s);
+    // Sets on_report, wants and on_skipped to pass every diagnostic on to
+    // `to` as it is made (`to` must outlive this).
+    void pass_to(Diagnostics& to);
     const std::vector<Diagnostic>& all() const { return list_; }
     std::size_t warning_count() const { return warnings_; }  // every one, kept or not
     std::size_t dropped() const { return dropped_; }         // reported but not in all()
@@ -71,6 +87,12 @@ public:
     DiagnosticPrinter(std::function<void(const std::string&)> print, std::size_t limit)
         : print_(std::move(print)), limit_(limit) {}
     void operator()(const Diagnostic& d);
+    // Whether it would still print one of this severity; one it would not
+    // can be counted with skip() instead (Diagnostics::wants, on_skipped).
+    bool shows(Severity s) const { return limit_ == 0 || shown_ < limit_ || s == Severity::Error; }
+    void skip(Severity) { ++held_back_; }
+    // Makes `d`'s reports go to this printer (it must outlive `d`).
+    void attach(Diagnostics& d);
     // "N more warnings not shown", or empty when none were held back.
     std::string summary(const std::string& tool) const;
     std::size_t held_back() const { return held_back_; }
