@@ -43,7 +43,8 @@ class Bench:
         """A gdl_terrain_gen terrain (and its OBJ twin), generated once per run."""
         tag = "%s%s_%d" % (mesh, "_n" if normals else "", triangles)
         gdl = self.path(tag + ".gdl")
-        objp = self.path("terrain%s_%d.obj" % ("_n" if normals else "", triangles)) if obj else None
+        twin = "_quads" if mesh == "quads" else ""  # the triangle forms share one OBJ
+        objp = self.path("terrain%s%s_%d.obj" % (twin, "_n" if normals else "", triangles)) if obj else None
         if tag not in self._inputs or (obj and not os.path.exists(objp)):
             argv = [self.bin["gdl_terrain_gen"], "-t", triangles, "--mesh", mesh, "-o", gdl]
             if normals:

@@ -1,6 +1,8 @@
 """convert: a 2M-triangle terrain to .glb by gdl2gltf (polygons and tmesh
 forms), assimp export and obj2gltf, with and without vertex normals (issue 3,
-"Speed"); obj: the same terrain to .obj by gdl2gltf and by assimp export."""
+"Speed"), and as 1M quads with face normals, the 1990s terrain file's form,
+by gdl2gltf and assimp export (issue 18); obj: the same terrain to .obj by
+gdl2gltf and by assimp export."""
 import os
 import shutil
 
@@ -33,10 +35,27 @@ def inputs(b, n, normals):
     return {"poly": poly, "tmesh": tmesh, "obj": obj}
 
 
+# The variants: which input each converter reads. "quads": each grid cell a
+# `polygon 4 normal` (not planar, as a heightfield's cells are not), and in
+# the OBJ a quad face with its normal: two triangles each, flat shaded.
+VARIANTS = ["plain", "normals", "quads"]
+
+
+def converters(v):
+    return [c for c in CONVERTERS if v != "quads" or c[0] in ("gdl_poly", "assimp")]
+
+
+def variant_inputs(b, n, v):
+    if v == "quads":
+        quads, obj = b.terrain(n, "quads", obj=True)
+        return {"poly": quads, "obj": obj}
+    return inputs(b, n, v == "normals")
+
+
 def run(b):
     n = b.pick(2000000, 500000, 2000)
-    variants = ["plain", "normals"]
-    ins = {v: inputs(b, n, v == "normals") for v in variants}
+    variants = VARIANTS
+    ins = {v: variant_inputs(b, n, v) for v in variants}
     n = b.triangles[ins["plain"]["poly"]]
     warm_cache([p for d in ins.values() for p in d.values()])
     runs = b.runs(5, 3)
@@ -48,8 +67,9 @@ def run(b):
         # other one as often: a process that starts just after one that freed
         # a gigabyte pays more for its fresh pages on a virtual machine whose
         # host takes freed memory back (bench/README.md, "Where the time goes").
-        order = CONVERTERS[r % len(CONVERTERS):] + CONVERTERS[:r % len(CONVERTERS)]
         for v in variants:
+            cs = converters(v)
+            order = cs[r % len(cs):] + cs[:r % len(cs)]
             for key, label, which, argv in order:
                 out = b.path("out.glb")
                 b.rec.measure("convert.%s.%s" % (v, key), label, argv(b, ins[v][which], out), output=out,
@@ -60,15 +80,15 @@ def run(b):
                     os.remove(out)
         S = lambda v, k: b.rec.series["convert.%s.%s" % (v, k)].runs[-1]["wall_s"]  # noqa: E731
         b.log("   round %d/%d: %s" % (r + 1, runs, "; ".join(
-            "%s: gdl2gltf %.2f s, assimp %.2f s, obj2gltf %.2f s" % (v, S(v, "gdl_poly"), S(v, "assimp"), S(v, "obj2gltf"))
+            "%s: %s" % (v, ", ".join("%s %.2f s" % (k, S(v, k)) for k, *_ in converters(v) if k != "gdl_tmesh"))
             for v in variants)))
     b.log("   validating the outputs (Khronos glTF-Validator)")
-    files = [os.path.join(keep, "%s_%s.glb" % (v, k)) for v in variants for k, *_ in CONVERTERS]
+    files = [os.path.join(keep, "%s_%s.glb" % (v, k)) for v in variants for k, *_ in converters(v)]
     val = gltf.validate(b.repo, files)
     rows = []
     for v in variants:
         A = b.rec.series["convert.%s.assimp" % v]
-        for key, label, which, _ in CONVERTERS:
+        for key, label, which, _ in converters(v):
             s = b.rec.series["convert.%s.%s" % (v, key)]
             vf = os.path.join(keep, "%s_%s.glb" % (v, key))
             s.info["validator"] = val[vf]
@@ -89,21 +109,26 @@ def run(b):
                    right=range(3, 11))
     lines += ["", "Runs (wall s): " + "; ".join(
         "%s %s %s" % (v, k, " ".join("%.2f" % x["wall_s"] for x in b.rec.series["convert.%s.%s" % (v, k)].runs))
-        for v in variants for k, *_ in CONVERTERS)]
+        for v in variants for k, *_ in converters(v))]
     b.section("convert", "Conversion to .glb", lines)
     m = b.info["machine"]
     cores = m["cores"] or 1
     where = "%d cores, %s" % (cores, m["cpu_model"])
     for v in variants:
-        A, O = (b.rec.series["convert.%s.%s" % (v, k)] for k in ("assimp", "obj2gltf"))
+        A = b.rec.series["convert.%s.assimp" % v]
+        O = b.rec.series.get("convert.%s.obj2gltf" % v)
         for key, form in (("gdl_poly", "polygons"), ("gdl_tmesh", "tmesh")):
+            if key not in [c[0] for c in converters(v)]:
+                continue
             g = b.rec.series["convert.%s.%s" % (v, key)]
             speed, memory = POLYGON_TARGETS(cores) if form == "polygons" else (4, 0.5)
             b.target("convert", "%s, %s: faster than assimp export (wall; %s)" % (v, form, where),
                      ratio(A.wall, g.wall, WALL_S), ">=", speed, machine=MACHINE(m))
             b.target("convert", "%s, %s: peak memory ÷ assimp export's (%s)" % (v, form, where),
                      ratio(g.rss, A.rss, RSS_MIB), "<=", memory, machine=MACHINE(m))
-            b.target("convert", "%s, %s: faster than obj2gltf (wall)" % (v, form), ratio(O.wall, g.wall, WALL_S), ">=", 8)
+            if O is not None:
+                b.target("convert", "%s, %s: faster than obj2gltf (wall)" % (v, form),
+                         ratio(O.wall, g.wall, WALL_S), ">=", 8)
     b.clean_glb += [val[p] for p in files if "_gdl_" in os.path.basename(p)]
 
 

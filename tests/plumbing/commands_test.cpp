@@ -101,6 +101,31 @@ TEST_CASE("gdl_terrain_gen: an output that cannot be written is 3, with the tool
     CHECK(listing(dir) == (std::vector<std::string>{"t.gdl", "t.obj"}));
 }
 
+TEST_CASE("gdl_terrain_gen --mesh quads: a polygon 4 normal a cell, the OBJ's quads the same",
+          "[plumbing][cli]") {
+    const std::string dir = scratch_dir("plumbing/terrain-quads");
+    const RunResult ok =
+        run_in(dir, cmd(GDL_TERRAIN_GEN_EXE, "-c 2 --mesh quads -o q.gdl --obj q.obj"));
+    REQUIRE(ok.exit_code == 0);
+    CHECK_THAT(ok.output, Catch::StartsWith("8 triangles, 9 vertices"));
+    const std::string gdl = read_file(dir + "/q.gdl"), obj = read_file(dir + "/q.obj");
+    auto count = [](const std::string& text, const std::string& what) {
+        std::size_t n = 0;
+        for (std::size_t at = text.find(what); at != std::string::npos;
+             at = text.find(what, at + 1))
+            ++n;
+        return n;
+    };
+    CHECK(count(gdl, "\npolygon 4 normal ") == 4);
+    CHECK(count(obj, "\nvn ") == 4);
+    CHECK(count(obj, "\nf ") == 4);
+    // The first cell: rows 0 and 1, counter-clockwise from above, normal 1.
+    CHECK(obj.find("\nf 1//1 4//1 5//1 2//1\n") != std::string::npos);
+    const RunResult both = run_in(dir, cmd(GDL_TERRAIN_GEN_EXE, "-c 2 --mesh quads -n -o n.gdl"));
+    CHECK(both.exit_code == 1);
+    CHECK_THAT(both.output, Catch::Contains("--vertex-normals does not apply to --mesh quads"));
+}
+
 TEST_CASE("gdlinfo: 0, 2 for an input error, 1 for an assembly given with others",
           "[plumbing][cli]") {
     CHECK(run(cmd(GDLINFO_EXE, "models/aquarobot/aquarobot.assembly")).exit_code == 0);

@@ -12,8 +12,9 @@ int main(int argc, char** argv) {
     std::uint64_t triangles = 0;
     std::string mesh = "tmesh";
     CLI::App app{
-        "gdl_terrain_gen: a synthetic heightfield terrain as NPSGDL2 (polygons or tmesh\n"
-        "strips) and as OBJ with the same vertices and diagonals, for the benchmarks.\n"
+        "gdl_terrain_gen: a synthetic heightfield terrain as NPSGDL2 (polygons, tmesh\n"
+        "strips, or quads with face normals) and as OBJ with the same vertices and\n"
+        "diagonals, for the benchmarks.\n"
         "Exit codes: 0 success, 1 usage error, 3 an output could not be written,\n"
         "4 internal error."};
     app.add_option("-o,--gdl", s.gdl_path, "NPSGDL2 output file");
@@ -21,8 +22,10 @@ int main(int argc, char** argv) {
     app.add_option("-t,--triangles", triangles, "about this many triangles (overrides --cells)");
     app.add_option("-c,--cells", s.cells, "grid cells per side (2 x cells^2 triangles)")
         ->check(CLI::PositiveNumber);
-    app.add_option("--mesh", mesh, "polygons or tmesh")
-        ->check(CLI::IsMember({"polygons", "tmesh"}));
+    app.add_option("--mesh", mesh,
+                   "polygons (polygon 3), tmesh (a strip a row) or quads (polygon 4 normal, "
+                   "a cell each)")
+        ->check(CLI::IsMember({"polygons", "tmesh", "quads"}));
     app.add_flag("-n,--vertex-normals", s.vertex_normals, "write per-vertex normals");
     app.add_option("--size", s.size, "side length in cm")->check(CLI::PositiveNumber);
     app.add_option("--amplitude", s.amplitude, "peak height in cm");
@@ -32,11 +35,16 @@ int main(int argc, char** argv) {
     app.callback([&] {
         if (s.gdl_path.empty() && s.obj_path.empty())
             throw CLI::ValidationError("give --gdl and/or --obj");
+        if (mesh == "quads" && s.vertex_normals)
+            throw CLI::ValidationError(
+                "--vertex-normals does not apply to --mesh quads (each quad has its face normal)");
     });
     return gdl::run_tool("gdl_terrain_gen", app, argc, argv, [&] {
         if (triangles)
             s.cells = std::uint32_t(std::max(1.0, std::round(std::sqrt(triangles / 2.0))));
-        s.mesh = mesh == "polygons" ? gdl::TerrainMesh::Polygons : gdl::TerrainMesh::TMesh;
+        s.mesh = mesh == "polygons" ? gdl::TerrainMesh::Polygons
+                 : mesh == "quads"  ? gdl::TerrainMesh::Quads
+                                    : gdl::TerrainMesh::TMesh;
         const gdl::TerrainReport r = gdl::write_terrain(s);
         std::printf("%llu triangles, %llu vertices; gdl %llu bytes, obj %llu bytes\n",
                     (unsigned long long)r.triangles, (unsigned long long)r.vertices,

@@ -118,6 +118,29 @@ void row(const Heightfield& hf, const TerrainSettings& s, std::uint32_t j,
     }
 }
 
+// A cell's face normal: the Newell normal of its four corners (the average
+// of its two triangles' when they are not in one plane), unit length.
+std::array<double, 3> cell_normal(const Vertex* const (&q)[4]) {
+    std::array<double, 3> n{};
+    for (int i = 0; i < 4; ++i) {
+        const double* a = q[i]->p;
+        const double* b = q[(i + 1) % 4]->p;
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+    }
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n) c /= len;
+    return n;
+}
+
+// Cell i between rows a and b, counter-clockwise seen from above: its strip
+// 0 1 3 2 gives the polygons' two triangles, with the same diagonal.
+void cell(const std::vector<Vertex>& a, const std::vector<Vertex>& b, std::uint32_t i,
+          const Vertex* (&q)[4]) {
+    q[0] = &a[i], q[1] = &b[i], q[2] = &b[i + 1], q[3] = &a[i + 1];
+}
+
 void gdl_vertex(TextFile& f, const Vertex& v, bool normals) {
     f.put("  ");
     for (int k = 0; k < 3; ++k) {
@@ -136,8 +159,9 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
     TextFile f(s.gdl_path);
     f.put("/* Synthetic terrain for the benchmarks, written by gdl_terrain_gen: ");
     f.put(std::uint64_t(2) * s.cells * s.cells);
-    f.put(s.mesh == TerrainMesh::TMesh ? " triangles as tmesh strips */\n"
-                                       : " triangles as polygons */\n");
+    f.put(s.mesh == TerrainMesh::TMesh   ? " triangles as tmesh strips */\n"
+          : s.mesh == TerrainMesh::Quads ? " triangles as quads with face normals */\n"
+                                         : " triangles as polygons */\n");
     if (!s.material.empty()) f.put(("setmaterial " + s.material + "\n").c_str());
     if (!s.texture.empty()) {
         f.put(("settexture " + s.texture + "\nsettexenv " + s.texenv + "\n").c_str());
@@ -157,6 +181,15 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
             for (std::uint32_t i = 0; i <= s.cells; ++i) {
                 gdl_vertex(f, a[i], s.vertex_normals);
                 gdl_vertex(f, b[i], s.vertex_normals);
+            }
+        } else if (s.mesh == TerrainMesh::Quads) {
+            for (std::uint32_t i = 0; i < s.cells; ++i) {
+                const Vertex* q[4];
+                cell(a, b, i, q);
+                f.put("polygon 4 normal");
+                for (double c : cell_normal(q)) f.put_char(' '), f.put(c, 4);
+                f.put_char('\n');
+                for (const Vertex* v : q) gdl_vertex(f, *v, false);
             }
         } else {
             for (std::uint32_t i = 0; i < s.cells; ++i) {
@@ -195,6 +228,30 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
         }
     }
     const std::uint64_t w = s.cells + 1;
+    if (s.mesh == TerrainMesh::Quads) {
+        // Each face's normal just before it; face k uses normal k.
+        std::vector<Vertex> a, b;
+        row(hf, s, 0, a);
+        std::uint64_t k = 0;
+        for (std::uint32_t j = 0; j < s.cells; ++j) {
+            row(hf, s, j + 1, b);
+            for (std::uint32_t i = 0; i < s.cells; ++i) {
+                const Vertex* q[4];
+                cell(a, b, i, q);
+                const std::array<double, 3> n = cell_normal(q);
+                f.put("vn ");
+                f.put(n[0], 4), f.put_char(' '), f.put(n[1], 4), f.put_char(' '), f.put(n[2], 4);
+                f.put("\nf");
+                ++k;
+                const std::uint64_t a0 = j * w + i + 1, b0 = a0 + w;  // 1-based, as cell()
+                for (std::uint64_t v : {a0, b0, b0 + 1, a0 + 1})
+                    f.put_char(' '), f.put(v), f.put("//"), f.put(k);
+                f.put_char('\n');
+            }
+            std::swap(a, b);
+        }
+        return f.commit();
+    }
     auto index = [&](std::uint64_t i) {
         f.put(i);
         if (s.vertex_normals) f.put("//"), f.put(i);

@@ -1,6 +1,7 @@
 // Large synthetic terrains for the benchmarks: one heightfield written as
-// NPSGDL2 (triangles as `polygon 3`, or one `tmesh` strip per row) and, from
-// the same vertices and the same diagonals, as Wavefront OBJ.
+// NPSGDL2 (triangles as `polygon 3`, one `tmesh` strip per row, or each cell
+// a `polygon 4` with its face normal, as 1990s terrain files were written)
+// and, from the same vertices and the same diagonals, as Wavefront OBJ.
 #pragma once
 
 #include <cstdint>
@@ -8,7 +9,7 @@
 
 namespace gdl {
 
-enum class TerrainMesh { Polygons, TMesh };
+enum class TerrainMesh { Polygons, TMesh, Quads };
 
 struct TerrainSettings {
     std::uint32_t cells = 1000;  // per side: 2 * cells^2 triangles
@@ -16,9 +17,9 @@ struct TerrainSettings {
     double amplitude = 20;       // peak height, cm (the foot's reach)
     std::uint32_t seed = 1994;   // picks the waves' phases
     TerrainMesh mesh = TerrainMesh::TMesh;
-    bool vertex_normals = false;
-    std::string material;  // `setmaterial` it (from materials.gdl) when set
-    std::string texture;   // `settexture` + texgen 1 m tiles when set
+    bool vertex_normals = false;  // not with Quads: each has its face normal
+    std::string material;         // `setmaterial` it (from materials.gdl) when set
+    std::string texture;          // `settexture` + texgen 1 m tiles when set
     std::string texenv = "modulate_env";
     std::string gdl_path;  // empty: no GDL output
     std::string obj_path;  // empty: no OBJ output
