@@ -92,6 +92,22 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
 
     const bool tmesh = prim.kind == ast::PrimitiveKind::TMesh;
     double* out = prim.data.data();
+    if (!tmesh) {
+        // The numbers in a row, in one loop, the position in a register.
+        const char* q = p;
+        double* const stop = out + numbers;
+        for (double* o = out; o != stop; ++o) {
+            q = skipper_parser::skip(q, end);
+            if (!number_parser::read(q, end, *o)) {
+                const auto v = std::uint32_t(std::size_t(o - out) / stride);
+                expected(q, end,
+                         "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
+                             " of the " + word() + ")");
+            }
+        }
+        p = q;
+        return;
+    }
     for (std::uint32_t v = 0; v < n; ++v) {
         p = skipper_parser::skip(p, end);
         if (tmesh) {

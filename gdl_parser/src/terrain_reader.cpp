@@ -85,8 +85,10 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                          : compact_quad(prim, m, nm, identity, pos, given, off)))
                 return;
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
-            c.positions.insert(c.positions.end(), pos, pos + n);
-            if (c.normals) c.normal_list.insert(c.normal_list.end(), normal, normal + n);
+            // One at a time: inlined, where a range insert is a call.
+            for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
+            if (c.normals)
+                for (std::uint32_t i = 0; i < n; ++i) c.normal_list.push_back(normal[i]);
             p = q;
             if (k % 4096 == 0 && failed.load(std::memory_order_relaxed)) return;
         }
