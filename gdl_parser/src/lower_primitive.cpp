@@ -562,21 +562,27 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
 
 bool Lowerer::lower_terrain() {
     Node& nd = node();
-    if (!s_.options.compact_triangles || state_.texgen.mode != TexGenMode::Off ||
+    if (!s_.options.compact_triangles || state_.texgen.mode != TexGenMode::Off || in_decal_ ||
         !nd.positions.empty() || !nd.primitives.empty())
         return false;
+    // The state commands before the polygons are lowered once they are read:
+    // none of them moves a vertex.
+    std::vector<ast::Command> header;
+    const char* from = nullptr;
+    if (!read_terrain_header(src_, header, from)) return false;
     std::size_t first = 0;
     bool normals = false;
     std::uint32_t count = 3;
     std::vector<OffPlane> off_plane;
-    if (!read_terrain(src_, stack_.current(), stack_.normal_matrix(), nd.positions, nd.normals,
-                      first, normals, count, off_plane) ||
+    if (!read_terrain(src_, from, stack_.current(), stack_.normal_matrix(), nd.positions,
+                      nd.normals, first, normals, count, off_plane) ||
         nd.positions.size() / count * (count == 4 ? 6 : 3) >
             std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
         nd.normals.clear();
         return false;
     }
+    for (ast::Command& c : header) (*this)(c);
     const std::size_t verts = nd.positions.size();
     if (count == 4) {
         // A convex quad's strip 0 1 3 2 (0 1 3, then 3 1 2): what the general

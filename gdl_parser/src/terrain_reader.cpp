@@ -6,6 +6,7 @@
 // what one reader would have. A guess that does not hold gives up.
 #include "terrain_reader.hpp"
 
+#include "command_reader.hpp"
 #include "lower.hpp"
 #include "primitive_parser.hpp"
 
@@ -16,6 +17,7 @@
 #include <mutex>
 #include <system_error>
 #include <thread>
+#include <type_traits>
 
 namespace gdl::detail {
 
@@ -100,18 +102,53 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
 
 }  // namespace
 
-bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
+bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& header,
+                         const char*& from) {
+    CommandReader reader(src, src.begin());
+    try {
+        for (;;) {
+            const char* p = reader.skip();
+            if (p == src.end()) return false;
+            if (starts_polygon(p, src.end())) {
+                from = p;
+                return true;
+            }
+            ast::Command cmd;
+            const char* start = nullptr;
+            if (header.size() == 256 || !reader.next(cmd, start)) return false;
+            const bool state = std::visit(
+                [](const auto& c) {
+                    using T = std::decay_t<decltype(c)>;
+                    return std::is_same_v<T, ast::SetColor> ||
+                           std::is_same_v<T, ast::DefMaterial> ||
+                           std::is_same_v<T, ast::SetMaterial> ||
+                           std::is_same_v<T, ast::DefTexture> ||
+                           std::is_same_v<T, ast::SetTexture> ||
+                           std::is_same_v<T, ast::DefTexEnv> || std::is_same_v<T, ast::SetTexEnv> ||
+                           std::is_same_v<T, ast::DefLight> || std::is_same_v<T, ast::SetLight> ||
+                           std::is_same_v<T, ast::DefLModel> || std::is_same_v<T, ast::SetLModel>;
+                },
+                cmd);
+            if (!state) return false;
+            header.push_back(std::move(cmd));
+        }
+    } catch (const parser::SyntaxError&) {
+        return false;
+    }
+}
+
+bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
                   std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
                   bool& normals_given, std::uint32_t& vertices, std::vector<OffPlane>& off_plane) {
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
-    const std::size_t size =
-        std::clamp(src.size() / 64, std::size_t(256) << 10, std::size_t(4) << 20);
-    const std::size_t count = src.size() / size + 1;
+    const auto text = std::size_t(src.end() - from);
+    const std::size_t size = std::clamp(text / 64, std::size_t(256) << 10, std::size_t(4) << 20);
+    const std::size_t count = text / size + 1;
     std::vector<Piece> pieces(count);
     for (std::size_t k = 0; k < count; ++k) {
-        pieces[k].start = k == 0 ? src.begin() : pieces[k - 1].stop;
-        pieces[k].stop = guess_start(src.begin(), src.end(), size, k + 1);
+        pieces[k].start = k == 0 ? from : pieces[k - 1].stop;
+        pieces[k].stop = guess_start(from, src.end(), size, k + 1);
     }
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
@@ -142,7 +179,7 @@ bool read_terrain(SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
     };
     const unsigned cores = std::thread::hardware_concurrency();
     const unsigned helpers =
-        src.size() >= (std::size_t(4) << 20) && cores > 1 ? std::min(cores, 4u) - 1 : 0;
+        text >= (std::size_t(4) << 20) && cores > 1 ? std::min(cores, 4u) - 1 : 0;
     std::vector<std::thread> threads;
     for (unsigned i = 0; i < helpers; ++i) {
         try {

@@ -479,6 +479,37 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
             CHECK(b.compact_glb == b.general_glb);
         }
     }
+    // A header of state commands is lowered, and the quads after it read
+    // directly; a header that moves vertices or makes texture coordinates
+    // (a matrix, a texgen) sends the file the general way.
+    for (const auto& [header, direct] : std::vector<std::pair<std::string, bool>>{
+             {"setcolor 0.5 0.4 0.3\n", true},
+             {"defmaterial sand diffuse 0.8 0.7 0.5 defend\n"
+              "defmaterial sand diffuse 0.8 0.7 0.4 defend  // redefined: a warning\n"
+              "/* a comment */ setmaterial sand\n",
+              true},
+             {"translate 10 0 0\n", false},
+             {"texgen linear 0.01 0 0 0   0 0 0.01 0\n", false},
+             {"setmaterial nosuch\n", false}}) {
+        DYNAMIC_SECTION(header) {
+            if (header.find("nosuch") != std::string::npos) {
+                const std::string path = scratch_dir("converters/compact") + "/quads_nosuch.gdl";
+                std::ofstream(path) << header + terrain(60000, Normals::Face, "");
+                gdl::Diagnostics d;
+                CHECK_THROWS_WITH(
+                    gdl::load_model_compact(path, {}, d),
+                    Catch::Contains("quads_nosuch.gdl:1:13: error: undefined material 'nosuch'"));
+            } else {
+                const BothLoads b =
+                    load_both("quads_header", header + terrain(60000, Normals::Face, ""));
+                const gdl::Node& n = b.compact.nodes.at(0);
+                REQUIRE(!n.primitives.empty());
+                CHECK((n.primitives.size() == 1 && !n.primitives[0].indices_implied) == direct);
+                CHECK(b.compact_messages == b.general_messages);
+                CHECK(b.compact_glb == b.general_glb);
+            }
+        }
+    }
     const std::string path = scratch_dir("converters/compact") + "/quads_bad.gdl";
     std::ofstream(path) << terrain(60000, Normals::Face,
                                    "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
