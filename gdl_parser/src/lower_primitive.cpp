@@ -448,12 +448,18 @@ bool is_identity(const RowMat4& m) {
     return std::memcmp(m.data(), identity.data(), sizeof(double) * 16) == 0;
 }
 
-bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      bool identity, Vec3f* pos, Vec3f* normal) {
+namespace {
+
+// The first `n` vertices of `p` placed as the general path places them, into
+// `v` (double) and `pos` (float), and its given normals (the polygon's
+// `normal` or each vertex's) into `normal` unless null. False for a value
+// beyond float.
+bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
+                    const Eigen::Matrix3d& nm, bool identity, Eigen::Vector3d* v, Vec3f* pos,
+                    Vec3f* normal) {
     const std::uint32_t stride = p.stride();
-    Eigen::Vector3d v[3];
     const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
-    for (std::uint32_t i = 0; i < 3; ++i) {
+    for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         // Through the identity, transform_point's x * 1 + y * 0 + z * 0 + 0
         // is x to the bit, but -0 comes out +0 (the last + 0 makes it so,
@@ -465,6 +471,15 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
         if (normal)
             normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
     }
+    return true;
+}
+
+}  // namespace
+
+bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
+                      bool identity, Vec3f* pos, Vec3f* normal) {
+    Eigen::Vector3d v[3];
+    if (!place_vertices(p, 3, m, nm, identity, v, pos, normal)) return false;
     // facet_normal's test, without the unit normal a flat facet does not keep.
     const Eigen::Vector3d newell = newell_normal(v, 3);
     const double size = diameter(v, 3);
@@ -477,18 +492,8 @@ std::string not_planar_warning(double off) {
 
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
                   bool identity, Vec3f* pos, Vec3f* normal, double& off_plane) {
-    const std::uint32_t stride = p.stride();
     Eigen::Vector3d v[4];
-    const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
-    for (std::uint32_t i = 0; i < 4; ++i) {
-        const double* d = p.data.data() + std::size_t(i) * stride;
-        v[i] = identity ? Eigen::Vector3d(d[0] + 0.0, d[1] + 0.0, d[2] + 0.0)
-                        : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
-        if (!fits_float(v[i])) return false;
-        pos[i] = v[i].cast<float>();
-        if (normal)
-            normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
-    }
+    if (!place_vertices(p, 4, m, nm, identity, v, pos, normal)) return false;
     // polygon_faces' tests: facet_normal's area, the planarity warning's
     // bound, and convexity (else ear clipping or the self-intersection
     // warning).
