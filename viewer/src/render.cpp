@@ -7,7 +7,14 @@
 #include <osg/LightModel>
 #include <osg/LightSource>
 #include <osg/Timer>
+#include <osgUtil/RenderBin>
+#include <osgUtil/RenderLeaf>
+#include <osgUtil/RenderStage>
+#include <osgUtil/SceneView>
+#include <osgViewer/Renderer>
 #include <osgViewer/Viewer>
+
+#include <algorithm>
 
 #include <cerrno>
 #include <cmath>
@@ -86,6 +93,36 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
                            " (headless? run under xvfb-run -a -s \"-screen 0 1280x720x24\")");
     }
     return gc;
+}
+
+namespace {
+
+// OSG's default opaque order is the cull traversal's (the first drawable of
+// each state, then the rest of that state), which draws the world before
+// the robot standing on it.
+class SmallestFirst : public osgUtil::RenderBin::SortCallback {
+public:
+    void sortImplementation(osgUtil::RenderBin* bin) override {
+        bin->copyLeavesFromStateGraphListToRenderLeafList();
+        osgUtil::RenderBin::RenderLeafList& leaves = bin->getRenderLeafList();
+        std::stable_sort(leaves.begin(), leaves.end(),
+                         [](const osgUtil::RenderLeaf* a, const osgUtil::RenderLeaf* b) {
+                             return a->_drawable->getBound().radius() <
+                                    b->_drawable->getBound().radius();
+                         });
+    }
+};
+
+}  // namespace
+
+void draw_ground_last(osgViewer::Viewer& viewer) {
+    auto* renderer = dynamic_cast<osgViewer::Renderer*>(viewer.getCamera()->getRenderer());
+    if (!renderer) return;
+    osg::ref_ptr<SmallestFirst> sort = new SmallestFirst;
+    // Two scene views: with a draw thread, one is culled while the other draws.
+    for (unsigned i = 0; i < 2; ++i)
+        if (osgUtil::SceneView* view = renderer->getSceneView(i))
+            view->getRenderStage()->setSortCallback(sort.get());
 }
 
 void FrameGrab::operator()(osg::RenderInfo& info) const {

@@ -1,5 +1,7 @@
 #include "sim_keys.hpp"
 
+#include "gdl/viewer/render.hpp"
+
 #include <iostream>
 
 namespace gdl::viewer {
@@ -57,6 +59,7 @@ void setup_sim_view(osgViewer::Viewer& viewer, SimScene& scene, osg::GraphicsCon
     scene.set_camera(cam);
     viewer.setLightingMode(osg::View::NO_LIGHT);
     viewer.setSceneData(scene.root());
+    draw_ground_last(viewer);
     osg::ref_ptr<osgGA::TrackballManipulator> ball = new osgGA::TrackballManipulator;
     const ViewPoint v = scene.follow_view();
     ball->setAutoComputeHomePosition(false);

@@ -46,6 +46,8 @@ int run_sim_window(const SimWindowSettings& settings) {
         shot.clear = scene->clear_color();
         shot.view = scene->follow_view();
         shot.default_light = false;  // SimScene brings gdlview's light
+        // The window's drawing order, so that the picture is the window's.
+        shot.prepare = [](osgViewer::Viewer& viewer, osg::Group&) { draw_ground_last(viewer); };
         write_png(render_offscreen(scene->root(), shot), settings.screenshot);
         if (!settings.quiet) std::cerr << "aquasim: " << scene->status_line() << '\n';
         return 0;

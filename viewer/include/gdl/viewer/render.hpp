@@ -63,6 +63,16 @@ struct Snapshot {
 // RGB). Throws DisplayError when no context can be made.
 Image render_offscreen(osg::Node* scene, const Snapshot&);
 
+// Draws the opaque drawables of `viewer`'s main camera smallest first (by
+// bounding radius, drawables of one size in the scene's order), so that the
+// ground, the largest, comes after what stands on it. llvmpipe tests depth
+// before it shades a fragment and skips hidden ones; drawn first, a
+// trilinear-textured floor is shaded under the robot, the rocks and the
+// slabs too. Translucent bins keep their own order (back to front), and
+// cameras below the main one (the HUD) theirs. Call after the viewer's
+// camera has its renderer (any time after construction).
+void draw_ground_last(osgViewer::Viewer& viewer);
+
 // Reads a --size value "WxH" (each 16..16384) into width and height; throws
 // gdl::UsageError naming the value otherwise. gdlview and aquasim take it.
 void parse_size(const std::string& text, int& width, int& height);
