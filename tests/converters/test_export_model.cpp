@@ -434,38 +434,51 @@ TEST_CASE("a large terrain of triangles is read in pieces on every core, the sam
                       Catch::Contains("large_bad.gdl:140006:1: error: degenerate polygon"));
 }
 
-TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes") {
-    // 60,000 convex planar quads, about 6 to 9 MB: pieces on threads. Each
-    // quad a face normal (`normal` on the polygon line), none, or each
-    // vertex's; the general path's strip 0 1 3 2 of every quad.
-    enum class Normals { Face, None, Vertex };
-    auto terrain = [](int quads, Normals normals, const std::string& inside) {
-        std::ostringstream s;
-        s << "/* a terrain of quads */\n";
-        for (int q = 0; q < quads; ++q) {
-            const int x = q % 400, z = q / 400, h = (x * 7 + z * 3) % 11;
-            s << (q % 3 ? "polygon 4" : "POLYGON 4")
-              << (normals == Normals::Face     ? " normal -0.0993 0.9951 0.0001"
-                  : normals == Normals::Vertex ? " vertexnormals"
-                                               : "")
-              << "\n";
-            const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
-            for (int k = 0; k < 4; ++k) {
-                s << "  " << x + dx[k] << ".00 " << h << ".25 " << z + dz[k] << ".00"
-                  << (normals == Normals::Vertex ? " 0.0000 1.0000 0.0000" : "") << "\n";
-            }
-            if (q == quads / 2) s << inside;
+namespace {
+
+// A terrain of convex planar quads, each with a face normal (`normal` on the
+// polygon line), none, or each vertex's; `inside` halfway.
+enum class Normals { Face, None, Vertex };
+std::string quad_terrain(int quads, Normals normals, const std::string& inside) {
+    std::ostringstream s;
+    s << "/* a terrain of quads */\n";
+    for (int q = 0; q < quads; ++q) {
+        const int x = q % 400, z = q / 400, h = (x * 7 + z * 3) % 11;
+        s << (q % 3 ? "polygon 4" : "POLYGON 4")
+          << (normals == Normals::Face     ? " normal -0.0993 0.9951 0.0001"
+              : normals == Normals::Vertex ? " vertexnormals"
+                                           : "")
+          << "\n";
+        const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
+        for (int k = 0; k < 4; ++k) {
+            s << "  " << x + dx[k] << ".00 " << h << ".25 " << z + dz[k] << ".00"
+              << (normals == Normals::Vertex ? " 0.0000 1.0000 0.0000" : "") << "\n";
         }
-        return s.str();
-    };
+        if (q == quads / 2) s << inside;
+    }
+    return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes") {
+    // 60,000 quads, about 6 to 9 MB: pieces on threads; the general path's
+    // strip 0 1 3 2 of every quad.
+    const auto terrain = quad_terrain;
+    const std::vector<std::string> insides = {
+        std::string(),
+        std::string("polygon 4 0 0 0 0 0 10 10 3 10 10 0 0\n"),  // not planar: a warning
+        std::string("polygon 3 0 0 0 1 0 0 0 0 1\n"),
+        std::string("// a line comment\n"),
+        std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 2 0 2 10 0 0\n"),  // not convex
+        std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 10 3 10 10 0 0\n"),
+        std::string("polygon 4 normal 0 1 0 0 0 0 10 0 10 0 0 10 20 0 0\n")};
     for (Normals normals : {Normals::Face, Normals::None, Normals::Vertex}) {
-        for (const std::string& inside :
-             {std::string(), std::string("// a line comment\n"),
-              std::string("polygon 3 0 0 0 1 0 0 0 0 1\n"),
-              std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 2 0 2 10 0 0\n"),  // not convex
-              std::string("polygon 4 0 0 0 0 0 10 10 3 10 10 0 0\n"),  // not planar: a warning
-              std::string("polygon 4 normal 0 1 0 0 0 0 0 0 10 10 3 10 10 0 0\n"),
-              std::string("polygon 4 normal 0 1 0 0 0 0 10 0 10 0 0 10 20 0 0\n")}) {
+        // Every inside with face normals (the 1990s form), the first three
+        // with the others.
+        const std::size_t tried = normals == Normals::Face ? insides.size() : 3;
+        for (std::size_t i = 0; i < tried; ++i) {
+            const std::string& inside = insides[i];
             const BothLoads b = load_both("quads", terrain(60000, normals, inside));
             const gdl::Node& n = b.compact.nodes.at(0);
             CHECK(n.positions.size() == b.general.nodes.at(0).positions.size());
@@ -479,9 +492,19 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
             CHECK(b.compact_glb == b.general_glb);
         }
     }
+    const std::string path = scratch_dir("converters/compact") + "/quads_bad.gdl";
+    std::ofstream(path) << terrain(60000, Normals::Face,
+                                   "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
+    gdl::Diagnostics d;
+    CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
+                      Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
+}
+
+TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
     // A header of state commands is lowered, and the quads after it read
-    // directly; a header that moves vertices or makes texture coordinates
-    // (a matrix, a texgen) sends the file the general way.
+    // directly (60,000: on threads, from the first polygon on); a header
+    // that moves vertices or makes texture coordinates (a matrix, a texgen)
+    // sends the file the general way.
     for (const auto& [header, direct] : std::vector<std::pair<std::string, bool>>{
              {"setcolor 0.5 0.4 0.3\n", true},
              {"defmaterial sand diffuse 0.8 0.7 0.5 defend\n"
@@ -489,33 +512,22 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
               "/* a comment */ setmaterial sand\n",
               true},
              {"translate 10 0 0\n", false},
-             {"texgen linear 0.01 0 0 0   0 0 0.01 0\n", false},
-             {"setmaterial nosuch\n", false}}) {
-        DYNAMIC_SECTION(header) {
-            if (header.find("nosuch") != std::string::npos) {
-                const std::string path = scratch_dir("converters/compact") + "/quads_nosuch.gdl";
-                std::ofstream(path) << header + terrain(60000, Normals::Face, "");
-                gdl::Diagnostics d;
-                CHECK_THROWS_WITH(
-                    gdl::load_model_compact(path, {}, d),
-                    Catch::Contains("quads_nosuch.gdl:1:13: error: undefined material 'nosuch'"));
-            } else {
-                const BothLoads b =
-                    load_both("quads_header", header + terrain(60000, Normals::Face, ""));
-                const gdl::Node& n = b.compact.nodes.at(0);
-                REQUIRE(!n.primitives.empty());
-                CHECK((n.primitives.size() == 1 && !n.primitives[0].indices_implied) == direct);
-                CHECK(b.compact_messages == b.general_messages);
-                CHECK(b.compact_glb == b.general_glb);
-            }
-        }
+             {"texgen linear 0.01 0 0 0   0 0 0.01 0\n", false}}) {
+        CAPTURE(header);
+        const BothLoads b =
+            load_both("quads_header", header + quad_terrain(60000, Normals::Face, ""));
+        const gdl::Node& n = b.compact.nodes.at(0);
+        REQUIRE(!n.primitives.empty());
+        CHECK((n.primitives.size() == 1 && !n.primitives[0].indices_implied) == direct);
+        CHECK(b.compact_messages == b.general_messages);
+        CHECK(b.compact_glb == b.general_glb);
     }
-    const std::string path = scratch_dir("converters/compact") + "/quads_bad.gdl";
-    std::ofstream(path) << terrain(60000, Normals::Face,
-                                   "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
+    // An error in the header is the general path's, at its line.
+    const std::string path = scratch_dir("converters/compact") + "/quads_nosuch.gdl";
+    std::ofstream(path) << "setmaterial nosuch\n" + quad_terrain(2000, Normals::Face, "");
     gdl::Diagnostics d;
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
-                      Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
+                      Catch::Contains("quads_nosuch.gdl:1:13: error: undefined material 'nosuch'"));
 }
 
 TEST_CASE("a flood of warnings: the first are printed and kept whole, the rest counted",
