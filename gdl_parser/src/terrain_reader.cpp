@@ -113,6 +113,10 @@ bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& heade
                 from = p;
                 return true;
             }
+            // Another primitive (a long tmesh, say) is not read to be refused.
+            const char* q = p;
+            ast::PrimitiveKind kind;
+            if (parser::primitive_parser::read_kind(q, src.end(), kind)) return false;
             ast::Command cmd;
             const char* start = nullptr;
             if (header.size() == 256 || !reader.next(cmd, start)) return false;
