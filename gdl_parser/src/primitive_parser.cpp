@@ -90,47 +90,41 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
                                         std::to_string(end - p) + " bytes left in the file hold"};
     prim.data.resize(std::size_t(numbers), boost::container::default_init);  // all read below
 
-    const bool tmesh = prim.kind == ast::PrimitiveKind::TMesh;
     double* out = prim.data.data();
-    if (!tmesh) {
+    auto missing = [&](const char* at, std::uint32_t v) {
+        expected(at, end,
+                 "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
+                     " of the " + word() + ")");
+    };
+    if (prim.kind != ast::PrimitiveKind::TMesh) {
         // The numbers in a row, in one loop, the position in a register.
         const char* q = p;
         double* const stop = out + numbers;
         for (double* o = out; o != stop; ++o) {
             q = skipper_parser::skip(q, end);
-            if (!number_parser::read(q, end, *o)) {
-                const auto v = std::uint32_t(std::size_t(o - out) / stride);
-                expected(q, end,
-                         "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
-                             " of the " + word() + ")");
-            }
+            if (!number_parser::read(q, end, *o))
+                missing(q, std::uint32_t(std::size_t(o - out) / stride));
         }
         p = q;
         return;
     }
+    // A tmesh: `swap` before any vertex, and after the last.
     for (std::uint32_t v = 0; v < n; ++v) {
         p = skipper_parser::skip(p, end);
-        if (tmesh) {
-            while (keyword_parser::match(p, end, "swap")) {
-                prim.swaps.push_back(v);
-                p = skipper_parser::skip(p, end);
-            }
+        while (keyword_parser::match(p, end, "swap")) {
+            prim.swaps.push_back(v);
+            p = skipper_parser::skip(p, end);
         }
         for (std::uint32_t k = 0; k < stride; ++k) {
             if (k) p = skipper_parser::skip(p, end);
-            if (!number_parser::read(p, end, *out++))
-                expected(p, end,
-                         "a number (vertex " + std::to_string(v + 1) + " of " + std::to_string(n) +
-                             " of the " + word() + ")");
+            if (!number_parser::read(p, end, *out++)) missing(p, v);
         }
     }
-    if (tmesh) {
-        for (;;) {
-            const char* q = skipper_parser::skip(p, end);
-            if (!keyword_parser::match(q, end, "swap")) break;
-            prim.swaps.push_back(n);
-            p = q;
-        }
+    for (;;) {
+        const char* q = skipper_parser::skip(p, end);
+        if (!keyword_parser::match(q, end, "swap")) break;
+        prim.swaps.push_back(n);
+        p = q;
     }
 }
 
