@@ -41,9 +41,16 @@ inline bool is_name_char(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
            c == '.' || c == '-';
 }
-inline bool is_space(char c) {
-    return c == ' ' || unsigned(c - '\t') <= unsigned('\r' - '\t');  // \t \n \v \f \r
-}
+// White space: ' ', \t \n \v \f \r. A table: one load and one test for the
+// blanks between a model's millions of numbers.
+struct SpaceTable {
+    bool space[256] = {};
+    constexpr SpaceTable() {
+        for (unsigned char c : {' ', '\t', '\n', '\v', '\f', '\r'}) space[c] = true;
+    }
+};
+inline constexpr SpaceTable kSpaces{};
+inline bool is_space(char c) { return kSpaces.space[static_cast<unsigned char>(c)]; }
 // A token ends at white space, the end of the text, or a comment.
 inline bool at_token_end(const char* p, const char* end) {
     return p == end || is_space(*p) || (*p == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*'));
@@ -63,9 +70,9 @@ struct skipper_parser : x3::parser<skipper_parser> {
     // Inline for the blanks between a model's numbers; comments go out of line.
     static const char* skip(const char* p, const char* end) {
         while (p < end && is_space(*p)) ++p;
-        // end - p, not p + 1: an empty file's text may be (nullptr, nullptr),
-        // and nullptr + 1 is undefined (UBSan).
-        if (end - p < 2 || *p != '/' || (p[1] != '/' && p[1] != '*')) return p;
+        // Mostly a number's first byte. end - p, not p + 1: an empty file's
+        // text may be (nullptr, nullptr), and nullptr + 1 is undefined (UBSan).
+        if (p == end || *p != '/' || end - p < 2 || (p[1] != '/' && p[1] != '*')) return p;
         return skip_comments(p, end);
     }
     static const char* skip_comments(const char* p, const char* end);
@@ -151,9 +158,12 @@ struct number_parser : x3::parser<number_parser> {
     // correctly rounded (Clinger's fast path), the same double fast_float
     // gives. Anything else (an exponent, more digits, a malformed token)
     // returns false, consuming nothing.
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
     static bool read_plain(const char*& p, const char* end, double& out) {
-        static constexpr double kPow10[] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                            1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+        // Away from the text's end, the same reading without a bound test for
+        // each byte: a run of digits is looked at 16 bytes at most, unrolled.
+        if (end - p >= kRoom) return read_plain_within(p, end, out);
         const char* q = p;
         if (q == end) return false;
         const bool negative = *q == '-';
@@ -173,6 +183,42 @@ struct number_parser : x3::parser<number_parser> {
         const double v = double(m) / kPow10[fraction];
         out = negative ? -v : v;
         p = q;
+        return true;
+    }
+    // read_plain where at least kRoom bytes are left: a sign, 16 digits, a
+    // point, 16 digits and the two bytes at_token_end looks at fit.
+    static constexpr std::ptrdiff_t kRoom = 40;
+    // The digits at q, 16 at most: their count, and their value added to m.
+    static int digit_run(const unsigned char* q, std::uint64_t& m) {
+        int i = 0;
+#pragma GCC unroll 16
+        for (; i < 16; ++i) {
+            const unsigned d = unsigned(q[i]) - '0';
+            if (d >= 10) break;
+            m = m * 10 + d;
+        }
+        return i;
+    }
+    static bool read_plain_within(const char*& p, const char* end, double& out) {
+        const auto* q = reinterpret_cast<const unsigned char*>(p);
+        const bool negative = *q == '-';
+        q += negative | (*q == '+');
+        std::uint64_t m = 0;
+        const int whole = digit_run(q, m);
+        q += whole;
+        int fraction = 0;
+        if (*q == '.') {
+            ++q;
+            fraction = digit_run(q, m);
+            q += fraction;
+        }
+        // 16 digits in a run (or more) are more than 15.
+        const int digits = whole + fraction;
+        const auto* t = reinterpret_cast<const char*>(q);
+        if (digits == 0 || digits > 15 || !at_token_end(t, end)) return false;
+        const double v = double(m) / kPow10[fraction];
+        out = negative ? -v : v;
+        p = t;
         return true;
     }
     // Every other literal (exponents, long mantissas), through fast_float.

@@ -51,7 +51,9 @@ std::uint64_t bits(double d) {
 void check_same(const std::string& text) {
     INFO("number: " << text);
     const Read b = reference(text);
-    for (std::size_t room : {1, 32}) {
+    // 64 blanks: far enough from the end for the reading without a bound
+    // test at each byte (number_parser::kRoom); 1: the reading near the end.
+    for (std::size_t room : {1, 32, 64}) {
         INFO("blanks after it: " << room);
         const Read a = ours(text, room);
         REQUIRE(a.ok == b.ok);
@@ -107,7 +109,9 @@ TEST_CASE("plain decimals read to the correctly rounded double", "[lexical][numb
     // Random decimals of every length around the fast path's 15-digit limit.
     std::mt19937_64 rng(20261213);
     for (int i = 0; i < 200000; ++i) {
-        const int int_digits = int(rng() % 12), frac_digits = int(rng() % 12);
+        // Runs of up to 19 digits: past the 16 the unrolled reading looks at.
+        const int int_digits = int(rng() % (i % 8 ? 12 : 20)),
+                  frac_digits = int(rng() % (i % 8 ? 12 : 20));
         std::string t = rng() % 2 ? "-" : "";
         for (int k = 0; k < int_digits; ++k) t += char('0' + rng() % 10);
         if (frac_digits > 0 || int_digits == 0) {
@@ -120,6 +124,6 @@ TEST_CASE("plain decimals read to the correctly rounded double", "[lexical][numb
 
 TEST_CASE("the fast path leaves malformed tokens to the general reader", "[lexical][numbers]") {
     for (const char* t : {"", ".", "-", "+", "-.", "+-1", "++1", "--1", "1.5x", "2e", "1..5",
-                          "1.2.3", "0x10", "1,5"})
-        for (std::size_t room : {1, 32}) CHECK_FALSE(ours(t, room).ok);
+                          "1.2.3", "0x10", "1,5", "12345678901234567x", "-.e5"})
+        for (std::size_t room : {1, 32, 64}) CHECK_FALSE(ours(t, room).ok);
 }
