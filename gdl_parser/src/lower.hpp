@@ -61,7 +61,8 @@ namespace detail {
 // The compact form's triangle `p`: its positions placed by m (and, when
 // `normal` is not null, its given normals by nm), as floats; false where
 // lowering it reports an error (a value beyond float, zero area).
-// `identity`: m is exactly the identity (is_identity), which is then skipped.
+// `identity`: m and nm are exactly the identity (is_identity), which are then
+// skipped where that gives the same bits.
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
                       bool identity, Vec3f* pos, Vec3f* normal);
 // A `polygon 4` of a terrain as lower_plain_polygon lowers it: its
@@ -76,7 +77,9 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
                   bool identity, Vec3f* pos, Vec3f* normal, double& off_plane);
 // The lowering's warning for a polygon whose vertex lies `off` its plane.
 std::string not_planar_warning(double off);
-bool is_identity(const RowMat4& m);
+// m and its normal matrix nm are the identity, exactly (a -0 off the
+// diagonal of nm counts as 0: it moves no nonzero component).
+bool is_identity(const RowMat4& m, const Eigen::Matrix3d& nm);
 
 class Lowerer {
 public:

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <type_traits>
 #include <limits>
 #include <tuple>
 
@@ -36,6 +37,13 @@ Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
 // A normal as written, through the normal matrix, made unit (zero stays zero).
 Eigen::Vector3d placed_normal(const Eigen::Matrix3d& nm, const double* d) {
     return unit_or_zero((Eigen::RowVector3d(d[0], d[1], d[2]) * nm).transpose());
+}
+
+// placed_normal where nm is the identity: each component x * 1 + y * 0 + z * 0
+// is x to the bit unless x is zero (then the zeros' signs decide its sign).
+Eigen::Vector3d placed_normal_identity(const Eigen::Matrix3d& nm, const double* d) {
+    if (d[0] == 0 || d[1] == 0 || d[2] == 0) return placed_normal(nm, d);
+    return unit_or_zero(Eigen::Vector3d(d[0], d[1], d[2]));
 }
 
 // The one `normal` a primitive gives all its vertices, placed; zero when it
@@ -443,9 +451,10 @@ void Lowerer::lower_plain_polygon(ast::Primitive& p) {
     nd.primitives.push_back(out);
 }
 
-bool is_identity(const RowMat4& m) {
+bool is_identity(const RowMat4& m, const Eigen::Matrix3d& nm) {
     static const RowMat4 identity = RowMat4::Identity();
-    return std::memcmp(m.data(), identity.data(), sizeof(double) * 16) == 0;
+    return std::memcmp(m.data(), identity.data(), sizeof(double) * 16) == 0 &&
+           nm == Eigen::Matrix3d::Identity();
 }
 
 namespace {
@@ -469,7 +478,10 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
         if (!fits_float(v[i])) return false;
         pos[i] = v[i].cast<float>();
         if (normal)
-            normal[i] = (p.vertex_normals ? placed_normal(nm, d + 3) : shared).cast<float>();
+            normal[i] = (!p.vertex_normals ? shared
+                         : identity        ? placed_normal_identity(nm, d + 3)
+                                           : placed_normal(nm, d + 3))
+                            .cast<float>();
     }
     return true;
 }
@@ -481,7 +493,7 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
     Eigen::Vector3d v[3];
     if (!place_vertices(p, 3, m, nm, identity, v, pos, normal)) return false;
     // facet_normal's test, without the unit normal a flat facet does not keep.
-    const Eigen::Vector3d newell = newell_normal(v, 3);
+    const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 3>());
     const double size = diameter(v, 3);
     return newell.norm() > 1e-12 * size * size && size != 0;
 }
@@ -497,7 +509,7 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
     // polygon_faces' tests: facet_normal's area, the planarity warning's
     // bound, and convexity (else ear clipping or the self-intersection
     // warning).
-    const Eigen::Vector3d newell = newell_normal(v, 4);
+    const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 4>());
     const double size = diameter(v, 4);
     if (!(newell.norm() > 1e-12 * size * size) || size == 0) return false;
     const Eigen::Vector3d face = newell.normalized();

@@ -6,21 +6,6 @@
 
 namespace gdl::detail {
 
-Eigen::Vector3d newell_normal(const Eigen::Vector3d* v, std::size_t n) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    // Relative to the first vertex: far from the origin, products of large
-    // coordinates would cancel catastrophically.
-    const Eigen::Vector3d o = v[0];
-    for (std::size_t i = 0; i < n; ++i) {
-        // i + 1 wrapped without a division: a terrain asks this per triangle.
-        Eigen::Vector3d a = v[i] - o, b = v[i + 1 == n ? 0 : i + 1] - o;
-        sum.x() += (a.y() - b.y()) * (a.z() + b.z());
-        sum.y() += (a.z() - b.z()) * (a.x() + b.x());
-        sum.z() += (a.x() - b.x()) * (a.y() + b.y());
-    }
-    return sum;
-}
-
 double planarity_error(const Eigen::Vector3d* v, std::size_t n,
                        const Eigen::Vector3d& unit_normal) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();

@@ -12,7 +12,23 @@ namespace gdl::detail {
 
 // Newell's method: a vector normal to the polygon whose length is twice its
 // area (projected on its best plane). Works for concave and non-planar loops.
-Eigen::Vector3d newell_normal(const Eigen::Vector3d* v, std::size_t n);
+// `n` a count, or a std::integral_constant for a terrain's triangles and
+// quads (the loop unrolled, the same operations in the same order).
+template <typename Count>
+Eigen::Vector3d newell_normal(const Eigen::Vector3d* v, Count n) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    // Relative to the first vertex: far from the origin, products of large
+    // coordinates would cancel catastrophically.
+    const Eigen::Vector3d o = v[0];
+    for (std::size_t i = 0; i < std::size_t(n); ++i) {
+        // i + 1 wrapped without a division: a terrain asks this per triangle.
+        Eigen::Vector3d a = v[i] - o, b = v[i + 1 == std::size_t(n) ? 0 : i + 1] - o;
+        sum.x() += (a.y() - b.y()) * (a.z() + b.z());
+        sum.y() += (a.z() - b.z()) * (a.x() + b.x());
+        sum.z() += (a.x() - b.x()) * (a.y() + b.y());
+    }
+    return sum;
+}
 
 // The largest distance of a vertex from the plane through the centroid with
 // normal `unit_normal`.

@@ -48,12 +48,14 @@ const char* guess_start(const char* begin, const char* end, std::size_t size, st
 void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm, Piece& c,
                 std::size_t size, const std::atomic<bool>& failed) noexcept {
     try {
-        // A vertex takes 16 bytes of text or more.
+        // A vertex takes 16 bytes of text or more (untouched room is address
+        // space only).
         if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
+        if (c.normal_list.capacity() == 0) c.normal_list.reserve((size + (size >> 2)) / 16);
         const char* const end = src.end();
         const parser::GrammarSource gs{src.begin(), end};
         ast::Primitive prim;
-        const bool identity = is_identity(m);
+        const bool identity = is_identity(m, nm);
         const char* p = c.start;
         for (std::uint32_t k = 0;; ++k) {
             p = parser::skipper_parser::skip(p, end);

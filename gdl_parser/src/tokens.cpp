@@ -89,7 +89,7 @@ bool number_parser::read_general(const char*& p, const char* end, double& out) {
     return true;
 }
 
-bool count_parser::read(const char*& p, const char* end, std::uint32_t& out) {
+bool count_parser::read_any(const char*& p, const char* end, std::uint32_t& out) {
     const char* q = p;
     std::uint64_t v = 0;
     while (q < end && *q >= '0' && *q <= '9') {

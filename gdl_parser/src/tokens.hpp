@@ -237,7 +237,16 @@ struct number_parser : x3::parser<number_parser> {
 struct count_parser : x3::parser<count_parser> {
     using attribute_type = ast_count;
     static bool const has_attribute = true;
-    static bool read(const char*& p, const char* end, std::uint32_t& out);
+    static bool read(const char*& p, const char* end, std::uint32_t& out) {
+        // A terrain's millions of `polygon 3`: one digit, then a blank.
+        if (end - p >= 2 && unsigned(*p - '0') < 10 && is_space(p[1])) {
+            out = std::uint32_t(*p - '0');
+            ++p;
+            return true;
+        }
+        return read_any(p, end, out);
+    }
+    static bool read_any(const char*& p, const char* end, std::uint32_t& out);
     template <typename It, typename Ctx, typename RCtx, typename Attr>
     bool parse(It& first, It const& last, Ctx const& ctx, RCtx&, Attr& attr) const {
         x3::skip_over(first, last, ctx);

@@ -398,7 +398,11 @@ TEST_CASE("a terrain of triangles loads compact for glTF and writes the same byt
 
 TEST_CASE("a large terrain of triangles is read in pieces on every core, the same bytes") {
     // 70,000 triangles, about 6 MB: pieces of 256 KiB and more, on threads.
-    auto terrain = [](int triangles, bool normals, const std::string& inside) {
+    // Vertex normals with zero components, -0 ones and none (the identity's
+    // shortcut takes only the last).
+    const char* const vertex_normals[] = {" 0.0000 1.0000 0.0000", " -0.0028 0.9999 0.0038",
+                                          " -0.0000 1.0000 -0.0000", " 0.3 -0.2 -0.9"};
+    auto terrain = [&](int triangles, bool normals, const std::string& inside) {
         std::ostringstream s;
         s << "/* a terrain */\n";
         for (int t = 0; t < triangles; ++t) {
@@ -406,7 +410,7 @@ TEST_CASE("a large terrain of triangles is read in pieces on every core, the sam
             s << (t % 3 ? "polygon 3" : "POLYGON 3") << (normals ? " vertexnormals" : "") << "\n";
             for (int k = 0; k < 3; ++k) {
                 s << "  " << x + (k == 1) << ".00 " << (x * 7 + z * 3 + k) % 11 << ".25 "
-                  << z + (k == 2) << ".00" << (normals ? " 0.0000 1.0000 0.0000" : "") << "\n";
+                  << z + (k == 2) << ".00" << (normals ? vertex_normals[(t + k) % 4] : "") << "\n";
             }
             if (t == triangles / 2) s << inside;
         }
