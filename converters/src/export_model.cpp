@@ -13,6 +13,8 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
 
 namespace gdl {
@@ -520,22 +522,60 @@ private:
         return int(self);
     }
 
+    // The bounds of the positions written: a large primitive's in two halves
+    // on two threads (a terrain's millions of vertices). The halves' bounds
+    // combine to exactly what one pass gives: the pass and the combination
+    // are the same cwiseMin and cwiseMax, which pick the same one of two
+    // equal values (-0 and +0) either way, and positions are never NaN (the
+    // lowering refuses a value beyond float).
     void compute_bounds(const ExportNode& n, ExportPrimitive& p) const {
+        const std::size_t count = p.vertices.size();
+        Bounds whole;
+        if (count >= (std::size_t(1) << 20) && std::thread::hardware_concurrency() > 1) {
+            Bounds second;
+            std::thread helper;
+            try {
+                helper = std::thread([&] { second = bounds_of(n, p, count / 2, count); });
+            } catch (const std::system_error&) {
+                // No thread to be had: this one does all.
+            }
+            whole = bounds_of(n, p, 0, helper.joinable() ? count / 2 : count);
+            if (helper.joinable()) {
+                helper.join();
+                whole.lo = whole.lo.cwiseMin(second.lo);
+                whole.hi = whole.hi.cwiseMax(second.hi);
+            }
+        } else {
+            whole = bounds_of(n, p, 0, count);
+        }
+        p.min = whole.lo;
+        p.max = whole.hi;
+    }
+    struct Bounds {
         Vec3f lo = Vec3f::Constant(std::numeric_limits<float>::max());
-        Vec3f hi = -lo;
-        constexpr std::size_t kChunk = 16384;
-        std::vector<float> xyz(3 * std::min(kChunk, p.vertices.size()));
-        for (std::size_t start = 0; start < p.vertices.size(); start += kChunk) {
-            const std::size_t m = std::min(p.vertices.size() - start, kChunk);
-            model_.positions(n, p, start, m, xyz.data());
-            for (std::size_t i = 0; i < m; ++i) {
-                const Vec3f v(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-                lo = lo.cwiseMin(v);
-                hi = hi.cwiseMax(v);
+        Vec3f hi = Vec3f::Constant(-std::numeric_limits<float>::max());
+    };
+    // Vertices [first, last) of p, read where the parser stored them when
+    // they are written as stored, else through positions().
+    Bounds bounds_of(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
+                     std::size_t last) const noexcept {
+        Bounds b;
+        constexpr std::size_t kChunk = 4096;
+        float xyz[3 * kChunk];
+        for (std::size_t start = first; start < last; start += kChunk) {
+            const std::size_t m = std::min(last - start, kChunk);
+            const float* v = model_.stored_positions(n, p, start);
+            if (!v) {
+                model_.positions(n, p, start, m, xyz);
+                v = xyz;
+            }
+            for (std::size_t i = 0; i < m; ++i, v += 3) {
+                const Vec3f q(v[0], v[1], v[2]);
+                b.lo = b.lo.cwiseMin(q);
+                b.hi = b.hi.cwiseMax(q);
             }
         }
-        p.min = lo;
-        p.max = hi;
+        return b;
     }
 
     const Scene& scene_;
