@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <sstream>
 
 using namespace gdl::test;
@@ -145,6 +147,53 @@ TEST_CASE("triangles with a repeated index are not written") {
     CHECK(m.triangle_count() == 2);
     const auto& idx = m.nodes.at(0).primitives.at(0).indices;
     CHECK(idx == std::vector<std::uint32_t>{0, 1, 2, 3, 2, 4});
+}
+
+TEST_CASE("a large primitive's bounds, found in two halves, are those of one pass") {
+    // 1.2M vertices (the halves are read on two threads from 1M): the extremes
+    // in either half, and -0 against +0 where one half holds each.
+    gdl::Scene s;
+    s.files = {"built.gdl"};
+    s.states.push_back({});
+    gdl::Node n;
+    n.name = "built";
+    const std::size_t count = 1200000;
+    std::mt19937 rng(20261221);
+    std::uniform_real_distribution<float> coord(-100.f, 100.f);
+    n.positions.resize(count);
+    for (gdl::Vec3f& v : n.positions) v = {coord(rng), coord(rng), coord(rng)};
+    n.positions[10] = {-0.f, 500.f, 0.f};
+    n.positions[count - 10] = {0.f, -500.f, -0.f};
+    n.positions[count / 2 + 1] = {-700.f, 0.f, 900.f};
+    // x's least: -0 in the first half, +0 in the second.
+    for (std::size_t i = 0; i < count; ++i)
+        n.positions[i].x() = std::max(n.positions[i].x(), i < count / 2 ? -0.f : 0.f);
+    gdl::Primitive p;
+    p.kind = gdl::PrimitiveKind::Polygon;
+    p.topology = gdl::Topology::Triangles;
+    p.first_index = 0;
+    p.index_count = std::uint32_t(count);
+    p.indices_implied = true;
+    n.primitives.push_back(p);
+    s.nodes.push_back(n);
+    s.roots.push_back(0);
+    gdl::Diagnostics d;
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    const gdl::ExportPrimitive& e = m.nodes.at(0).primitives.at(0);
+    REQUIRE(e.vertices.size() == count);
+    gdl::Vec3f lo = gdl::Vec3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
+    for (const gdl::Vec3f& v : n.positions) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+    for (int k = 0; k < 3; ++k) {
+        INFO("component " << k);
+        CHECK(std::signbit(e.min[k]) == std::signbit(lo[k]));
+        CHECK(e.min[k] == lo[k]);
+        CHECK(e.max[k] == hi[k]);
+    }
+    CHECK(e.min.y() == -500.f);
+    CHECK(e.max.z() == 900.f);
 }
 
 TEST_CASE("setcolor runs of one colour share one material; a new colour is another") {
