@@ -97,14 +97,17 @@ void primitive_parser::read_body(const char*& p, const char* end, const GrammarS
                      " of the " + word() + ")");
     };
     if (prim.kind != ast::PrimitiveKind::TMesh) {
-        // The numbers in a row, in one loop, the position in a register.
-        const char* q = p;
-        double* const stop = out + numbers;
-        for (double* o = out; o != stop; ++o) {
-            q = skipper_parser::skip(q, end);
-            if (!number_parser::read(q, end, *o))
+        // The numbers in a row, in one loop, the position in a register; p
+        // ends after the last (the primitive's end), not the blanks after it.
+        if (numbers == 0) return;
+        const char* q = skipper_parser::skip(p, end);
+        double* const last = out + numbers - 1;
+        double* o = out;
+        for (; o != last; ++o)
+            if (!number_parser::read_then_skip(q, end, *o))
                 missing(q, std::uint32_t(std::size_t(o - out) / stride));
-        }
+        if (!number_parser::read(q, end, *o))
+            missing(q, std::uint32_t(std::size_t(o - out) / stride));
         p = q;
         return;
     }

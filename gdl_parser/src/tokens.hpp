@@ -200,6 +200,17 @@ struct number_parser : x3::parser<number_parser> {
         return i;
     }
     static bool read_plain_within(const char*& p, const char* end, double& out) {
+        const char* t = p;
+        double v;
+        if (!read_digits_within(t, v) || !at_token_end(t, end)) return false;
+        out = v;
+        p = t;
+        return true;
+    }
+    // The sign, digits, point and digits of a plain decimal at p, kRoom bytes
+    // or more before the text's end, as its value; p then after them, where
+    // the caller looks for the token's end.
+    static bool read_digits_within(const char*& p, double& out) {
         const auto* q = reinterpret_cast<const unsigned char*>(p);
         const bool negative = *q == '-';
         q += negative | (*q == '+');
@@ -214,11 +225,25 @@ struct number_parser : x3::parser<number_parser> {
         }
         // 16 digits in a run (or more) are more than 15.
         const int digits = whole + fraction;
-        const auto* t = reinterpret_cast<const char*>(q);
-        if (digits == 0 || digits > 15 || !at_token_end(t, end)) return false;
+        if (digits == 0 || digits > 15) return false;
         const double v = double(m) / kPow10[fraction];
         out = negative ? -v : v;
-        p = t;
+        p = reinterpret_cast<const char*>(q);
+        return true;
+    }
+    // read(), then skipper_parser::skip past what follows: a primitive's run
+    // of numbers, where the blank that ends one number is most often all
+    // there is before the next.
+    static bool read_then_skip(const char*& p, const char* end, double& out) {
+        if (end - p >= kRoom) {
+            const char* t = p;
+            if (read_digits_within(t, out) && is_space(*t)) {  // t < end: within kRoom
+                p = skipper_parser::skip(t + 1, end);
+                return true;
+            }
+        }
+        if (!read(p, end, out)) return false;
+        p = skipper_parser::skip(p, end);
         return true;
     }
     // Every other literal (exponents, long mantissas), through fast_float.

@@ -127,3 +127,38 @@ TEST_CASE("the fast path leaves malformed tokens to the general reader", "[lexic
                           "1.2.3", "0x10", "1,5", "12345678901234567x", "-.e5"})
         for (std::size_t room : {1, 32, 64}) CHECK_FALSE(ours(t, room).ok);
 }
+
+TEST_CASE("a run of numbers read with the blanks after each, as read then skip would",
+          "[lexical][numbers]") {
+    // Numbers (and tokens that are not) between every kind of separator,
+    // near the text's end and far from it.
+    const char* const tokens[] = {"-5000.00", "7.15",  "1", "+.5", "1e5",
+                                  "0.0028",   "1.5x",  "-", "1/",  "123456789012345678",
+                                  "-0",       "2.5E+2"};
+    const char* const blanks[] = {" ", "\n  ", "\t", " /* c */ ", "// line\n", "/**/", "\r\n"};
+    std::mt19937_64 rng(20261221);
+    for (int round = 0; round < 2000; ++round) {
+        std::string text;
+        const int n = 1 + int(rng() % 12);
+        for (int i = 0; i < n; ++i) {
+            text += tokens[rng() % (sizeof tokens / sizeof *tokens)];
+            text += blanks[rng() % (sizeof blanks / sizeof *blanks)];
+        }
+        if (rng() % 2) text += std::string(rng() % 50, ' ');
+        INFO("text: " << text);
+        const char* const end = text.data() + text.size();
+        const char* a = gdl::parser::skipper_parser::skip(text.data(), end);
+        const char* b = a;
+        for (int i = 0; i < n; ++i) {
+            double va = 0, vb = 0;
+            const bool ok_a = gdl::parser::number_parser::read_then_skip(a, end, va);
+            const bool ok_b = gdl::parser::number_parser::read(b, end, vb);
+            REQUIRE(ok_a == ok_b);
+            if (!ok_a) break;  // where the error is reported: both at the token
+            b = gdl::parser::skipper_parser::skip(b, end);
+            REQUIRE(a == b);
+            REQUIRE(bits(va) == bits(vb));
+        }
+        CHECK(a == b);
+    }
+}
