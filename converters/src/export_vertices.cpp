@@ -6,16 +6,67 @@
 #include "gdl/scene_geometry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace gdl {
 namespace {
 
 // The validator requires unit normals; a zero one (degenerate input) gets
-// an arbitrary but valid direction rather than NaNs.
+// an arbitrary but valid direction rather than NaNs. The length as Eigen's
+// norm() sums it, x^2 + (y^2 + z^2), written out so that unit_normals below
+// gives the same bits four at a time.
+constexpr float kShortest = 1e-20f;
 inline Vec3f unit_normal(const Vec3f& v) {
-    const float len = v.norm();
-    return len > 1e-20f ? Vec3f(v / len) : Vec3f(0, 0, 1);
+    const float len = std::sqrt(v.x() * v.x() + (v.y() * v.y() + v.z() * v.z()));
+    return len > kShortest ? Vec3f(v / len) : Vec3f(0, 0, 1);
+}
+
+// unit_normal of `count` normals, `in` to `out` (float triples): four at a
+// time in SSE registers, the same operations lane by lane (IEEE sqrt and
+// division are exact to the bit in either), the rest one by one.
+void unit_normals(const float* in, std::size_t count, float* out) {
+    std::size_t i = 0;
+#ifdef __SSE2__
+    const __m128 shortest = _mm_set1_ps(kShortest), one = _mm_set1_ps(1.f);
+    for (; i + 4 <= count; i += 4, in += 12, out += 12) {
+        // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3 -> x0..x3, y0..y3, z0..z3
+        const __m128 a = _mm_loadu_ps(in), b = _mm_loadu_ps(in + 4), c = _mm_loadu_ps(in + 8);
+        const __m128 x0x1y1z1 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 3, 0));  // x0 x1 y1 z1
+        const __m128 x2y2x3y3 = _mm_shuffle_ps(b, c, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+        const __m128 x = _mm_shuffle_ps(x0x1y1z1, x2y2x3y3, _MM_SHUFFLE(2, 0, 1, 0));
+        const __m128 y0z0y1z1 = _mm_shuffle_ps(a, b, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+        const __m128 z2z3 = _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 3, 0));      // z2 z3 z2 z3
+        const __m128 y = _mm_shuffle_ps(y0z0y1z1, x2y2x3y3, _MM_SHUFFLE(3, 1, 2, 0));
+        const __m128 z = _mm_shuffle_ps(y0z0y1z1, z2z3, _MM_SHUFFLE(1, 0, 3, 1));
+        const __m128 len = _mm_sqrt_ps(
+            _mm_add_ps(_mm_mul_ps(x, x), _mm_add_ps(_mm_mul_ps(y, y), _mm_mul_ps(z, z))));
+        const __m128 keep = _mm_cmpgt_ps(len, shortest);
+        const __m128 ux = _mm_and_ps(keep, _mm_div_ps(x, len));
+        const __m128 uy = _mm_and_ps(keep, _mm_div_ps(y, len));
+        const __m128 uz = _mm_or_ps(_mm_and_ps(keep, _mm_div_ps(z, len)), _mm_andnot_ps(keep, one));
+        // back: x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+        const __m128 xy01 = _mm_unpacklo_ps(ux, uy);                            // x0 y0 x1 y1
+        const __m128 xy23 = _mm_unpackhi_ps(ux, uy);                            // x2 y2 x3 y3
+        const __m128 z0x1 = _mm_shuffle_ps(uz, xy01, _MM_SHUFFLE(2, 2, 0, 0));  // z0 z0 x1 x1
+        const __m128 y1z1 = _mm_shuffle_ps(xy01, uz, _MM_SHUFFLE(1, 1, 3, 3));  // y1 y1 z1 z1
+        const __m128 z2x3 = _mm_shuffle_ps(uz, xy23, _MM_SHUFFLE(2, 2, 2, 2));  // z2 z2 x3 x3
+        const __m128 y3z3 = _mm_shuffle_ps(xy23, uz, _MM_SHUFFLE(3, 3, 3, 1));  // y2 y3 z3 z3
+        _mm_storeu_ps(out, _mm_shuffle_ps(xy01, z0x1, _MM_SHUFFLE(2, 0, 1, 0)));
+        _mm_storeu_ps(out + 4, _mm_shuffle_ps(y1z1, xy23, _MM_SHUFFLE(1, 0, 2, 0)));
+        _mm_storeu_ps(out + 8, _mm_shuffle_ps(z2x3, y3z3, _MM_SHUFFLE(2, 1, 2, 0)));
+    }
+#endif
+    for (; i < count; ++i, in += 3, out += 3) {
+        const Vec3f u = unit_normal(Vec3f(in[0], in[1], in[2]));
+        out[0] = u.x();
+        out[1] = u.y();
+        out[2] = u.z();
+    }
 }
 
 // What one vertex of a primitive reads from its scene node.
@@ -133,6 +184,11 @@ const float* ExportModel::stored_positions(const ExportNode& n, const ExportPrim
 void ExportModel::normals(const ExportNode& n, const ExportPrimitive& p, std::size_t first,
                           std::size_t count, float* out) const {
     const VertexSource src(*scene, n, p, scale);
+    if (count > 0 && src.has_normals && p.vertices.is_range()) {
+        // A stretch of the node's normals (the parser's terrains).
+        unit_normals(src.node.normals[p.vertices[first]].data(), count, out);
+        return;
+    }
     pack<3>(first, count, out, [&](std::size_t i) { return src.normal(i); });
 }
 

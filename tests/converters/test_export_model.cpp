@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -194,6 +195,56 @@ TEST_CASE("a large primitive's bounds, found in two halves, are those of one pas
     }
     CHECK(e.min.y() == -500.f);
     CHECK(e.max.z() == 900.f);
+}
+
+TEST_CASE("normals written four at a time are each as one at a time, and Eigen's unit vector") {
+    // 1,003 normals (a tail of three): random, zero, tiny, huge, and -0 parts.
+    gdl::Scene s;
+    s.files = {"built.gdl"};
+    s.states.push_back({});
+    gdl::Node n;
+    n.name = "built";
+    const std::size_t count = 1003;
+    std::mt19937 rng(20261221);
+    std::uniform_real_distribution<float> part(-1.f, 1.f);
+    n.positions.resize(count);
+    n.normals.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        n.positions[i] = {float(i), float(i % 7), 0.f};
+        n.normals[i] = {part(rng), part(rng), part(rng)};
+    }
+    n.normals[5] = {0.f, 0.f, 0.f};
+    n.normals[6] = {1e-30f, 0.f, -0.f};
+    n.normals[7] = {-0.f, 3e30f, 1.f};
+    n.normals[1002] = {0.f, -0.f, 0.f};
+    gdl::Primitive p;
+    p.kind = gdl::PrimitiveKind::Polygon;
+    p.topology = gdl::Topology::Triangles;
+    p.index_count = std::uint32_t(count - count % 3);
+    p.indices_implied = true;
+    n.primitives.push_back(p);
+    s.nodes.push_back(n);
+    s.roots.push_back(0);
+    gdl::Diagnostics d;
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    const gdl::ExportNode& en = m.nodes.at(0);
+    const gdl::ExportPrimitive& ep = en.primitives.at(0);
+    REQUIRE(ep.vertices.is_range());
+    const std::size_t written = ep.vertices.size();
+    std::vector<float> out(3 * written);
+    m.normals(en, ep, 0, written, out.data());
+    auto same = [](float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    for (std::size_t i = 0; i < written; ++i) {
+        INFO("normal " << i);
+        const gdl::Vec3f one = m.normal(en, ep, i);
+        const gdl::Vec3f& v = n.normals[ep.vertices[i]];
+        const float len = v.norm();  // what the writers used before
+        const gdl::Vec3f eigen = len > 1e-20f ? gdl::Vec3f(v / len) : gdl::Vec3f(0, 0, 1);
+        for (int k = 0; k < 3; ++k) {
+            CHECK(same(out[3 * i + std::size_t(k)], one[k]));
+            CHECK(same(one[k], eigen[k]));
+        }
+    }
 }
 
 TEST_CASE("setcolor runs of one colour share one material; a new colour is another") {
