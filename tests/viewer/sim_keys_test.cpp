@@ -13,6 +13,7 @@
 #include <osg/MatrixTransform>
 #include <osgViewer/Viewer>
 
+#include <fstream>
 #include <memory>
 #include <string>
 
@@ -232,6 +233,35 @@ TEST_CASE("F3 turns the underwater look on and off") {
     w.press(Key::KEY_F3);
     CHECK_FALSE(w.scene().fog());
     CHECK(differing_pixels(clear, w.picture()) < std::size_t(kWidth * kHeight / 10));
+}
+
+TEST_CASE("back faces are culled, as the 1994 simulation did, until b turns it off") {
+    // A floor wound clockwise seen from above: its back is what the camera
+    // sees, and is not drawn; the floor wound as NPSGDL2 says looks the same
+    // either way.
+    const std::string dir = scratch_dir("viewer/culling");
+    const std::string down = dir + "/floor_down.gdl", up = dir + "/floor_up.gdl";
+    std::ofstream(down) << "polygon 4 normal 0 -1 0\n  -2000 0 -2000  2000 0 -2000"
+                           "  2000 0 2000  -2000 0 2000\n";
+    std::ofstream(up) << "polygon 4 normal 0 1 0\n  -2000 0 2000  2000 0 2000"
+                         "  2000 0 -2000  -2000 0 -2000\n";
+    const std::size_t all = std::size_t(kWidth) * kHeight;
+    {
+        SimWindow w(osgViewer::ViewerBase::SingleThreaded, down);
+        CHECK(w.scene().back_face_culling());
+        const gdl::Image culled = w.picture();
+        w.press('b');
+        CHECK_FALSE(w.scene().back_face_culling());
+        const gdl::Image drawn = w.picture();
+        CHECK(differing_pixels(culled, drawn) > all / 3);  // the floor fills the lower part
+        w.press('b');
+        CHECK(w.scene().back_face_culling());
+        CHECK(differing_pixels(culled, w.picture()) < all / 100);
+    }
+    SimWindow w(osgViewer::ViewerBase::SingleThreaded, up);
+    const gdl::Image culled = w.picture();
+    w.press('b');
+    CHECK(differing_pixels(culled, w.picture()) < all / 100);
 }
 
 TEST_CASE("F2 takes the floor's texture off and puts it back") {

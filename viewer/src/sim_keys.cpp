@@ -26,6 +26,7 @@ bool SimKeys::key(int symbol) {
     case K::KEY_F1: scene_.toggle_stats(); return true;
     case K::KEY_F2: scene_.toggle_texturing(); return true;
     case K::KEY_F3: scene_.set_fog(!scene_.fog()); return true;
+    case 'b': scene_.set_back_face_culling(!scene_.back_face_culling()); return true;
     case K::KEY_Up: scene_.change_speed(+0.2); return true;
     case K::KEY_Down: scene_.change_speed(-0.2); return true;
     case K::KEY_Left: scene_.change_turn(+10); return true;

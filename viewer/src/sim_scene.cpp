@@ -124,6 +124,12 @@ SimScene::SimScene(const SimWindowSettings& settings)
     feet_->setNodeMask(0);
     lit->asGroup()->addChild(feet_.get());
     root_->addChild(lit.get());
+    lit_ = lit;
+    // The thesis' simulation culled back faces (pfCullFace(PFCF_BACK) in
+    // pfaqua.C's set-up of its window): a polygon is seen from its front,
+    // the side it winds counter-clockwise about (NPSGDL2 §2, §5). llvmpipe
+    // then shades no fragment of a face turned away. Key b turns it off.
+    set_back_face_culling(true);
     root_->addChild(hud_.camera());
     hud_.center()->setText(std::string("aquasim keys\n") + sim_window_keys());
     hud_.center()->setNodeMask(0);
@@ -347,6 +353,12 @@ void SimScene::toggle_texturing() {
         0, GL_TEXTURE_2D,
         (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) |
             osg::StateAttribute::OVERRIDE);
+}
+
+void SimScene::set_back_face_culling(bool on) {
+    culling_on_ = on;
+    lit_->getOrCreateStateSet()->setMode(GL_CULL_FACE,
+                                         on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
 }
 
 void SimScene::change_speed(double delta) {

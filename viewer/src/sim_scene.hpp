@@ -52,6 +52,8 @@ public:
     void toggle_stats();
     void toggle_help();
     void toggle_texturing();
+    bool back_face_culling() const { return culling_on_; }
+    void set_back_face_culling(bool on);
     // The robot's level of detail: -1 automatic, k level k (aquasim --lod).
     std::string set_lod(int level) { return lods_.set(level); }
     std::string next_lod() { return lods_.next(); }
@@ -74,6 +76,7 @@ private:
     std::unique_ptr<AssemblyGraph> followed_;  // the follower's robot (its pose()), translucent
     void step();                               // the simulation, then the follower
     osg::ref_ptr<osg::Group> root_, world_;
+    osg::ref_ptr<osg::Node> lit_;  // the world and the robots, under the light
     Hud hud_;
     osg::ref_ptr<osg::Fog> fog_;
     osg::ref_ptr<osg::Geometry> segments_, contacts_;
@@ -82,7 +85,8 @@ private:
     std::array<double, 3> boom_{0, 0, 0};
     FrameRate frame_rate_;
     double start_ = -1, speed_ = 0, turn_ = 0;
-    bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true;
+    bool fog_on_ = false, feet_on_ = false, stats_on_ = false, textures_on_ = true,
+         culling_on_ = false;
     LodForcing lods_;
     FollowCamera follow_;
     ModelStats stats_;

@@ -20,6 +20,7 @@ const char* sim_window_keys() {
            "  F1           statistics\n"
            "  F2           texturing on/off\n"
            "  F3           fog: the underwater look\n"
+           "  b            back-face culling on/off (on, as the 1994 simulation)\n"
            "  Up / Down    commanded speed +/- 20% (0..100%)\n"
            "  Left / Right turn: +/- 10 degrees per second\n"
            "  g            next gait (tripod, wave, ripple)\n"
