@@ -21,6 +21,28 @@ using nlohmann::json;
 
 namespace {
 
+// A scene of one node `n` (named "built") holding `p`, as a loader makes it.
+gdl::Scene one_node_scene(gdl::Node n, const gdl::Primitive& p) {
+    gdl::Scene s;
+    s.files = {"built.gdl"};
+    s.states.push_back({});
+    n.name = "built";
+    n.primitives.push_back(p);
+    s.nodes.push_back(std::move(n));
+    s.roots.push_back(0);
+    return s;
+}
+
+// Independent triangles over a node's first `count` vertices, indices implied.
+gdl::Primitive implied_triangles(std::size_t count) {
+    gdl::Primitive p;
+    p.kind = gdl::PrimitiveKind::Polygon;
+    p.topology = gdl::Topology::Triangles;
+    p.index_count = std::uint32_t(count);
+    p.indices_implied = true;
+    return p;
+}
+
 struct Loaded {
     gdl::Scene scene;
     gdl::Diagnostics diagnostics;
@@ -127,11 +149,7 @@ TEST_CASE("lone triangles map their vertices one to one, held as ranges, and wri
 }
 
 TEST_CASE("triangles with a repeated index are not written") {
-    gdl::Scene s;
-    s.files = {"built.gdl"};
-    s.states.push_back({});
     gdl::Node n;
-    n.name = "built";
     n.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}};
     n.normals.assign(5, gdl::Vec3f(0, 0, 1));
     n.indices = {0, 1, 2, 2, 3, 4};  // a strip joined by a repeated vertex
@@ -139,11 +157,8 @@ TEST_CASE("triangles with a repeated index are not written") {
     p.kind = gdl::PrimitiveKind::TMesh;
     p.topology = gdl::Topology::TriangleStrip;
     p.index_count = 6;
-    n.primitives.push_back(p);
-    s.nodes.push_back(n);
-    s.roots.push_back(0);
     gdl::Diagnostics d;
-    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    const gdl::ExportModel m = gdl::build_export_model(one_node_scene(n, p), {}, d);
     // Strip triangles (0 1 2) (2 1 2) (2 2 3) (3 2 4): two of them are degenerate.
     CHECK(m.triangle_count() == 2);
     const auto& idx = m.nodes.at(0).primitives.at(0).indices;
@@ -153,11 +168,7 @@ TEST_CASE("triangles with a repeated index are not written") {
 TEST_CASE("a large primitive's bounds, found in two halves, are those of one pass") {
     // 1.2M vertices (the halves are read on two threads from 1M): the extremes
     // in either half, and -0 against +0 where one half holds each.
-    gdl::Scene s;
-    s.files = {"built.gdl"};
-    s.states.push_back({});
     gdl::Node n;
-    n.name = "built";
     const std::size_t count = 1200000;
     std::mt19937 rng(20261221);
     std::uniform_real_distribution<float> coord(-100.f, 100.f);
@@ -169,17 +180,9 @@ TEST_CASE("a large primitive's bounds, found in two halves, are those of one pas
     // x's least: -0 in the first half, +0 in the second.
     for (std::size_t i = 0; i < count; ++i)
         n.positions[i].x() = std::max(n.positions[i].x(), i < count / 2 ? -0.f : 0.f);
-    gdl::Primitive p;
-    p.kind = gdl::PrimitiveKind::Polygon;
-    p.topology = gdl::Topology::Triangles;
-    p.first_index = 0;
-    p.index_count = std::uint32_t(count);
-    p.indices_implied = true;
-    n.primitives.push_back(p);
-    s.nodes.push_back(n);
-    s.roots.push_back(0);
     gdl::Diagnostics d;
-    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    const gdl::ExportModel m =
+        gdl::build_export_model(one_node_scene(n, implied_triangles(count)), {}, d);
     const gdl::ExportPrimitive& e = m.nodes.at(0).primitives.at(0);
     REQUIRE(e.vertices.size() == count);
     gdl::Vec3f lo = gdl::Vec3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
@@ -198,12 +201,9 @@ TEST_CASE("a large primitive's bounds, found in two halves, are those of one pas
 }
 
 TEST_CASE("normals written four at a time are each as one at a time, and Eigen's unit vector") {
-    // 1,003 normals (a tail of three): random, zero, tiny, huge, and -0 parts.
-    gdl::Scene s;
-    s.files = {"built.gdl"};
-    s.states.push_back({});
+    // 1,002 normals written (four at a time, then two): random, zero, tiny,
+    // huge, and -0 parts.
     gdl::Node n;
-    n.name = "built";
     const std::size_t count = 1003;
     std::mt19937 rng(20261221);
     std::uniform_real_distribution<float> part(-1.f, 1.f);
@@ -217,16 +217,9 @@ TEST_CASE("normals written four at a time are each as one at a time, and Eigen's
     n.normals[6] = {1e-30f, 0.f, -0.f};
     n.normals[7] = {-0.f, 3e30f, 1.f};
     n.normals[1002] = {0.f, -0.f, 0.f};
-    gdl::Primitive p;
-    p.kind = gdl::PrimitiveKind::Polygon;
-    p.topology = gdl::Topology::Triangles;
-    p.index_count = std::uint32_t(count - count % 3);
-    p.indices_implied = true;
-    n.primitives.push_back(p);
-    s.nodes.push_back(n);
-    s.roots.push_back(0);
     gdl::Diagnostics d;
-    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
+    const gdl::ExportModel m =
+        gdl::build_export_model(one_node_scene(n, implied_triangles(count - count % 3)), {}, d);
     const gdl::ExportNode& en = m.nodes.at(0);
     const gdl::ExportPrimitive& ep = en.primitives.at(0);
     REQUIRE(ep.vertices.is_range());
