@@ -22,6 +22,7 @@ using nlohmann::json;
 namespace {
 
 // A scene of one node `n` (named "built") holding `p`, as a loader makes it.
+// An ExportModel of it points into it: keep it while the model is used.
 gdl::Scene one_node_scene(gdl::Node n, const gdl::Primitive& p) {
     gdl::Scene s;
     s.files = {"built.gdl"};
@@ -158,7 +159,8 @@ TEST_CASE("triangles with a repeated index are not written") {
     p.topology = gdl::Topology::TriangleStrip;
     p.index_count = 6;
     gdl::Diagnostics d;
-    const gdl::ExportModel m = gdl::build_export_model(one_node_scene(n, p), {}, d);
+    const gdl::Scene s = one_node_scene(n, p);  // the model points into it
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
     // Strip triangles (0 1 2) (2 1 2) (2 2 3) (3 2 4): two of them are degenerate.
     CHECK(m.triangle_count() == 2);
     const auto& idx = m.nodes.at(0).primitives.at(0).indices;
@@ -181,8 +183,8 @@ TEST_CASE("a large primitive's bounds, found in two halves, are those of one pas
     for (std::size_t i = 0; i < count; ++i)
         n.positions[i].x() = std::max(n.positions[i].x(), i < count / 2 ? -0.f : 0.f);
     gdl::Diagnostics d;
-    const gdl::ExportModel m =
-        gdl::build_export_model(one_node_scene(n, implied_triangles(count)), {}, d);
+    const gdl::Scene s = one_node_scene(n, implied_triangles(count));
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
     const gdl::ExportPrimitive& e = m.nodes.at(0).primitives.at(0);
     REQUIRE(e.vertices.size() == count);
     gdl::Vec3f lo = gdl::Vec3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
@@ -218,8 +220,8 @@ TEST_CASE("normals written four at a time are each as one at a time, and Eigen's
     n.normals[7] = {-0.f, 3e30f, 1.f};
     n.normals[1002] = {0.f, -0.f, 0.f};
     gdl::Diagnostics d;
-    const gdl::ExportModel m =
-        gdl::build_export_model(one_node_scene(n, implied_triangles(count - count % 3)), {}, d);
+    const gdl::Scene s = one_node_scene(n, implied_triangles(count - count % 3));
+    const gdl::ExportModel m = gdl::build_export_model(s, {}, d);
     const gdl::ExportNode& en = m.nodes.at(0);
     const gdl::ExportPrimitive& ep = en.primitives.at(0);
     REQUIRE(ep.vertices.is_range());
