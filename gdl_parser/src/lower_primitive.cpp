@@ -13,9 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <type_traits>
 #include <limits>
 #include <tuple>
+#include <type_traits>
 
 namespace gdl::detail {
 
