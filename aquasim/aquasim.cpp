@@ -129,7 +129,10 @@ int main(int argc, char** argv) {
         "  4  internal error (a bug; please report it)\n"
         "  6  the window or --screenshot: no OpenGL display could be opened\n"
         "On any error no output file is left behind: outputs are written to temporaries\n"
-        "beside them and renamed when the run is complete.");
+        "beside them and renamed when the run is complete.\n"
+        "Environment: the window and --screenshot ask Mesa's llvmpipe for its brilinear\n"
+        "filter (GALLIVM_PERF=brilinear) unless GALLIVM_PERF is set; GALLIVM_PERF= (set,\n"
+        "empty) keeps exact trilinear (docs/viewer.md, Speed).");
     return gdl::run_tool("aquasim", app, argc, argv, [&]() -> gdl::ExitCode {
         if (!terrain.empty() || !water.empty()) {
             s.world = gdl::sim::WorldFiles{};

@@ -8,9 +8,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 using namespace gdl::viewer::test;
 
@@ -35,6 +38,23 @@ gdl::Image walk_picture(const std::string& dir, const std::string& name, const s
                 " -q --duration 8 --size 480x270" + " --screenshot " + quote(out) + " " + extra) ==
             0);
     return gdl::osg_image_reader().read(out);
+}
+
+// The largest difference of any channel of any pixel, and how many pixels
+// differ at all: the same size assumed.
+std::pair<int, std::size_t> pixel_difference(const gdl::Image& a, const gdl::Image& b) {
+    REQUIRE(a.pixels.size() == b.pixels.size());
+    const std::size_t c = std::size_t(std::max(a.components, 1));
+    int largest = 0;
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += c) {
+        int d = 0;
+        for (std::size_t k = 0; k < c; ++k)
+            d = std::max(d, std::abs(int(a.pixels[i + k]) - int(b.pixels[i + k])));
+        largest = std::max(largest, d);
+        differing += d > 0;
+    }
+    return {largest, differing};
 }
 
 }  // namespace
@@ -137,4 +157,30 @@ TEST_CASE(
     CHECK(cyan_pixels(both) > 100);
     // The same robot in nearly the same place: a fringe, not a second robot.
     CHECK(differing_pixels(kinematic, both) < std::size_t(both.width * both.height / 20));
+}
+
+// (No colon in the name: Catch2's console reporter loops on a long name with
+// one when it prints a failure.)
+TEST_CASE(
+    "aquasim's picture uses llvmpipe's brilinear filter unless GALLIVM_PERF is set, within "
+    "4 levels of exact trilinear") {
+    ensure_display();
+    const std::string dir = scratch_dir("sim_filter");
+    auto picture = [&](const std::string& name, const std::string& env) {
+        const std::string out = dir + "/" + name + ".png";
+        REQUIRE(run(env + " " + binary("aquasim/aquasim") +
+                    " -q --duration 8 --size 480x270 --screenshot " + quote(out)) == 0);
+        return gdl::osg_image_reader().read(out);
+    };
+    // Unset: aquasim asks for brilinear. Set and empty: Mesa's exact
+    // trilinear, and aquasim leaves it so.
+    const gdl::Image fast = picture("fast", "env -u GALLIVM_PERF");
+    const gdl::Image exact = picture("exact", "env GALLIVM_PERF=");
+    const auto [largest, differing] = pixel_difference(fast, exact);
+    // The sand between two mipmap levels: a few levels at most (4 on the
+    // bundled walk at 1280x720), nowhere a visible change.
+    CHECK(largest <= 4);
+    // Under Xvfb the renderer is llvmpipe, which reads the variable: the
+    // two filters differ somewhere on the minified sand.
+    CHECK(differing > 0);
 }

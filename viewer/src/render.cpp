@@ -95,6 +95,10 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
     return gc;
 }
 
+bool prefer_brilinear_filtering() {
+    return !std::getenv("GALLIVM_PERF") && ::setenv("GALLIVM_PERF", "brilinear", 0) == 0;
+}
+
 namespace {
 
 // OSG's default opaque order is the cull traversal's (the first drawable of

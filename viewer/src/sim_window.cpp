@@ -36,6 +36,7 @@ const char* sim_window_keys() {
 }
 
 int run_sim_window(const SimWindowSettings& settings) {
+    prefer_brilinear_filtering();  // before the first context: render.hpp
     const auto scene = std::make_unique<SimScene>(settings);
     scene->set_fog(settings.fog);
     scene->set_show_feet(settings.show_feet);

@@ -63,6 +63,17 @@ struct Snapshot {
 // RGB). Throws DisplayError when no context can be made.
 Image render_offscreen(osg::Node* scene, const Snapshot&);
 
+// Asks Mesa's llvmpipe for its "brilinear" filter (GALLIVM_PERF=brilinear)
+// unless the environment already sets GALLIVM_PERF: trilinear blends two
+// mipmap levels only near the middle between them, and takes the nearer
+// level's bilinear sample elsewhere. aquasim's window and --screenshot use
+// it: the walk's sand is trilinear from the bottom edge to the top, and
+// llvmpipe's second level is most of its cost. A GPU driver ignores it.
+// `GALLIVM_PERF= aquasim` (set, empty) keeps the exact filter. Mesa reads
+// the variable when its first context opens: call before make_context.
+// Returns whether it set it.
+bool prefer_brilinear_filtering();
+
 // Draws the opaque drawables of `viewer`'s main camera smallest first (by
 // bounding radius, drawables of one size in the scene's order), so that the
 // ground, the largest, comes after what stands on it. llvmpipe tests depth
