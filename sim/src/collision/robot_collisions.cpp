@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace gdl::sim {
@@ -324,14 +325,20 @@ void RobotCollisions::check(const std::vector<Mat4d>& world, const std::array<bo
         terrain_pass(m, stance, kTerrainSearch, out);
     }
     m.last_terrain = out.terrain_clearance_cm;
-    // Between the parts: the pairs whose boxes are nearest first.
+    // Between the parts: the pairs whose boxes are nearest first. A heap,
+    // not a sort: the walk stops at the first pair whose boxes are farther
+    // apart than the nearest distance found, a few pairs in, and the pairs
+    // come off it in the order a sort would give (by bound, then index).
     m.order.clear();
     for (std::size_t k = 0; k < m.pairs.size(); ++k) {
         auto [a, b] = m.pairs[k];
         m.order.emplace_back(m.boxes[std::size_t(a)].distance(m.boxes[std::size_t(b)]), k);
     }
-    std::sort(m.order.begin(), m.order.end());
-    for (auto [lower, k] : m.order) {
+    const std::greater<> nearest_on_top;
+    std::make_heap(m.order.begin(), m.order.end(), nearest_on_top);
+    for (auto end = m.order.end(); end != m.order.begin(); --end) {
+        std::pop_heap(m.order.begin(), end, nearest_on_top);
+        const auto [lower, k] = *(end - 1);
         if (lower > out.self_clearance_cm) break;
         auto [a, b] = m.pairs[k];
         // A pair whose relative pose has not changed (the boom on the lid,
