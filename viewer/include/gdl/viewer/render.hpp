@@ -64,11 +64,13 @@ struct Snapshot {
 Image render_offscreen(osg::Node* scene, const Snapshot&);
 
 // Asks Mesa's llvmpipe for its "brilinear" filter (GALLIVM_PERF=brilinear)
-// unless the environment already sets GALLIVM_PERF: trilinear blends two
-// mipmap levels only near the middle between them, and takes the nearer
-// level's bilinear sample elsewhere. aquasim's window and --screenshot use
-// it: the walk's sand is trilinear from the bottom edge to the top, and
-// llvmpipe's second level is most of its cost. A GPU driver ignores it.
+// unless the environment already sets GALLIVM_PERF. Where trilinear always
+// blends the two nearest mipmap levels, brilinear blends them only near the
+// middle between them and takes the nearer level's bilinear sample
+// elsewhere (at most 4/255 apart on the walk). aquasim's window and
+// --screenshot use it: the walk's sand is trilinear from the bottom edge to
+// the top, and llvmpipe's second level is most of its cost. A GPU driver
+// ignores it.
 // `GALLIVM_PERF= aquasim` (set, empty) keeps the exact filter. Mesa reads
 // the variable when its first context opens: call before make_context.
 // Returns whether it set it.
