@@ -95,8 +95,8 @@ osg::ref_ptr<osg::GraphicsContext> make_context(int width, int height, bool pbuf
     return gc;
 }
 
-bool prefer_brilinear_filtering() {
-    return !std::getenv("GALLIVM_PERF") && ::setenv("GALLIVM_PERF", "brilinear", 0) == 0;
+void prefer_brilinear_filtering() {
+    ::setenv("GALLIVM_PERF", "brilinear", /*overwrite=*/0);  // a value already set stays
 }
 
 namespace {

@@ -73,8 +73,7 @@ Image render_offscreen(osg::Node* scene, const Snapshot&);
 // ignores it.
 // `GALLIVM_PERF= aquasim` (set, empty) keeps the exact filter. Mesa reads
 // the variable when its first context opens: call before make_context.
-// Returns whether it set it.
-bool prefer_brilinear_filtering();
+void prefer_brilinear_filtering();
 
 // Draws the opaque drawables of `viewer`'s main camera smallest first (by
 // bounding radius, drawables of one size in the scene's order), so that the
