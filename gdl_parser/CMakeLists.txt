@@ -40,6 +40,12 @@ find_package(CLI11 REQUIRED)
 target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# No fused multiply-adds where the target has them (GCC contracts by
+# default): the terrain reader and the general lowering compute the same
+# coordinates in different places, and must get the same bits.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(gdl_parser PRIVATE -ffp-contract=off)
+endif()
 
 foreach(_sub imageio assembly commands)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)

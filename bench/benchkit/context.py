@@ -39,16 +39,22 @@ class Bench:
     def path(self, name):
         return os.path.join(self.work, name)
 
-    def terrain(self, triangles, mesh, normals=False, obj=False):
-        """A gdl_terrain_gen terrain (and its OBJ twin), generated once per run."""
-        tag = "%s%s_%d" % (mesh, "_n" if normals else "", triangles)
+    def terrain(self, triangles, mesh, normals=False, obj=False, texture=None):
+        """A gdl_terrain_gen terrain (and its OBJ twin), generated once per run;
+        `texture`: set it (from models/aquarobot/textures.gdl, which the GDL
+        then needs as a --library) under a 1 m texgen, and give the OBJ the
+        same coordinates."""
+        tex = "_tex" if texture else ""
+        tag = "%s%s%s_%d" % (mesh, "_n" if normals else "", tex, triangles)
         gdl = self.path(tag + ".gdl")
         twin = "_quads" if mesh == "quads" else ""  # the triangle forms share one OBJ
-        objp = self.path("terrain%s%s_%d.obj" % (twin, "_n" if normals else "", triangles)) if obj else None
+        objp = self.path("terrain%s%s%s_%d.obj" % (twin, "_n" if normals else "", tex, triangles)) if obj else None
         if tag not in self._inputs or (obj and not os.path.exists(objp)):
             argv = [self.bin["gdl_terrain_gen"], "-t", triangles, "--mesh", mesh, "-o", gdl]
             if normals:
                 argv.append("-n")
+            if texture:
+                argv += ["--texture", texture]
             if obj:
                 argv += ["--obj", objp]
             said = self.helper(argv, "generating %s" % os.path.basename(gdl))

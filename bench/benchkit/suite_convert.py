@@ -1,8 +1,9 @@
 """convert: a 2M-triangle terrain to .glb by gdl2gltf (polygons and tmesh
 forms), assimp export and obj2gltf, with and without vertex normals (issue 3,
 "Speed"), and as 1M quads with face normals, the 1990s terrain file's form,
-by gdl2gltf and assimp export (issue 18); obj: the same terrain to .obj by
-gdl2gltf and by assimp export."""
+plain and textured (a texgen'd sand, as the bundled terrain's), by gdl2gltf
+and assimp export (issue 18); obj: the same terrain to .obj by gdl2gltf and
+by assimp export."""
 import os
 import shutil
 
@@ -38,16 +39,32 @@ def inputs(b, n, normals):
 # The variants: which input each converter reads. "quads": each grid cell a
 # `polygon 4 normal` (not planar, as a heightfield's cells are not), and in
 # the OBJ a quad face with its normal: two triangles each, flat shaded.
-VARIANTS = ["plain", "normals", "quads"]
+# "textured": those quads under the sand texture and a 1 m `texgen linear`,
+# and in the OBJ the same coordinates as `vt`.
+VARIANTS = ["plain", "normals", "quads", "textured"]
+QUAD_VARIANTS = ("quads", "textured")
 
 
 def converters(v):
-    return [c for c in CONVERTERS if v != "quads" or c[0] in ("gdl_poly", "assimp")]
+    return [c for c in CONVERTERS if v not in QUAD_VARIANTS or c[0] in ("gdl_poly", "assimp")]
+
+
+def library(b):
+    """The definitions a textured terrain names: gdl2gltf's --library files."""
+    d = os.path.join(b.repo, "models", "aquarobot")
+    return ["--library", os.path.join(d, "materials.gdl"), "--library", os.path.join(d, "textures.gdl")]
+
+
+def argv_for(b, v, key, argv, i, o):
+    """A converter's command line for variant v: gdl2gltf's on a textured
+    terrain loads the texture library first."""
+    a = argv(b, i, o)
+    return a[:1] + library(b) + a[1:] if v == "textured" and key.startswith("gdl_") else a
 
 
 def variant_inputs(b, n, v):
-    if v == "quads":
-        quads, obj = b.terrain(n, "quads", obj=True)
+    if v in QUAD_VARIANTS:
+        quads, obj = b.terrain(n, "quads", obj=True, texture="sand" if v == "textured" else None)
         return {"poly": quads, "obj": obj}
     return inputs(b, n, v == "normals")
 
@@ -72,7 +89,8 @@ def run(b):
             order = cs[r % len(cs):] + cs[:r % len(cs)]
             for key, label, which, argv in order:
                 out = b.path("out.glb")
-                b.rec.measure("convert.%s.%s" % (v, key), label, argv(b, ins[v][which], out), output=out,
+                b.rec.measure("convert.%s.%s" % (v, key), label, argv_for(b, v, key, argv, ins[v][which], out),
+                              output=out,
                               variant=v, input=os.path.basename(ins[v][which]), input_bytes=os.path.getsize(ins[v][which]))
                 if r == 0:  # the first run's output is validated after the rounds
                     shutil.move(out, os.path.join(keep, "%s_%s.glb" % (v, key)))

@@ -283,7 +283,7 @@ void Lowerer::lower(const ast::SetTexEnv& c) {
         state_.texenv = lookup(s_.texenvs, c.name, "texture environment");
 }
 
-void Lowerer::lower(const ast::TexGen& c) {
+TexGen lowered_texgen(const ast::TexGen& c) {
     TexGen g;
     switch (c.kind) {
     case ast::TexGenKind::Off: break;
@@ -295,8 +295,10 @@ void Lowerer::lower(const ast::TexGen& c) {
         g.t_plane = {c.planes[4], c.planes[5], c.planes[6], c.planes[7]};
         break;
     }
-    state_.texgen = g;
+    return g;
 }
+
+void Lowerer::lower(const ast::TexGen& c) { state_.texgen = lowered_texgen(c); }
 
 void Lowerer::lower(const ast::LoadUnit& c) {
     std::vector<std::string> tried;

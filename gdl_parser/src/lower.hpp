@@ -62,9 +62,12 @@ namespace detail {
 // `normal` is not null, its given normals by nm), as floats; false where
 // lowering it reports an error (a value beyond float, zero area).
 // `identity`: m and nm are exactly the identity (is_identity), which are then
-// skipped where that gives the same bits.
+// skipped where that gives the same bits. `tc`, when not null, takes the
+// texture coordinates texgen `gen` (linear or contour) makes, as the general
+// path makes them (texgen_coords; false for one beyond float).
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      bool identity, Vec3f* pos, Vec3f* normal);
+                      bool identity, Vec3f* pos, Vec3f* normal, const TexGen* gen = nullptr,
+                      Vec2f* tc = nullptr);
 // A `polygon 4` of a terrain as lower_plain_polygon lowers it: its
 // positions (and, when `normal` is not null, its given normals, the
 // polygon's `normal` or each vertex's) as floats, in the order written;
@@ -73,8 +76,22 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
 // lowering reports an error (a value beyond float, zero area), where it
 // makes other than the strip 0 1 3 2 of a convex quad, or where a quad
 // without normals is not planar (its facets then not flat).
+// `gen` and `tc` as compact_triangle's.
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane);
+                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane,
+                  const TexGen* gen = nullptr, Vec2f* tc = nullptr);
+// The state a `texgen` command makes current.
+TexGen lowered_texgen(const ast::TexGen& c);
+// Texgen `g` (linear or contour) at a vertex written at `raw` and placed at
+// `pos`: linear reads the first, contour the second (NPSGDL2.md §3). Inline:
+// a terrain's every vertex takes it. Each inlined copy gives the same bits:
+// gdl_parser is built without -ffast-math and with -ffp-contract=off.
+inline Eigen::Vector2d texgen_coords(const TexGen& g, const Eigen::Vector3d& raw,
+                                     const Eigen::Vector3d& pos) {
+    const Eigen::Vector3d& q = g.mode == TexGenMode::Linear ? raw : pos;
+    const Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
+    return {g.s_plane.dot(h), g.t_plane.dot(h)};
+}
 // The lowering's warning for a polygon whose vertex lies `off` its plane.
 std::string not_planar_warning(double off);
 // m and its normal matrix nm are the identity, exactly (a -0 off the

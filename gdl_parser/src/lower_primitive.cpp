@@ -214,11 +214,7 @@ void Lowerer::lower(ast::Primitive& p) {
             d += 2;
         }
         if (p.colors) o.color = {d[0], d[1], d[2], d[3]};
-        if (gen) {
-            const Eigen::Vector3d& q = g.mode == TexGenMode::Linear ? o.raw : o.pos;
-            Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
-            o.tc = {g.s_plane.dot(h), g.t_plane.dot(h)};
-        }
+        if (gen) o.tc = texgen_coords(g, o.raw, o.pos);
         if (!fits_float(o.pos) || !fits_float(o.tc) || !fits_float(o.color))
             beyond_float(p, i, o.pos, gen);
     }
@@ -461,11 +457,11 @@ namespace {
 
 // The first `n` vertices of `p` placed as the general path places them, into
 // `v` (double) and `pos` (float), and its given normals (the polygon's
-// `normal` or each vertex's) into `normal` unless null. False for a value
-// beyond float.
+// `normal` or each vertex's) into `normal` unless null, and texgen `gen`'s
+// coordinates into `tc` unless null. False for a value beyond float.
 bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
                     const Eigen::Matrix3d& nm, bool identity, Eigen::Vector3d* v, Vec3f* pos,
-                    Vec3f* normal) {
+                    Vec3f* normal, const TexGen* gen, Vec2f* tc) {
     const std::uint32_t stride = p.stride();
     const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -477,6 +473,11 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
                         : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
         if (!fits_float(v[i])) return false;
         pos[i] = v[i].cast<float>();
+        if (tc) {
+            const Eigen::Vector2d t = texgen_coords(*gen, Eigen::Vector3d(d[0], d[1], d[2]), v[i]);
+            if (!fits_float(t)) return false;
+            tc[i] = t.cast<float>();
+        }
         if (normal)
             normal[i] = (!p.vertex_normals ? shared
                          : identity        ? placed_normal_identity(nm, d + 3)
@@ -489,9 +490,9 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
 }  // namespace
 
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      bool identity, Vec3f* pos, Vec3f* normal) {
+                      bool identity, Vec3f* pos, Vec3f* normal, const TexGen* gen, Vec2f* tc) {
     Eigen::Vector3d v[3];
-    if (!place_vertices(p, 3, m, nm, identity, v, pos, normal)) return false;
+    if (!place_vertices(p, 3, m, nm, identity, v, pos, normal, gen, tc)) return false;
     // facet_normal's test, without the unit normal a flat facet does not keep.
     const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 3>());
     const double size = diameter(v, 3);
@@ -503,9 +504,10 @@ std::string not_planar_warning(double off) {
 }
 
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane) {
+                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane, const TexGen* gen,
+                  Vec2f* tc) {
     Eigen::Vector3d v[4];
-    if (!place_vertices(p, 4, m, nm, identity, v, pos, normal)) return false;
+    if (!place_vertices(p, 4, m, nm, identity, v, pos, normal, gen, tc)) return false;
     // polygon_faces' tests: facet_normal's area, the planarity warning's
     // bound, and convexity (else ear clipping or the self-intersection
     // warning).
@@ -579,24 +581,33 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
 
 bool Lowerer::lower_terrain() {
     Node& nd = node();
-    if (!s_.options.compact_triangles || state_.texgen.mode != TexGenMode::Off || in_decal_ ||
-        !nd.positions.empty() || !nd.primitives.empty())
+    if (!s_.options.compact_triangles || in_decal_ || !nd.positions.empty() ||
+        !nd.primitives.empty())
         return false;
     // The state commands before the polygons are lowered once they are read:
     // none of them moves a vertex.
     std::vector<ast::Command> header;
     const char* from = nullptr;
     if (!read_terrain_header(src_, header, from)) return false;
+    // The texgen the polygons are read under: the current one, or the
+    // header's last. A sphere map's coordinates come from the final normals.
+    TexGen gen = state_.texgen;
+    for (const ast::Command& c : header)
+        if (const auto* t = std::get_if<ast::TexGen>(&c)) gen = lowered_texgen(*t);
+    if (gen.mode == TexGenMode::SphereMap) return false;
+    const bool textured = gen.mode != TexGenMode::Off;
     std::size_t first = 0;
     bool normals = false;
     std::uint32_t count = 3;
     std::vector<OffPlane> off_plane;
-    if (!read_terrain(src_, from, stack_.current(), stack_.normal_matrix(), nd.positions,
-                      nd.normals, first, normals, count, off_plane) ||
+    if (!read_terrain(src_, from, stack_.current(), stack_.normal_matrix(),
+                      textured ? &gen : nullptr, nd.positions, nd.normals, nd.texcoords, first,
+                      normals, count, off_plane) ||
         nd.positions.size() / count * (count == 4 ? 6 : 3) >
             std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
         nd.normals.clear();
+        nd.texcoords.clear();
         return false;
     }
     for (ast::Command& c : header) (*this)(c);
@@ -619,6 +630,7 @@ bool Lowerer::lower_terrain() {
     const auto [line, column] = src_.line_column(first);
     out.loc = {src_.file_index, line, column};
     out.flat = !normals;
+    out.has_texcoords = textured;
     out.indices_implied = count == 3;
     out.first_index = 0;
     out.index_count = std::uint32_t(count == 3 ? verts : nd.indices.size());

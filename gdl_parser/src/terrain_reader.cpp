@@ -33,6 +33,7 @@ struct Piece {
     std::uint32_t count = 0;  // its polygons' vertices: 3 or 4
     std::size_t first = 0;    // offset of its first polygon
     std::vector<Vec3f> positions, normal_list;
+    std::vector<Vec2f> texcoords;
     std::vector<OffPlane> off_plane;
 };
 
@@ -45,13 +46,15 @@ const char* guess_start(const char* begin, const char* end, std::size_t size, st
     return guess_piece_start(begin, end, size, k, starts_polygon);
 }
 
-void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm, Piece& c,
-                std::size_t size, const std::atomic<bool>& failed) noexcept {
+void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& nm,
+                const TexGen* gen, Piece& c, std::size_t size,
+                const std::atomic<bool>& failed) noexcept {
     try {
         // A vertex takes 16 bytes of text or more (untouched room is address
         // space only).
         if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
         if (c.normal_list.capacity() == 0) c.normal_list.reserve((size + (size >> 2)) / 16);
+        if (gen && c.texcoords.capacity() == 0) c.texcoords.reserve((size + (size >> 2)) / 16);
         const char* const end = src.end();
         const parser::GrammarSource gs{src.begin(), end};
         ast::Primitive prim;
@@ -83,16 +86,20 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 return;
             }
             Vec3f pos[4], normal[4];
+            Vec2f tc[4];
             Vec3f* const given = c.normals ? normal : nullptr;
+            Vec2f* const made = gen ? tc : nullptr;
             double off = -1;
-            if (!(n == 3 ? compact_triangle(prim, m, nm, identity, pos, given)
-                         : compact_quad(prim, m, nm, identity, pos, given, off)))
+            if (!(n == 3 ? compact_triangle(prim, m, nm, identity, pos, given, gen, made)
+                         : compact_quad(prim, m, nm, identity, pos, given, off, gen, made)))
                 return;
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
             if (c.normals)
                 for (std::uint32_t i = 0; i < n; ++i) c.normal_list.push_back(normal[i]);
+            if (gen)
+                for (std::uint32_t i = 0; i < n; ++i) c.texcoords.push_back(tc[i]);
             p = q;
             if (k % 4096 == 0 && failed.load(std::memory_order_relaxed)) return;
         }
@@ -131,8 +138,9 @@ bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& heade
                            std::is_same_v<T, ast::DefTexture> ||
                            std::is_same_v<T, ast::SetTexture> ||
                            std::is_same_v<T, ast::DefTexEnv> || std::is_same_v<T, ast::SetTexEnv> ||
-                           std::is_same_v<T, ast::DefLight> || std::is_same_v<T, ast::SetLight> ||
-                           std::is_same_v<T, ast::DefLModel> || std::is_same_v<T, ast::SetLModel>;
+                           std::is_same_v<T, ast::TexGen> || std::is_same_v<T, ast::DefLight> ||
+                           std::is_same_v<T, ast::SetLight> || std::is_same_v<T, ast::DefLModel> ||
+                           std::is_same_v<T, ast::SetLModel>;
                 },
                 cmd);
             if (!state) return false;
@@ -144,8 +152,9 @@ bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& heade
 }
 
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given, std::uint32_t& vertices, std::vector<OffPlane>& off_plane) {
+                  const TexGen* gen, std::vector<Vec3f>& positions, std::vector<Vec3f>& normals,
+                  std::vector<Vec2f>& texcoords, std::size_t& first, bool& normals_given,
+                  std::uint32_t& vertices, std::vector<OffPlane>& off_plane) {
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
     const auto text = std::size_t(src.end() - from);
@@ -171,10 +180,11 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
             if (!spare.empty()) {
                 c.positions.swap(spare.back()->positions);
                 c.normal_list.swap(spare.back()->normal_list);
+                c.texcoords.swap(spare.back()->texcoords);
                 spare.pop_back();
             }
         }
-        if (!failed) read_piece(src, m, nm, c, size, failed);
+        if (!failed) read_piece(src, m, nm, gen, c, size, failed);
         if (!c.ok) failed = true;
         {
             std::lock_guard<std::mutex> lock(mutex);
@@ -233,11 +243,13 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         }
         positions.insert(positions.end(), c.positions.begin(), c.positions.end());
         normals.insert(normals.end(), c.normal_list.begin(), c.normal_list.end());
+        texcoords.insert(texcoords.end(), c.texcoords.begin(), c.texcoords.end());
         off_plane.insert(off_plane.end(), c.off_plane.begin(), c.off_plane.end());
         c.off_plane = {};
         src.release_before(c.landing);
         c.positions.clear();
         c.normal_list.clear();
+        c.texcoords.clear();
         std::lock_guard<std::mutex> lock(mutex);
         spare.push_back(&c);
     }

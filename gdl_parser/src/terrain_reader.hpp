@@ -1,7 +1,8 @@
 // terrain_reader: a file of nothing but triangles, each `polygon 3`, or of
 // nothing but quads, each `polygon 4`, with normals (the polygon's `normal`
 // or each vertex's) in every one or in none (the 1990s terrain file), after
-// a header of state commands (materials, colours, textures, lights), read
+// a header of state commands (materials, colours, textures, lights, a
+// linear or contour texgen), read
 // straight into the compact form's node arrays (LoadOptions::
 // compact_triangles) on every core, without the commands and the lowering
 // thread in between. Anything else gives up: the file is then read the
@@ -21,15 +22,16 @@ namespace gdl::detail {
 // The commands before a terrain's first polygon, into `header`, and where
 // that polygon starts, into `from`. False when one of them is other than
 // state the compact form keeps (a colour, a material or texture, defined
-// or set, a texture environment, a light or lighting model: not a matrix,
-// a texgen, a unit or a decal), when there are more than 256, at a syntax
+// or set, a texture environment, a texgen, a light or lighting model: not
+// a matrix, a unit or a decal), when there are more than 256, at a syntax
 // error (the general reading reports it), or when no polygon follows.
 bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& header,
                          const char*& from);
 
 // Appends every polygon's positions, from `from` on, placed by `m`, to `positions` (and its
-// normals, placed by `nm`, to `normals`), as the compact lowering
-// (compact_triangle, compact_quad) would; `first` is where the first
+// normals, placed by `nm`, to `normals`; when `gen` is not null, the texture
+// coordinates that texgen, linear or contour, makes to `texcoords`), as the
+// compact lowering (compact_triangle, compact_quad) would; `first` is where the first
 // polygon starts, `normals_given` whether they have normals and `vertices`
 // theirs (3 or 4). False, with what was appended left for the
 // caller to drop, for a text that is not such a terrain, has no polygon, or
@@ -42,7 +44,8 @@ struct OffPlane {
     double off;          // how far a vertex lies off its plane
 };
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  std::vector<Vec3f>& positions, std::vector<Vec3f>& normals, std::size_t& first,
-                  bool& normals_given, std::uint32_t& vertices, std::vector<OffPlane>& off_plane);
+                  const TexGen* gen, std::vector<Vec3f>& positions, std::vector<Vec3f>& normals,
+                  std::vector<Vec2f>& texcoords, std::size_t& first, bool& normals_given,
+                  std::uint32_t& vertices, std::vector<OffPlane>& off_plane);
 
 }  // namespace gdl::detail

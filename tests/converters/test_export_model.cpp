@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -426,7 +427,9 @@ BothLoads load_both(const std::string& name, const std::string& text) {
         d.on_report = [&messages](const gdl::Diagnostic& x) { messages.push_back(format(x)); };
         gdl::Scene& scene = compact ? b.compact : b.general;
         scene = compact ? gdl::load_model_compact(path, {}, d) : gdl::load_model(path, {}, d);
-        const gdl::ExportModel model = gdl::build_export_model(scene, {}, d);
+        gdl::ExportOptions o;
+        o.images = &gdl::osg_image_reader();  // a texture's image: its coordinates kept
+        const gdl::ExportModel model = gdl::build_export_model(scene, o, d);
         // The same file name (the glTF names its scene after it).
         const std::string out =
             scratch_dir(std::string("converters/compact/") + (compact ? "compact" : "general")) +
@@ -599,11 +602,27 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
                       Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
 }
 
+namespace {
+
+// A texture and an environment defined and made current: the glTF keeps
+// texture coordinates only under both. The image by its absolute path:
+// load_both writes the terrain elsewhere.
+std::string current_texture() {
+    const std::string image =
+        std::filesystem::absolute("tests/converters/data/textures/stripes.rgb").string();
+    return "deftexture sand \"" + image + "\" defend\n" +
+           "deftexenv modulate_env modulate defend\n" + "settexture sand settexenv modulate_env\n";
+}
+
+}  // namespace
+
 TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
     // A header of state commands is lowered, and the quads after it read
-    // directly (60,000: on threads, from the first polygon on); a header
-    // that moves vertices or makes texture coordinates (a matrix, a texgen)
-    // sends the file the general way.
+    // directly (60,000: on threads, from the first polygon on), with the
+    // texture coordinates a linear or contour texgen makes; a header that
+    // moves vertices (a matrix), or a sphere map (its coordinates come from
+    // the final normals), sends the file the general way.
+    const std::string texture = current_texture();
     for (const auto& [header, direct] : std::vector<std::pair<std::string, bool>>{
              {"setcolor 0.5 0.4 0.3\n", true},
              {"defmaterial sand diffuse 0.8 0.7 0.5 defend\n"
@@ -611,15 +630,22 @@ TEST_CASE("a terrain after a header of state commands is read directly, the same
               "/* a comment */ setmaterial sand\n",
               true},
              {"translate 10 0 0\n", false},
-             {"texgen linear 0.01 0 0 0   0 0 0.01 0\n", false}}) {
+             {texture + "texgen linear 0.01 0 0 0   0 0 0.01 0\n", true},
+             {texture + "texgen contour 0.013 0.002 -0.0 0.5   0 -0.0 0.011 -0.25\n", true},
+             {texture + "texgen spheremap\n", false},
+             {texture + "texgen linear 1 0 0 0 0 0 1 0\ntexgen off\n", true},
+             {"texgen spheremap\n" + texture + "texgen linear 0.01 0 0 0 0 0 0.01 0\n", true}}) {
         CAPTURE(header);
-        const BothLoads b =
-            load_both("quads_header", header + quad_terrain(60000, Normals::Face, ""));
-        const gdl::Node& n = b.compact.nodes.at(0);
-        REQUIRE(!n.primitives.empty());
-        CHECK((n.primitives.size() == 1 && !n.primitives[0].indices_implied) == direct);
-        CHECK(b.compact_messages == b.general_messages);
-        CHECK(b.compact_glb == b.general_glb);
+        for (Normals normals : {Normals::Face, Normals::None}) {
+            const BothLoads b =
+                load_both("quads_header", header + quad_terrain(60000, normals, ""));
+            const gdl::Node& n = b.compact.nodes.at(0);
+            REQUIRE(!n.primitives.empty());
+            CHECK((n.primitives.size() == 1 && !n.primitives[0].indices_implied) == direct);
+            CHECK(n.texcoords.size() == b.general.nodes.at(0).texcoords.size());
+            CHECK(b.compact_messages == b.general_messages);
+            CHECK(b.compact_glb == b.general_glb);
+        }
     }
     // An error in the header is the general path's, at its line.
     const std::string path = scratch_dir("converters/compact") + "/quads_nosuch.gdl";
@@ -627,6 +653,32 @@ TEST_CASE("a terrain after a header of state commands is read directly, the same
     gdl::Diagnostics d;
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
                       Catch::Contains("quads_nosuch.gdl:1:13: error: undefined material 'nosuch'"));
+}
+
+TEST_CASE("a terrain of triangles under a texgen is read directly, the same bytes") {
+    const std::string tris = [] {
+        std::string t;
+        for (int i = 0; i < 70000; ++i) {
+            const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
+            t += "polygon 3\n" + x + " 0.5 " + z + "\n" + x + " 0.25 " + z + ".5\n" + x + ".5 0 " +
+                 z + "\n";
+        }
+        return t;
+    }();
+    const BothLoads b =
+        load_both("tris_texgen", current_texture() + "texgen linear 0.1 0 0 0 0 0 0.1 0\n" + tris);
+    const gdl::Node& n = b.compact.nodes.at(0);
+    REQUIRE(n.primitives.size() == 1);
+    CHECK(n.primitives[0].indices_implied);
+    CHECK(n.primitives[0].has_texcoords);
+    CHECK(n.texcoords.size() == 210000);
+    CHECK(b.compact_glb == b.general_glb);
+    // An s beyond float at the first triangle: the general load's error.
+    const std::string path = scratch_dir("converters/compact") + "/tris_texgen_big.gdl";
+    std::ofstream(path) << current_texture() + "texgen linear 1e300 0 0 0 0 0 1 0\n" + tris;
+    gdl::Diagnostics d;
+    CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
+                      Catch::Contains("tris_texgen_big.gdl:5:1: error:"));
 }
 
 TEST_CASE("a flood of warnings: the first are printed and kept whole, the rest counted",

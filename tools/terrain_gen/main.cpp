@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
     app.add_option("--amplitude", s.amplitude, "peak height in cm");
     app.add_option("--seed", s.seed, "seed of the waves' phases");
     app.add_option("--material", s.material, "material to set (defined in materials.gdl)");
-    app.add_option("--texture", s.texture, "texture to set with a 1 m texgen (from textures.gdl)");
+    app.add_option("--texture", s.texture,
+                   "texture to set with a 1 m texgen (from textures.gdl); the OBJ gets the same "
+                   "coordinates (vt)");
     app.callback([&] {
         if (s.gdl_path.empty() && s.obj_path.empty())
             throw CLI::ValidationError("give --gdl and/or --obj");

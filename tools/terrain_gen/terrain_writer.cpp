@@ -209,6 +209,7 @@ std::uint64_t write_gdl(const TerrainSettings& s, const Heightfield& hf) {
 
 std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
     TextFile f(s.obj_path);
+    const bool textured = !s.texture.empty();
     f.put(
         "# Synthetic terrain for the benchmarks, written by gdl_terrain_gen (same geometry as its "
         "GDL)\n");
@@ -219,6 +220,14 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
             f.put("v ");
             f.put(v.p[0], 2), f.put_char(' '), f.put(v.p[1], 2), f.put_char(' '), f.put(v.p[2], 2);
             f.put_char('\n');
+            if (textured) {
+                // The GDL's texgen, s = x / 100 and t = z / 100, as written:
+                // from the position's two decimals, exactly.
+                f.put("vt ");
+                f.put(std::round(v.p[0] * 100) / 10000, 4), f.put_char(' ');
+                f.put(std::round(v.p[2] * 100) / 10000, 4);
+                f.put_char('\n');
+            }
             if (s.vertex_normals) {
                 f.put("vn ");
                 f.put(v.n[0], 4), f.put_char(' '), f.put(v.n[1], 4), f.put_char(' '),
@@ -244,8 +253,11 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
                 f.put("\nf");
                 ++k;
                 const std::uint64_t a0 = j * w + i + 1, b0 = a0 + w;  // 1-based, as cell()
-                for (std::uint64_t v : {a0, b0, b0 + 1, a0 + 1})
-                    f.put_char(' '), f.put(v), f.put("//"), f.put(k);
+                for (std::uint64_t v : {a0, b0, b0 + 1, a0 + 1}) {
+                    f.put_char(' '), f.put(v), f.put_char('/');
+                    if (textured) f.put(v);
+                    f.put_char('/'), f.put(k);
+                }
                 f.put_char('\n');
             }
             std::swap(a, b);
@@ -254,7 +266,8 @@ std::uint64_t write_obj(const TerrainSettings& s, const Heightfield& hf) {
     }
     auto index = [&](std::uint64_t i) {
         f.put(i);
-        if (s.vertex_normals) f.put("//"), f.put(i);
+        if (textured) f.put_char('/'), f.put(i);
+        if (s.vertex_normals) f.put(textured ? "/" : "//"), f.put(i);
     };
     for (std::uint64_t j = 0; j < s.cells; ++j)
         for (std::uint64_t i = 0; i < s.cells; ++i) {

@@ -19,7 +19,7 @@ struct TerrainSettings {
     TerrainMesh mesh = TerrainMesh::TMesh;
     bool vertex_normals = false;  // not with Quads: each has its face normal
     std::string material;         // `setmaterial` it (from materials.gdl) when set
-    std::string texture;          // `settexture` + texgen 1 m tiles when set
+    std::string texture;          // `settexture` + texgen 1 m tiles when set (the OBJ: vt)
     std::string texenv = "modulate_env";
     std::string gdl_path;  // empty: no GDL output
     std::string obj_path;  // empty: no OBJ output
