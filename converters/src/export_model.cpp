@@ -161,7 +161,9 @@ private:
         key.vertex_colors = p.has_colors && node.colors.size() == node.positions.size();
         if (key.vertex_colors) {
             for (std::uint32_t k = 0; k < p.index_count; ++k)
-                if (node.colors[node.indices[p.first_index + k]].w() < 1.f) {
+                if (node.colors[p.indices_implied ? p.first_index + k
+                                                  : node.indices[p.first_index + k]]
+                        .w() < 1.f) {
                     key.translucent_colors = true;
                     break;
                 }

@@ -58,28 +58,34 @@ struct Session::Impl {
 
 namespace detail {
 
-// The compact form's triangle `p`: its positions placed by m (and, when
-// `normal` is not null, its given normals by nm), as floats; false where
-// lowering it reports an error (a value beyond float, zero area).
-// `identity`: m and nm are exactly the identity (is_identity), which are then
-// skipped where that gives the same bits. `tc`, when not null, takes the
-// texture coordinates texgen `gen` (linear or contour) makes, as the general
-// path makes them (texgen_coords; false for one beyond float).
+// Where compact_triangle and compact_quad put a polygon's vertices, as the
+// general path makes them, as floats: the positions always, the others
+// where not null.
+struct CompactVertices {
+    Vec3f* pos = nullptr;
+    Vec3f* normal = nullptr;  // its given normals (the polygon's `normal` or each vertex's)
+    // Its texture coordinates: those texgen `gen` (linear or contour) makes
+    // when `gen` is not null (texgen_coords), else those given (`texcoords`).
+    Vec2f* tc = nullptr;
+    const TexGen* gen = nullptr;
+    Vec4f* color = nullptr;  // its given colours (`colors`)
+};
+
+// The compact form's triangle `p`: its vertices placed by m (normals by nm)
+// into `out`; false where lowering it reports an error (a value beyond
+// float, zero area). `identity`: m and nm are exactly the identity
+// (is_identity), which are then skipped where that gives the same bits.
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      bool identity, Vec3f* pos, Vec3f* normal, const TexGen* gen = nullptr,
-                      Vec2f* tc = nullptr);
-// A `polygon 4` of a terrain as lower_plain_polygon lowers it: its
-// positions (and, when `normal` is not null, its given normals, the
-// polygon's `normal` or each vertex's) as floats, in the order written;
-// `off_plane` how far a vertex lies off its plane when lowering warns that
+                      bool identity, const CompactVertices& out);
+// A `polygon 4` of a terrain as the general path lowers it: its vertices
+// into `out`, in the order written; `off_plane` how far a vertex lies off
+// its plane when lowering warns that
 // it is not planar (not_planar_warning), else negative. False where
 // lowering reports an error (a value beyond float, zero area), where it
 // makes other than the strip 0 1 3 2 of a convex quad, or where a quad
-// without normals is not planar (its facets then not flat).
-// `gen` and `tc` as compact_triangle's.
+// without normals (out.normal null) is not planar (its facets then not flat).
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane,
-                  const TexGen* gen = nullptr, Vec2f* tc = nullptr);
+                  bool identity, const CompactVertices& out, double& off_plane);
 // The state a `texgen` command makes current.
 TexGen lowered_texgen(const ast::TexGen& c);
 // Texgen `g` (linear or contour) at a vertex written at `raw` and placed at

@@ -456,14 +456,17 @@ bool is_identity(const RowMat4& m, const Eigen::Matrix3d& nm) {
 namespace {
 
 // The first `n` vertices of `p` placed as the general path places them, into
-// `v` (double) and `pos` (float), and its given normals (the polygon's
-// `normal` or each vertex's) into `normal` unless null, and texgen `gen`'s
-// coordinates into `tc` unless null. False for a value beyond float.
+// `v` (double) and `out`. False for a value beyond float.
 bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
-                    const Eigen::Matrix3d& nm, bool identity, Eigen::Vector3d* v, Vec3f* pos,
-                    Vec3f* normal, const TexGen* gen, Vec2f* tc) {
+                    const Eigen::Matrix3d& nm, bool identity, Eigen::Vector3d* v,
+                    const CompactVertices& out) {
     const std::uint32_t stride = p.stride();
+    Vec3f* const pos = out.pos;
+    Vec3f* const normal = out.normal;
     const Eigen::Vector3d shared = normal ? shared_normal(p, nm) : Eigen::Vector3d::Zero();
+    // A vertex's fields: X Y Z [NX NY NZ] [S T] [R G B A].
+    const std::uint32_t given_tc = p.vertex_normals ? 6 : 3;
+    const std::uint32_t given_color = given_tc + (p.texcoords ? 2 : 0);
     for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         // Through the identity, transform_point's x * 1 + y * 0 + z * 0 + 0
@@ -473,10 +476,19 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
                         : transform_point(m, Eigen::Vector3d(d[0], d[1], d[2]));
         if (!fits_float(v[i])) return false;
         pos[i] = v[i].cast<float>();
-        if (tc) {
-            const Eigen::Vector2d t = texgen_coords(*gen, Eigen::Vector3d(d[0], d[1], d[2]), v[i]);
+        if (out.tc) {
+            // Generated coordinates replace given ones.
+            const Eigen::Vector2d t =
+                out.gen ? texgen_coords(*out.gen, Eigen::Vector3d(d[0], d[1], d[2]), v[i])
+                        : Eigen::Vector2d(d[given_tc], d[given_tc + 1]);
             if (!fits_float(t)) return false;
-            tc[i] = t.cast<float>();
+            out.tc[i] = t.cast<float>();
+        }
+        if (out.color) {
+            const double* c = d + given_color;
+            const Eigen::Vector4d rgba(c[0], c[1], c[2], c[3]);
+            if (!fits_float(rgba)) return false;
+            out.color[i] = rgba.cast<float>();
         }
         if (normal)
             normal[i] = (!p.vertex_normals ? shared
@@ -490,9 +502,9 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
 }  // namespace
 
 bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                      bool identity, Vec3f* pos, Vec3f* normal, const TexGen* gen, Vec2f* tc) {
+                      bool identity, const CompactVertices& out) {
     Eigen::Vector3d v[3];
-    if (!place_vertices(p, 3, m, nm, identity, v, pos, normal, gen, tc)) return false;
+    if (!place_vertices(p, 3, m, nm, identity, v, out)) return false;
     // facet_normal's test, without the unit normal a flat facet does not keep.
     const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 3>());
     const double size = diameter(v, 3);
@@ -504,10 +516,9 @@ std::string not_planar_warning(double off) {
 }
 
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  bool identity, Vec3f* pos, Vec3f* normal, double& off_plane, const TexGen* gen,
-                  Vec2f* tc) {
+                  bool identity, const CompactVertices& out, double& off_plane) {
     Eigen::Vector3d v[4];
-    if (!place_vertices(p, 4, m, nm, identity, v, pos, normal, gen, tc)) return false;
+    if (!place_vertices(p, 4, m, nm, identity, v, out)) return false;
     // polygon_faces' tests: facet_normal's area, the planarity warning's
     // bound, and convexity (else ear clipping or the self-intersection
     // warning).
@@ -519,7 +530,7 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
     off_plane = -1;
     if (!(off <= 1e-4 * size)) {
         // Warned about; without normals, its facets are not flat.
-        if (!normal) return false;
+        if (!out.normal) return false;
         off_plane = off;
     }
     return is_convex(v, 4, face);
@@ -541,7 +552,7 @@ void Lowerer::lower_compact_triangle(ast::Primitive& p) {
     const RowMat4& m = stack_.current();
     const Eigen::Matrix3d& nm = stack_.normal_matrix();
     Vec3f pos[3], normal[3];
-    if (!compact_triangle(p, m, nm, false, pos, given_normals ? normal : nullptr)) {
+    if (!compact_triangle(p, m, nm, false, {pos, given_normals ? normal : nullptr})) {
         // The general path's error, in its order.
         Eigen::Vector3d v[3];
         for (std::uint32_t i = 0; i < 3; ++i) {
@@ -595,19 +606,19 @@ bool Lowerer::lower_terrain() {
     for (const ast::Command& c : header)
         if (const auto* t = std::get_if<ast::TexGen>(&c)) gen = lowered_texgen(*t);
     if (gen.mode == TexGenMode::SphereMap) return false;
-    const bool textured = gen.mode != TexGenMode::Off;
+    const bool generates = gen.mode != TexGenMode::Off;
     std::size_t first = 0;
-    bool normals = false;
-    std::uint32_t count = 3;
+    TerrainLayout layout;
     std::vector<OffPlane> off_plane;
+    const std::uint32_t& count = layout.vertices;
     if (!read_terrain(src_, from, stack_.current(), stack_.normal_matrix(),
-                      textured ? &gen : nullptr, nd.positions, nd.normals, nd.texcoords, first,
-                      normals, count, off_plane) ||
+                      generates ? &gen : nullptr, nd, first, layout, off_plane) ||
         nd.positions.size() / count * (count == 4 ? 6 : 3) >
             std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
         nd.normals.clear();
         nd.texcoords.clear();
+        nd.colors.clear();
         return false;
     }
     for (ast::Command& c : header) (*this)(c);
@@ -629,8 +640,9 @@ bool Lowerer::lower_terrain() {
     out.source_vertices = std::uint32_t(verts);
     const auto [line, column] = src_.line_column(first);
     out.loc = {src_.file_index, line, column};
-    out.flat = !normals;
-    out.has_texcoords = textured;
+    out.flat = !layout.normals;
+    out.has_texcoords = layout.texcoords;
+    out.has_colors = layout.colors;
     out.indices_implied = count == 3;
     out.first_index = 0;
     out.index_count = std::uint32_t(count == 3 ? verts : nd.indices.size());

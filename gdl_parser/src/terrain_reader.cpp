@@ -28,13 +28,21 @@ struct Piece {
     const char* stop = nullptr;     // the next piece's start
     const char* landing = nullptr;  // the first command start at or after stop
     bool ok = false;
-    bool any = false;  // read a polygon
-    bool normals = false;
-    std::uint32_t count = 0;  // its polygons' vertices: 3 or 4
-    std::size_t first = 0;    // offset of its first polygon
+    bool any = false;       // read a polygon
+    TerrainLayout layout;   // its polygons'
+    std::size_t first = 0;  // offset of its first polygon
     std::vector<Vec3f> positions, normal_list;
     std::vector<Vec2f> texcoords;
+    std::vector<Vec4f> colors;
     std::vector<OffPlane> off_plane;
+
+    // Its arrays swapped with another's (to read into them again).
+    void swap_arrays(Piece& o) {
+        positions.swap(o.positions);
+        normal_list.swap(o.normal_list);
+        texcoords.swap(o.texcoords);
+        colors.swap(o.colors);
+    }
 };
 
 bool starts_polygon(const char* p, const char* end) {
@@ -54,7 +62,6 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
         // space only).
         if (c.positions.capacity() == 0) c.positions.reserve((size + (size >> 2)) / 16);
         if (c.normal_list.capacity() == 0) c.normal_list.reserve((size + (size >> 2)) / 16);
-        if (gen && c.texcoords.capacity() == 0) c.texcoords.reserve((size + (size >> 2)) / 16);
         const char* const end = src.end();
         const parser::GrammarSource gs{src.begin(), end};
         ast::Primitive prim;
@@ -74,32 +81,40 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             prim.vertex_normals = prim.texcoords = prim.colors = false;
             parser::primitive_parser::read_body(q, end, gs, prim);
             const std::uint32_t n = prim.count.value;
-            if ((n != 3 && n != 4) || prim.texcoords || prim.colors) return;
-            // The polygon's `normal` or each vertex's: the same arrays.
-            const bool normals = prim.vertex_normals || prim.normal;
+            if (n != 3 && n != 4) return;
+            // The polygon's `normal` or each vertex's: the same arrays. A
+            // texgen's coordinates replace given ones.
+            const TerrainLayout layout{n, prim.vertex_normals || prim.normal, gen || prim.texcoords,
+                                       prim.colors};
             if (!c.any) {
                 c.any = true;
-                c.normals = normals;
-                c.count = n;
+                c.layout = layout;
                 c.first = std::size_t(p - src.begin());
-            } else if (normals != c.normals || n != c.count) {
+                const std::size_t room = (size + (size >> 2)) / 16;
+                if (layout.texcoords && c.texcoords.capacity() == 0) c.texcoords.reserve(room);
+                if (layout.colors && c.colors.capacity() == 0) c.colors.reserve(room);
+            } else if (!(layout == c.layout)) {
                 return;
             }
             Vec3f pos[4], normal[4];
             Vec2f tc[4];
-            Vec3f* const given = c.normals ? normal : nullptr;
-            Vec2f* const made = gen ? tc : nullptr;
+            Vec4f color[4];
+            const CompactVertices out{pos, layout.normals ? normal : nullptr,
+                                      layout.texcoords ? tc : nullptr, gen,
+                                      layout.colors ? color : nullptr};
             double off = -1;
-            if (!(n == 3 ? compact_triangle(prim, m, nm, identity, pos, given, gen, made)
-                         : compact_quad(prim, m, nm, identity, pos, given, off, gen, made)))
+            if (!(n == 3 ? compact_triangle(prim, m, nm, identity, out)
+                         : compact_quad(prim, m, nm, identity, out, off)))
                 return;
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
-            if (c.normals)
+            if (layout.normals)
                 for (std::uint32_t i = 0; i < n; ++i) c.normal_list.push_back(normal[i]);
-            if (gen)
+            if (layout.texcoords)
                 for (std::uint32_t i = 0; i < n; ++i) c.texcoords.push_back(tc[i]);
+            if (layout.colors)
+                for (std::uint32_t i = 0; i < n; ++i) c.colors.push_back(color[i]);
             p = q;
             if (k % 4096 == 0 && failed.load(std::memory_order_relaxed)) return;
         }
@@ -152,9 +167,8 @@ bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& heade
 }
 
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  const TexGen* gen, std::vector<Vec3f>& positions, std::vector<Vec3f>& normals,
-                  std::vector<Vec2f>& texcoords, std::size_t& first, bool& normals_given,
-                  std::uint32_t& vertices, std::vector<OffPlane>& off_plane) {
+                  const TexGen* gen, Node& node, std::size_t& first, TerrainLayout& layout,
+                  std::vector<OffPlane>& off_plane) {
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
     const auto text = std::size_t(src.end() - from);
@@ -178,9 +192,7 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         {
             std::lock_guard<std::mutex> lock(mutex);
             if (!spare.empty()) {
-                c.positions.swap(spare.back()->positions);
-                c.normal_list.swap(spare.back()->normal_list);
-                c.texcoords.swap(spare.back()->texcoords);
+                c.swap_arrays(*spare.back());
                 spare.pop_back();
             }
         }
@@ -234,22 +246,23 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         if (c.any) {
             if (!any) {
                 any = true;
-                normals_given = c.normals;
-                vertices = c.count;
+                layout = c.layout;
                 first = c.first;
-            } else if (c.normals != normals_given || c.count != vertices) {
+            } else if (!(c.layout == layout)) {
                 return false;
             }
         }
-        positions.insert(positions.end(), c.positions.begin(), c.positions.end());
-        normals.insert(normals.end(), c.normal_list.begin(), c.normal_list.end());
-        texcoords.insert(texcoords.end(), c.texcoords.begin(), c.texcoords.end());
+        node.positions.insert(node.positions.end(), c.positions.begin(), c.positions.end());
+        node.normals.insert(node.normals.end(), c.normal_list.begin(), c.normal_list.end());
+        node.texcoords.insert(node.texcoords.end(), c.texcoords.begin(), c.texcoords.end());
+        node.colors.insert(node.colors.end(), c.colors.begin(), c.colors.end());
         off_plane.insert(off_plane.end(), c.off_plane.begin(), c.off_plane.end());
         c.off_plane = {};
         src.release_before(c.landing);
         c.positions.clear();
         c.normal_list.clear();
         c.texcoords.clear();
+        c.colors.clear();
         std::lock_guard<std::mutex> lock(mutex);
         spare.push_back(&c);
     }

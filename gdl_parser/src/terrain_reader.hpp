@@ -1,6 +1,7 @@
 // terrain_reader: a file of nothing but triangles, each `polygon 3`, or of
 // nothing but quads, each `polygon 4`, with normals (the polygon's `normal`
-// or each vertex's) in every one or in none (the 1990s terrain file), after
+// or each vertex's), texture coordinates and colours each in every one or
+// in none (the 1990s terrain file, or a measured one), after
 // a header of state commands (materials, colours, textures, lights, a
 // linear or contour texgen), read
 // straight into the compact form's node arrays (LoadOptions::
@@ -28,13 +29,26 @@ namespace gdl::detail {
 bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& header,
                          const char*& from);
 
-// Appends every polygon's positions, from `from` on, placed by `m`, to `positions` (and its
-// normals, placed by `nm`, to `normals`; when `gen` is not null, the texture
-// coordinates that texgen, linear or contour, makes to `texcoords`), as the
-// compact lowering (compact_triangle, compact_quad) would; `first` is where the first
-// polygon starts, `normals_given` whether they have normals and `vertices`
-// theirs (3 or 4). False, with what was appended left for the
-// caller to drop, for a text that is not such a terrain, has no polygon, or
+// What every polygon of a terrain has, the same for all of them.
+struct TerrainLayout {
+    std::uint32_t vertices = 3;  // 3 or 4
+    bool normals = false;        // the polygon's `normal` or each vertex's
+    bool texcoords = false;      // given (`texcoords`) or made by the texgen
+    bool colors = false;         // given (`colors`)
+    bool operator==(const TerrainLayout& o) const {
+        return vertices == o.vertices && normals == o.normals && texcoords == o.texcoords &&
+               colors == o.colors;
+    }
+};
+
+// Appends every polygon's vertices, from `from` on, to `node`'s arrays: its
+// positions placed by `m`, its normals placed by `nm`, its texture
+// coordinates (those that texgen `gen`, linear or contour, makes when it is
+// not null, else those given) and its colours, as the compact lowering
+// (compact_triangle, compact_quad) would; `first` is where the first
+// polygon starts, `layout` what the polygons have. False, with what was
+// appended left for the caller to drop, for a text that is not such a
+// terrain (polygons of different layouts among them), has no polygon, or
 // has a polygon that lowering reports (a syntax error, a value beyond
 // float, zero area, a warning) or does not make a convex quad's strip.
 // A quad the lowering warns is not planar (not_planar_warning) goes to
@@ -44,8 +58,7 @@ struct OffPlane {
     double off;          // how far a vertex lies off its plane
 };
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
-                  const TexGen* gen, std::vector<Vec3f>& positions, std::vector<Vec3f>& normals,
-                  std::vector<Vec2f>& texcoords, std::size_t& first, bool& normals_given,
-                  std::uint32_t& vertices, std::vector<OffPlane>& off_plane);
+                  const TexGen* gen, Node& node, std::size_t& first, TerrainLayout& layout,
+                  std::vector<OffPlane>& off_plane);
 
 }  // namespace gdl::detail
