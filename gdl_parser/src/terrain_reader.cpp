@@ -84,18 +84,8 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             if (n != 3 && n != 4) return;
             // The polygon's `normal` or each vertex's: the same arrays. A
             // texgen's coordinates replace given ones.
-            const TerrainLayout layout{n, prim.vertex_normals || prim.normal, gen || prim.texcoords,
-                                       prim.colors};
-            if (!c.any) {
-                c.any = true;
-                c.layout = layout;
-                c.first = std::size_t(p - src.begin());
-                const std::size_t room = (size + (size >> 2)) / 16;
-                if (layout.texcoords && c.texcoords.capacity() == 0) c.texcoords.reserve(room);
-                if (layout.colors && c.colors.capacity() == 0) c.colors.reserve(room);
-            } else if (!(layout == c.layout)) {
-                return;
-            }
+            TerrainLayout layout{n, prim.vertex_normals || prim.normal, gen || prim.texcoords,
+                                 prim.colors};
             Vec3f pos[4], normal[4];
             Vec2f tc[4];
             Vec4f color[4];
@@ -106,6 +96,18 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             if (!(n == 3 ? compact_triangle(prim, m, nm, identity, out)
                          : compact_quad(prim, m, nm, identity, out, off)))
                 return;
+            if (layout.colors)
+                for (std::uint32_t i = 0; i < n; ++i) layout.translucent |= color[i].w() < 1.f;
+            if (!c.any) {
+                c.any = true;
+                c.layout = layout;
+                c.first = std::size_t(p - src.begin());
+                const std::size_t room = (size + (size >> 2)) / 16;
+                if (layout.texcoords && c.texcoords.capacity() == 0) c.texcoords.reserve(room);
+                if (layout.colors && c.colors.capacity() == 0) c.colors.reserve(room);
+            } else if (!(layout == c.layout)) {
+                return;
+            }
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);

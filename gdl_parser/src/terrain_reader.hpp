@@ -35,9 +35,12 @@ struct TerrainLayout {
     bool normals = false;        // the polygon's `normal` or each vertex's
     bool texcoords = false;      // given (`texcoords`) or made by the texgen
     bool colors = false;         // given (`colors`)
+    // A colour's alpha below 1 at a vertex: the export draws each such
+    // polygon with a blending material, and the others with an opaque one.
+    bool translucent = false;
     bool operator==(const TerrainLayout& o) const {
         return vertices == o.vertices && normals == o.normals && texcoords == o.texcoords &&
-               colors == o.colors;
+               colors == o.colors && translucent == o.translucent;
     }
 };
 

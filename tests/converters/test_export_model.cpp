@@ -684,31 +684,35 @@ TEST_CASE("a terrain of triangles under a texgen is read directly, the same byte
 TEST_CASE("a terrain with texture coordinates and colours given is read directly, the same bytes") {
     // 70,000 triangles (on threads), each vertex with its own coordinates and
     // colour; a translucent colour makes the material blend. Polygons that
-    // differ in what they give send the file the general way.
-    auto terrain = [](const std::string& layout, const std::string& fields, int odd_one) {
-        std::string t;
-        for (int i = 0; i < 70000; ++i) {
-            const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
-            const std::string f = i == odd_one ? std::string() : fields;
-            t += "polygon 3" + (i == odd_one ? std::string() : layout) + "\n" + x + " 0.5 " + z +
-                 f + "\n" + x + " 0.25 " + z + ".5" + f + "\n" + x + ".5 0 " + z + f + "\n";
-        }
-        return t;
-    };
+    // differ in what they give, or in whether a colour is translucent (the
+    // export gives those a blending material, the others an opaque one),
+    // send the file the general way.
     struct Case {
         std::string layout, fields;
         bool direct;
-        int odd_one;
+        std::string odd_layout, odd_fields;  // the 40,000th polygon's, when not empty
+    };
+    auto terrain = [](const Case& c) {
+        std::string t;
+        for (int i = 0; i < 70000; ++i) {
+            const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
+            const bool odd = i == 40000 && !c.direct;
+            const std::string& f = odd ? c.odd_fields : c.fields;
+            t += "polygon 3" + (odd ? c.odd_layout : c.layout) + "\n" + x + " 0.5 " + z + f + "\n" +
+                 x + " 0.25 " + z + ".5" + f + "\n" + x + ".5 0 " + z + f + "\n";
+        }
+        return t;
     };
     for (const Case& c :
-         {Case{" texcoords", " 0.5 -0.25", true, -1}, Case{" colors", " 0.9 0.8 0.7 1", true, -1},
-          Case{" texcoords colors", " 1.5 2.25 0.5 0.4 0.3 0.5", true, -1},
-          Case{" vertexnormals texcoords colors", " 0 1 0 1.5 2.25 0.5 0.4 0.3 0.5", true, -1},
-          Case{" texcoords", " 0.5 -0.25", false, 40000},
-          Case{" colors", " 0.9 0.8 0.7 1", false, 40000}}) {
-        CAPTURE(c.layout, c.odd_one);
-        const BothLoads b =
-            load_both("given", current_texture() + terrain(c.layout, c.fields, c.odd_one));
+         {Case{" texcoords", " 0.5 -0.25", true, "", ""},
+          Case{" colors", " 0.9 0.8 0.7 1", true, "", ""},
+          Case{" texcoords colors", " 1.5 2.25 0.5 0.4 0.3 0.5", true, "", ""},
+          Case{" vertexnormals texcoords colors", " 0 1 0 1.5 2.25 0.5 0.4 0.3 0.5", true, "", ""},
+          Case{" texcoords", " 0.5 -0.25", false, "", ""},
+          Case{" colors", " 0.9 0.8 0.7 1", false, "", ""},
+          Case{" colors", " 0.9 0.8 0.7 1", false, " colors", " 0.9 0.8 0.7 0.5"}}) {
+        CAPTURE(c.layout, c.odd_layout, c.odd_fields);
+        const BothLoads b = load_both("given", current_texture() + terrain(c));
         const gdl::Node& n = b.compact.nodes.at(0);
         REQUIRE(!n.primitives.empty());
         CHECK((n.primitives.size() == 1 && n.primitives[0].indices_implied) == c.direct);
