@@ -79,11 +79,11 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
                       bool identity, const CompactVertices& out);
 // A `polygon 4` of a terrain as the general path lowers it: its vertices
 // into `out`, in the order written; `off_plane` how far a vertex lies off
-// its plane when lowering warns that
-// it is not planar (not_planar_warning), else negative. False where
-// lowering reports an error (a value beyond float, zero area), where it
-// makes other than the strip 0 1 3 2 of a convex quad, or where a quad
-// without normals (out.normal null) is not planar (its facets then not flat).
+// its plane when lowering warns that it is not planar (not_planar_warning),
+// else negative. False where lowering reports an error (a value beyond
+// float, zero area), where it makes other than the strip 0 1 3 2 of a
+// convex quad, or where a quad without normals (out.normal null) is not
+// planar (its facets then not flat).
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
                   bool identity, const CompactVertices& out, double& off_plane);
 // The state a `texgen` command makes current.

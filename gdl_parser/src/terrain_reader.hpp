@@ -1,10 +1,9 @@
 // terrain_reader: a file of nothing but triangles, each `polygon 3`, or of
 // nothing but quads, each `polygon 4`, with normals (the polygon's `normal`
 // or each vertex's), texture coordinates and colours each in every one or
-// in none (the 1990s terrain file, or a measured one), after
-// a header of state commands (materials, colours, textures, lights, a
-// linear or contour texgen), read
-// straight into the compact form's node arrays (LoadOptions::
+// in none (the 1990s terrain file, or a measured one), after a header of
+// state commands (materials, colours, textures, lights, a linear or contour
+// texgen), read straight into the compact form's node arrays (LoadOptions::
 // compact_triangles) on every core, without the commands and the lowering
 // thread in between. Anything else gives up: the file is then read the
 // general way, which makes the same arrays or says what is wrong.
