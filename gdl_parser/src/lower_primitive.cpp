@@ -611,14 +611,20 @@ bool Lowerer::lower_terrain() {
     TerrainLayout layout;
     std::vector<OffPlane> off_plane;
     const std::uint32_t& count = layout.vertices;
-    if (!read_terrain(src_, from, stack_.current(), stack_.normal_matrix(),
-                      generates ? &gen : nullptr, nd, first, layout, off_plane) ||
-        nd.positions.size() / count * (count == 4 ? 6 : 3) >
-            std::numeric_limits<std::uint32_t>::max()) {
+    bool unholdable = false;
+    const bool read =
+        read_terrain(src_, from, stack_.current(), stack_.normal_matrix(),
+                     generates ? &gen : nullptr, nd, first, layout, off_plane, unholdable);
+    if (!read || nd.positions.size() / count * (count == 4 ? 6 : 3) >
+                     std::numeric_limits<std::uint32_t>::max()) {
         nd.positions.clear();
         nd.normals.clear();
         nd.texcoords.clear();
         nd.colors.clear();
+        // Lowering the commands one by one (lower_compact_triangle) holds
+        // plain triangles outside a texgen only: where the reader found
+        // anything else, the general reading now, not after that one.
+        if (!read && (generates || unholdable)) throw CompactFormUnsupported();
         return false;
     }
     for (ast::Command& c : header) (*this)(c);

@@ -28,6 +28,12 @@ struct Piece {
     const char* stop = nullptr;     // the next piece's start
     const char* landing = nullptr;  // the first command start at or after stop
     bool ok = false;
+    // It stopped at a primitive that lowering the commands one by one in the
+    // compact form (lower_compact_triangle) never holds: other than a
+    // `polygon 3` without texture coordinates or colours, or among polygons
+    // with them or with four vertices (as far as it can tell: its start may
+    // be a guess that does not hold).
+    bool unholdable = false;
     bool any = false;       // read a polygon
     TerrainLayout layout;   // its polygons'
     std::size_t first = 0;  // offset of its first polygon
@@ -74,13 +80,22 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 break;
             }
             const char* q = p;
-            if (!parser::keyword_parser::match_letters(q, end, "polygon")) return;
+            if (!parser::keyword_parser::match_letters(q, end, "polygon")) {
+                ast::PrimitiveKind kind;
+                const char* r = p;
+                c.unholdable = parser::primitive_parser::read_kind(r, end, kind);
+                return;
+            }
             // read_body sets the count and the layout words it reads.
             prim.kind = ast::PrimitiveKind::Polygon;
             prim.normal.reset();
             prim.vertex_normals = prim.texcoords = prim.colors = false;
             parser::primitive_parser::read_body(q, end, gs, prim);
             const std::uint32_t n = prim.count.value;
+            // A polygon the commands one by one would not hold either.
+            c.unholdable =
+                n != 3 || prim.texcoords || prim.colors ||
+                (c.any && (c.layout.vertices != 3 || c.layout.texcoords || c.layout.colors));
             if (n != 3 && n != 4) return;
             // The polygon's `normal` or each vertex's: the same arrays. A
             // texgen's coordinates replace given ones.
@@ -108,6 +123,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             } else if (!(layout == c.layout)) {
                 return;
             }
+            c.unholdable = false;
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
@@ -170,7 +186,8 @@ bool read_terrain_header(const SourceText& src, std::vector<ast::Command>& heade
 
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
                   const TexGen* gen, Node& node, std::size_t& first, TerrainLayout& layout,
-                  std::vector<OffPlane>& off_plane) {
+                  std::vector<OffPlane>& off_plane, bool& unholdable) {
+    unholdable = false;
     // Pieces of a sixty-fourth of the text, from 256 KiB to 4 MiB; threads
     // for a text of 4 MiB or more.
     const auto text = std::size_t(src.end() - from);
@@ -183,6 +200,7 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
     }
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
+    std::atomic<bool> stopped_unholdable{false};  // a piece's `unholdable`
     std::mutex mutex;
     std::condition_variable finished;
     std::vector<bool> done(count, false);
@@ -199,7 +217,10 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
             }
         }
         if (!failed) read_piece(src, m, nm, gen, c, size, failed);
-        if (!c.ok) failed = true;
+        if (!c.ok) {
+            if (c.unholdable) stopped_unholdable = true;
+            failed = true;
+        }
         {
             std::lock_guard<std::mutex> lock(mutex);
             done[k] = true;
@@ -230,6 +251,16 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
     } join{threads, failed};
 
     bool any = false;
+    // Giving up: whether lowering the commands one by one would give up too
+    // (a primitive it never holds found, or polygons it never holds read).
+    auto plain = [](const TerrainLayout& l) {
+        return l.vertices == 3 && !l.texcoords && !l.colors;
+    };
+    auto give_up = [&](const Piece* c) {
+        unholdable =
+            stopped_unholdable || (any && !plain(layout)) || (c && c->any && !plain(c->layout));
+        return false;
+    };
     for (std::size_t k = 0; k < count; ++k) {
         // Read pieces while the next one to put together is not read.
         for (;;) {
@@ -244,14 +275,14 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
             }
         }
         Piece& c = pieces[k];
-        if (!c.ok || failed || (k > 0 && pieces[k - 1].landing != c.start)) return false;
+        if (!c.ok || failed || (k > 0 && pieces[k - 1].landing != c.start)) return give_up(&c);
         if (c.any) {
             if (!any) {
                 any = true;
                 layout = c.layout;
                 first = c.first;
             } else if (!(c.layout == layout)) {
-                return false;
+                return give_up(&c);
             }
         }
         node.positions.insert(node.positions.end(), c.positions.begin(), c.positions.end());
@@ -268,7 +299,7 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         std::lock_guard<std::mutex> lock(mutex);
         spare.push_back(&c);
     }
-    return any && pieces[count - 1].landing == src.end();
+    return any && pieces[count - 1].landing == src.end() ? true : give_up(nullptr);
 }
 
 }  // namespace gdl::detail

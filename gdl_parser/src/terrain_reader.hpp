@@ -59,8 +59,13 @@ struct OffPlane {
     std::size_t offset;  // the polygon's
     double off;          // how far a vertex lies off its plane
 };
+// `unholdable`, when it gives up: lowering the commands one by one in the
+// compact form would give up too, for a primitive or polygons it never
+// holds (quads, texture coordinates, colours) that the reader found. A
+// guess: true only costs a file the general reading (the same output), and
+// false a reading of the commands that gives up later.
 bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eigen::Matrix3d& nm,
                   const TexGen* gen, Node& node, std::size_t& first, TerrainLayout& layout,
-                  std::vector<OffPlane>& off_plane);
+                  std::vector<OffPlane>& off_plane, bool& unholdable);
 
 }  // namespace gdl::detail
