@@ -29,10 +29,8 @@ struct Piece {
     const char* landing = nullptr;  // the first command start at or after stop
     bool ok = false;
     // It stopped at a primitive that lowering the commands one by one in the
-    // compact form (lower_compact_triangle) never holds: other than a
-    // `polygon 3` without texture coordinates or colours, or among polygons
-    // with them or with four vertices (as far as it can tell: its start may
-    // be a guess that does not hold).
+    // compact form never holds (TerrainLayout::plain_triangles; as far as it
+    // can tell: its start may be a guess that does not hold).
     bool unholdable = false;
     bool any = false;       // read a polygon
     TerrainLayout layout;   // its polygons'
@@ -92,15 +90,16 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             prim.vertex_normals = prim.texcoords = prim.colors = false;
             parser::primitive_parser::read_body(q, end, gs, prim);
             const std::uint32_t n = prim.count.value;
-            // A polygon the commands one by one would not hold either.
-            c.unholdable =
-                n != 3 || prim.texcoords || prim.colors ||
-                (c.any && (c.layout.vertices != 3 || c.layout.texcoords || c.layout.colors));
-            if (n != 3 && n != 4) return;
             // The polygon's `normal` or each vertex's: the same arrays. A
             // texgen's coordinates replace given ones.
             TerrainLayout layout{n, prim.vertex_normals || prim.normal, gen || prim.texcoords,
                                  prim.colors};
+            // Stopping at this polygon, or among polygons, the commands one
+            // by one would not hold either.
+            auto stop = [&] {
+                c.unholdable = !layout.plain_triangles() || (c.any && !c.layout.plain_triangles());
+            };
+            if (n != 3 && n != 4) return stop();
             Vec3f pos[4], normal[4];
             Vec2f tc[4];
             Vec4f color[4];
@@ -110,7 +109,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             double off = -1;
             if (!(n == 3 ? compact_triangle(prim, m, nm, identity, out)
                          : compact_quad(prim, m, nm, identity, out, off)))
-                return;
+                return stop();
             if (layout.colors)
                 for (std::uint32_t i = 0; i < n; ++i) layout.translucent |= color[i].w() < 1.f;
             if (!c.any) {
@@ -121,9 +120,8 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 if (layout.texcoords && c.texcoords.capacity() == 0) c.texcoords.reserve(room);
                 if (layout.colors && c.colors.capacity() == 0) c.colors.reserve(room);
             } else if (!(layout == c.layout)) {
-                return;
+                return stop();
             }
-            c.unholdable = false;
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
@@ -253,12 +251,9 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
     bool any = false;
     // Giving up: whether lowering the commands one by one would give up too
     // (a primitive it never holds found, or polygons it never holds read).
-    auto plain = [](const TerrainLayout& l) {
-        return l.vertices == 3 && !l.texcoords && !l.colors;
-    };
     auto give_up = [&](const Piece* c) {
-        unholdable =
-            stopped_unholdable || (any && !plain(layout)) || (c && c->any && !plain(c->layout));
+        unholdable = stopped_unholdable || (any && !layout.plain_triangles()) ||
+                     (c && c->any && !c->layout.plain_triangles());
         return false;
     };
     for (std::size_t k = 0; k < count; ++k) {

@@ -37,6 +37,9 @@ struct TerrainLayout {
     // A colour's alpha below 1 at a vertex: the export draws each such
     // polygon with a blending material, and the others with an opaque one.
     bool translucent = false;
+    // What lowering the commands one by one in the compact form
+    // (lower_compact_triangle) also holds, outside a texgen.
+    bool plain_triangles() const { return vertices == 3 && !texcoords && !colors; }
     bool operator==(const TerrainLayout& o) const {
         return vertices == o.vertices && normals == o.normals && texcoords == o.texcoords &&
                colors == o.colors && translucent == o.translucent;

@@ -614,6 +614,21 @@ std::string current_texture() {
            "deftexenv modulate_env modulate defend\n" + "settexture sand settexenv modulate_env\n";
 }
 
+// 70,000 small triangles, each `polygon 3` followed by `layout` and each of
+// its vertices by `fields`; the one numbered `odd` (unless -1) by
+// `odd_layout` and `odd_fields` instead.
+std::string small_triangles(const std::string& layout, const std::string& fields, int odd,
+                            const std::string& odd_layout, const std::string& odd_fields) {
+    std::string t;
+    for (int i = 0; i < 70000; ++i) {
+        const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
+        const std::string& f = i == odd ? odd_fields : fields;
+        t += "polygon 3" + (i == odd ? odd_layout : layout) + "\n" + x + " 0.5 " + z + f + "\n" +
+             x + " 0.25 " + z + ".5" + f + "\n" + x + ".5 0 " + z + f + "\n";
+    }
+    return t;
+}
+
 }  // namespace
 
 TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
@@ -656,15 +671,7 @@ TEST_CASE("a terrain after a header of state commands is read directly, the same
 }
 
 TEST_CASE("a terrain of triangles under a texgen is read directly, the same bytes") {
-    const std::string tris = [] {
-        std::string t;
-        for (int i = 0; i < 70000; ++i) {
-            const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
-            t += "polygon 3\n" + x + " 0.5 " + z + "\n" + x + " 0.25 " + z + ".5\n" + x + ".5 0 " +
-                 z + "\n";
-        }
-        return t;
-    }();
+    const std::string tris = small_triangles("", "", -1, "", "");
     const BothLoads b =
         load_both("tris_texgen", current_texture() + "texgen linear 0.1 0 0 0 0 0 0.1 0\n" + tris);
     const gdl::Node& n = b.compact.nodes.at(0);
@@ -693,15 +700,8 @@ TEST_CASE("a terrain with texture coordinates and colours given is read directly
         std::string odd_layout, odd_fields;  // the 40,000th polygon's, when not empty
     };
     auto terrain = [](const Case& c) {
-        std::string t;
-        for (int i = 0; i < 70000; ++i) {
-            const std::string x = std::to_string(i % 500), z = std::to_string(i / 500);
-            const bool odd = i == 40000 && !c.direct;
-            const std::string& f = odd ? c.odd_fields : c.fields;
-            t += "polygon 3" + (odd ? c.odd_layout : c.layout) + "\n" + x + " 0.5 " + z + f + "\n" +
-                 x + " 0.25 " + z + ".5" + f + "\n" + x + ".5 0 " + z + f + "\n";
-        }
-        return t;
+        return small_triangles(c.layout, c.fields, c.direct ? -1 : 40000, c.odd_layout,
+                               c.odd_fields);
     };
     for (const Case& c :
          {Case{" texcoords", " 0.5 -0.25", true, "", ""},
