@@ -69,6 +69,10 @@ struct CompactVertices {
     Vec2f* tc = nullptr;
     const TexGen* gen = nullptr;
     Vec4f* color = nullptr;  // its given colours (`colors`)
+    // A quad without normals: its face normal (the general path gives each
+    // of its vertices that normal; the export writes it once a quad of the
+    // node is not planar).
+    Vec3f* face = nullptr;
 };
 
 // The compact form's triangle `p`: its vertices placed by m (normals by nm)
@@ -82,8 +86,9 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
 // its plane when lowering warns that it is not planar (not_planar_warning),
 // else negative. False where lowering reports an error (a value beyond
 // float, zero area), where it makes other than the strip 0 1 3 2 of a
-// convex quad, or where a quad without normals (out.normal null) is not
-// planar (its facets then not flat).
+// convex quad, or where a quad with neither normals nor room for its face
+// normal (out.normal, out.face null) is not planar (its facets then not
+// flat).
 bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix3d& nm,
                   bool identity, const CompactVertices& out, double& off_plane);
 // The state a `texgen` command makes current.

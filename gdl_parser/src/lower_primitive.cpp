@@ -529,10 +529,12 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
     const double off = planarity_error(v, 4, face);
     off_plane = -1;
     if (!(off <= 1e-4 * size)) {
-        // Warned about; without normals, its facets are not flat.
-        if (!out.normal) return false;
+        // Warned about; without normals, its facets are not flat: its
+        // vertices take the face normal.
+        if (!out.normal && !out.face) return false;
         off_plane = off;
     }
+    if (out.face) *out.face = face.cast<float>();
     return is_convex(v, 4, face);
 }
 
@@ -646,7 +648,8 @@ bool Lowerer::lower_terrain() {
     out.source_vertices = std::uint32_t(verts);
     const auto [line, column] = src_.line_column(first);
     out.loc = {src_.file_index, line, column};
-    out.flat = !layout.normals;
+    // Without normals: given none, and every quad planar.
+    out.flat = nd.normals.empty();
     out.has_texcoords = layout.texcoords;
     out.has_colors = layout.colors;
     out.indices_implied = count == 3;

@@ -38,12 +38,17 @@ struct Piece {
     std::vector<Vec3f> positions, normal_list;
     std::vector<Vec2f> texcoords;
     std::vector<Vec4f> colors;
+    // Quads without normals: each one's face normal, and whether one of
+    // them is not planar (the node then needs them at every vertex).
+    std::vector<Vec3f> faces;
+    bool warped = false;
     std::vector<OffPlane> off_plane;
 
     // Its arrays swapped with another's (to read into them again).
     void swap_arrays(Piece& o) {
         positions.swap(o.positions);
         normal_list.swap(o.normal_list);
+        faces.swap(o.faces);
         texcoords.swap(o.texcoords);
         colors.swap(o.colors);
     }
@@ -100,12 +105,13 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 c.unholdable = !layout.plain_triangles() || (c.any && !c.layout.plain_triangles());
             };
             if (n != 3 && n != 4) return stop();
-            Vec3f pos[4], normal[4];
+            Vec3f pos[4], normal[4], face;
             Vec2f tc[4];
             Vec4f color[4];
-            const CompactVertices out{pos, layout.normals ? normal : nullptr,
-                                      layout.texcoords ? tc : nullptr, gen,
-                                      layout.colors ? color : nullptr};
+            const bool faced = n == 4 && !layout.normals;
+            const CompactVertices out{
+                pos, layout.normals ? normal : nullptr, layout.texcoords ? tc : nullptr,
+                gen, layout.colors ? color : nullptr,   faced ? &face : nullptr};
             double off = -1;
             if (!(n == 3 ? compact_triangle(prim, m, nm, identity, out)
                          : compact_quad(prim, m, nm, identity, out, off)))
@@ -119,10 +125,15 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 const std::size_t room = (size + (size >> 2)) / 16;
                 if (layout.texcoords && c.texcoords.capacity() == 0) c.texcoords.reserve(room);
                 if (layout.colors && c.colors.capacity() == 0) c.colors.reserve(room);
+                if (faced && c.faces.capacity() == 0) c.faces.reserve(room / 4);
             } else if (!(layout == c.layout)) {
                 return stop();
             }
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
+            if (faced) {
+                c.faces.push_back(face);
+                c.warped |= off >= 0;
+            }
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
             if (layout.normals)
@@ -249,6 +260,8 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
     } join{threads, failed};
 
     bool any = false;
+    std::vector<Vec3f> faces;  // the pieces' put together
+    bool warped = false;
     // Giving up: whether lowering the commands one by one would give up too
     // (a primitive it never holds found, or polygons it never holds read).
     auto give_up = [&](const Piece* c) {
@@ -286,15 +299,26 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         node.colors.insert(node.colors.end(), c.colors.begin(), c.colors.end());
         off_plane.insert(off_plane.end(), c.off_plane.begin(), c.off_plane.end());
         c.off_plane = {};
+        faces.insert(faces.end(), c.faces.begin(), c.faces.end());
+        warped |= c.warped;
+        c.warped = false;
         src.release_before(c.landing);
         c.positions.clear();
         c.normal_list.clear();
+        c.faces.clear();
         c.texcoords.clear();
         c.colors.clear();
         std::lock_guard<std::mutex> lock(mutex);
         spare.push_back(&c);
     }
-    return any && pieces[count - 1].landing == src.end() ? true : give_up(nullptr);
+    if (!any || pieces[count - 1].landing != src.end()) return give_up(nullptr);
+    if (warped) {
+        // Quads without normals, one of them not planar: as the general path
+        // lowers them, each vertex with its quad's face normal.
+        node.normals.reserve(node.positions.size());
+        for (const Vec3f& f : faces) node.normals.insert(node.normals.end(), {f, f, f, f});
+    }
+    return true;
 }
 
 }  // namespace gdl::detail

@@ -57,7 +57,8 @@ struct TerrainLayout {
 // has a polygon that lowering reports (a syntax error, a value beyond
 // float, zero area, a warning) or does not make a convex quad's strip.
 // A quad the lowering warns is not planar (not_planar_warning) goes to
-// `off_plane`, in file order, when the quads have normals.
+// `off_plane`, in file order. When such a quad has no normals, every
+// vertex gets its quad's face normal, as the general path gives it.
 struct OffPlane {
     std::size_t offset;  // the polygon's
     double off;          // how far a vertex lies off its plane

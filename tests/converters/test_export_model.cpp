@@ -631,6 +631,73 @@ std::string small_triangles(const std::string& layout, const std::string& fields
 
 }  // namespace
 
+namespace {
+
+// 60,000 quads without normals over a grid; where `warped(q)`, a corner is
+// half a unit up, so that the quad is not planar (a warning, and the face
+// normal at its vertices), else all four are level. Each vertex is
+// followed by `fields`.
+std::string plain_quads(bool (*warped)(int), const std::string& layout, const std::string& fields) {
+    std::ostringstream s;
+    for (int q = 0; q < 60000; ++q) {
+        const int x = q % 400, z = q / 400, h = (x * 7 + z * 3) % 11;
+        s << "polygon 4" << layout << "\n";
+        const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
+        for (int k = 0; k < 4; ++k)
+            s << "  " << x + dx[k] << ".00 " << h << (k == 2 && warped(q) ? ".75 " : ".25 ")
+              << z + dz[k] << ".00" << fields << "\n";
+    }
+    return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a terrain of quads without normals, some not planar, is read directly, the same bytes") {
+    // A measured heightfield written as `polygon 4`: its quads are seldom
+    // planar. The general path gives such a quad's vertices its face normal
+    // (and warns), so the export writes normals for the node once one quad
+    // is not planar; the direct reading does the same.
+    const std::string texgen = current_texture() + "texgen linear 0.01 0 0 0   0 0 0.01 0\n";
+    struct Case {
+        const char* name;
+        bool (*warped)(int);
+        std::string header, layout, fields;
+    };
+    const std::vector<Case> cases = {
+        {"every quad", [](int) { return true; }, "", "", ""},
+        {"one in a thousand", [](int q) { return q % 1000 == 999; }, "", "", ""},
+        {"rows in turn", [](int q) { return (q / 400) % 2 == 1; }, "", "", ""},
+        {"the last", [](int q) { return q == 59999; }, "", "", ""},
+        {"under a texgen", [](int q) { return q % 3 == 0; }, texgen, "", ""},
+        {"with colours", [](int q) { return q % 5 == 0; }, "", " colors", " 0.5 0.25 0.125 1"},
+        {"with coordinates", [](int q) { return q > 30000; }, current_texture(), " texcoords",
+         " 0.5 0.75"},
+    };
+    for (const Case& c : cases) {
+        CAPTURE(c.name);
+        const BothLoads b =
+            load_both("warped", c.header + plain_quads(c.warped, c.layout, c.fields));
+        const gdl::Node& n = b.compact.nodes.at(0);
+        REQUIRE(n.primitives.size() == 1);  // read directly: one list of triangles
+        CHECK_FALSE(n.primitives[0].indices_implied);
+        CHECK_FALSE(n.primitives[0].flat);
+        CHECK(n.primitives[0].index_count == 360000);
+        CHECK(n.normals.size() == n.positions.size());
+        CHECK(n.normals == b.general.nodes.at(0).normals);
+        CHECK_FALSE(b.compact_messages.empty());
+        CHECK(b.compact_messages == b.general_messages);
+        CHECK(b.compact_glb == b.general_glb);
+    }
+    // All planar: flat, no normals held.
+    const BothLoads b = load_both("warped", plain_quads([](int) { return false; }, "", ""));
+    const gdl::Node& n = b.compact.nodes.at(0);
+    REQUIRE(n.primitives.size() == 1);
+    CHECK(n.primitives[0].flat);
+    CHECK(n.normals.empty());
+    CHECK(b.compact_messages.empty());
+    CHECK(b.compact_glb == b.general_glb);
+}
+
 TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
     // A header of state commands is lowered, and the quads after it read
     // directly (60,000: on threads, from the first polygon on), with the
