@@ -108,10 +108,11 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
             Vec3f pos[4], normal[4], face;
             Vec2f tc[4];
             Vec4f color[4];
+            CompactVertices out{pos, layout.normals ? normal : nullptr,
+                                layout.texcoords ? tc : nullptr, gen,
+                                layout.colors ? color : nullptr};
             const bool faced = n == 4 && !layout.normals;
-            const CompactVertices out{
-                pos, layout.normals ? normal : nullptr, layout.texcoords ? tc : nullptr,
-                gen, layout.colors ? color : nullptr,   faced ? &face : nullptr};
+            if (faced) out.face = &face;
             double off = -1;
             if (!(n == 3 ? compact_triangle(prim, m, nm, identity, out)
                          : compact_quad(prim, m, nm, identity, out, off)))
