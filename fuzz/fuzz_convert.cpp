@@ -140,6 +140,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     const std::vector<char> bytes = slurp(path);
     if (compact) {
+        // Each load's diagnostics with its export's after them (a sphere
+        // map's, say), as gdl2gltf prints them.
+        const gdl::ExportModel compact_model =
+            gdl::build_export_model(compact->scene(), export_options, compact->diagnostics());
         std::vector<std::string> general_messages, compact_messages;
         for (const gdl::Diagnostic& d : session.diagnostics().all())
             general_messages.push_back(gdl::format(d));
@@ -147,8 +151,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             compact_messages.push_back(gdl::format(d));
         require(general_messages == compact_messages,
                 "the compact form's diagnostics are the general load's");
-        const gdl::ExportModel compact_model =
-            gdl::build_export_model(compact->scene(), export_options, compact->diagnostics());
         // The same file name in two folders: the glTF names its scene after it.
         for (const char* which : {"general", "compact"}) {
             std::filesystem::create_directories(dir + "/" + which);

@@ -64,8 +64,10 @@ namespace detail {
 struct CompactVertices {
     Vec3f* pos = nullptr;
     Vec3f* normal = nullptr;  // its given normals (the polygon's `normal` or each vertex's)
-    // Its texture coordinates: those texgen `gen` (linear or contour) makes
-    // when `gen` is not null (texgen_coords), else those given (`texcoords`).
+    // Its texture coordinates: those texgen `gen` makes when `gen` is not
+    // null (linear or contour: texgen_coords; a sphere map: sphere_map_coords
+    // of each vertex's normal, given or the face's), else those given
+    // (`texcoords`).
     Vec2f* tc = nullptr;
     const TexGen* gen = nullptr;
     Vec4f* color = nullptr;  // its given colours (`colors`)
@@ -102,6 +104,15 @@ inline Eigen::Vector2d texgen_coords(const TexGen& g, const Eigen::Vector3d& raw
     const Eigen::Vector3d& q = g.mode == TexGenMode::Linear ? raw : pos;
     const Eigen::Vector4d h(q.x(), q.y(), q.z(), 1.0);
     return {g.s_plane.dot(h), g.t_plane.dot(h)};
+}
+// IRIS GL's sphere map for a viewer at infinity looking down -Z, the
+// model's own axes taken as the eye's: the reflection of the view ray about
+// unit normal n gives s = nx / 2 + 1/2, t = ny / 2 + 1/2. A viewer that
+// draws the state's texgen (OpenGL's GL_SPHERE_MAP) does it exactly. A
+// vertex's coordinates from its final normal, in double as the lowering
+// holds it.
+inline Vec2f sphere_map_coords(const Eigen::Vector3d& n) {
+    return Vec2f(float(0.5 + 0.5 * n.x()), float(0.5 + 0.5 * n.y()));
 }
 // The lowering's warning for a polygon whose vertex lies `off` its plane.
 std::string not_planar_warning(double off);

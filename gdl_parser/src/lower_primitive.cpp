@@ -118,7 +118,7 @@ public:
         n_.positions.push_back(v.pos.cast<float>());
         n_.normals.push_back(normal.cast<float>());
         if (tc_ || !n_.texcoords.empty())
-            n_.texcoords.push_back(sphere_ ? sphere_map(normal)
+            n_.texcoords.push_back(sphere_ ? sphere_map_coords(normal)
                                    : tc_   ? Vec2f(v.tc.cast<float>())
                                            : Vec2f::Zero());
         if (col_ || !n_.colors.empty())
@@ -139,14 +139,6 @@ public:
     }
 
 private:
-    // IRIS GL's sphere map for a viewer at infinity looking down -Z, the
-    // model's own axes taken as the eye's: the reflection of the view ray
-    // about unit normal n gives s = nx / 2 + 1/2, t = ny / 2 + 1/2. A viewer
-    // that draws the state's texgen (OpenGL's GL_SPHERE_MAP) does it exactly.
-    static Vec2f sphere_map(const Eigen::Vector3d& n) {
-        return Vec2f(float(0.5 + 0.5 * n.x()), float(0.5 + 0.5 * n.y()));
-    }
-
     Node& n_;
     bool tc_, col_, sphere_;
 };
@@ -467,6 +459,9 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
     // A vertex's fields: X Y Z [NX NY NZ] [S T] [R G B A].
     const std::uint32_t given_tc = p.vertex_normals ? 6 : 3;
     const std::uint32_t given_color = given_tc + (p.texcoords ? 2 : 0);
+    // A sphere map's coordinates: from the normals, below, or from the face
+    // (sphere_map_faces).
+    const bool sphere = out.gen && out.gen->mode == TexGenMode::SphereMap;
     for (std::uint32_t i = 0; i < n; ++i) {
         const double* d = p.data.data() + std::size_t(i) * stride;
         // Through the identity, transform_point's x * 1 + y * 0 + z * 0 + 0
@@ -477,10 +472,13 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
         if (!fits_float(v[i])) return false;
         pos[i] = v[i].cast<float>();
         if (out.tc) {
-            // Generated coordinates replace given ones.
+            // Generated coordinates replace given ones, which the general
+            // path still reads (a value beyond float is its error).
             const Eigen::Vector2d t =
-                out.gen ? texgen_coords(*out.gen, Eigen::Vector3d(d[0], d[1], d[2]), v[i])
-                        : Eigen::Vector2d(d[given_tc], d[given_tc + 1]);
+                out.gen && !sphere
+                    ? texgen_coords(*out.gen, Eigen::Vector3d(d[0], d[1], d[2]), v[i])
+                : p.texcoords ? Eigen::Vector2d(d[given_tc], d[given_tc + 1])
+                              : Eigen::Vector2d::Zero();
             if (!fits_float(t)) return false;
             out.tc[i] = t.cast<float>();
         }
@@ -490,13 +488,23 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
             if (!fits_float(rgba)) return false;
             out.color[i] = rgba.cast<float>();
         }
-        if (normal)
-            normal[i] = (!p.vertex_normals ? shared
-                         : identity        ? placed_normal_identity(nm, d + 3)
-                                           : placed_normal(nm, d + 3))
-                            .cast<float>();
+        if (normal) {
+            const Eigen::Vector3d placed = !p.vertex_normals ? shared
+                                           : identity        ? placed_normal_identity(nm, d + 3)
+                                                             : placed_normal(nm, d + 3);
+            normal[i] = placed.cast<float>();
+            if (sphere) out.tc[i] = sphere_map_coords(placed);
+        }
     }
     return true;
+}
+
+// A sphere map over a polygon without normals: each vertex's coordinates
+// from the face normal, as the general path gives it that normal.
+void sphere_map_faces(std::uint32_t n, const Eigen::Vector3d& face, const CompactVertices& out) {
+    if (out.normal || !out.gen || out.gen->mode != TexGenMode::SphereMap) return;
+    const Vec2f tc = sphere_map_coords(face);
+    for (std::uint32_t i = 0; i < n; ++i) out.tc[i] = tc;
 }
 
 }  // namespace
@@ -508,7 +516,9 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
     // facet_normal's test, without the unit normal a flat facet does not keep.
     const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 3>());
     const double size = diameter(v, 3);
-    return newell.norm() > 1e-12 * size * size && size != 0;
+    if (!(newell.norm() > 1e-12 * size * size) || size == 0) return false;
+    sphere_map_faces(3, newell.normalized(), out);
+    return true;
 }
 
 std::string not_planar_warning(double off) {
@@ -535,6 +545,7 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
         off_plane = off;
     }
     if (out.face) *out.face = face.cast<float>();
+    sphere_map_faces(4, face, out);
     return is_convex(v, 4, face);
 }
 
@@ -603,11 +614,10 @@ bool Lowerer::lower_terrain() {
     const char* from = nullptr;
     if (!read_terrain_header(src_, header, from)) return false;
     // The texgen the polygons are read under: the current one, or the
-    // header's last. A sphere map's coordinates come from the final normals.
+    // header's last.
     TexGen gen = state_.texgen;
     for (const ast::Command& c : header)
         if (const auto* t = std::get_if<ast::TexGen>(&c)) gen = lowered_texgen(*t);
-    if (gen.mode == TexGenMode::SphereMap) return false;
     const bool generates = gen.mode != TexGenMode::Off;
     std::size_t first = 0;
     TerrainLayout layout;

@@ -2,8 +2,8 @@
 // nothing but quads, each `polygon 4`, with normals (the polygon's `normal`
 // or each vertex's), texture coordinates and colours each in every one or
 // in none (the 1990s terrain file, or a measured one), after a header of
-// state commands (materials, colours, textures, lights, a linear or contour
-// texgen), read straight into the compact form's node arrays (LoadOptions::
+// state commands (materials, colours, textures, lights, a texgen), read
+// straight into the compact form's node arrays (LoadOptions::
 // compact_triangles) on every core, without the commands and the lowering
 // thread in between. Anything else gives up: the file is then read the
 // general way, which makes the same arrays or says what is wrong.
@@ -48,8 +48,8 @@ struct TerrainLayout {
 
 // Appends every polygon's vertices, from `from` on, to `node`'s arrays: its
 // positions placed by `m`, its normals placed by `nm`, its texture
-// coordinates (those that texgen `gen`, linear or contour, makes when it is
-// not null, else those given) and its colours, as the compact lowering
+// coordinates (those that texgen `gen` makes when it is not null, else
+// those given) and its colours, as the compact lowering
 // (compact_triangle, compact_quad) would; `first` is where the first
 // polygon starts, `layout` what the polygons have. False, with what was
 // appended left for the caller to drop, for a text that is not such a

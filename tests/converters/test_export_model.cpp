@@ -701,9 +701,8 @@ TEST_CASE("a terrain of quads without normals, some not planar, is read directly
 TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
     // A header of state commands is lowered, and the quads after it read
     // directly (60,000: on threads, from the first polygon on), with the
-    // texture coordinates a linear or contour texgen makes; a header that
-    // moves vertices (a matrix), or a sphere map (its coordinates come from
-    // the final normals), sends the file the general way.
+    // texture coordinates a texgen makes (a sphere map's from the normals);
+    // a header that moves vertices (a matrix) sends the file the general way.
     const std::string texture = current_texture();
     for (const auto& [header, direct] : std::vector<std::pair<std::string, bool>>{
              {"setcolor 0.5 0.4 0.3\n", true},
@@ -714,7 +713,7 @@ TEST_CASE("a terrain after a header of state commands is read directly, the same
              {"translate 10 0 0\n", false},
              {texture + "texgen linear 0.01 0 0 0   0 0 0.01 0\n", true},
              {texture + "texgen contour 0.013 0.002 -0.0 0.5   0 -0.0 0.011 -0.25\n", true},
-             {texture + "texgen spheremap\n", false},
+             {texture + "texgen spheremap\n", true},
              {texture + "texgen linear 1 0 0 0 0 0 1 0\ntexgen off\n", true},
              {"texgen spheremap\n" + texture + "texgen linear 0.01 0 0 0 0 0 0.01 0\n", true}}) {
         CAPTURE(header);
@@ -753,6 +752,46 @@ TEST_CASE("a terrain of triangles under a texgen is read directly, the same byte
     gdl::Diagnostics d;
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
                       Catch::Contains("tris_texgen_big.gdl:5:1: error:"));
+}
+
+TEST_CASE("a terrain under a sphere map is read directly, the same bytes") {
+    // A sphere map's coordinates come from each vertex's final normal: the
+    // given one, made unit and placed, or the face's. Given coordinates are
+    // read (a value beyond float is an error) and replaced.
+    const std::string sphere = current_texture() + "texgen spheremap\n";
+    const std::vector<std::pair<const char*, std::string>> cases = {
+        {"flat triangles", small_triangles("", "", -1, "", "")},
+        {"vertex normals", small_triangles(" vertexnormals", " 0.1 0.9 -0.2", -1, "", "")},
+        {"a normal and coordinates",
+         small_triangles(" normal 0.2 1 0 texcoords", " 0.25 0.5", -1, "", "")},
+        {"quads, some not planar", plain_quads([](int q) { return q % 3 == 0; }, "", "")},
+    };
+    for (const auto& [name, text] : cases) {
+        CAPTURE(name);
+        const BothLoads b = load_both("sphere", sphere + text);
+        const gdl::Node& n = b.compact.nodes.at(0);
+        REQUIRE(n.primitives.size() == 1);  // read directly
+        CHECK(n.primitives[0].has_texcoords);
+        CHECK(n.texcoords.size() == n.positions.size());
+        CHECK(n.texcoords == b.general.nodes.at(0).texcoords);
+        CHECK(b.compact_messages == b.general_messages);
+        CHECK(b.compact_glb == b.general_glb);
+    }
+    // A given s beyond float: the general load's error, at its line.
+    const std::string path = scratch_dir("converters/compact") + "/sphere_big.gdl";
+    std::ofstream(path) << sphere + small_triangles(" texcoords", " 0.5 0.5", 5, " texcoords",
+                                                    " 1e300 0");
+    std::string errors[2];
+    for (bool compact : {true, false}) {
+        gdl::Diagnostics d;
+        try {
+            compact ? gdl::load_model_compact(path, {}, d) : gdl::load_model(path, {}, d);
+        } catch (const gdl::Error& e) {
+            errors[compact] = e.what();
+        }
+    }
+    CHECK_THAT(errors[1], Catch::Contains("sphere_big.gdl:") && Catch::Contains("error"));
+    CHECK(errors[1] == errors[0]);
 }
 
 TEST_CASE("a terrain with texture coordinates and colours given is read directly, the same bytes") {
