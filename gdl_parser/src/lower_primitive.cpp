@@ -500,10 +500,12 @@ bool place_vertices(const ast::Primitive& p, std::uint32_t n, const RowMat4& m,
 }
 
 // A sphere map over a polygon without normals: each vertex's coordinates
-// from the face normal, as the general path gives it that normal.
-void sphere_map_faces(std::uint32_t n, const Eigen::Vector3d& face, const CompactVertices& out) {
+// from the face normal (facet_normal's: its Newell vector made unit), as the
+// general path gives it that normal. Nothing else is done: the unit normal
+// is not made for the polygons of other terrains.
+void sphere_map_faces(std::uint32_t n, const Eigen::Vector3d& newell, const CompactVertices& out) {
     if (out.normal || !out.gen || out.gen->mode != TexGenMode::SphereMap) return;
-    const Vec2f tc = sphere_map_coords(face);
+    const Vec2f tc = sphere_map_coords(newell.normalized());
     for (std::uint32_t i = 0; i < n; ++i) out.tc[i] = tc;
 }
 
@@ -517,7 +519,7 @@ bool compact_triangle(const ast::Primitive& p, const RowMat4& m, const Eigen::Ma
     const Eigen::Vector3d newell = newell_normal(v, std::integral_constant<std::size_t, 3>());
     const double size = diameter(v, 3);
     if (!(newell.norm() > 1e-12 * size * size) || size == 0) return false;
-    sphere_map_faces(3, newell.normalized(), out);
+    sphere_map_faces(3, newell, out);
     return true;
 }
 
@@ -545,7 +547,7 @@ bool compact_quad(const ast::Primitive& p, const RowMat4& m, const Eigen::Matrix
         off_plane = off;
     }
     if (out.face) *out.face = face.cast<float>();
-    sphere_map_faces(4, face, out);
+    sphere_map_faces(4, newell, out);
     return is_convex(v, 4, face);
 }
 
