@@ -635,8 +635,8 @@ namespace {
 
 // 60,000 quads without normals over a grid; where `warped(q)`, a corner is
 // half a unit up, so that the quad is not planar (a warning, and the face
-// normal at its vertices), else all four are level. Each vertex is
-// followed by `fields`.
+// normal at its vertices), else all four are level. Each `polygon 4` is
+// followed by `layout`, each vertex by `fields`.
 std::string plain_quads(bool (*warped)(int), const std::string& layout, const std::string& fields) {
     std::ostringstream s;
     for (int q = 0; q < 60000; ++q) {
