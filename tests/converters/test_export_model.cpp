@@ -539,9 +539,14 @@ TEST_CASE("a large terrain of triangles is read in pieces on every core, the sam
 namespace {
 
 // A terrain of convex planar quads, each with a face normal (`normal` on the
-// polygon line), none, or each vertex's; `inside` halfway.
+// polygon line), none, or each vertex's; `inside` halfway. Where `warped(q)`,
+// a corner is half a unit up, so that the quad is not planar (a warning;
+// without normals, the face normal at its vertices). Each polygon's layout
+// words are followed by `layout`, each vertex by `fields`.
 enum class Normals { Face, None, Vertex };
-std::string quad_terrain(int quads, Normals normals, const std::string& inside) {
+std::string quad_terrain(int quads, Normals normals, const std::string& inside,
+                         bool (*warped)(int) = nullptr, const std::string& layout = "",
+                         const std::string& fields = "") {
     std::ostringstream s;
     s << "/* a terrain of quads */\n";
     for (int q = 0; q < quads; ++q) {
@@ -550,11 +555,13 @@ std::string quad_terrain(int quads, Normals normals, const std::string& inside) 
           << (normals == Normals::Face     ? " normal -0.0993 0.9951 0.0001"
               : normals == Normals::Vertex ? " vertexnormals"
                                            : "")
-          << "\n";
+          << layout << "\n";
+        const bool up = warped && warped(q);
         const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
         for (int k = 0; k < 4; ++k) {
-            s << "  " << x + dx[k] << ".00 " << h << ".25 " << z + dz[k] << ".00"
-              << (normals == Normals::Vertex ? " 0.0000 1.0000 0.0000" : "") << "\n";
+            s << "  " << x + dx[k] << ".00 " << h << (k == 2 && up ? ".75 " : ".25 ") << z + dz[k]
+              << ".00" << (normals == Normals::Vertex ? " 0.0000 1.0000 0.0000" : "") << fields
+              << "\n";
         }
         if (q == quads / 2) s << inside;
     }
@@ -566,7 +573,6 @@ std::string quad_terrain(int quads, Normals normals, const std::string& inside) 
 TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes") {
     // 60,000 quads, about 6 to 9 MB: pieces on threads; the general path's
     // strip 0 1 3 2 of every quad.
-    const auto terrain = quad_terrain;
     const std::vector<std::string> insides = {
         std::string(),
         std::string("polygon 4 0 0 0 0 0 10 10 3 10 10 0 0\n"),  // not planar: a warning
@@ -581,7 +587,7 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
         const std::size_t tried = normals == Normals::Face ? insides.size() : 3;
         for (std::size_t i = 0; i < tried; ++i) {
             const std::string& inside = insides[i];
-            const BothLoads b = load_both("quads", terrain(60000, normals, inside));
+            const BothLoads b = load_both("quads", quad_terrain(60000, normals, inside));
             const gdl::Node& n = b.compact.nodes.at(0);
             CHECK(n.positions.size() == b.general.nodes.at(0).positions.size());
             if (inside.empty()) {  // read directly: one list of triangles
@@ -595,8 +601,8 @@ TEST_CASE("a large terrain of quads is read in pieces on every core, the same by
         }
     }
     const std::string path = scratch_dir("converters/compact") + "/quads_bad.gdl";
-    std::ofstream(path) << terrain(60000, Normals::Face,
-                                   "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
+    std::ofstream(path) << quad_terrain(60000, Normals::Face,
+                                        "polygon 4 normal 0 1 0 0 0 0 1 0 0 2 0 0 3 0 0\n");
     gdl::Diagnostics d;
     CHECK_THROWS_WITH(gdl::load_model_compact(path, {}, d),
                       Catch::Contains("quads_bad.gdl:150007:1: error: degenerate polygon"));
@@ -631,27 +637,6 @@ std::string small_triangles(const std::string& layout, const std::string& fields
 
 }  // namespace
 
-namespace {
-
-// 60,000 quads without normals over a grid; where `warped(q)`, a corner is
-// half a unit up, so that the quad is not planar (a warning, and the face
-// normal at its vertices), else all four are level. Each `polygon 4` is
-// followed by `layout`, each vertex by `fields`.
-std::string plain_quads(bool (*warped)(int), const std::string& layout, const std::string& fields) {
-    std::ostringstream s;
-    for (int q = 0; q < 60000; ++q) {
-        const int x = q % 400, z = q / 400, h = (x * 7 + z * 3) % 11;
-        s << "polygon 4" << layout << "\n";
-        const int dx[4] = {0, 0, 1, 1}, dz[4] = {0, 1, 1, 0};
-        for (int k = 0; k < 4; ++k)
-            s << "  " << x + dx[k] << ".00 " << h << (k == 2 && warped(q) ? ".75 " : ".25 ")
-              << z + dz[k] << ".00" << fields << "\n";
-    }
-    return s.str();
-}
-
-}  // namespace
-
 TEST_CASE("a terrain of quads without normals, some not planar, is read directly, the same bytes") {
     // A measured heightfield written as `polygon 4`: its quads are seldom
     // planar. The general path gives such a quad's vertices its face normal
@@ -675,8 +660,9 @@ TEST_CASE("a terrain of quads without normals, some not planar, is read directly
     };
     for (const Case& c : cases) {
         CAPTURE(c.name);
-        const BothLoads b =
-            load_both("warped", c.header + plain_quads(c.warped, c.layout, c.fields));
+        const BothLoads b = load_both(
+            "warped",
+            c.header + quad_terrain(60000, Normals::None, "", c.warped, c.layout, c.fields));
         const gdl::Node& n = b.compact.nodes.at(0);
         REQUIRE(n.primitives.size() == 1);  // read directly: one list of triangles
         CHECK_FALSE(n.primitives[0].indices_implied);
@@ -689,7 +675,7 @@ TEST_CASE("a terrain of quads without normals, some not planar, is read directly
         CHECK(b.compact_glb == b.general_glb);
     }
     // All planar: flat, no normals held.
-    const BothLoads b = load_both("warped", plain_quads([](int) { return false; }, "", ""));
+    const BothLoads b = load_both("warped", quad_terrain(60000, Normals::None, ""));
     const gdl::Node& n = b.compact.nodes.at(0);
     REQUIRE(n.primitives.size() == 1);
     CHECK(n.primitives[0].flat);
@@ -764,7 +750,8 @@ TEST_CASE("a terrain under a sphere map is read directly, the same bytes") {
         {"vertex normals", small_triangles(" vertexnormals", " 0.1 0.9 -0.2", -1, "", "")},
         {"a normal and coordinates",
          small_triangles(" normal 0.2 1 0 texcoords", " 0.25 0.5", -1, "", "")},
-        {"quads, some not planar", plain_quads([](int q) { return q % 3 == 0; }, "", "")},
+        {"quads, some not planar",
+         quad_terrain(60000, Normals::None, "", [](int q) { return q % 3 == 0; })},
     };
     for (const auto& [name, text] : cases) {
         CAPTURE(name);
