@@ -38,10 +38,9 @@ struct Piece {
     std::vector<Vec3f> positions, normal_list;
     std::vector<Vec2f> texcoords;
     std::vector<Vec4f> colors;
-    // Quads without normals: each one's face normal, and whether one of
-    // them is not planar (the node then needs them at every vertex).
+    // Quads without normals: each one's face normal (the node needs them at
+    // every vertex once one of them is not planar: in off_plane).
     std::vector<Vec3f> faces;
-    bool warped = false;
     std::vector<OffPlane> off_plane;
 
     // Its arrays swapped with another's (to read into them again).
@@ -131,10 +130,7 @@ void read_piece(const SourceText& src, const RowMat4& m, const Eigen::Matrix3d& 
                 return stop();
             }
             if (off >= 0) c.off_plane.push_back({std::size_t(p - src.begin()), off});
-            if (faced) {
-                c.faces.push_back(face);
-                c.warped |= off >= 0;
-            }
+            if (faced) c.faces.push_back(face);
             // One at a time: inlined, where a range insert is a call.
             for (std::uint32_t i = 0; i < n; ++i) c.positions.push_back(pos[i]);
             if (layout.normals)
@@ -262,7 +258,6 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
 
     bool any = false;
     std::vector<Vec3f> faces;  // the pieces' put together
-    bool warped = false;
     // Giving up: whether lowering the commands one by one would give up too
     // (a primitive it never holds found, or polygons it never holds read).
     auto give_up = [&](const Piece* c) {
@@ -301,8 +296,6 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         off_plane.insert(off_plane.end(), c.off_plane.begin(), c.off_plane.end());
         c.off_plane = {};
         faces.insert(faces.end(), c.faces.begin(), c.faces.end());
-        warped |= c.warped;
-        c.warped = false;
         src.release_before(c.landing);
         c.positions.clear();
         c.normal_list.clear();
@@ -313,7 +306,7 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         spare.push_back(&c);
     }
     if (!any || pieces[count - 1].landing != src.end()) return give_up(nullptr);
-    if (warped) {
+    if (!faces.empty() && !off_plane.empty()) {
         // Quads without normals, one of them not planar: as the general path
         // lowers them, each vertex with its quad's face normal.
         node.normals.reserve(node.positions.size());
