@@ -37,6 +37,10 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# The shared libraries the programs load only when a job needs them
+# (gdl/runtime_module.hpp): OpenSceneGraph's image decoding, assimp's writers.
+set(GDL_MODULE_DIR ${CMAKE_BINARY_DIR}/modules)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GdlTesting)
 

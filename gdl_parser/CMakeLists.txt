@@ -28,6 +28,7 @@ add_library(gdl_parser
   src/huge_pages.cpp
   src/length_unit.cpp
   src/xml_text.cpp
+  src/runtime_module.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -38,7 +39,9 @@ target_include_directories(gdl_parser SYSTEM PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+set_source_files_properties(src/runtime_module.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GDL_MODULE_DIR=\"${GDL_MODULE_DIR}\"")
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # No fused multiply-adds where the target has them (GCC contracts by
 # default): the terrain reader and the general lowering compute the same

@@ -49,7 +49,8 @@ def ensure_npm_package(repo, where, pkg, log):
 def snapshot_binaries(build, rels, dest, log, optional=()):
     """Copies build/REL for each REL into dest, so that a rebuild of the build
     directory during the run neither breaks it nor mixes two versions in one
-    table. Waits up to a minute for a binary being rebuilt. Returns
+    table; the build's runtime modules are copied beside them. Waits up to a
+    minute for a binary being rebuilt. Returns
     {stem: path}; an optional binary that is absent is left out."""
     if not os.path.isfile(os.path.join(build, "CMakeCache.txt")):
         raise Failure("no build in %s. %s" % (build, BUILD_HINT))
@@ -71,4 +72,10 @@ def snapshot_binaries(build, rels, dest, log, optional=()):
             log("bench: %s not ready (being rebuilt?); retrying in 10 s" % src)
             time.sleep(10)
         out[name] = os.path.join(dest, name)
+    # The modules the programs load on demand (gdl/runtime_module.hpp) are
+    # looked for beside them first: copied too, of the same build.
+    modules = os.path.join(build, "modules")
+    if os.path.isdir(modules):
+        for f in sorted(os.listdir(modules)):
+            shutil.copy2(os.path.join(modules, f), os.path.join(dest, f))
     return out

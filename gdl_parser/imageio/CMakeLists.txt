@@ -2,8 +2,21 @@
 # .rgb/.rgba/.bw/.sgi, PNG, JPEG) and encodes PNG through libpng. The parser
 # takes the reader through the gdl::ImageReader interface (image.hpp), so
 # gdl_parser itself does not depend on OpenSceneGraph.
+#
+# gdl_imageio itself does not link OpenSceneGraph either: the decoding is the
+# module gdl_osg_images (libgdl_osg_images.so in the build's modules
+# directory), loaded the first time an image is read, so that a conversion
+# without textures does not pay OSG's start-up (gdl/runtime_module.hpp).
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB)
 find_package(PNG REQUIRED)
+
+add_library(gdl_osg_images MODULE src/osg_images_module.cpp)
+target_include_directories(gdl_osg_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../include)
+target_include_directories(gdl_osg_images SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(gdl_osg_images PRIVATE ${OPENSCENEGRAPH_LIBRARIES})
+set_target_properties(gdl_osg_images PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${GDL_MODULE_DIR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(gdl_imageio
   src/osg_image_reader.cpp
@@ -11,5 +24,6 @@ add_library(gdl_imageio
   src/png_encoder.cpp)
 target_include_directories(gdl_imageio
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
-target_include_directories(gdl_imageio SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(gdl_imageio PRIVATE ${OPENSCENEGRAPH_LIBRARIES} PNG::PNG Threads::Threads)
+target_link_libraries(gdl_imageio PRIVATE gdl_parser PNG::PNG Threads::Threads)
+# Whatever links the reader gets the module built with it.
+add_dependencies(gdl_imageio gdl_osg_images)

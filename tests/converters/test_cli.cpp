@@ -105,6 +105,28 @@ TEST_CASE(".gltf output is the .gltf, a .bin named after it and its PNGs, nothin
           std::vector<std::string>{"sphere.bin", "sphere.gltf", "sphere_stripes.png"});
 }
 
+TEST_CASE("OpenSceneGraph is loaded only to decode a texture, from the module beside the program") {
+    // The dynamic loader's own log names every library it maps.
+    const auto loads = [](const std::string& exe, const std::string& args) {
+        return run("LD_DEBUG=files " + quote(exe) + " " + args);
+    };
+    const std::string dir = scratch_dir("converters/cli-modules");
+    const RunResult plain = loads(GDL2GLTF_EXE, data("materials.gdl") + " -o " + dir + "/m.glb");
+    CHECK(plain.exit_code == 0);
+    CHECK_THAT(plain.output, !Catch::Contains("libosg"));
+    CHECK_THAT(plain.output, !Catch::Contains("libgdl_osg_images"));
+
+    // A copy of the program elsewhere takes the module copied beside it.
+    fs::copy_file(GDL2GLTF_EXE, dir + "/gdl2gltf");
+    fs::copy_file(OSG_IMAGES_MODULE, dir + "/libgdl_osg_images.so");
+    const RunResult textured =
+        loads(dir + "/gdl2gltf", data("textures.gdl") + " -o " + dir + "/t.glb");
+    CHECK(textured.exit_code == 0);
+    CHECK_THAT(textured.output, Catch::Contains("file=" + dir + "/libgdl_osg_images.so"));
+    CHECK_THAT(textured.output, Catch::Contains("libosgDB"));
+    CHECK_THAT(textured.output, !Catch::Contains("build/modules/libgdl_osg_images.so"));
+}
+
 TEST_CASE("--library preloads definitions and -I finds units") {
     const std::string dir = scratch_dir("converters/cli-library");
     write_file(dir + "/lib/materials.gdl",

@@ -1,12 +1,11 @@
-// gdl::ImageReader over OpenSceneGraph's image plugins.
+// gdl::ImageReader over OpenSceneGraph's image plugins. The file is read and
+// checked here; OSG decodes it in the module libgdl_osg_images.so, loaded on
+// the first image (osg_images_module.cpp).
 #include "gdl/diagnostics.hpp"
 #include "gdl/imageio.hpp"
+#include "gdl/runtime_module.hpp"
+#include "osg_images_module.hpp"
 #include "sgi_check.hpp"
-
-#include <osg/Image>
-#include <osg/Notify>
-#include <osgDB/ReaderWriter>
-#include <osgDB/Registry>
 
 #include <algorithm>
 #include <array>
@@ -14,17 +13,9 @@
 #include <fstream>
 #include <iterator>
 #include <mutex>
-#include <sstream>
 
 namespace gdl {
 namespace {
-
-// OSG prints plugin chatter ("Warning: Could not find plugin...") straight
-// to the console; the tools report errors themselves, in one place.
-class SilentNotifyHandler : public osg::NotifyHandler {
-public:
-    void notify(osg::NotifySeverity, const char*) override {}
-};
 
 // The plugin that decodes a file is chosen by content: OSG would go by the
 // extension and fail with no reason on a misnamed file.
@@ -93,72 +84,6 @@ std::string size_problem(const char* ext, const std::vector<std::uint8_t>& f) {
            std::to_string(kMaxSide) + " per side and " + std::to_string(kMaxPixels) + " in all";
 }
 
-// Converts OSG's image (any of the 8- or 16-bit layouts its readers produce)
-// to gdl::Image's packed 8-bit rows. OSG keeps row 0 at the bottom, as IRIS GL
-// and gdl::Image do, so rows are copied in order.
-Image to_gdl_image(const osg::Image& src, const std::string& path) {
-    int components = 0;
-    bool bgr = false;
-    switch (src.getPixelFormat()) {
-    case GL_LUMINANCE:
-    case GL_ALPHA:
-    case GL_RED: components = 1; break;
-    case GL_LUMINANCE_ALPHA:
-    case GL_RG: components = 2; break;
-    case GL_RGB: components = 3; break;
-    case GL_BGR:
-        components = 3;
-        bgr = true;
-        break;
-    case GL_RGBA: components = 4; break;
-    case GL_BGRA:
-        components = 4;
-        bgr = true;
-        break;
-    default: throw Error("cannot read image '" + path + "': unsupported pixel layout");
-    }
-    const GLenum type = src.getDataType();
-    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT)
-        throw Error("cannot read image '" + path + "': unsupported sample type");
-    if (src.s() <= 0 || src.t() <= 0 || src.r() != 1)
-        throw Error("cannot read image '" + path + "': not a 2D image");
-
-    Image out;
-    out.width = src.s();
-    out.height = src.t();
-    out.components = components;
-    out.pixels.resize(std::size_t(out.width) * out.height * components);
-    std::uint8_t* dst = out.pixels.data();
-    for (int row = 0; row < out.height; ++row) {
-        const unsigned char* p = src.data(0, row);
-        const std::size_t n = std::size_t(out.width) * components;
-        if (type == GL_UNSIGNED_BYTE) {
-            std::memcpy(dst, p, n);
-        } else {
-            // 16-bit PNG or SGI: keep the high byte (native-endian shorts in OSG).
-            const auto* s = reinterpret_cast<const std::uint16_t*>(p);
-            for (std::size_t i = 0; i < n; ++i) dst[i] = std::uint8_t(s[i] >> 8);
-        }
-        if (bgr)
-            for (std::size_t i = 0; i < n; i += components) std::swap(dst[i], dst[i + 2]);
-        dst += n;
-    }
-    return out;
-}
-
-class QuietOsg {
-public:
-    QuietOsg() : previous_(osg::getNotifyHandler()) {
-        osg::setNotifyHandler(new SilentNotifyHandler);
-    }
-    ~QuietOsg() { osg::setNotifyHandler(previous_.get()); }
-    QuietOsg(const QuietOsg&) = delete;
-    QuietOsg& operator=(const QuietOsg&) = delete;
-
-private:
-    osg::ref_ptr<osg::NotifyHandler> previous_;
-};
-
 class OsgImageReader : public ImageReader {
 public:
     OsgImageReader() = default;
@@ -185,23 +110,19 @@ public:
         if (std::strcmp(ext, "jpeg") == 0 && !has_jpeg_end(bytes))
             // libjpeg pads a truncated file with grey and calls it a warning.
             throw Error("cannot read image '" + path + "': truncated JPEG data");
-        std::istringstream stream(std::string(bytes.begin(), bytes.end()), std::ios::binary);
-
         std::lock_guard<std::mutex> lock(mutex_);
-        // OSG is silenced only while it decodes (its messages would repeat
-        // ours); a program that also draws with OSG (the viewer, the osgDB
-        // plugin inside osgconv) keeps its own messages.
-        const QuietOsg quiet;
-        osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(ext);
-        if (!rw)
-            throw Error("cannot read image '" + path + "': no OpenSceneGraph plugin for ." + ext);
-        osgDB::ReaderWriter::ReadResult result = rw->readImage(stream);
-        if (!result.validImage()) {
-            std::string why = result.message();
-            throw Error("cannot read image '" + path + "': " +
-                        (why.empty() ? std::string("corrupt or truncated ") + ext + " data" : why));
+        OsgDecodeImage decode = nullptr;
+        try {
+            decode = reinterpret_cast<OsgDecodeImage>(
+                runtime_module_symbol(kOsgImagesModule, kOsgDecodeSymbol));
+        } catch (const Error& e) {
+            throw Error("cannot read image '" + path + "': " + e.what());
         }
-        return to_gdl_image(*result.getImage(), path);
+        Image image;
+        std::string why;
+        if (!decode(ext, bytes.data(), bytes.size(), &image, &why))
+            throw Error("cannot read image '" + path + "': " + why);
+        return image;
     }
 
 private:

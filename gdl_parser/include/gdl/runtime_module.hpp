@@ -1,0 +1,20 @@
+// Shared libraries the programs load only when a job needs them.
+//
+// OpenSceneGraph and assimp take milliseconds to start (their libraries'
+// relocations and static constructors), more than gdl2gltf takes to convert a
+// small model. The code that uses them is built as a module, loaded the first
+// time a texture is decoded or an assimp format is written.
+#pragma once
+
+#include <string>
+
+namespace gdl {
+
+// The address of `symbol` in the module file `name` (for example
+// "libgdl_osg_images.so"), loading the module on first use and keeping it
+// loaded. The module is looked for beside the program or library this code is
+// linked into, then in the build's modules directory. Thread-safe. Throws
+// gdl::Error naming the module and why it would not load.
+void* runtime_module_symbol(const std::string& name, const char* symbol);
+
+}  // namespace gdl
