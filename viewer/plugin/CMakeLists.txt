@@ -14,6 +14,9 @@ add_custom_command(TARGET osgdb_gdl POST_BUILD
   WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/lib/${GDL_OSG_PLUGIN_DIR})
 
 include(GNUInstallDirs)
-install(TARGETS osgdb_gdl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/${GDL_OSG_PLUGIN_DIR})
+# The plugin's texture decoding is the module gdl_osg_images, which it looks
+# for beside itself first (gdl/runtime_module.hpp): installed there too (OSG
+# loads only files named osgdb_*).
+install(TARGETS osgdb_gdl gdl_osg_images LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/${GDL_OSG_PLUGIN_DIR})
 install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink osgdb_gdl.so
-  \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/${GDL_OSG_PLUGIN_DIR}/osgdb_assembly.so)")
+  \$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/${GDL_OSG_PLUGIN_DIR}/osgdb_assembly.so)")
