@@ -20,8 +20,7 @@ namespace {
 // Python extension. A program copied elsewhere finds its modules copied beside it.
 std::string own_directory() {
     Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&own_directory), &info) == 0 || !info.dli_fname)
-        return {};
+    if (dladdr(reinterpret_cast<void*>(&own_directory), &info) == 0 || !info.dli_fname) return {};
     const std::string file = info.dli_fname;
     const std::size_t slash = file.rfind('/');
     return slash == std::string::npos ? std::string(".") : file.substr(0, slash);

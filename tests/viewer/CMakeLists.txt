@@ -16,6 +16,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cpp)
   gdl_add_test(NAME viewer_cli_test SOURCES cli_test.cpp support.cpp LIBS gdl_viewer LABELS viewer TIMEOUT 600)
   set_tests_properties(viewer_cli_test PROPERTIES SKIP_RETURN_CODE 77)
   add_dependencies(viewer_cli_test gdlview osgdb_gdl)
+  target_compile_definitions(viewer_cli_test PRIVATE CMAKE_COMMAND="${CMAKE_COMMAND}")
 endif()
 # gdlview's keys through the handlers its window installs, on a real view
 # (the window's classes are the library's internals, viewer/src).

@@ -148,3 +148,25 @@ TEST_CASE("osgconv converts a .gdl and an .assembly through the osgdb_gdl plugin
     CHECK_THAT(slurp(dir + "/err.txt"),
                Catch::Contains("test_floor.gdl:8:13: error: undefined material 'sand'"));
 }
+
+TEST_CASE("the installed plugin decodes textures with the module installed beside it") {
+    const std::string dir = scratch_dir("plugin-install");
+    REQUIRE(run(quote(CMAKE_COMMAND) + " --install " + quote(GDL_BINARY_DIR) + " --prefix " +
+                quote(dir) + " > /dev/null") == 0);
+    const std::string plugins = dir + "/lib/osgPlugins-3.6.5";
+    // The dynamic loader's log names the file each library is mapped from.
+    REQUIRE(run("LD_DEBUG=files OSG_LIBRARY_PATH=" + quote(dir + "/lib") + " osgconv " +
+                "tests/converters/data/textures.gdl " + quote(dir + "/t.osgt") + " > " +
+                quote(dir + "/log.txt") + " 2>&1") == 0);
+    const std::string log = slurp(dir + "/log.txt");
+    CHECK_THAT(log, Catch::Contains("file=" + plugins + "/osgdb_gdl.so"));
+    CHECK_THAT(log, Catch::Contains("file=" + plugins + "/libgdl_osg_images.so"));
+    CHECK_THAT(log, !Catch::Contains("/modules/libgdl_osg_images.so"));
+    // Every one of the file's images, read back from OSG's own format.
+    const std::string written = slurp(dir + "/t.osgt");
+    std::size_t images = 0;
+    for (std::size_t at = written.find("osg::Image"); at != std::string::npos;
+         at = written.find("osg::Image", at + 1))
+        ++images;
+    CHECK(images >= 8);
+}
