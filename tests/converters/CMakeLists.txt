@@ -23,7 +23,8 @@ gdl_add_test(NAME converters_cli SOURCES test_cli.cpp
   LIBS gdl_converter_test_support LABELS converters cli TIMEOUT 300)
 # The CLI tests run the program itself.
 add_dependencies(converters_cli gdl2gltf)
-target_compile_definitions(converters_cli PRIVATE OSG_IMAGES_MODULE="$<TARGET_FILE:gdl_osg_images>")
+target_compile_definitions(converters_cli PRIVATE OSG_IMAGES_MODULE="$<TARGET_FILE:gdl_osg_images>"
+  ASSIMP_WRITER_MODULE="$<TARGET_FILE:gdl_assimp_writer>")
 add_dependencies(converters_validator gdl2gltf)
 gdl_add_test(NAME converters_assembly SOURCES test_assembly.cpp
   LIBS gdl_converter_test_support gdl_assembly assimp::assimp LABELS converters assembly validator TIMEOUT 300)

@@ -105,7 +105,8 @@ TEST_CASE(".gltf output is the .gltf, a .bin named after it and its PNGs, nothin
           std::vector<std::string>{"sphere.bin", "sphere.gltf", "sphere_stripes.png"});
 }
 
-TEST_CASE("OpenSceneGraph is loaded only to decode a texture, from the module beside the program") {
+TEST_CASE(
+    "OpenSceneGraph and assimp are loaded only when a job needs them, from beside the program") {
     // The dynamic loader's own log names every library it maps.
     const auto loads = [](const std::string& exe, const std::string& args) {
         return run("LD_DEBUG=files " + quote(exe) + " " + args);
@@ -113,18 +114,27 @@ TEST_CASE("OpenSceneGraph is loaded only to decode a texture, from the module be
     const std::string dir = scratch_dir("converters/cli-modules");
     const RunResult plain = loads(GDL2GLTF_EXE, data("materials.gdl") + " -o " + dir + "/m.glb");
     CHECK(plain.exit_code == 0);
-    CHECK_THAT(plain.output, !Catch::Contains("libosg"));
-    CHECK_THAT(plain.output, !Catch::Contains("libgdl_osg_images"));
+    for (const char* library : {"libosg", "libgdl_osg_images", "libassimp", "libgdl_assimp_writer"})
+        CHECK_THAT(plain.output, !Catch::Contains(library));
 
-    // A copy of the program elsewhere takes the module copied beside it.
+    // A copy of the program elsewhere takes the modules copied beside it.
     fs::copy_file(GDL2GLTF_EXE, dir + "/gdl2gltf");
-    fs::copy_file(OSG_IMAGES_MODULE, dir + "/libgdl_osg_images.so");
+    for (const char* module : {OSG_IMAGES_MODULE, ASSIMP_WRITER_MODULE})
+        fs::copy_file(module, dir + "/" + fs::path(module).filename().string());
     const RunResult textured =
         loads(dir + "/gdl2gltf", data("textures.gdl") + " -o " + dir + "/t.glb");
     CHECK(textured.exit_code == 0);
     CHECK_THAT(textured.output, Catch::Contains("file=" + dir + "/libgdl_osg_images.so"));
     CHECK_THAT(textured.output, Catch::Contains("libosgDB"));
-    CHECK_THAT(textured.output, !Catch::Contains("build/modules/libgdl_osg_images.so"));
+    CHECK_THAT(textured.output, !Catch::Contains("libassimp"));
+    CHECK_THAT(textured.output, !Catch::Contains("/modules/"));
+
+    const RunResult fbx = loads(dir + "/gdl2gltf", data("materials.gdl") + " -o " + dir + "/m.fbx");
+    CHECK(fbx.exit_code == 0);
+    CHECK_THAT(fbx.output, Catch::Contains("file=" + dir + "/libgdl_assimp_writer.so"));
+    CHECK_THAT(fbx.output, Catch::Contains("libassimp"));
+    CHECK_THAT(fbx.output, !Catch::Contains("libosg"));
+    CHECK_THAT(fbx.output, !Catch::Contains("/modules/"));
 }
 
 TEST_CASE("--library preloads definitions and -I finds units") {
