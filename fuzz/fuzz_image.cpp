@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -24,6 +25,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         image = gdl::osg_image_reader().read(path);
     } catch (const gdl::Error& e) {
         gdl::fuzz::require(e.what()[0] != '\0', "a read error has a reason");
+        // The decoders are a module: one that does not load would make every
+        // input a clean error, and the run would fuzz nothing of them.
+        gdl::fuzz::require(std::strstr(e.what(), "cannot load the module") == nullptr,
+                           "the decoding module loads");
         return 0;
     }
     gdl::fuzz::require(image.width > 0 && image.height > 0, "a decoded image has a size");

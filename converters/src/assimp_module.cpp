@@ -19,7 +19,6 @@
 namespace gdl {
 namespace {
 
-
 const char* assimp_format_id(OutputFormat f) {
     switch (f) {
     case OutputFormat::Fbx: return "fbx";  // binary FBX
