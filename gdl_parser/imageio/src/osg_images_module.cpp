@@ -8,11 +8,17 @@
 
 #include <osg/Image>
 #include <osg/Notify>
+#include <osgDB/DynamicLibrary>
 #include <osgDB/ReaderWriter>
 #include <osgDB/Registry>
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <cstring>
+#include <set>
 #include <sstream>
+#include <string>
 #include <utility>
 
 namespace gdl {
@@ -88,6 +94,21 @@ std::string to_gdl_image(const osg::Image& src, Image& out) {
     return {};
 }
 
+// OSG's registry unloads its plugins when the program exits, before the
+// leak check of a sanitizer build runs: the plugins' own leaks on corrupt
+// files (fuzz/lsan.supp) would then be reported from an unknown module, past
+// their suppressions. The plugin stays mapped until the process ends.
+void keep_loaded(osgDB::Registry& registry, const char* ext) {
+    static std::set<std::string> kept;  // the caller serializes decoding
+    if (!kept.insert(ext).second) return;
+    osgDB::DynamicLibrary* lib = registry.getLibrary(registry.createLibraryNameForExtension(ext));
+    link_map* map = nullptr;
+    // OSG keeps the name it searched for; the loader knows the file.
+    if (lib && lib->getHandle() && dlinfo(lib->getHandle(), RTLD_DI_LINKMAP, &map) == 0 && map &&
+        map->l_name && map->l_name[0] == '/')
+        dlopen(map->l_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+
 std::string decode(const char* ext, const std::uint8_t* data, std::size_t size, Image& out) {
     std::istringstream stream(std::string(reinterpret_cast<const char*>(data), size),
                               std::ios::binary);
@@ -95,8 +116,10 @@ std::string decode(const char* ext, const std::uint8_t* data, std::size_t size, 
     // ours); a program that also draws with OSG (the viewer, the osgDB
     // plugin inside osgconv) keeps its own messages.
     const QuietOsg quiet;
-    osgDB::ReaderWriter* rw = osgDB::Registry::instance()->getReaderWriterForExtension(ext);
+    osgDB::Registry* registry = osgDB::Registry::instance();
+    osgDB::ReaderWriter* rw = registry->getReaderWriterForExtension(ext);
     if (!rw) return std::string("no OpenSceneGraph plugin for .") + ext;
+    keep_loaded(*registry, ext);
     osgDB::ReaderWriter::ReadResult result = rw->readImage(stream);
     if (!result.validImage()) {
         const std::string why = result.message();
