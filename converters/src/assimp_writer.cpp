@@ -50,13 +50,8 @@ private:
 void write_with_assimp(const ExportModel& model, const std::string& path, OutputFormat format) {
     if (!is_assimp_format(format))
         throw OutputError("cannot write '" + path + "': not an assimp format");
-    AssimpExportFn export_scene = nullptr;
-    try {
-        export_scene = reinterpret_cast<AssimpExportFn>(
-            runtime_module_symbol(kAssimpWriterModule, kAssimpExportSymbol));
-    } catch (const Error& e) {
-        throw OutputError("cannot write '" + path + "': " + e.what());
-    }
+    const auto export_scene = runtime_module_function<AssimpExportFn, OutputError>(
+        kAssimpWriterModule, kAssimpExportSymbol, "cannot write '" + path + "'");
 
     OutputSet outputs;
     const std::map<int, std::string> image_files = add_images_beside(outputs, model, path);

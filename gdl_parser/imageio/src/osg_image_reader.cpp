@@ -111,13 +111,8 @@ public:
             // libjpeg pads a truncated file with grey and calls it a warning.
             throw Error("cannot read image '" + path + "': truncated JPEG data");
         std::lock_guard<std::mutex> lock(mutex_);
-        OsgDecodeImage decode = nullptr;
-        try {
-            decode = reinterpret_cast<OsgDecodeImage>(
-                runtime_module_symbol(kOsgImagesModule, kOsgDecodeSymbol));
-        } catch (const Error& e) {
-            throw Error("cannot read image '" + path + "': " + e.what());
-        }
+        const auto decode = runtime_module_function<OsgDecodeImage>(
+            kOsgImagesModule, kOsgDecodeSymbol, "cannot read image '" + path + "'");
         Image image;
         std::string why;
         if (!decode(ext, bytes.data(), bytes.size(), &image, &why))

@@ -6,6 +6,8 @@
 // time a texture is decoded or an assimp format is written.
 #pragma once
 
+#include "gdl/diagnostics.hpp"
+
 #include <string>
 
 namespace gdl {
@@ -16,5 +18,18 @@ namespace gdl {
 // linked into, then in the build's modules directory. Thread-safe. Throws
 // gdl::Error naming the module and why it would not load.
 void* runtime_module_symbol(const std::string& name, const char* symbol);
+
+// The same, as the function type `Function`; a module that will not load is
+// thrown as `Failure` (a gdl::Error) with `context` before the reason, so the
+// message says which job needed it ("cannot read image 'x.rgb': ...").
+template <class Function, class Failure = Error>
+Function runtime_module_function(const std::string& name, const char* symbol,
+                                 const std::string& context) {
+    try {
+        return reinterpret_cast<Function>(runtime_module_symbol(name, symbol));
+    } catch (const Error& e) {
+        throw Failure(context + ": " + e.what());
+    }
+}
 
 }  // namespace gdl
