@@ -108,9 +108,11 @@ SourceText::~SourceText() {
 
 void SourceText::release_before(const char* p) {
     if (!mapped_) return;
-    // Every few megabytes: the pages read stay counted in the process's
-    // memory until released, and a model's memory should be its own.
-    constexpr std::size_t chunk = std::size_t(4) << 20;
+    // Every megabyte: the pages read stay counted in the process's memory
+    // until released, and a model's memory should be its own (every 4 MiB,
+    // a conversion of 180k to 2M triangles peaked 2-3 MB higher; an madvise
+    // a megabyte costs nothing measurable).
+    constexpr std::size_t chunk = std::size_t(1) << 20;
     const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
     std::size_t upto = std::size_t(p - data_) / page * page;
     if (upto < released_ + chunk) return;
