@@ -40,6 +40,19 @@ find_package(Threads REQUIRED)
 # The shared libraries the programs load only when a job needs them
 # (gdl/runtime_module.hpp): OpenSceneGraph's image decoding, assimp's writers.
 set(GDL_MODULE_DIR ${CMAKE_BINARY_DIR}/modules)
+# gdl_add_module(NAME SOURCES...): such a module, lib${NAME}.so in
+# GDL_MODULE_DIR, exporting only what it marks visible. It must link what it
+# uses itself (--no-undefined checks it, but under a sanitizer, whose runtime
+# is the program's and leaves the module's references to it undefined).
+function(gdl_add_module name)
+  add_library(${name} MODULE ${ARGN})
+  set_target_properties(${name} PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${GDL_MODULE_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT GDL_SANITIZE AND NOT GDL_BUILD_FUZZERS)
+    target_link_options(${name} PRIVATE -Wl,--no-undefined)
+  endif()
+endfunction()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GdlTesting)

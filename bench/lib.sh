@@ -74,7 +74,10 @@ snapshot_binaries() {
     done
   done
   # The modules the programs load on demand (gdl/runtime_module.hpp), beside them.
-  if [ -d "$build/modules" ]; then cp -p "$build"/modules/*.so "$work/bin/" 2>/dev/null || true; fi
+  local module
+  for module in "$build"/modules/*.so; do
+    [ ! -e "$module" ] || cp -p "$module" "$work/bin/"
+  done
   local type
   type="$(sed -n 's/^CMAKE_BUILD_TYPE:STRING=//p' "$build/CMakeCache.txt" 2>/dev/null || true)"
   [ "$type" = Release ] || echo "warning: $build is a '${type:-unknown}' build, not Release; numbers will not be representative" >&2

@@ -42,17 +42,10 @@ target_link_libraries(gdl_converters
 # (gdl/runtime_module.hpp): gdl2gltf starts without assimp's libraries. It
 # links nothing of the project (--no-undefined checks it): it reads the export
 # model's fields, and its vertices through gdl_converters' AssimpVertices.
-add_library(gdl_assimp_writer MODULE src/assimp_module.cpp)
+gdl_add_module(gdl_assimp_writer src/assimp_module.cpp)
 target_include_directories(gdl_assimp_writer PRIVATE
   $<TARGET_PROPERTY:gdl_converters,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(gdl_assimp_writer PRIVATE assimp::assimp)
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT GDL_SANITIZE AND NOT GDL_BUILD_FUZZERS)
-  # (A sanitizer's runtime is the program's: a module leaves its symbols undefined.)
-  target_link_options(gdl_assimp_writer PRIVATE -Wl,--no-undefined)
-endif()
-set_target_properties(gdl_assimp_writer PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${GDL_MODULE_DIR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 add_dependencies(gdl_converters gdl_assimp_writer)
 
 add_executable(gdl2gltf tools/gdl2gltf.cpp)

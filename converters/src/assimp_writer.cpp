@@ -11,18 +11,6 @@
 namespace gdl {
 namespace {
 
-bool is_assimp_format(OutputFormat f) {
-    switch (f) {
-    case OutputFormat::Fbx:
-    case OutputFormat::Collada:
-    case OutputFormat::Stl:
-    case OutputFormat::Ply:
-    case OutputFormat::ThreeMf:
-    case OutputFormat::X3d: return true;
-    default: return false;
-    }
-}
-
 // The module's view of the written vertices: ExportModel's own functions.
 class ModelVertices : public AssimpVertices {
 public:
@@ -48,8 +36,8 @@ private:
 }  // namespace
 
 void write_with_assimp(const ExportModel& model, const std::string& path, OutputFormat format) {
-    if (!is_assimp_format(format))
-        throw OutputError("cannot write '" + path + "': not an assimp format");
+    // write_model sends only assimp's formats here; the module names any other
+    // (assimp_format_id), and nothing is written.
     const auto export_scene = runtime_module_function<AssimpExportFn, OutputError>(
         kAssimpWriterModule, kAssimpExportSymbol, "cannot write '" + path + "'");
 

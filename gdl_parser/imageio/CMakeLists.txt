@@ -10,13 +10,10 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgDB)
 find_package(PNG REQUIRED)
 
-add_library(gdl_osg_images MODULE src/osg_images_module.cpp)
+gdl_add_module(gdl_osg_images src/osg_images_module.cpp)
 target_include_directories(gdl_osg_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_include_directories(gdl_osg_images SYSTEM PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(gdl_osg_images PRIVATE ${OPENSCENEGRAPH_LIBRARIES})
-set_target_properties(gdl_osg_images PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${GDL_MODULE_DIR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(gdl_osg_images PRIVATE ${OPENSCENEGRAPH_LIBRARIES} ${CMAKE_DL_LIBS})
 
 add_library(gdl_imageio
   src/osg_image_reader.cpp
