@@ -162,3 +162,36 @@ TEST_CASE("a run of numbers read with the blanks after each, as read then skip w
         CHECK(a == b);
     }
 }
+
+TEST_CASE("a plain decimal read the same whatever bytes follow it", "[lexical][numbers]") {
+    // The fast path reads up to 16 bytes of a digit run without a bound
+    // test: every byte value just after the digits (it ends the token or
+    // spoils it), and high bytes after a blank that ends it, never read into it.
+    std::mt19937_64 rng(20261221);
+    for (int round = 0; round < 20000; ++round) {
+        std::string t = rng() % 3 ? "" : (rng() % 2 ? "-" : "+");
+        const int whole = int(rng() % 10), fraction = int(rng() % 10);
+        for (int k = 0; k < whole; ++k) t += char('0' + rng() % 10);
+        if (rng() % 4) {
+            t += '.';
+            for (int k = 0; k < fraction; ++k) t += char('0' + rng() % 10);
+        }
+        const auto after = char(rng() % 256);
+        // One byte that spoils the token or goes on with it (a blank ends it,
+        // which the reference reading, to the text's end, would not accept).
+        if (!gdl::parser::is_space(after)) check_same(t + after);
+        std::string noise;
+        for (int k = 0; k < 20; ++k) noise += char(0xf0 + rng() % 16);
+        const std::string text = t + ' ' + noise + std::string(40, ' ');
+        const char* p = text.data();
+        double v = 0;
+        const bool ok = gdl::parser::number_parser::read(p, text.data() + text.size(), v);
+        const Read r = reference(t);
+        INFO("number: " << t);
+        REQUIRE(ok == r.ok);
+        if (ok) {
+            CHECK(std::size_t(p - text.data()) == t.size());
+            CHECK(bits(v) == bits(r.value));
+        }
+    }
+}
