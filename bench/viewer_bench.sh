@@ -9,7 +9,7 @@
 #
 #   bash bench/viewer_bench.sh [--quick] [--json FILE] [--runs N] [--keep]
 #
-# --quick: a 200,000-triangle terrain, 100 frames, 1 run (the walk: 3), seconds not minutes.
+# --quick: a 200,000-triangle terrain, 100 frames, 1 run (the walk: 5), seconds not minutes.
 # Prints a table; with --json writes the bench/run object of
 # /work/coord/BENCH_JSON.md. Exit 0 even when a target is missed.
 set -euo pipefail
@@ -29,7 +29,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 triangles=2000000 frames=300 walks=1
-if [ $quick = 1 ]; then triangles=200000 frames=100 runs=1 walks=3; fi
+if [ $quick = 1 ]; then triangles=200000 frames=100 runs=1 walks=5; fi
 for t in Xvfb osgviewer python3; do command -v "$t" >/dev/null || die "$t not found (bash tools/setup-deps.sh)"; done
 ensure_system_tools
 
@@ -55,8 +55,8 @@ for ((r = 1; r <= runs; r++)); do
   sed -n 's/.*: \([0-9.]*\) frames\/s/\1/p' "$work/fps.out" >> "$work/res/fps"
   sed -n 's/.*, \([0-9.]*\) ms a frame.*/\1/p' "$work/fps.out" >> "$work/res/frame_cpu_ms"
   # The walk in aquasim's window: the follow camera close behind the robot.
-  # A quick run's one round walks three times: one short walk on this
-  # shared host lands anywhere in a 1.5x range, the median of three less so.
+  # A quick run's one round walks five times: one short walk on this
+  # shared host lands anywhere in a 1.5x range, the median of five less so.
   for ((w = 1; w <= walks; w++)); do
     (cd "$repo" && "$work/bin/aquasim" -q --frames "$frames" --size 1280x720) > "$work/walk.out"
     sed -n 's/.*: \([0-9.]*\) frames\/s/\1/p' "$work/walk.out" >> "$work/res/walk_fps"

@@ -75,7 +75,11 @@ def run(b):
     ins = {v: variant_inputs(b, n, v) for v in variants}
     n = b.triangles[ins["plain"]["poly"]]
     warm_cache([p for d in ins.values() for p in d.values()])
-    runs = b.runs(5, 3)
+    # Five rounds with --quick too: at 0.5M gdl2gltf runs 0.1 s on two
+    # threads, and one round in which the second core is busy elsewhere
+    # moves a median of three by a third (per-round ratios of 7.0 to 15.1
+    # in three quick runs of 2026-12-21); assimp, on one thread, barely.
+    runs = b.runs(5, 5)
     keep = b.path("validate")
     os.makedirs(keep, exist_ok=True)
     b.log("== convert: %d rounds, %s triangles, %s" % (runs, format(n, ","), " and ".join(variants)))
