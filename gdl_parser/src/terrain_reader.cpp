@@ -200,10 +200,6 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
     const std::size_t size = std::clamp(text / 64, std::size_t(256) << 10, std::size_t(4) << 20);
     const std::size_t count = text / size + 1;
     std::vector<Piece> pieces(count);
-    for (std::size_t k = 0; k < count; ++k) {
-        pieces[k].start = k == 0 ? from : pieces[k - 1].stop;
-        pieces[k].stop = guess_start(from, src.end(), size, k + 1);
-    }
     std::atomic<std::size_t> next{0};
     std::atomic<bool> failed{false};
     std::atomic<bool> stopped_unholdable{false};  // a piece's `unholdable`
@@ -215,6 +211,12 @@ bool read_terrain(SourceText& src, const char* from, const RowMat4& m, const Eig
         const std::size_t k = next++;
         if (k >= count) return false;
         Piece& c = pieces[k];
+        // Its guessed start and stop, by the thread that reads it (the next
+        // piece's start, guessed the same way there): guessing them all first
+        // would touch the whole text at once, and the kernel maps the file's
+        // pages a large folio at a time, up to 2 MiB each.
+        c.start = guess_start(from, src.end(), size, k);
+        c.stop = guess_start(from, src.end(), size, k + 1);
         {
             std::lock_guard<std::mutex> lock(mutex);
             if (!spare.empty()) {
