@@ -6,6 +6,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -74,27 +75,18 @@ EmbreeTerrain::~EmbreeTerrain() {
     if (device_) rtcReleaseDevice(device_);
 }
 
-SegmentHit EmbreeTerrain::intersect(const Segment& segment, std::uint32_t mask) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    SegmentHit hit;
-    intersect_one(segment, mask, &context, hit);
-    return hit;
-}
+namespace {
 
-// Fills `hit` in place: the batch writes straight into the caller's array.
-void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
-                                  RTCIntersectContext* context, SegmentHit& hit) const {
+// A segment as Embree's ray: from its start (shifted by the scene's origin)
+// along its unit direction for its length. False (nothing to ask) for a
+// segment of no length, or of none that is finite.
+bool make_ray(const Segment& segment, const Vec3d& origin, std::uint32_t mask, RTCRayHit& rh,
+              double& length, Vec3d& dir) {
     const Vec3d d = segment.to - segment.from;
-    const double length = d.norm();
-    if (!(length > 0) || !std::isfinite(length)) {
-        hit = SegmentHit{};
-        return;
-    }
-    const Vec3d dir = d * (1.0 / length);
-    const Vec3d org = segment.from - origin_;
-
-    RTCRayHit rh;
+    length = d.norm();
+    if (!(length > 0) || !std::isfinite(length)) return false;
+    dir = d * (1.0 / length);
+    const Vec3d org = segment.from - origin;
     rh.ray.org_x = float(org.x());
     rh.ray.org_y = float(org.y());
     rh.ray.org_z = float(org.z());
@@ -109,12 +101,18 @@ void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
     rh.ray.flags = 0;
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_, context, &rh);
+    return true;
+}
+
+// The answer to a ray make_ray made: the hit fraction, the point recomputed in
+// double from the segment, the unit normal facing the segment's start.
+void finish_hit(const Segment& segment, const RTCRayHit& rh, double length, const Vec3d& dir,
+                const std::vector<std::uint32_t>& masks, SegmentHit& hit) {
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
         hit = SegmentHit{};
         return;
     }
-
+    const Vec3d d = segment.to - segment.from;
     hit.hit = true;
     hit.t = std::min(1.0, double(rh.ray.tfar) / length);
     hit.point = segment.from + hit.t * d;
@@ -123,16 +121,61 @@ void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
     if (n.dot(dir) > 0) n = -n;  // face `from`
     hit.normal = nn > 0 ? Vec3d(n * (1.0 / nn)) : Vec3d(-dir);
     hit.surface = rh.hit.geomID;
-    hit.mask = masks_[rh.hit.geomID];
+    hit.mask = masks[rh.hit.geomID];
+}
+
+}  // namespace
+
+SegmentHit EmbreeTerrain::intersect(const Segment& segment, std::uint32_t mask) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    SegmentHit hit;
+    intersect_one(segment, mask, &context, hit);
+    return hit;
+}
+
+// Fills `hit` in place: the batch writes straight into the caller's array.
+void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
+                                  RTCIntersectContext* context, SegmentHit& hit) const {
+    RTCRayHit rh;
+    double length;
+    Vec3d dir;
+    if (!make_ray(segment, origin_, mask, rh, length, dir)) {
+        hit = SegmentHit{};
+        return;
+    }
+    rtcIntersect1(scene_, context, &rh);
+    finish_hit(segment, rh, length, dir, masks_, hit);
 }
 
 void EmbreeTerrain::intersect(const Segment* segments, std::size_t n, std::uint32_t mask,
                               SegmentHit* out) const {
     // One rtcIntersect1 per segment, as the 1994 pfSegsIsectNode answered a
-    // foot's 30, with one context for the batch.
+    // foot's 30, with one context for the batch. Up to 32 at a time in three
+    // passes: the rays, the queries back to back, then the answers. Each
+    // segment's arithmetic is intersect_one's, so each answer is the same to
+    // the bit; the square roots and divisions of one pass do not wait on one
+    // another, nor the queries on them.
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    for (std::size_t i = 0; i < n; ++i) intersect_one(segments[i], mask, &context, out[i]);
+    constexpr std::size_t kBatch = 32;
+    RTCRayHit rh[kBatch];
+    double length[kBatch];
+    Vec3d dir[kBatch];
+    bool asked[kBatch];
+    for (std::size_t base = 0; base < n; base += kBatch) {
+        const std::size_t m = std::min(kBatch, n - base);
+        for (std::size_t i = 0; i < m; ++i)
+            asked[i] = make_ray(segments[base + i], origin_, mask, rh[i], length[i], dir[i]);
+        for (std::size_t i = 0; i < m; ++i)
+            if (asked[i]) rtcIntersect1(scene_, &context, &rh[i]);
+        for (std::size_t i = 0; i < m; ++i) {
+            if (asked[i])
+                finish_hit(segments[base + i], rh[i], length[i], dir[i], masks_, out[base + i]);
+            else
+                out[base + i] = SegmentHit{};
+        }
+    }
 }
 
 }  // namespace gdl::sim
