@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -23,6 +24,12 @@ constexpr double kRobotDensity = 1500;
 
 // MuJoCo's Z-up metres to the kinematic world's Y-up centimetres.
 Vec3d to_world_cm(const mjtNum* p) { return Vec3d(p[0], p[2], -p[1]) * 100.0; }
+
+// MuJoCo's default handler appends each warning to MUJOCO_LOG.TXT in the
+// working folder (and prints it): a file the user did not ask for, wherever
+// aquasim or Python happened to run. The warning goes to stderr instead; the
+// summary counts them (PhysicsWarnings).
+void warn_on_stderr(const char* message) { std::fprintf(stderr, "MuJoCo warning: %s\n", message); }
 
 }  // namespace
 
@@ -53,6 +60,7 @@ MujocoWalk::MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, M
         out << mjcf_with_terrain(text.str(), *terrain);
         if (!out.flush()) throw Error(path + ": cannot write it");
     }
+    if (!mju_user_warning) mju_user_warning = warn_on_stderr;
     char error[1000] = "";
     s_->m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
     if (!s_->m) throw Error(path + ": MuJoCo cannot load it: " + error);
@@ -138,6 +146,16 @@ void MujocoWalk::place(const Assembly& assembly, const Posture& posture) {
 
 double MujocoWalk::mass_kg() const { return mj_getTotalmass(s_->m); }
 double MujocoWalk::timestep_s() const { return s_->m->opt.timestep; }
+
+PhysicsWarnings MujocoWalk::warnings() const {
+    const mjWarningStat* w = s_->d->warning;
+    PhysicsWarnings out;
+    out.contact_full = w[mjWARN_CONTACTFULL].number;
+    out.constraint_full = w[mjWARN_CNSTRFULL].number;
+    for (const int bad : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL})
+        out.bad_numbers += w[bad].number;
+    return out;
+}
 
 double MujocoWalk::ground_y_cm(double x_cm, double z_cm) const {
     constexpr double kAbove = 1000;  // m: over any world

@@ -183,6 +183,10 @@ std::string PhysicsRun::summary_json() const {
     m["tilt_threshold_deg"] = kDisagreeTiltDeg;
     m["slip_threshold_cm"] = kDisagreeSlipCm;
     j["margin_disagreement"] = m;
+    const PhysicsWarnings w = walk_->warnings();
+    j["warnings"] = {{"contact_full", w.contact_full},
+                     {"constraint_full", w.constraint_full},
+                     {"bad_numbers", w.bad_numbers}};
     // Wall time: the one number that differs between runs (as frames_per_second).
     j["real_time_factor"] = wall_s_ > 0 ? std::round(sim_s_ / wall_s_ * 10) / 10 : 0.0;
     return j.dump();

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -107,6 +108,32 @@ TEST_CASE(
     // loaded machine (13-17x alone, under 5x beside two builds).
 }
 
+// A servo target that is no number: MuJoCo warns, zeroes the controls and
+// goes on. The warning is counted, and it reaches stderr, not a
+// MUJOCO_LOG.TXT in the working folder (the tests run in the source tree).
+TEST_CASE("MuJoCo's warnings are counted and leave no log file behind", "[physics]") {
+    namespace fs = std::filesystem;
+    const fs::path log = fs::current_path() / "MUJOCO_LOG.TXT";
+    const auto log_size = [&] { return fs::exists(log) ? long(fs::file_size(log)) : -1L; };
+    const long before = log_size();
+    gdl::sim::SimSettings settings;
+    settings.world.terrain = {"tests/sim/data/flat.gdl"};
+    settings.world.libraries.clear();
+    settings.ground_truth = false;
+    gdl::sim::Simulation sim(settings);
+    MujocoWalk physics(sim.assembly(), exported_mjcf(), Medium::Air);
+    physics.place(sim.assembly(), sim.posture());
+    CHECK(physics.warnings().total() == 0);
+    gdl::Posture broken = sim.posture();
+    for (double& angle : broken.angles) angle = std::nan("");
+    physics.follow(broken, settings.dt);
+    const PhysicsWarnings w = physics.warnings();
+    CHECK(w.bad_numbers > 0);
+    CHECK(w.contact_full == 0);
+    CHECK(w.total() == w.bad_numbers);
+    CHECK(log_size() == before);
+}
+
 TEST_CASE("in water buoyancy lightens the load on the feet", "[physics]") {
     const WalkNumbers air = walk(Medium::Air, 5), water = walk(Medium::Water, 5);
     INFO("air " << air.mean_normal_n << " N, water " << water.mean_normal_n << " N, buoyancy "
@@ -159,6 +186,8 @@ TEST_CASE(
     for (const char* key : {"body_path_error_cm", "body_tilt_deg", "foot_slip_cm"})
         for (const char* stat : {"p50", "p95", "max"}) CHECK(p[key][stat].is_number());
     CHECK(p["real_time_factor"].get<double>() > 0);
+    CHECK(p["warnings"] ==
+          nlohmann::json({{"contact_full", 0}, {"constraint_full", 0}, {"bad_numbers", 0}}));
     CHECK(a["csv_header"].get<std::string>().find(
               ",physics_body_x,physics_body_y,physics_body_z,physics_tilt_deg,physics_disagrees,"
               "foot1_normal_n,"

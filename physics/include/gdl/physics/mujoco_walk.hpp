@@ -32,10 +32,23 @@ struct PhysicsFrame {
     double total_normal_n = 0;         // over every contact
 };
 
+// How often MuJoCo warned since the robot was placed (mjData's warning
+// counters): each means the physics went wrong, never silently.
+struct PhysicsWarnings {
+    long contact_full = 0;     // more contacts than the buffer holds: some were dropped
+    long constraint_full = 0;  // more constraint rows than the buffer holds
+    long bad_numbers = 0;      // a NaN or huge value in a position, velocity,
+                               // acceleration or control: MuJoCo reset the state
+    long total() const { return contact_full + constraint_full + bad_numbers; }
+};
+
 class MujocoWalk {
 public:
     // Loads `mjcf_path`, which gdl2gltf wrote from `assembly`. Throws
-    // gdl::Error with MuJoCo's message when it does not compile.
+    // gdl::Error with MuJoCo's message when it does not compile. MuJoCo's
+    // warnings go to stderr, prefixed "MuJoCo warning: ", unless the process
+    // has a handler of its own (mju_user_warning): never into a
+    // MUJOCO_LOG.TXT in the working folder, MuJoCo's default.
     // With `terrain`, the MJCF's floor plane gives way to it (the text with
     // the field is written beside `mjcf_path`, as MJCF_PATH.terrain.xml, so
     // that its mesh folder resolves).
@@ -59,6 +72,7 @@ public:
     double mass_kg() const;     // as MuJoCo reads the model
     double buoyancy_n() const;  // the upward force buoyancy adds in water (0 in air)
     double timestep_s() const;
+    PhysicsWarnings warnings() const;
     // The height (world cm, Y up) of the ground MuJoCo stands the robot on
     // at world (x, z): its floor plane or terrain field, by a ray from above;
     // NaN where the ray meets neither.
