@@ -15,6 +15,7 @@ option(GDL_BUILD_TESTS "Build the Catch2 tests" ON)
 option(GDL_BUILD_PYTHON "Build the aquasim Python module (needs pybind11)" ON)
 option(GDL_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(GDL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GDL_BUILD_BENCH "Build the benchmark programs (bench/)" ON)
 
 add_compile_options(-Wall -Wextra -Wshadow)
 if(GDL_SANITIZE)
@@ -97,6 +98,6 @@ if((GDL_BUILD_FUZZERS OR GDL_BUILD_TESTS) AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}
 endif()
 # Benchmark programs (after tools/, whose libraries make their inputs) and the
 # dry run of bench/run (after enable_testing, for its test).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(GDL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

@@ -1,7 +1,12 @@
-# gdl_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS l ...] [TIMEOUT s])
+# gdl_add_test(NAME name SOURCES a.cpp ... [LIBS lib ...] [LABELS l ...] [TIMEOUT s]
+#              [SPLIT spec ...])
 # (TIMEOUT: seconds in a Release build, default 300; see "Timeouts" below)
 # One Catch2 executable registered with CTest. The working directory is the
 # source tree's root, so tests name data as "tests/data/x.gdl", "models/...".
+# SPLIT registers the executable once per Catch2 test spec instead, as
+# NAME.1, NAME.2, ... (each with the TIMEOUT), so that `ctest -j` runs the
+# parts side by side: for a suite whose cases are long under the sanitizers.
+# Together the specs must cover every case ("~[a]~[b]" for the rest).
 # Catch2 v2 (Debian 12) is header-only: catch_main.cpp provides main().
 find_package(Catch2 2 REQUIRED)
 
@@ -40,13 +45,23 @@ function(gdl_test_timeout test seconds)
 endfunction()
 
 function(gdl_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS;SPLIT" ${ARGN})
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE gdl_catch_main ${T_LIBS})
-  add_test(NAME ${T_NAME} COMMAND ${T_NAME} --reporter compact
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  gdl_test_timeout(${T_NAME} ${T_TIMEOUT} LABELS ${T_LABELS})
+  if(NOT T_SPLIT)
+    add_test(NAME ${T_NAME} COMMAND ${T_NAME} --reporter compact
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    gdl_test_timeout(${T_NAME} ${T_TIMEOUT} LABELS ${T_LABELS})
+    return()
+  endif()
+  set(_part 0)
+  foreach(_spec IN LISTS T_SPLIT)
+    math(EXPR _part "${_part} + 1")
+    add_test(NAME ${T_NAME}.${_part} COMMAND ${T_NAME} --reporter compact "${_spec}"
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    gdl_test_timeout(${T_NAME}.${_part} ${T_TIMEOUT} LABELS ${T_LABELS})
+  endforeach()
 endfunction()

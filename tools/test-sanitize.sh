@@ -15,7 +15,7 @@ seconds="${1:-60}"
 [ $# -gt 0 ] && shift
 bash tools/setup-deps.sh
 build="$here/build-sanitize"  # the preset's binaryDir
-command -v ccache >/dev/null 2>&1 && export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
+source "$here/tools/ccache-env.sh"
 
 # halt_on_error: the first report fails the test. The LSan suppressions are
 # third-party leaks only (OpenSceneGraph's PNG/JPEG plugins on corrupt files),
@@ -28,7 +28,8 @@ start=$(date +%s)
 cmake --preset sanitize
 cmake --build "$build" -j "$(nproc)"
 echo "test-sanitize: built in $(( $(date +%s) - start )) s"
-# bench/run's dry run (label bench) times commands; the release suite runs it.
+# bench/ is not built here (the preset's GDL_BUILD_BENCH OFF): its dry run times
+# commands, and the release suite runs it.
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" -LE bench "$@")
 echo "test-sanitize: tests done at $(( $(date +%s) - start )) s"
 

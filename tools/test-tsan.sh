@@ -15,7 +15,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
 bash tools/setup-deps.sh
 build="$here/build-tsan"  # the preset's binaryDir
-command -v ccache >/dev/null 2>&1 && export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
+source "$here/tools/ccache-env.sh"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 start=$(date +%s)
 cmake --preset tsan

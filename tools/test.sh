@@ -7,8 +7,7 @@ here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here"
 bash tools/setup-deps.sh
 build="${GDL_BUILD_DIR:-build}"
-# ccache (installed by setup-deps) makes a rebuild after a fresh clone cheap.
-command -v ccache >/dev/null 2>&1 && export CMAKE_CXX_COMPILER_LAUNCHER="${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}"
+source "$here/tools/ccache-env.sh"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" -j "$(nproc)"
 cd "$build"

@@ -13,8 +13,11 @@ target_compile_definitions(gdl_converter_test_support
 
 gdl_add_test(NAME converters_imageio SOURCES test_imageio.cpp
   LIBS gdl_converter_test_support LABELS converters TIMEOUT 60)
+# In three parts: the large terrains take 15 s in a Release build but three
+# minutes under ASan+UBSan, one after another on one core (tools/test-sanitize.sh).
 gdl_add_test(NAME converters_export_model SOURCES test_export_model.cpp
-  LIBS gdl_converter_test_support LABELS converters TIMEOUT 60)
+  LIBS gdl_converter_test_support LABELS converters TIMEOUT 60
+  SPLIT "[pieces]" "[direct]" "~[pieces]~[direct]")
 gdl_add_test(NAME converters_readback SOURCES test_readback.cpp
   LIBS gdl_converter_test_support assimp::assimp LABELS converters TIMEOUT 120)
 gdl_add_test(NAME converters_validator SOURCES test_validator.cpp

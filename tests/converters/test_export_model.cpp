@@ -494,7 +494,8 @@ TEST_CASE("a terrain of triangles loads compact for glTF and writes the same byt
     }
 }
 
-TEST_CASE("a large terrain of triangles is read in pieces on every core, the same bytes") {
+TEST_CASE("a large terrain of triangles is read in pieces on every core, the same bytes",
+          "[pieces]") {
     // 70,000 triangles, about 6 MB: pieces of 256 KiB and more, on threads.
     // Vertex normals with zero components, -0 ones and none (the identity's
     // shortcut takes only the last).
@@ -570,7 +571,7 @@ std::string quad_terrain(int quads, Normals normals, const std::string& inside,
 
 }  // namespace
 
-TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes") {
+TEST_CASE("a large terrain of quads is read in pieces on every core, the same bytes", "[pieces]") {
     // 60,000 quads, about 6 to 9 MB: pieces on threads; the general path's
     // strip 0 1 3 2 of every quad.
     const std::vector<std::string> insides = {
@@ -684,7 +685,8 @@ TEST_CASE("a terrain of quads without normals, some not planar, is read directly
     CHECK(b.compact_glb == b.general_glb);
 }
 
-TEST_CASE("a terrain after a header of state commands is read directly, the same bytes") {
+TEST_CASE("a terrain after a header of state commands is read directly, the same bytes",
+          "[direct]") {
     // A header of state commands is lowered, and the quads after it read
     // directly (60,000: on threads, from the first polygon on), with the
     // texture coordinates a texgen makes (a sphere map's from the normals);
@@ -722,7 +724,7 @@ TEST_CASE("a terrain after a header of state commands is read directly, the same
                       Catch::Contains("quads_nosuch.gdl:1:13: error: undefined material 'nosuch'"));
 }
 
-TEST_CASE("a terrain of triangles under a texgen is read directly, the same bytes") {
+TEST_CASE("a terrain of triangles under a texgen is read directly, the same bytes", "[direct]") {
     const std::string tris = small_triangles("", "", -1, "", "");
     const BothLoads b =
         load_both("tris_texgen", current_texture() + "texgen linear 0.1 0 0 0 0 0 0.1 0\n" + tris);
@@ -740,7 +742,7 @@ TEST_CASE("a terrain of triangles under a texgen is read directly, the same byte
                       Catch::Contains("tris_texgen_big.gdl:5:1: error:"));
 }
 
-TEST_CASE("a terrain under a sphere map is read directly, the same bytes") {
+TEST_CASE("a terrain under a sphere map is read directly, the same bytes", "[direct]") {
     // A sphere map's coordinates come from each vertex's final normal: the
     // given one, made unit and placed, or the face's. Given coordinates are
     // read (a value beyond float is an error) and replaced.
