@@ -6,7 +6,9 @@
 # SPLIT registers the executable once per Catch2 test spec instead, as
 # NAME.1, NAME.2, ... (each with the TIMEOUT), so that `ctest -j` runs the
 # parts side by side: for a suite whose cases are long under the sanitizers.
-# Together the specs must cover every case ("~[a]~[b]" for the rest).
+# Together the specs must cover every case ("~[a]~[b]" for the rest). Each
+# part runs with GDL_TEST_PART=N, and gdl::test::scratch_dir gives it a
+# scratch tree of its own (build/test-scratch-partN/).
 # Catch2 v2 (Debian 12) is header-only: catch_main.cpp provides main().
 find_package(Catch2 2 REQUIRED)
 
@@ -63,5 +65,7 @@ function(gdl_add_test)
     add_test(NAME ${T_NAME}.${_part} COMMAND ${T_NAME} --reporter compact "${_spec}"
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     gdl_test_timeout(${T_NAME}.${_part} ${T_TIMEOUT} LABELS ${T_LABELS})
+    # scratch_dir (tests/support) gives each part its own tree.
+    set_tests_properties(${T_NAME}.${_part} PROPERTIES ENVIRONMENT GDL_TEST_PART=${_part})
   endforeach()
 endfunction()

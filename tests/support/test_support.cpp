@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,7 +14,12 @@ namespace gdl::test {
 namespace fs = std::filesystem;
 
 std::string scratch_dir(const std::string& name) {
-    const fs::path dir = fs::path(GDL_BINARY_DIR) / "test-scratch" / name;
+    // The parts of a suite that CTest runs side by side (gdl_add_test's
+    // SPLIT) each get a scratch tree of their own: they clear the same names.
+    const char* part = std::getenv("GDL_TEST_PART");
+    const std::string root =
+        part && *part ? std::string("test-scratch-part") + part : "test-scratch";
+    const fs::path dir = fs::path(GDL_BINARY_DIR) / root / name;
     std::error_code ec;
     if (fs::exists(dir)) {  // a failed run may leave directories without permissions
         for (auto it = fs::recursive_directory_iterator(dir, ec);

@@ -8,8 +8,10 @@
 namespace gdl::test {
 
 // A fresh, empty directory GDL_BINARY_DIR/test-scratch/<name> for one test
-// (`name` may hold a suite's subdirectory: "bad/full"). Permissions a failed
-// run took away inside it are given back first, so that it can be removed.
+// (`name` may hold a suite's subdirectory: "bad/full"; in part N of a suite
+// CTest runs in parts, GDL_TEST_PART=N, under test-scratch-partN/ instead).
+// Permissions a failed run took away inside it are given back first, so that
+// it can be removed.
 std::string scratch_dir(const std::string& name);
 
 // The whole file; throws std::runtime_error when it cannot be opened.
