@@ -60,7 +60,12 @@ MujocoWalk::MujocoWalk(const Assembly& assembly, const std::string& mjcf_path, M
         out << mjcf_with_terrain(text.str(), *terrain);
         if (!out.flush()) throw Error(path + ": cannot write it");
     }
-    if (!mju_user_warning) mju_user_warning = warn_on_stderr;
+    // Once per process (walks may be made on several threads at a time).
+    static const bool handler_set = [] {
+        if (!mju_user_warning) mju_user_warning = warn_on_stderr;
+        return true;
+    }();
+    (void)handler_set;
     char error[1000] = "";
     s_->m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
     if (!s_->m) throw Error(path + ": MuJoCo cannot load it: " + error);

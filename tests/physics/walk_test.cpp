@@ -41,13 +41,19 @@ struct WalkNumbers {
     double path_p95_cm = 0, slip_p95_cm = 0, tilt_max_deg = 0, real_time_factor = 0;
 };
 
-// `seconds` of the kinematic walk at 60% on flat ground, followed.
-WalkNumbers walk(Medium medium, double seconds) {
+// The kinematic walk at 60% on flat ground, without the dense ground truth.
+gdl::sim::SimSettings flat_walk() {
     gdl::sim::SimSettings settings;
     settings.world.terrain = {"tests/sim/data/flat.gdl"};
     settings.world.libraries.clear();
     settings.speed = 0.6;
     settings.ground_truth = false;
+    return settings;
+}
+
+// `seconds` of flat_walk(), followed.
+WalkNumbers walk(Medium medium, double seconds) {
+    const gdl::sim::SimSettings settings = flat_walk();
     gdl::sim::Simulation sim(settings);
     MujocoWalk physics(sim.assembly(), exported_mjcf(), medium);
     WalkNumbers n;
@@ -116,10 +122,7 @@ TEST_CASE("MuJoCo's warnings are counted and leave no log file behind", "[physic
     const fs::path log = fs::current_path() / "MUJOCO_LOG.TXT";
     const auto log_size = [&] { return fs::exists(log) ? long(fs::file_size(log)) : -1L; };
     const long before = log_size();
-    gdl::sim::SimSettings settings;
-    settings.world.terrain = {"tests/sim/data/flat.gdl"};
-    settings.world.libraries.clear();
-    settings.ground_truth = false;
+    const gdl::sim::SimSettings settings = flat_walk();
     gdl::sim::Simulation sim(settings);
     MujocoWalk physics(sim.assembly(), exported_mjcf(), Medium::Air);
     physics.place(sim.assembly(), sim.posture());

@@ -127,25 +127,9 @@ void finish_hit(const Segment& segment, const RTCRayHit& rh, double length, cons
 }  // namespace
 
 SegmentHit EmbreeTerrain::intersect(const Segment& segment, std::uint32_t mask) const {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
     SegmentHit hit;
-    intersect_one(segment, mask, &context, hit);
+    intersect(&segment, 1, mask, &hit);
     return hit;
-}
-
-// Fills `hit` in place: the batch writes straight into the caller's array.
-void EmbreeTerrain::intersect_one(const Segment& segment, std::uint32_t mask,
-                                  RTCIntersectContext* context, SegmentHit& hit) const {
-    RTCRayHit rh;
-    double length;
-    Vec3d dir;
-    if (!make_ray(segment, origin_, mask, rh, length, dir)) {
-        hit = SegmentHit{};
-        return;
-    }
-    rtcIntersect1(scene_, context, &rh);
-    finish_hit(segment, rh, length, dir, masks_, hit);
 }
 
 void EmbreeTerrain::intersect(const Segment* segments, std::size_t n, std::uint32_t mask,
@@ -153,9 +137,10 @@ void EmbreeTerrain::intersect(const Segment* segments, std::size_t n, std::uint3
     // One rtcIntersect1 per segment, as the 1994 pfSegsIsectNode answered a
     // foot's 30, with one context for the batch. Up to 32 at a time in three
     // passes: the rays, the queries back to back, then the answers. Each
-    // segment's arithmetic is intersect_one's, so each answer is the same to
-    // the bit; the square roots and divisions of one pass do not wait on one
-    // another, nor the queries on them.
+    // segment's arithmetic is its own, so the answers are those of one query
+    // after another, to the bit; the square roots and divisions of one pass do
+    // not wait on one another, nor the queries on them. A single segment is a
+    // batch of one.
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     constexpr std::size_t kBatch = 32;

@@ -44,9 +44,6 @@ public:
     const Vec3d& origin() const { return origin_; }
 
 private:
-    void intersect_one(const Segment& segment, std::uint32_t mask, RTCIntersectContext* context,
-                       SegmentHit& hit) const;
-
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     Vec3d origin_ = Vec3d::Zero();
