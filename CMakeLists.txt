@@ -38,6 +38,22 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# `cmake --install`: the programs in BINDIR, their modules in LIBDIR/gdl/,
+# the bundled models in DATADIR/gdl/models/, the Python module in
+# GDL_PYTHON_INSTALL_DIR, the osgDB plugin in LIBDIR/osgPlugins-VERSION/.
+# A program finds the first two relative to itself (gdl/install_paths.hpp).
+include(GNUInstallDirs)
+set(GDL_INSTALL_MODULE_SUBDIR ${CMAKE_INSTALL_LIBDIR}/gdl)
+set(GDL_INSTALL_DATA_SUBDIR ${CMAKE_INSTALL_DATADIR}/gdl)
+foreach(_kind MODULE DATA)
+  if(IS_ABSOLUTE "${GDL_INSTALL_${_kind}_SUBDIR}")
+    set(GDL_INSTALL_FULL_${_kind}_DIR "${GDL_INSTALL_${_kind}_SUBDIR}")
+  else()
+    set(GDL_INSTALL_FULL_${_kind}_DIR "${CMAKE_INSTALL_PREFIX}/${GDL_INSTALL_${_kind}_SUBDIR}")
+  endif()
+endforeach()
+install(DIRECTORY models/ DESTINATION ${GDL_INSTALL_DATA_SUBDIR}/models)
+
 # The shared libraries the programs load only when a job needs them
 # (gdl/runtime_module.hpp): OpenSceneGraph's image decoding, assimp's writers.
 set(GDL_MODULE_DIR ${CMAKE_BINARY_DIR}/modules)
@@ -50,6 +66,7 @@ function(gdl_add_module name)
   set_target_properties(${name} PROPERTIES
     LIBRARY_OUTPUT_DIRECTORY ${GDL_MODULE_DIR}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  install(TARGETS ${name} LIBRARY DESTINATION ${GDL_INSTALL_MODULE_SUBDIR})
   if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize" AND NOT GDL_SANITIZE AND NOT GDL_BUILD_FUZZERS)
     target_link_options(${name} PRIVATE -Wl,--no-undefined)
   endif()

@@ -6,6 +6,7 @@ find_package(CLI11 REQUIRED)
 
 add_executable(aquasim aquasim.cpp)
 target_link_libraries(aquasim PRIVATE gdl_sim gdl_physics gdl_experiments CLI11::CLI11)
+install(TARGETS aquasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # With the viewer built, aquasim without --headless opens the window.
 if(TARGET gdl_viewer_sim)
   target_link_libraries(aquasim PRIVATE gdl_viewer_sim)

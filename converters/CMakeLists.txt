@@ -50,3 +50,4 @@ add_dependencies(gdl_converters gdl_assimp_writer)
 
 add_executable(gdl2gltf tools/gdl2gltf.cpp)
 target_link_libraries(gdl2gltf PRIVATE gdl_converters CLI11::CLI11)
+install(TARGETS gdl2gltf RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

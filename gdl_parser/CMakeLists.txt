@@ -29,6 +29,7 @@ add_library(gdl_parser
   src/length_unit.cpp
   src/xml_text.cpp
   src/runtime_module.cpp
+  src/install_paths.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -40,8 +41,15 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 target_link_libraries(gdl_parser PUBLIC Eigen3::Eigen Boost::headers
   PRIVATE nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
-set_source_files_properties(src/runtime_module.cpp PROPERTIES
-  COMPILE_DEFINITIONS "GDL_MODULE_DIR=\"${GDL_MODULE_DIR}\"")
+# The build's directories and the install's (gdl/install_paths.hpp): the
+# install's both relative to its bin/ (a moved install) and absolute (code in
+# a library installed elsewhere: the Python module).
+file(RELATIVE_PATH _bin_to_modules ${CMAKE_INSTALL_FULL_BINDIR}
+     ${GDL_INSTALL_FULL_MODULE_DIR})
+file(RELATIVE_PATH _bin_to_data ${CMAKE_INSTALL_FULL_BINDIR}
+     ${GDL_INSTALL_FULL_DATA_DIR})
+set_source_files_properties(src/install_paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GDL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";GDL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\";GDL_MODULE_DIR=\"${GDL_MODULE_DIR}\";GDL_INSTALL_MODULE_DIR=\"${GDL_INSTALL_FULL_MODULE_DIR}\";GDL_INSTALL_DATA_DIR=\"${GDL_INSTALL_FULL_DATA_DIR}\";GDL_BIN_TO_MODULE_DIR=\"${_bin_to_modules}\";GDL_BIN_TO_DATA_DIR=\"${_bin_to_data}\"")
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # No fused multiply-adds where the target has them (GCC contracts by
 # default): the terrain reader and the general lowering compute the same
@@ -61,3 +69,4 @@ target_link_libraries(gdlinfo PRIVATE gdl_commands gdl_imageio CLI11::CLI11)
 
 add_executable(gdlfmt tools/gdlfmt.cpp)
 target_link_libraries(gdlfmt PRIVATE gdl_commands CLI11::CLI11)
+install(TARGETS gdlinfo gdlfmt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

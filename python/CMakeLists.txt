@@ -32,6 +32,17 @@ target_compile_definitions(aquasim_python PRIVATE AQUASIM_VERSION="${PROJECT_VER
 set_target_properties(aquasim_python PROPERTIES
   OUTPUT_NAME aquasim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+# `cmake --install`: where Debian's python3 looks for the prefix's packages
+# (/usr/lib/python3/dist-packages for /usr, PREFIX/lib/python3.X/dist-packages
+# otherwise, which /usr/local's is on sys.path); elsewhere, PYTHONPATH.
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(_python_dir lib/python3/dist-packages)
+else()
+  set(_python_dir lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages)
+endif()
+set(GDL_PYTHON_INSTALL_DIR ${_python_dir} CACHE STRING
+    "where cmake --install puts the aquasim Python module (relative: under the prefix)")
+install(TARGETS aquasim_python LIBRARY DESTINATION ${GDL_PYTHON_INSTALL_DIR})
 # A shared module takes the static libraries under gdl_sim whole: they must be
 # position-independent (gdl_sim and gdl_parser are already).
 set_target_properties(gdl_converters gdl_imageio gdl_assembly gdl_physics PROPERTIES POSITION_INDEPENDENT_CODE ON)

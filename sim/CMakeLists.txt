@@ -20,5 +20,4 @@ target_include_directories(gdl_sim
 target_link_libraries(gdl_sim
   PUBLIC gdl_parser gdl_assembly Eigen3::Eigen
   PRIVATE embree assimp::assimp gdl_converters nlohmann_json::nlohmann_json fcl)
-target_compile_definitions(gdl_sim PRIVATE GDL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(gdl_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -6,3 +6,4 @@ target_include_directories(gdl_terrain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/terrai
 target_link_libraries(gdl_terrain PUBLIC gdl_parser)
 add_executable(gdl_terrain_gen terrain_gen/main.cpp)
 target_link_libraries(gdl_terrain_gen PRIVATE gdl_terrain CLI11::CLI11)
+install(TARGETS gdl_terrain_gen RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

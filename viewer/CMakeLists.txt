@@ -32,6 +32,7 @@ set_target_properties(gdl_viewer gdl_imageio gdl_assembly PROPERTIES POSITION_IN
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/gdlview.cpp)
   add_executable(gdlview tools/gdlview.cpp)
   target_link_libraries(gdlview PRIVATE gdl_viewer CLI11::CLI11)
+  install(TARGETS gdlview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 # aquasim's window: gdl_viewer over the simulation (the simulation never
 # depends on the viewer; aquasim/ links this when it exists).

@@ -1,7 +1,8 @@
-// Loading the build's modules (gdl/runtime_module.hpp) with dlopen.
+// Loading the modules (gdl/runtime_module.hpp) with dlopen.
 #include "gdl/runtime_module.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/install_paths.hpp"
 
 #include <dlfcn.h>
 
@@ -9,30 +10,13 @@
 #include <mutex>
 #include <vector>
 
-#ifndef GDL_MODULE_DIR
-#error "GDL_MODULE_DIR: the build's modules directory (gdl_parser/CMakeLists.txt)"
-#endif
-
 namespace gdl {
 namespace {
 
-// The directory of the file this code was linked into: the program, or the
-// Python extension. A program copied elsewhere finds its modules copied beside it.
-std::string own_directory() {
-    Dl_info info{};
-    if (dladdr(reinterpret_cast<void*>(&own_directory), &info) == 0 || !info.dli_fname) return {};
-    const std::string file = info.dli_fname;
-    const std::size_t slash = file.rfind('/');
-    return slash == std::string::npos ? std::string(".") : file.substr(0, slash);
-}
-
 void* open_module(const std::string& name) {
-    std::vector<std::string> places;
-    const std::string own = own_directory();
-    if (!own.empty()) places.push_back(own + "/" + name);
-    places.push_back(std::string(GDL_MODULE_DIR) + "/" + name);
     std::string why;
-    for (const std::string& file : places) {
+    for (const std::string& dir : module_directories()) {
+        const std::string file = dir + "/" + name;
         // RTLD_LOCAL: the module's libraries stay out of the program's symbol lookup.
         if (void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL)) return handle;
         const char* error = dlerror();

@@ -14,9 +14,10 @@ namespace gdl {
 
 // The address of `symbol` in the module file `name` (for example
 // "libgdl_osg_images.so"), loading the module on first use and keeping it
-// loaded. The module is looked for beside the program or library this code is
-// linked into, then in the build's modules directory. Thread-safe. Throws
-// gdl::Error naming the module and why it would not load.
+// loaded. The module is looked for in gdl::module_directories()
+// (gdl/install_paths.hpp): beside the program or library this code is linked
+// into, then the build's or the install's modules. Thread-safe. Throws
+// gdl::Error naming the module and why it would not load, place by place.
 void* runtime_module_symbol(const std::string& name, const char* symbol);
 
 // The same, as the function type `Function`; a module that will not load is

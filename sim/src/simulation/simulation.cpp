@@ -3,14 +3,11 @@
 #include "simulation/simulation_state.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/install_paths.hpp"
 
 #include <cmath>
 #include <limits>
 #include <optional>
-
-#ifndef GDL_SOURCE_DIR
-#define GDL_SOURCE_DIR "."
-#endif
 
 namespace gdl::sim {
 namespace {
@@ -45,7 +42,7 @@ Simulation::Simulation(const SimSettings& settings, std::shared_ptr<const World>
     s.gait = make_gait(settings.gait);
     s.placement = make_placement(settings.placement);
     std::string path = settings.assembly_path.empty()
-                           ? std::string(GDL_SOURCE_DIR) + "/models/aquarobot/aquarobot.assembly"
+                           ? gdl::bundled_data_root() + "/models/aquarobot/aquarobot.assembly"
                            : settings.assembly_path;
     s.assembly = read_assembly(path);
     s.kin = std::make_unique<LegKinematics>(s.assembly);

@@ -3,6 +3,7 @@
 #include "gdl/sim/world.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/install_paths.hpp"
 
 #include <algorithm>
 #include "gdl/sim/embree_terrain.hpp"
@@ -56,7 +57,7 @@ World World::load(const WorldFiles& files) {
 }
 
 WorldFiles World::bundled() {
-    const std::string root = GDL_SOURCE_DIR;
+    const std::string root = gdl::bundled_data_root();
     WorldFiles f;
     f.terrain = {root + "/models/terrain/world.gdl"};
     f.libraries = {root + "/models/aquarobot/materials.gdl",
