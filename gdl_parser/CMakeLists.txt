@@ -30,6 +30,7 @@ add_library(gdl_parser
   src/xml_text.cpp
   src/runtime_module.cpp
   src/install_paths.cpp
+  src/version.cpp
 )
 target_include_directories(gdl_parser
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -50,6 +51,8 @@ file(RELATIVE_PATH _bin_to_data ${CMAKE_INSTALL_FULL_BINDIR}
      ${GDL_INSTALL_FULL_DATA_DIR})
 set_source_files_properties(src/install_paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "GDL_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";GDL_BINARY_DIR=\"${PROJECT_BINARY_DIR}\";GDL_MODULE_DIR=\"${GDL_MODULE_DIR}\";GDL_INSTALL_MODULE_DIR=\"${GDL_INSTALL_FULL_MODULE_DIR}\";GDL_INSTALL_DATA_DIR=\"${GDL_INSTALL_FULL_DATA_DIR}\";GDL_BIN_TO_MODULE_DIR=\"${_bin_to_modules}\";GDL_BIN_TO_DATA_DIR=\"${_bin_to_data}\"")
+set_source_files_properties(src/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "GDL_VERSION=\"${PROJECT_VERSION}\"")
 set_target_properties(gdl_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # No fused multiply-adds where the target has them (GCC contracts by
 # default): the terrain reader and the general lowering compute the same

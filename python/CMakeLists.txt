@@ -28,7 +28,6 @@ pybind11_add_module(aquasim_python MODULE NO_EXTRAS
   src/simulation_binding.cpp
   src/python_simulation.cpp)
 target_link_libraries(aquasim_python PRIVATE gdl_sim gdl_physics nlohmann_json::nlohmann_json)
-target_compile_definitions(aquasim_python PRIVATE AQUASIM_VERSION="${PROJECT_VERSION}")
 set_target_properties(aquasim_python PROPERTIES
   OUTPUT_NAME aquasim
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

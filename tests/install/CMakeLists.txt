@@ -8,7 +8,7 @@ foreach(_target aquasim gdlview osgdb_gdl)
 endforeach()
 gdl_add_test(NAME install_test
   SOURCES install_test.cpp
-  LIBS gdl_test_support
+  LIBS gdl_test_support gdl_parser
   LABELS install cli TIMEOUT 300)
 # The Python module (python/, configured after tests/) is tried where the
 # interpreter can load it: not in a sanitizer build (its runtime would have

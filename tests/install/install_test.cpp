@@ -5,6 +5,8 @@
 // or the source tree this test runs beside.
 #include "test_support.hpp"
 
+#include "gdl/version.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -111,6 +113,11 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
         CHECK(loaded(loader_log(work, "ld"), modules + "/libgdl_assimp_writer.so"));
     }
 
+    for (const char* program : {"gdlinfo", "gdl2gltf"}) {  // the installed programs' version
+        const RunResult r = run_in(work, on_path + program + " --version");
+        CHECK(r.output == std::string(program) + " " + gdl::version() + "\n");
+    }
+
     {  // gdlinfo reads the installed robot
         const RunResult r =
             run_in(work, on_path + "gdlinfo " + quote(models + "/aquarobot/aquarobot.assembly"));
@@ -120,6 +127,8 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
 
     if (GDL_HAS_AQUASIM) {  // aquasim walks the installed robot on the installed world by default
         CHECK(fs::is_regular_file(bin + "/aquasim"));
+        CHECK(run_in(work, on_path + "aquasim --version").output ==
+              std::string("aquasim ") + gdl::version() + "\n");
         const RunResult r =
             run_in(work, on_path + "aquasim --headless --duration 1 -q --summary s.json");
         INFO(r.output);

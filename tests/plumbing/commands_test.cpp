@@ -2,6 +2,8 @@
 // table (gdl::ExitCode) and prints its errors in one shape.
 #include "test_support.hpp"
 
+#include "gdl/version.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -26,6 +28,10 @@ TEST_CASE("every command: --help is 0, an unknown option is 1", "[plumbing][cli]
         CHECK(help.exit_code == 0);
         CHECK_THAT(help.output, Catch::Contains("xit"));  // each documents its exit codes
         CHECK(run(cmd(exe, "--no-such-option")).exit_code == 1);
+        // --version: the program's name and the project's version, on stdout.
+        const RunResult version = run(cmd(exe, "--version 2>/dev/null"));
+        CHECK(version.exit_code == 0);
+        CHECK(version.output == fs::path(exe).filename().string() + " " + gdl::version() + "\n");
     }
     CHECK(run(cmd(GDLINFO_EXE, "")).exit_code == 1);              // no input
     CHECK(run(cmd(GDL_TERRAIN_GEN_EXE, "-c 3")).exit_code == 1);  // no output asked for

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gdl/exit_code.hpp"
+#include "gdl/version.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -16,7 +17,8 @@
 namespace gdl {
 
 // Parses `argv` with `app` (whose options write into the program's settings)
-// and runs `work`. --help prints the help and returns ExitCode::Ok; an option
+// and runs `work`. --help prints the help and returns ExitCode::Ok, and so
+// does --version, which prints "TOOL VERSION" (gdl/version.hpp); an option
 // CLI11 rejects (unknown, missing, failing its check, or a CLI::ParseError
 // from an app callback) prints CLI11's message and returns ExitCode::Usage.
 // `work` runs only after a successful parse; what it throws is mapped as
@@ -24,6 +26,8 @@ namespace gdl {
 inline int run_tool(std::string_view tool, CLI::App& app, int argc, char** argv,
                     const std::function<ExitCode()>& work) noexcept {
     return run_tool(tool, [&]() {
+        if (!app.get_option_no_throw("--version"))
+            app.set_version_flag("--version", std::string(tool) + " " + version());
         try {
             app.parse(argc, argv);
         } catch (const CLI::ParseError& e) {
