@@ -139,6 +139,33 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
         CHECK_THAT(summary, Catch::Contains("\"distance_cm\""));
     }
 
+    const std::string plugins = root + "/" + GDL_INSTALL_LIBDIR + "/" + GDL_OSG_PLUGIN_DIR;
+    if (fs::is_regular_file(plugins + "/osgdb_gdl.so") && GDL_HAS_OSGCONV) {
+        // OSG's own osgconv through the installed plugin, which decodes the
+        // textures with the module installed beside it; the robot through the
+        // plugin's second name, osgdb_assembly.so.
+        const std::string osg = "OSG_LIBRARY_PATH=" + quote(root + "/" + GDL_INSTALL_LIBDIR) +
+                                " LD_DEBUG=libs LD_DEBUG_OUTPUT=" + quote(work + "/ld") + " ";
+        const RunResult r =
+            run_in(work, osg + "osgconv -O " +
+                             quote("library=" + models + "/aquarobot/materials.gdl;" + models +
+                                   "/aquarobot/textures.gdl") +
+                             " " + world + " world.osgt");
+        INFO(r.output);
+        CHECK(r.exit_code == 0);
+        CHECK(fs::is_regular_file(work + "/world.osgt"));
+        const std::string log = loader_log(work, "ld");
+        CHECK(loaded(log, plugins + "/osgdb_gdl.so"));
+        CHECK(loaded(log, plugins + "/libgdl_osg_images.so"));
+        const RunResult robot =
+            run_in(work, osg + "osgconv " + quote(models + "/aquarobot/aquarobot.assembly") +
+                             " robot.osgt");
+        INFO(robot.output);
+        CHECK(robot.exit_code == 0);
+        CHECK(fs::is_regular_file(work + "/robot.osgt"));
+        loader_log(work, "ld");
+    }
+
     if (GDL_PYTHON_TRIED) {  // import aquasim from the installed tree
         std::string site;
         for (const auto& e : fs::recursive_directory_iterator(root))
