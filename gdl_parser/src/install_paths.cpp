@@ -67,17 +67,10 @@ std::string own_directory() {
 
 std::vector<std::string> module_directories() {
     const std::string own = own_directory();
-    std::vector<std::string> dirs;
-    if (!own.empty()) dirs.push_back(own);
+    if (own.empty()) return {GDL_INSTALL_MODULE_DIR, GDL_MODULE_DIR};
     // A build's program never takes an installed module, which may be older.
-    if (!own.empty() && in_build_tree(own)) {
-        dirs.push_back(GDL_MODULE_DIR);
-        return dirs;
-    }
-    if (!own.empty()) dirs.push_back(normal(own + "/" + GDL_BIN_TO_MODULE_DIR));
-    dirs.push_back(GDL_INSTALL_MODULE_DIR);
-    dirs.push_back(GDL_MODULE_DIR);
-    return dirs;
+    if (in_build_tree(own)) return {own, GDL_MODULE_DIR};
+    return {own, normal(own + "/" + GDL_BIN_TO_MODULE_DIR), GDL_INSTALL_MODULE_DIR, GDL_MODULE_DIR};
 }
 
 std::string bundled_data_root() {

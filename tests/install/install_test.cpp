@@ -84,11 +84,12 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
     const std::string libraries = " --library " + quote(models + "/aquarobot/materials.gdl") +
                                   " --library " + quote(models + "/aquarobot/textures.gdl");
     const std::string world = quote(models + "/terrain/world.gdl");
+    // The loader's account of a run, read back with loader_log(work, "ld").
+    const std::string traced = "LD_DEBUG=libs LD_DEBUG_OUTPUT=" + quote(work + "/ld") + " ";
 
     {  // gdl2gltf: the textures through the installed image module, the same bytes
-        const RunResult r =
-            run_in(work, on_path + "LD_DEBUG=libs LD_DEBUG_OUTPUT=" + quote(work + "/ld") +
-                             " gdl2gltf " + world + libraries + " -o installed/world.glb");
+        const RunResult r = run_in(
+            work, on_path + traced + "gdl2gltf " + world + libraries + " -o installed/world.glb");
         INFO(r.output);
         REQUIRE(r.exit_code == 0);
         const std::string log = loader_log(work, "ld");
@@ -105,8 +106,7 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
 
     {  // gdl2gltf: assimp's formats through the installed writer module
         const RunResult r =
-            run_in(work, on_path + "LD_DEBUG=libs LD_DEBUG_OUTPUT=" + quote(work + "/ld") +
-                             " gdl2gltf " + world + libraries + " -o world.ply");
+            run_in(work, on_path + traced + "gdl2gltf " + world + libraries + " -o world.ply");
         INFO(r.output);
         REQUIRE(r.exit_code == 0);
         CHECK(fs::file_size(work + "/world.ply") > 0);
@@ -144,10 +144,9 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
         // OSG's own osgconv through the installed plugin, which decodes the
         // textures with the module installed beside it; the robot through the
         // plugin's second name, osgdb_assembly.so.
-        const std::string osg = "OSG_LIBRARY_PATH=" + quote(root + "/" + GDL_INSTALL_LIBDIR) +
-                                " LD_DEBUG=libs LD_DEBUG_OUTPUT=" + quote(work + "/ld") + " ";
+        const std::string osg = "OSG_LIBRARY_PATH=" + quote(root + "/" + GDL_INSTALL_LIBDIR) + " ";
         const RunResult r =
-            run_in(work, osg + "osgconv -O " +
+            run_in(work, osg + traced + "osgconv -O " +
                              quote("library=" + models + "/aquarobot/materials.gdl;" + models +
                                    "/aquarobot/textures.gdl") +
                              " " + world + " world.osgt");
@@ -163,7 +162,6 @@ TEST_CASE("cmake --install: the programs find their modules and the models in th
         INFO(robot.output);
         CHECK(robot.exit_code == 0);
         CHECK(fs::is_regular_file(work + "/robot.osgt"));
-        loader_log(work, "ld");
     }
 
     if (GDL_PYTHON_TRIED) {  // import aquasim from the installed tree
