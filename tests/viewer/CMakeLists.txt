@@ -5,7 +5,8 @@
 if(NOT TARGET gdl_viewer)
   return()
 endif()
-gdl_add_test(NAME viewer_builder_test SOURCES builder_test.cpp LIBS gdl_viewer LABELS viewer)
+gdl_add_test(NAME viewer_builder_test SOURCES builder_test.cpp drawn_frames_test.cpp LIBS gdl_viewer
+  LABELS viewer)
 gdl_add_test(NAME viewer_screenshot_test SOURCES screenshot_test.cpp support.cpp
   LIBS gdl_viewer LABELS viewer TIMEOUT 600)
 set_tests_properties(viewer_screenshot_test PROPERTIES SKIP_RETURN_CODE 77)

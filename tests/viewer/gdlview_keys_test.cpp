@@ -44,9 +44,7 @@ public:
 
     void press(int key) { press_key(viewer_, key); }
     gdl::Image picture() { return grab_frame(viewer_); }
-    std::string message() {
-        return inspector_->hud().bottom_left()->getText().createUTF8EncodedString();
-    }
+    std::string message() { return drawn_text(inspector_->hud(), gv::Hud::Block::BottomLeft); }
     gv::Inspector& inspector() { return *inspector_; }
 
 private:
@@ -182,14 +180,14 @@ TEST_CASE("d forces each level of detail in turn, then the file's ranges again")
 TEST_CASE("s shows the model's statistics, h the keys") {
     GdlviewWindow w({"models/aquarobot/upper_leg_lodh.gdl"});
     gv::Hud& hud = w.inspector().hud();
-    CHECK(hud.top_left()->getNodeMask() == 0u);
+    using Block = gv::Hud::Block;
+    CHECK(hud.drawn(Block::TopLeft) == nullptr);
     w.press('s');
-    CHECK(hud.top_left()->getNodeMask() != 0u);
-    CHECK(hud.top_left()->getText().createUTF8EncodedString().find("triangles") !=
-          std::string::npos);
+    REQUIRE(hud.drawn(Block::TopLeft) != nullptr);
+    CHECK(drawn_text(hud, Block::TopLeft).find("triangles") != std::string::npos);
     w.press('s');
-    CHECK(hud.top_left()->getNodeMask() == 0u);
+    CHECK(hud.drawn(Block::TopLeft) == nullptr);
     w.press('h');
-    CHECK(hud.center()->getNodeMask() != 0u);
-    CHECK(hud.center()->getText().createUTF8EncodedString().find("wireframe") != std::string::npos);
+    REQUIRE(hud.drawn(Block::Center) != nullptr);
+    CHECK(drawn_text(hud, Block::Center).find("wireframe") != std::string::npos);
 }

@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 #include <osg/MatrixTransform>
+#include <osgUtil/SceneView>
+#include <osgViewer/Renderer>
 #include <osgViewer/Viewer>
 
 #include <fstream>
@@ -53,9 +55,7 @@ public:
 
     void press(int key) { press_key(viewer_, key); }
     // The HUD's status line, as on screen.
-    std::string status() const {
-        return scene_->hud().bottom_left()->getText().createUTF8EncodedString();
-    }
+    std::string status() const { return drawn_text(scene_->hud(), gv::Hud::Block::BottomLeft); }
     bool status_says(const std::string& text) const {
         return status().find(text) != std::string::npos;
     }
@@ -287,22 +287,21 @@ TEST_CASE("f shows each foot's probes and contact points, and hides them") {
 TEST_CASE("F1 shows the statistics, h the keys") {
     SimWindow w;
     gv::Hud& hud = w.scene().hud();
-    CHECK(hud.top_left()->getNodeMask() == 0u);
+    using Block = gv::Hud::Block;
+    CHECK(hud.drawn(Block::TopLeft) == nullptr);
     w.press(Key::KEY_F1);
     w.viewer().frame();
-    CHECK(hud.top_left()->getNodeMask() != 0u);
-    CHECK(hud.top_left()->getText().createUTF8EncodedString().find("frames/s") !=
-          std::string::npos);
-    CHECK(hud.top_left()->getText().createUTF8EncodedString().find("triangles") !=
-          std::string::npos);
+    REQUIRE(hud.drawn(Block::TopLeft) != nullptr);
+    CHECK(drawn_text(hud, Block::TopLeft).find("frames/s") != std::string::npos);
+    CHECK(drawn_text(hud, Block::TopLeft).find("triangles") != std::string::npos);
     w.press(Key::KEY_F1);
-    CHECK(hud.top_left()->getNodeMask() == 0u);
-    CHECK(hud.center()->getNodeMask() == 0u);
+    CHECK(hud.drawn(Block::TopLeft) == nullptr);
+    CHECK(hud.drawn(Block::Center) == nullptr);
     w.press('h');
-    CHECK(hud.center()->getNodeMask() != 0u);
-    CHECK(hud.center()->getText().createUTF8EncodedString().find("F3") != std::string::npos);
+    REQUIRE(hud.drawn(Block::Center) != nullptr);
+    CHECK(drawn_text(hud, Block::Center).find("F3") != std::string::npos);
     w.press('h');
-    CHECK(hud.center()->getNodeMask() == 0u);
+    CHECK(hud.drawn(Block::Center) == nullptr);
 }
 
 TEST_CASE("c stops and restarts the camera following the robot") {
@@ -351,6 +350,37 @@ TEST_CASE("every key works while a draw thread draws, as in aquasim's window") {
     CHECK(w.status_says("placement 1994"));
     w.press('r');
     CHECK(w.status_says("t 0.0 s"));
+}
+
+TEST_CASE("with a draw thread, a frame leaves nothing DYNAMIC for the next one to wait on") {
+    // osgViewer holds the next frame's event, update and cull traversals
+    // until the draw thread has drawn every DYNAMIC object of the frame it
+    // culled; the keys' changes and the HUD's texts do without that
+    // (drawn_frames.hpp), so the next step and cull run while the draw
+    // thread sets up this frame's triangles.
+    SimWindow w(osgViewer::ViewerBase::DrawThreadPerContext);
+    auto* renderer = dynamic_cast<osgViewer::Renderer*>(w.viewer().getCamera()->getRenderer());
+    REQUIRE(renderer);
+    auto dynamic_objects = [&] {
+        unsigned n = 0;
+        for (unsigned i = 0; i < 2; ++i)
+            if (osgUtil::SceneView* v = renderer->getSceneView(i)) n += v->getDynamicObjectCount();
+        return n;
+    };
+    for (int k : {int(Key::KEY_F1), int(Key::KEY_F2), int(Key::KEY_F3), int('b'), int('h')}) {
+        w.press(k);
+        w.viewer().frame();
+        INFO("key " << k);
+        CHECK(dynamic_objects() == 0u);
+    }
+    w.walk(5);
+    CHECK(w.status_says("speed 60%"));
+    CHECK(dynamic_objects() == 0u);
+    // The feet's probes and contacts, new every frame, are DYNAMIC while shown.
+    w.press('f');
+    w.viewer().frame();
+    w.viewer().frame();
+    CHECK(dynamic_objects() > 0u);
 }
 
 TEST_CASE(

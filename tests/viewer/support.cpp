@@ -172,4 +172,9 @@ Image grab_frame(osgViewer::Viewer& viewer) {
     return grab->take();
 }
 
+std::string drawn_text(const Hud& hud, Hud::Block block) {
+    const osgText::Text* t = hud.drawn(block);
+    return t ? t->getText().createUTF8EncodedString() : std::string();
+}
+
 }  // namespace gdl::viewer::test

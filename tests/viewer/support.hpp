@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gdl/image.hpp"
+#include "gdl/viewer/overlays.hpp"
 
 #include <string>
 
@@ -39,6 +40,9 @@ bool realize_for_grabs(osgViewer::Viewer& viewer);
 // frame drawn; the next frame as drawn (read back from its colour buffer).
 void press_key(osgViewer::Viewer& viewer, int key);
 Image grab_frame(osgViewer::Viewer& viewer);
+
+// A HUD block's text as the next frame draws it ("" while it is hidden).
+std::string drawn_text(const Hud& hud, Hud::Block block);
 
 // Runs a shell command; returns its exit status (-1 if it did not exit).
 int run(const std::string& command);

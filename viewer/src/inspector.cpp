@@ -32,8 +32,8 @@ Inspector::Inspector(osg::Group* scene, osg::Group* models, ModelStats stats,
     const ViewPoint home = home_view(b);
     fog_ = make_fog(b, (home.eye - home.center).length(), fog_color);
     radius_ = b.radius();
-    hud_.center()->setText(std::string("gdlview keys\n") + gdlview_keys());
-    hud_.center()->setNodeMask(0);
+    hud_.set_text(Hud::Block::Center, std::string("gdlview keys\n") + gdlview_keys());
+    hud_.show(Hud::Block::Center, false);
     show_stats(false);
 }
 
@@ -61,7 +61,7 @@ bool Inspector::handle(const osgGA::GUIEventAdapter& ea, osgGA::GUIActionAdapter
 bool Inspector::key(int k, osgViewer::View& view) {
     switch (k) {
     case 'h':
-        hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0 : ~0u);
+        hud_.show(Hud::Block::Center, !hud_.shown(Hud::Block::Center));
         std::cout << gdlview_keys() << std::flush;
         return true;
     case 's': show_stats(!stats_on_); return true;
@@ -109,23 +109,26 @@ void Inspector::click(osgViewer::View& view, float x, float y) {
 
 void Inspector::set_fog(bool on) {
     fog_on_ = on;
-    scene_->getOrCreateStateSet()->setAttributeAndModes(
-        fog_.get(), fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    edit_state_set(*scene_, drawn_, [&](osg::StateSet& ss) {
+        ss.setAttributeAndModes(fog_.get(),
+                                fog_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    });
 }
 
 void Inspector::say(const std::string& text) {
     message_ = text;
-    hud_.bottom_left()->setText(message_);
+    hud_.set_text(Hud::Block::BottomLeft, message_);
 }
 
 void Inspector::show_stats(bool on) {
     stats_on_ = on;
-    hud_.top_left()->setNodeMask(on ? ~0u : 0u);
+    hud_.show(Hud::Block::TopLeft, on);
 }
 
 void Inspector::frame(const osgGA::GUIEventAdapter& ea, osgViewer::View& view) {
     frame_rate_.tick(ea.getTime());
-    if (stats_on_) hud_.top_left()->setText(statistics_text(frame_rate_.per_second(), stats_));
+    if (stats_on_)
+        hud_.set_text(Hud::Block::TopLeft, statistics_text(frame_rate_.per_second(), stats_));
     if (grab_->ready()) {
         view.getCamera()->setFinalDrawCallback(nullptr);
         const std::string name = "gdlview-" + std::to_string(++shots_) + ".png";
@@ -182,6 +185,7 @@ osg::ref_ptr<Inspector> setup_gdlview_view(osgViewer::Viewer& viewer, osg::Graph
     viewer.addEventHandler(osg_stats.get());
     osg::ref_ptr<Inspector> inspector =
         new Inspector(scene.get(), models_root, stats, look.clear, settings.width, settings.height);
+    inspector->set_frame_stamp(viewer.getFrameStamp());
     inspector->set_fog(settings.fog);
     viewer.addEventHandler(inspector.get());
     return inspector;

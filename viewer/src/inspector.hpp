@@ -37,6 +37,12 @@ public:
     bool fog() const { return fog_on_; }
     void set_fog(bool on);
     Hud& hud() { return hud_; }
+    // The viewer's frame stamp (drawn_frames.hpp): the HUD and the fog key
+    // change what the draw thread reads without DYNAMIC data variance.
+    void set_frame_stamp(const osg::FrameStamp* stamp) {
+        drawn_.set_frame_stamp(stamp);
+        hud_.set_frame_stamp(stamp);
+    }
 
 private:
     bool key(int k, osgViewer::View& view);
@@ -48,6 +54,7 @@ private:
 
     osg::ref_ptr<osg::Group> scene_, models_;
     Hud hud_;
+    DrawnFrames drawn_;  // the scene's StateSet (fog)
     ModelStats stats_;
     LodForcing lods_;
     osg::ref_ptr<osg::Group> overlays_, highlight_;

@@ -189,37 +189,11 @@ osg::ref_ptr<osgText::Text> text_block(osgText::Text::AlignmentType align) {
     // write depth; the HUD has no depth test, so that pass draws nothing.
     t->setEnableDepthWrites(false);
     t->setAlignment(align);
-    t->setDataVariance(osg::Object::DYNAMIC);
     return t;
 }
-// Keeps the centre block's lines aligned on their left and the block
-// centred on `centre_x`: osgText's CENTER alignments centre each line on
-// its own, which scatters a table of keys. The block's width is known only
-// once its text is set, so this runs in the update traversal (after the
-// keys, before the cull), whenever the block is shown.
-class CentredBlock : public osg::DrawableUpdateCallback {
-public:
-    float centre_x = 0;
-    void update(osg::NodeVisitor*, osg::Drawable* drawable) override {
-        auto* text = static_cast<osgText::Text*>(drawable);
-        const osg::BoundingBox& box = text->getBoundingBox();
-        if (!box.valid()) return;
-        osg::Vec3 at = text->getPosition();
-        // Whole pixels: the glyphs are drawn one texel a pixel.
-        const float x = std::round(at.x() + centre_x - (box.xMin() + box.xMax()) / 2);
-        if (x == at.x()) return;
-        at.x() = x;
-        text->setPosition(at);
-    }
-};
-
 }  // namespace
 
-Hud::Hud(int width, int height)
-    : camera_(new osg::Camera),
-      top_left_(text_block(osgText::Text::LEFT_TOP)),
-      center_(text_block(osgText::Text::LEFT_CENTER)),
-      bottom_left_(text_block(osgText::Text::LEFT_BOTTOM)) {
+Hud::Hud(int width, int height) : camera_(new osg::Camera) {
     camera_->setReferenceFrame(osg::Transform::ABSOLUTE_RF);
     camera_->setClearMask(0);  // drawn without the depth test: nothing to clear
     camera_->setRenderOrder(osg::Camera::POST_RENDER);
@@ -227,24 +201,87 @@ Hud::Hud(int width, int height)
     camera_->setViewMatrix(osg::Matrix::identity());
     camera_->setNodeMask(kOverlayMask);
     osg::ref_ptr<osg::Geode> g = new osg::Geode;
-    g->addDrawable(top_left_.get());
-    g->addDrawable(center_.get());
-    g->addDrawable(bottom_left_.get());
+    const osgText::Text::AlignmentType aligns[3] = {
+        osgText::Text::LEFT_TOP, osgText::Text::LEFT_CENTER, osgText::Text::LEFT_BOTTOM};
+    for (std::size_t b = 0; b < slots_.size(); ++b) {
+        for (auto& t : slots_[b].copies) {
+            t = text_block(aligns[b]);
+            g->addDrawable(t.get());
+        }
+        apply_masks(slots_[b]);
+    }
     osg::StateSet* ss = g->getOrCreateStateSet();
     ss->setMode(GL_LIGHTING, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     ss->setMode(GL_DEPTH_TEST, osg::StateAttribute::OFF);
     ss->setMode(GL_FOG, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     camera_->addChild(g.get());
-    center_->setUpdateCallback(new CentredBlock);
     resize(width, height);
 }
 
 void Hud::resize(int width, int height) {
     camera_->setProjectionMatrixAsOrtho2D(0, width, 0, height);
-    top_left_->setPosition({10.f, float(height) - 10.f, 0.f});
-    dynamic_cast<CentredBlock&>(*center_->getUpdateCallback()).centre_x = float(width / 2);
-    center_->setPosition({float(width / 2), float(height / 2), 0.f});
-    bottom_left_->setPosition({10.f, 10.f, 0.f});
+    // Moving a text lays it out again: the texts move to the new size as
+    // they are written again, in copies that no frame in flight draws.
+    width_ = width;
+    height_ = height;
+    for (std::size_t b = 0; b < slots_.size(); ++b)
+        if (slots_[b].chosen) set_text(Block(b), slots_[b].text);
+}
+
+void Hud::place(Block b, osgText::Text& t) const {
+    switch (b) {
+    case Block::TopLeft: t.setPosition({10.f, float(height_) - 10.f, 0.f}); break;
+    case Block::Center: {
+        // The lines aligned on their left, the block centred: osgText's
+        // CENTER alignments centre each line on its own, which scatters a
+        // table of keys. Whole pixels: the glyphs are drawn one texel a pixel.
+        const float cx = float(width_ / 2);
+        t.setPosition({cx, float(height_ / 2), 0.f});
+        const osg::BoundingBox& box = t.getBoundingBox();
+        if (box.valid())
+            t.setPosition(
+                {std::round(2 * cx - (box.xMin() + box.xMax()) / 2), float(height_ / 2), 0.f});
+        break;
+    }
+    case Block::BottomLeft: t.setPosition({10.f, 10.f, 0.f}); break;
+    }
+}
+
+void Hud::set_text(Block b, const std::string& text) {
+    Slot& s = slot(b);
+    const unsigned now = frames_.frame();
+    // One new copy a frame: the one drawn longest ago, which no frame in
+    // flight draws. Written again in the same frame, it is not yet drawn.
+    if (!s.chosen || s.written != now) {
+        s.current = (s.current + 1) % s.copies.size();
+        s.written = now;
+        s.chosen = true;
+    }
+    osgText::Text& t = *s.copies[s.current];
+    t.setText(text);
+    place(b, t);
+    s.text = text;
+    apply_masks(s);
+}
+
+std::string Hud::text(Block b) const { return slot(b).text; }
+
+void Hud::show(Block b, bool on) {
+    Slot& s = slot(b);
+    s.shown = on;
+    apply_masks(s);
+}
+
+bool Hud::shown(Block b) const { return slot(b).shown; }
+
+const osgText::Text* Hud::drawn(Block b) const {
+    const Slot& s = slot(b);
+    return s.shown ? s.copies[s.current].get() : nullptr;
+}
+
+void Hud::apply_masks(Slot& s) {
+    for (std::size_t i = 0; i < s.copies.size(); ++i)
+        s.copies[i]->setNodeMask(s.shown && i == s.current ? ~0u : 0u);
 }
 
 }  // namespace gdl::viewer

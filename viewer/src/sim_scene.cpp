@@ -44,16 +44,6 @@ void set_points(osg::Geometry& g, const std::vector<osg::Vec3>& points) {
 
 osg::Vec3 to_osg(const Vec3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
 
-// The root's StateSet, which F2 and F3 change while the window draws:
-// DYNAMIC, so that with a draw thread the frame after a key waits until the
-// frame before it has been dispatched (OSG holds the next update until every
-// DYNAMIC drawable or StateSet of the last frame is drawn).
-osg::StateSet* toggled_state(osg::Group& root) {
-    osg::StateSet* ss = root.getOrCreateStateSet();
-    ss->setDataVariance(osg::Object::DYNAMIC);
-    return ss;
-}
-
 }  // namespace
 
 SimScene::SimScene(const SimWindowSettings& settings)
@@ -131,9 +121,9 @@ SimScene::SimScene(const SimWindowSettings& settings)
     // then shades no fragment of a face turned away. Key b turns it off.
     set_back_face_culling(true);
     root_->addChild(hud_.camera());
-    hud_.center()->setText(std::string("aquasim keys\n") + sim_window_keys());
-    hud_.center()->setNodeMask(0);
-    hud_.top_left()->setNodeMask(0);
+    hud_.set_text(Hud::Block::Center, std::string("aquasim keys\n") + sim_window_keys());
+    hud_.show(Hud::Block::Center, false);
+    hud_.show(Hud::Block::TopLeft, false);
     const osg::BoundingSphere b = robot_root()->getBound();
     fog_ = make_fog(b, 250.0, kWater);
     fog_->setStart(50.f);
@@ -252,10 +242,11 @@ void SimScene::update() {
     // setText: only when the line changes (every 0.1 s of the walk).
     std::string status = status_line();
     if (status != status_) {
-        hud_.bottom_left()->setText(status);
+        hud_.set_text(Hud::Block::BottomLeft, status);
         status_ = std::move(status);
     }
-    if (stats_on_) hud_.top_left()->setText(statistics_text(frame_rate_.per_second(), stats_));
+    if (stats_on_)
+        hud_.set_text(Hud::Block::TopLeft, statistics_text(frame_rate_.per_second(), stats_));
 }
 
 void SimScene::update_feet() {
@@ -323,8 +314,19 @@ std::string SimScene::status_line() const {
 
 void SimScene::set_fog(bool on) {
     fog_on_ = on;
-    toggled_state(*root_)->setAttributeAndModes(
-        fog_.get(), on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    edit_state_set(*root_, drawn_, [&](osg::StateSet& ss) {
+        ss.setAttributeAndModes(fog_.get(),
+                                on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    });
+    apply_clear();
+}
+
+void SimScene::set_camera(osg::Camera* camera) {
+    camera_ = camera;
+    osg::View* view = camera ? camera->getView() : nullptr;
+    const osg::FrameStamp* stamp = view ? view->getFrameStamp() : nullptr;
+    drawn_.set_frame_stamp(stamp);
+    hud_.set_frame_stamp(stamp);
     apply_clear();
 }
 
@@ -340,25 +342,25 @@ void SimScene::set_show_feet(bool on) {
 
 void SimScene::toggle_stats() {
     stats_on_ = !stats_on_;
-    hud_.top_left()->setNodeMask(stats_on_ ? ~0u : 0u);
+    hud_.show(Hud::Block::TopLeft, stats_on_);
 }
 
-void SimScene::toggle_help() {
-    hud_.center()->setNodeMask(hud_.center()->getNodeMask() ? 0u : ~0u);
-}
+void SimScene::toggle_help() { hud_.show(Hud::Block::Center, !hud_.shown(Hud::Block::Center)); }
 
 void SimScene::toggle_texturing() {
     textures_on_ = !textures_on_;
-    toggled_state(*root_)->setTextureMode(
-        0, GL_TEXTURE_2D,
-        (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) |
-            osg::StateAttribute::OVERRIDE);
+    edit_state_set(*root_, drawn_, [&](osg::StateSet& ss) {
+        ss.setTextureMode(0, GL_TEXTURE_2D,
+                          (textures_on_ ? osg::StateAttribute::ON : osg::StateAttribute::OFF) |
+                              osg::StateAttribute::OVERRIDE);
+    });
 }
 
 void SimScene::set_back_face_culling(bool on) {
     culling_on_ = on;
-    lit_->getOrCreateStateSet()->setMode(GL_CULL_FACE,
-                                         on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    edit_state_set(*lit_, drawn_, [&](osg::StateSet& ss) {
+        ss.setMode(GL_CULL_FACE, on ? osg::StateAttribute::ON : osg::StateAttribute::OFF);
+    });
 }
 
 void SimScene::change_speed(double delta) {

@@ -26,10 +26,9 @@ public:
 
     osg::Group* root() const { return root_.get(); }
     Hud& hud() { return hud_; }
-    void set_camera(osg::Camera* camera) {
-        camera_ = camera;
-        apply_clear();
-    }
+    // The window's camera: its clear colour follows the fog; its view's
+    // frame stamp tells which frames the draw thread may still be drawing.
+    void set_camera(osg::Camera* camera);
 
     // Steps the simulation until it has caught up with `seconds` of real
     // time since the first call (at most a quarter second of steps per
@@ -78,6 +77,7 @@ private:
     osg::ref_ptr<osg::Group> root_, world_;
     osg::ref_ptr<osg::Node> lit_;  // the world and the robots, under the light
     Hud hud_;
+    DrawnFrames drawn_;  // the root's and lit_'s StateSets, changed by keys
     osg::ref_ptr<osg::Fog> fog_;
     osg::ref_ptr<osg::Geometry> segments_, contacts_;
     osg::ref_ptr<osg::Geode> feet_;

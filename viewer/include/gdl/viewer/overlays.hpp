@@ -1,6 +1,7 @@
 // What gdlview draws over a model: normals, bounding boxes, a HUD.
 #pragma once
 
+#include "gdl/viewer/drawn_frames.hpp"
 #include "gdl/viewer/scene_graph.hpp"
 
 #include <osg/Camera>
@@ -9,6 +10,7 @@
 #include <osg/Node>
 #include <osgText/Text>
 
+#include <array>
 #include <string>
 
 namespace gdl::viewer {
@@ -43,18 +45,47 @@ private:
 std::string statistics_text(double frames_per_second, const ModelStats& stats);
 
 // A screen-space HUD of text blocks, drawn last, over everything.
+//
+// Each block is three osgText::Text in turn: a new text is laid out in one
+// that no frame in flight draws (drawn_frames.hpp), so the texts need no
+// DYNAMIC data variance (nor update callbacks, which osgViewer's
+// setSceneData makes DYNAMIC) and the next frame's traversals need not
+// wait for the HUD to be drawn.
 class Hud {
 public:
+    enum class Block { TopLeft, Center, BottomLeft };
+
     Hud(int width, int height);
     osg::Camera* camera() const { return camera_.get(); }
     void resize(int width, int height);
-    osgText::Text* top_left() const { return top_left_.get(); }
-    osgText::Text* center() const { return center_.get(); }
-    osgText::Text* bottom_left() const { return bottom_left_.get(); }
+    // The viewer's frame stamp (DrawnFrames::set_frame_stamp).
+    void set_frame_stamp(const osg::FrameStamp* stamp) { frames_.set_frame_stamp(stamp); }
+
+    void set_text(Block block, const std::string& text);
+    std::string text(Block block) const;
+    void show(Block block, bool on);
+    bool shown(Block block) const;
+    // The copy of the block the next cull draws.
+    const osgText::Text* drawn(Block block) const;
 
 private:
+    struct Slot {
+        std::array<osg::ref_ptr<osgText::Text>, DrawnFrames::kInFlight + 1> copies;
+        std::size_t current = 0;
+        unsigned written = 0;  // the frame `current` was chosen in
+        bool chosen = false;   // whether any frame has chosen one
+        bool shown = true;
+        std::string text;
+    };
+    Slot& slot(Block b) { return slots_[std::size_t(b)]; }
+    const Slot& slot(Block b) const { return slots_[std::size_t(b)]; }
+    void apply_masks(Slot& s);
+    void place(Block b, osgText::Text& t) const;
+
     osg::ref_ptr<osg::Camera> camera_;
-    osg::ref_ptr<osgText::Text> top_left_, center_, bottom_left_;
+    std::array<Slot, 3> slots_;
+    DrawnFrames frames_;
+    int width_ = 0, height_ = 0;
 };
 
 }  // namespace gdl::viewer
