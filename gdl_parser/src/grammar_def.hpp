@@ -127,12 +127,12 @@ auto const loadmatrix_cmd_def = kw("loadmatrix") > numbers(16);
 auto const setcolor_cmd_def = kw("setcolor") > number > number > number > -number;
 
 using MK = ast::MaterialKey;
-auto const material_prop_def = (attr(MK::Emission) >> kw("emission") > numbers(3)) |
-                               (attr(MK::Ambient) >> kw("ambient") > numbers(3)) |
-                               (attr(MK::Diffuse) >> kw("diffuse") > numbers(3)) |
-                               (attr(MK::Specular) >> kw("specular") > numbers(3)) |
-                               (attr(MK::Shininess) >> kw("shininess") > numbers(1)) |
-                               (attr(MK::Alpha) >> kw("alpha") > numbers(1));
+auto const material_prop_def = ((attr(MK::Emission) >> kw("emission")) > numbers(3)) |
+                               ((attr(MK::Ambient) >> kw("ambient")) > numbers(3)) |
+                               ((attr(MK::Diffuse) >> kw("diffuse")) > numbers(3)) |
+                               ((attr(MK::Specular) >> kw("specular")) > numbers(3)) |
+                               ((attr(MK::Shininess) >> kw("shininess")) > numbers(1)) |
+                               ((attr(MK::Alpha) >> kw("alpha")) > numbers(1));
 auto const end_material_def = kw("defend");
 auto const defmaterial_cmd_def = kw("defmaterial") > name > *material_prop > end_material;
 auto const setmaterial_cmd_def = kw("setmaterial") > name;
@@ -143,11 +143,11 @@ auto const min_filter = word_choice_parser{
 auto const mag_filter =
     word_choice_parser{{}, {"point", "bilinear"}, "a filter (point or bilinear)"};
 auto const wrap_mode = word_choice_parser{{}, {"repeat", "clamp"}, "a wrap mode (repeat or clamp)"};
-auto const texture_prop_def = (attr(TK::MinFilter) >> kw("minfilter") > min_filter) |
-                              (attr(TK::MagFilter) >> kw("magfilter") > mag_filter) |
-                              (attr(TK::Wrap) >> kw("wrap") > wrap_mode) |
-                              (attr(TK::WrapS) >> kw("wraps") > wrap_mode) |
-                              (attr(TK::WrapT) >> kw("wrapt") > wrap_mode);
+auto const texture_prop_def = ((attr(TK::MinFilter) >> kw("minfilter")) > min_filter) |
+                              ((attr(TK::MagFilter) >> kw("magfilter")) > mag_filter) |
+                              ((attr(TK::Wrap) >> kw("wrap")) > wrap_mode) |
+                              ((attr(TK::WrapS) >> kw("wraps")) > wrap_mode) |
+                              ((attr(TK::WrapT) >> kw("wrapt")) > wrap_mode);
 auto const end_texture_def = kw("defend");
 auto const deftexture_cmd_def = kw("deftexture") > name > filename > *texture_prop > end_texture;
 auto const settexture_cmd_def = kw("settexture") > name;
@@ -160,8 +160,8 @@ auto const deftexenv_cmd_def = kw("deftexenv") > name > texenv_mode >
 auto const settexenv_cmd_def = kw("settexenv") > name;
 
 using TG = ast::TexGenKind;
-auto const texgen_mode_def = (attr(TG::Linear) >> kw("linear") > numbers(8)) |
-                             (attr(TG::Contour) >> kw("contour") > numbers(8)) |
+auto const texgen_mode_def = ((attr(TG::Linear) >> kw("linear")) > numbers(8)) |
+                             ((attr(TG::Contour) >> kw("contour")) > numbers(8)) |
                              (attr(TG::SphereMap) >> kw("spheremap") >> no_numbers) |
                              (attr(TG::Off) >> kw("off") >> no_numbers);
 auto const texgen_cmd_def = kw("texgen") > texgen_mode;
@@ -171,19 +171,19 @@ auto const bounds_cmd_def = kw("bounds") > number > number > number > number > n
 auto const origin_cmd_def = kw("origin") > number > number > number;
 
 using LK = ast::LightKey;
-auto const light_prop_def = (attr(LK::LColor) >> kw("lcolor") > numbers(3)) |
-                            (attr(LK::Position) >> kw("position") > numbers(4)) |
-                            (attr(LK::SpotDirection) >> kw("spotdirection") > numbers(3)) |
-                            (attr(LK::SpotLight) >> kw("spotlight") > numbers(2));
+auto const light_prop_def = ((attr(LK::LColor) >> kw("lcolor")) > numbers(3)) |
+                            ((attr(LK::Position) >> kw("position")) > numbers(4)) |
+                            ((attr(LK::SpotDirection) >> kw("spotdirection")) > numbers(3)) |
+                            ((attr(LK::SpotLight) >> kw("spotlight")) > numbers(2));
 auto const end_light_def = kw("defend");
 auto const deflight_cmd_def = kw("deflight") > name > *light_prop > end_light;
 auto const setlight_cmd_def = kw("setlight") > name;
 
 using LMK = ast::LModelKey;
-auto const lmodel_prop_def = (attr(LMK::Ambient) >> kw("ambient") > numbers(3)) |
-                             (attr(LMK::LocalViewer) >> kw("localviewer") > numbers(1)) |
-                             (attr(LMK::TwoSide) >> kw("twoside") > numbers(1)) |
-                             (attr(LMK::Attenuation) >> kw("attenuation") > numbers(2));
+auto const lmodel_prop_def = ((attr(LMK::Ambient) >> kw("ambient")) > numbers(3)) |
+                             ((attr(LMK::LocalViewer) >> kw("localviewer")) > numbers(1)) |
+                             ((attr(LMK::TwoSide) >> kw("twoside")) > numbers(1)) |
+                             ((attr(LMK::Attenuation) >> kw("attenuation")) > numbers(2));
 auto const end_lmodel_def = kw("defend");
 auto const deflmodel_cmd_def = kw("deflmodel") > name > *lmodel_prop > end_lmodel;
 auto const setlmodel_cmd_def = kw("setlmodel") > name;
