@@ -81,6 +81,11 @@ def plot(results, worlds, speeds, output, seconds):
     try:
         with os.fdopen(fd, "wb") as fh:
             fig.savefig(fh, format="png", dpi=110)
+        # mkstemp makes the file private (0600); the picture gets the mode
+        # any other new file would (0666 less the umask).
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, output)
     except BaseException:
         os.unlink(tmp)

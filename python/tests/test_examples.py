@@ -43,3 +43,6 @@ def test_the_speed_sweep_plots_both_worlds_to_a_png(tmp_path):
         assert faster[3] >= distance  # faster walks go farther
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
     assert [f.name for f in png.parent.iterdir()] == ["sweep.png"]  # no temporary left
+    umask = os.umask(0)
+    os.umask(umask)
+    assert png.stat().st_mode & 0o777 == 0o666 & ~umask  # as any new file, not mkstemp's 0600
