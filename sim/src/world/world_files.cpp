@@ -168,18 +168,30 @@ Surface make_surface(std::vector<Triangle> triangles, std::uint32_t mask, const 
     s.file = file;
     s.name = name;
     s.mask = mask;
-    s.vertices.reserve(triangles.size() * 3);
-    for (const Triangle& t : triangles)
-        for (const Vec3d& v : t) s.vertices.push_back(v);
-    std::sort(s.vertices.begin(), s.vertices.end(), vec_less);
-    s.vertices.erase(std::unique(s.vertices.begin(), s.vertices.end()), s.vertices.end());
-    auto index_of = [&](const Vec3d& v) {
-        return std::uint32_t(std::lower_bound(s.vertices.begin(), s.vertices.end(), v, vec_less) -
-                             s.vertices.begin());
+    // Each corner with where it came from, sorted once: the distinct
+    // vertices in order, and each corner's index, in one pass (no search a
+    // corner). The comparison is inlined: through a function pointer the
+    // sort of a 2M-triangle terrain's 6M corners took most of its loading.
+    struct Corner {
+        Vec3d v;
+        std::uint32_t at;  // 3 x triangle + corner
     };
+    std::vector<Corner> corners;
+    corners.reserve(triangles.size() * 3);
+    for (const Triangle& t : triangles)
+        for (const Vec3d& v : t) corners.push_back({v, std::uint32_t(corners.size())});
+    std::sort(corners.begin(), corners.end(),
+              [](const Corner& a, const Corner& b) { return vec_less(a.v, b.v); });
+    std::vector<std::uint32_t> index(corners.size());
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+        if (s.vertices.empty() || !(corners[k].v == s.vertices.back()))
+            s.vertices.push_back(corners[k].v);
+        index[corners[k].at] = std::uint32_t(s.vertices.size() - 1);
+    }
+    std::vector<Corner>().swap(corners);
     s.triangles.reserve(triangles.size());
-    for (const Triangle& t : triangles) {
-        std::array<std::uint32_t, 3> i{index_of(t[0]), index_of(t[1]), index_of(t[2])};
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+        std::array<std::uint32_t, 3> i{index[3 * t], index[3 * t + 1], index[3 * t + 2]};
         if (i[0] == i[1] || i[1] == i[2] || i[0] == i[2]) continue;  // a corner repeats
         std::rotate(i.begin(), std::min_element(i.begin(), i.end()), i.end());
         s.triangles.push_back(i);
