@@ -8,11 +8,11 @@
 // OSG's own guard is DYNAMIC data variance: viewer.frame() then returns
 // only once every DYNAMIC drawable and StateSet of the frame it culled has
 // been drawn, and a DYNAMIC StateSet at the root makes that every leaf. On
-// two cores that guard costs the walk in aquasim's window about 6% of its
-// frame rate (bench/README.md): the next frame's simulation step and cull
-// wait for the draw thread's triangle setup, the phase in which llvmpipe's
-// rasterizers idle and a core is free, and then compete with the
-// rasterizers for both cores.
+// two cores, the next frame's simulation step and cull then wait out the
+// draw thread's triangle setup (the phase in which llvmpipe's rasterizers
+// idle and a core is free) and compete with the rasterizers for both cores
+// instead: in aquasim's window the rasterizers waited 527 ms for a core over
+// 240 frames with the guard, 18 ms without (bench/README.md).
 //
 // DrawnFrames lets the main thread change things without that guard: a
 // changed StateSet is a new one (the old one kept alive until no frame in
