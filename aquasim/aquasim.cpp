@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
         "world of NPSGDL2 (or .glb/.gltf/.obj) terrain and water.\n\n"
         "  aquasim --headless [--terrain FILE]... [--water FILE]... [--library FILE.gdl]...\n"
         "          [--robot ROBOT.assembly]\n"
+        "          [--start X,Z[,HEADING]]\n"
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
         "          [--collisions off|report|avoid]\n"
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
         "  aquasim sweep SPEC -o DIR ...     aquasim report DIR ...\n\n"
         "Without --terrain/--water the bundled world (models/terrain: floor and pond) is used;\n"
         "without --robot the bundled robot (models/aquarobot/aquarobot.assembly).\n"
-        "The robot starts at rest on the ground beneath the origin, heading +X.\n",
+        "The robot starts at rest on the ground beneath the origin, heading +X (--start moves\n"
+        "it: a world in its own coordinates, measured terrain, need not hold the origin).\n",
         "aquasim"};
     app.add_flag("--headless", headless,
                  "run without a window (the window needs the viewer build)");
@@ -59,6 +61,13 @@ int main(int argc, char** argv) {
                    "conversion by gdl2gltf (.glb/.gltf, drawn; the simulation runs --assembly)");
     app.add_option("--assembly", s.assembly_path,
                    "the assembly simulated (default: the bundled Aquarobot)");
+    std::vector<double> start;
+    app.add_option("--start", start,
+                   "where the robot starts at rest (and r in the window puts it back): X,Z in cm, "
+                   "the torso's ground position, and optionally its HEADING in degrees from +X "
+                   "toward +Z (default 0,0,0)")
+        ->delimiter(',')
+        ->expected(2, 3);
     app.add_option("--duration", h.duration_s, "simulated seconds (default 60)");
     app.add_option("--dt", s.dt, "fixed time step, s (default 1/30, the thesis' frame rate)");
     app.add_option("--speed", s.speed, "fraction of MAX_SPEED (33.33 cm/s), 0..1 (default 0.6)");
@@ -106,7 +115,8 @@ int main(int argc, char** argv) {
     app.add_option(
            "--camera", camera,
            "the follow camera: AZIMUTH,ELEVATION,DISTANCE (degrees about the vertical "
-           "from +X toward +Z, degrees above the horizontal, cm; default 59.49,24.775,715.9)")
+           "from the start's heading, +X by default, toward +Z; degrees above the horizontal; "
+           "cm; default 59.49,24.775,715.9)")
         ->delimiter(',')
         ->expected(3);
     std::string lod = "auto";
@@ -140,6 +150,7 @@ int main(int argc, char** argv) {
             s.world.water = water;
         }
         for (const auto& l : libraries) s.world.libraries.push_back(l);
+        if (!start.empty()) s.start = {start[0], start[1], start.size() > 2 ? start[2] : 0.0};
         std::string robot_model;  // a conversion of the assembly, drawn in the window
         if (!robot.empty()) {
             if (robot.size() > 9 && robot.compare(robot.size() - 9, 9, ".assembly") == 0) {

@@ -149,6 +149,18 @@ public:
         return out;
     }
 
+    // A world's start: [x, z] cm or [x, z, heading] degrees, finite numbers.
+    std::string start_value(const Node& v) const {
+        const char* what = "a world's 'start' is [x, z] or [x, z, heading]: cm, cm, degrees";
+        if (v.kind != Node::Kind::array || v.items.size() < 2 || v.items.size() > 3) fail(v, what);
+        std::string out;
+        for (const Node& n : v.items) {
+            if (!n.is_number() || !std::isfinite(n.number)) fail(n, what);
+            out += (out.empty() ? "" : ",") + n.text;
+        }
+        return out;
+    }
+
     std::vector<SweepWorld> worlds(const Member& m, const fs::path& base) const {
         expect(m.value, Node::Kind::array, "'worlds'");
         if (m.value.items.empty())
@@ -156,7 +168,7 @@ public:
         std::vector<SweepWorld> out;
         for (const Node& w : m.value.items) {
             expect(w, Node::Kind::table, "each world");
-            check_keys(w, {"name", "terrain", "water", "library"}, "world key");
+            check_keys(w, {"name", "terrain", "water", "library", "start"}, "world key");
             SweepWorld world;
             const Node* name = w.find("name");
             if (!name) fail(w, "a world needs a name");
@@ -180,6 +192,7 @@ public:
                     if (f.key == "library") world.libraries = found;
                 }
             }
+            if (const Node* start = w.find("start")) world.start = start_value(*start);
             out.push_back(std::move(world));
         }
         return out;
@@ -297,6 +310,12 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
             for (const std::string& f : world.water) r.args.insert(r.args.end(), {"--water", f});
             for (const std::string& f : world.libraries)
                 r.args.insert(r.args.end(), {"--library", f});
+            if (!world.start.empty()) {
+                // Only a start given is part of the key: the worlds without
+                // one keep the runs (and seeds) they had before starts existed.
+                key += "start=" + world.start + "\n";
+                r.args.push_back("--start=" + world.start);  // a negative x is no option
+            }
             // A kinematic run (physics off) has no medium: it runs once, for
             // the medium listed first, and its medium is left empty.
             bool kinematic = false, repeated = false;

@@ -32,7 +32,7 @@ public:
 
     void step();               // one frame (nothing once stopped)
     long run(double seconds);  // the frames of `seconds`, the GIL released; frames stepped
-    void reset();              // back to rest at the origin, time 0, no frames
+    void reset();              // back to rest at the start, time 0, no frames
     double time();
 
     // Called with the object locked (Lease).

@@ -50,7 +50,8 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
                                                   py::handle libraries, py::handle assembly,
                                                   py::handle gait, const std::string& placement,
                                                   double speed, double heading, double turn,
-                                                  double dt, std::uint64_t seed, bool ground_truth,
+                                                  const std::vector<double>& start, double dt,
+                                                  std::uint64_t seed, bool ground_truth,
                                                   const std::string& collisions, bool record_frames,
                                                   py::handle physics, const std::string& medium) {
     SimSettings s;
@@ -71,6 +72,10 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
     s.speed = speed;
     s.heading_deg = heading;
     s.turn_deg_per_s = turn;
+    if (start.size() != 2 && start.size() != 3)
+        throw py::value_error("start must be (x, z) or (x, z, heading): cm, cm, degrees; got " +
+                              std::to_string(start.size()) + " numbers");
+    s.start = {start[0], start[1], start.size() > 2 ? start[2] : 0.0};
     s.dt = dt;
     s.seed = seed;
     s.ground_truth = ground_truth;
@@ -135,7 +140,9 @@ const char* kSimulationDoc =
     "of `aquasim --headless`). None for terrain, water, assembly: the bundled world and robot. "
     "terrain/water/libraries: a path or a list of paths. gait: a name (gait_names()) or an "
     "aquasim.Gait. speed: fraction of MAX_SPEED, 0..1; heading: degrees of travel relative to "
-    "the body; turn: degrees per second; dt: seconds a frame, (0, 1]; seed: recorded in the "
+    "the body; turn: degrees per second; start: (x, z) cm or (x, z, heading) where the robot "
+    "starts at rest and reset() puts it back (default the origin, heading +X); dt: seconds a "
+    "frame, (0, 1]; seed: recorded in the "
     "summary. ground_truth: measure every touchdown against the dense terrain (the summary's "
     "penetration and gap). collisions: 'off', 'report' (every part against the terrain and "
     "the others, reported) or 'avoid' (each step walked ahead: no collision; a step that would "
@@ -153,17 +160,17 @@ void bind_simulation(py::module_& m) {
              py::arg("water") = py::none(), py::arg("libraries") = py::none(),
              py::arg("assembly") = py::none(), py::arg("gait") = "tripod",
              py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
-             py::arg("turn") = 0.0, py::arg("dt") = 1.0 / 30, py::arg("seed") = 0,
-             py::arg("ground_truth") = true, py::arg("collisions") = SimSettings{}.collisions,
-             py::arg("record_frames") = true, py::arg("physics") = py::none(),
-             py::arg("medium") = "water")
+             py::arg("turn") = 0.0, py::arg("start") = std::vector<double>{0.0, 0.0, 0.0},
+             py::arg("dt") = 1.0 / 30, py::arg("seed") = 0, py::arg("ground_truth") = true,
+             py::arg("collisions") = SimSettings{}.collisions, py::arg("record_frames") = true,
+             py::arg("physics") = py::none(), py::arg("medium") = "water")
         .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")
         .def("run", &PythonSimulation::run, py::arg("seconds"),
              "Steps round(seconds / dt) frames in C++ with the GIL released, fewer if the robot "
              "stops; returns the number of frames stepped. An exception raised by a Python gait "
              "comes out of run() as itself.")
         .def("reset", &PythonSimulation::reset,
-             "Back to rest at the origin, time 0, no frames, counters cleared; the commands "
+             "Back to rest at the start, time 0, no frames, counters cleared; the commands "
              "given since stay.")
         .def_property_readonly("t", &PythonSimulation::time, "Simulated seconds.")
         .def_property_readonly(

@@ -51,7 +51,8 @@ def test_a_missing_world_or_assembly_raises_aquasim_error_as_the_command_line_sa
 def test_a_world_without_ground_under_the_start_raises_aquasim_error(tmp_path):
     far = tmp_path / "far.gdl"
     far.write_text("polygon 4\n 1000 0 -50\n 1000 0 50\n 1100 0 50\n 1100 0 -50\n")
-    with pytest.raises(aquasim.Error, match="no ground under the robot's start"):
+    with pytest.raises(aquasim.Error, match=r"no ground under the robot's start \(x = 0, z = 0\)"
+                       r".*\(the world spans x 1000\.\.1100, z -50\.\.50 cm\)"):
         aquasim.Simulation(terrain=far)
 
 
@@ -63,6 +64,9 @@ def test_a_world_without_ground_under_the_start_raises_aquasim_error(tmp_path):
     (dict(dt=-1 / 30), "dt must be"),
     (dict(heading=math.inf), "heading must be a finite number"),
     (dict(turn=math.nan), "turn must be a finite number"),
+    (dict(start=(0.0, math.inf)), "start must be finite numbers"),
+    (dict(start=(1.0,)), r"start must be \(x, z\) or \(x, z, heading\)"),
+    (dict(start=(1.0, 2.0, 3.0, 4.0)), r"start must be \(x, z\) or \(x, z, heading\)"),
     (dict(gait="gallop"), r"unknown gait 'gallop' \(known: tripod, wave, ripple\)"),
     (dict(placement="2025"), "unknown placement '2025'"),
 ])

@@ -61,6 +61,23 @@ def test_reset_walks_the_same_walk_again():
     assert np.array_equal(body, sim.body)
 
 
+def test_start_puts_the_robot_where_the_world_is_and_reset_brings_it_back_there(tmp_path):
+    far = tmp_path / "far.gdl"  # measured terrain in its own coordinates: no origin in it
+    far.write_text("polygon 4 normal 0 1 0\n 5000 30 -2600\n 5000 30 -1400\n"
+                   " 6000 30 -1400\n 6000 30 -2600\n")
+    sim = aquasim.Simulation(terrain=far, start=(5200.0, -2000.0, -90.0))
+    x, y, z, roll, pitch, yaw = sim.body
+    assert (x, z, yaw) == pytest.approx((5200, -2000, -90))
+    assert y == pytest.approx(30 + aquasim.ROBOT_HEIGHT, abs=10)
+    sim.run(6)
+    # Heading -90 degrees: from +X toward -Z.
+    assert sim.body[0] == pytest.approx(5200, abs=1) and sim.body[2] < -2000 - 40
+    assert sim.summary()["settings"]["start"] == {"x": 5200.0, "z": -2000.0, "heading_deg": -90.0}
+    sim.reset()
+    assert tuple(sim.body[[0, 2, 5]]) == pytest.approx((5200, -2000, -90))
+    assert aquasim.Simulation(terrain=far, start=(5500, -1500)).body[5] == pytest.approx(0)
+
+
 def test_set_command_changes_the_walk_as_the_windows_keys_do():
     straight, turning = aquasim.Simulation(), aquasim.Simulation()
     straight.run(4), turning.run(4)

@@ -19,7 +19,7 @@ gdl_add_test(NAME sim_gait_test
   LABELS sim TIMEOUT 60)
 gdl_add_test(NAME sim_walk_test
   SOURCES walk_test.cpp
-  LIBS gdl_sim
+  LIBS gdl_sim gdl_test_support
   LABELS sim TIMEOUT 300)
 # Collisions of the whole robot (report, avoid), on worlds of its own.
 gdl_add_test(NAME sim_collision_test

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -130,7 +131,12 @@ TEST_CASE("bad input: a clear error, the README's exit code, and nothing written
         {"--terrain tests/sim/data/missing.gdl", 2, "tests/sim/data/missing.gdl"},
         {"--terrain tests/sim/data/broken.gdl", 2,
          "tests/sim/data/broken.gdl:6:1: error: expected a number"},
-        {"--terrain tests/sim/data/offside.gdl", 2, "no ground under the robot's start"},
+        {"--terrain tests/sim/data/offside.gdl", 2,
+         "no ground under the robot's start (x = 0, z = 0): the world must hold terrain there "
+         "(the world spans x 1000..1400, z -200..200 cm)"},
+        {"--start 1200", 1, "--start"},
+        {"--start 1,2,3,4", 1, "--start"},
+        {"--start 1200,nan", 1, "--start must be finite numbers"},
     };
     for (const Case& c : cases) {
         INFO(c.args);
@@ -168,6 +174,25 @@ TEST_CASE(
            (r.status == 6 && r.err.find("cannot open an OpenGL context") != std::string::npos)));
     CHECK(aquasim("--help > '" + (d / "help.txt").string() + "'", d).status == 0);
     CHECK_THAT(slurp(d / "help.txt"), Catch::Contains("Exit codes:"));
+}
+
+TEST_CASE("--start puts the robot on a world away from the origin, and the summary says where") {
+    fs::path d = scratch("start");
+    REQUIRE(aquasim("--headless -q --duration 4 --terrain tests/sim/data/offside.gdl --start "
+                    "1100,-50,30 --summary '" +
+                        (d / "s.json").string() + "'",
+                    d)
+                .status == 0);
+    auto j = nlohmann::json::parse(slurp(d / "s.json"));
+    CHECK(j["settings"]["start"] ==
+          nlohmann::json({{"x", 1100.0}, {"z", -50.0}, {"heading_deg", 30.0}}));
+    CHECK(j["stopped"] == false);
+    // Heading 30 degrees from +X toward +Z: it walked that way from the start.
+    const double dx = j["final_body"]["x"].get<double>() - 1100,
+                 dz = j["final_body"]["z"].get<double>() + 50;
+    CHECK(std::hypot(dx, dz) > 20);
+    CHECK(std::atan2(dz, dx) * 180 / 3.14159265358979 == Approx(30).margin(0.5));
+    CHECK(j["final_body"]["yaw_deg"].get<double>() == Approx(30).margin(1e-6));
 }
 
 TEST_CASE("where the world ends the summary's stop_reason says why") {

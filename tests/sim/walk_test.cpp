@@ -1,6 +1,8 @@
 // The robot walking: the bundled world, flat ground, a ledge, the world's
 // edge, gait switches, the two foot placements side by side.
+#include "gdl/install_paths.hpp"
 #include "gdl/sim/simulation.hpp"
+#include "test_support.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -158,9 +160,58 @@ TEST_CASE(
     CHECK(sim.time() == t);  // nothing moves once stopped
 }
 
-TEST_CASE("no ground under the start is an error naming it") {
+TEST_CASE("no ground under the start is an error naming it and where the world is") {
     CHECK_THROWS_WITH(Simulation(on("tests/sim/data/offside.gdl")),
-                      Catch::Contains("no ground under the robot's start"));
+                      Catch::Contains("no ground under the robot's start (x = 0, z = 0)") &&
+                          Catch::Contains("the world spans x 1000..1400, z -200..200 cm"));
+    SimSettings s = on("tests/sim/data/offside.gdl");
+    s.start = {1400, 0, 0};  // the body over the edge: three legs' rest places off it
+    CHECK_THROWS_WITH(Simulation(s), Catch::Contains("no ground under leg 1's rest place at "
+                                                     "(1509, 0)"));
+    s.start = {std::nan(""), 0, 0};
+    CHECK_THROWS_WITH(Simulation(s), Catch::Contains("the start must be finite numbers"));
+}
+
+TEST_CASE(
+    "a start elsewhere is the same walk there: the bundled world moved and turned, the "
+    "start with it") {
+    // The bundled world as a unit moved 52 m along +X and 31 m along -Z
+    // and turned 90 degrees about +Y (+X onto -Z): a walk started at the
+    // moved origin heading -Z (-90 degrees) meets the same ground.
+    const std::string root = gdl::bundled_data_root();
+    const std::string dir = gdl::test::scratch_dir("sim/start_elsewhere");
+    const std::string moved = dir + "/moved_world.gdl";
+    gdl::test::write_file(moved, "pushmatrix\nrotate 90 y\ntranslate 5200 0 -3100\nloadunit \"" +
+                                     root + "/models/terrain/world.gdl\"\npopmatrix\n");
+    SimSettings here, there;
+    there.world.terrain = {moved};
+    there.start = {5200, -3100, -90};
+    Simulation a(here), b(there);
+    // A world point of the original at (x, z) is at (5200 + z, -3100 - x).
+    auto mapped = [](const gdl::Vec3d& p) {
+        return gdl::Vec3d(5200 + p.z(), p.y(), -3100 - p.x());
+    };
+    double worst = 0;
+    for (int i = 0; i < 450 && !a.stopped(); ++i) {  // 15 s: a metre and a half of the world
+        a.step();
+        b.step();
+        worst = std::max(worst, (mapped(a.frame().body_pos) - b.frame().body_pos).norm());
+        for (std::size_t l = 0; l < 6; ++l) {
+            worst =
+                std::max(worst, (mapped(a.frame().feet[l].sole) - b.frame().feet[l].sole).norm());
+            CHECK(a.frame().feet[l].contact == b.frame().feet[l].contact);
+        }
+    }
+    CHECK(!b.stopped());
+    CHECK(a.frame().body_pos.x() > 250);          // it walked, along +X here
+    CHECK(b.frame().body_pos.z() < -3100 - 250);  // and along -Z there
+    CHECK(worst < 1e-3);
+    CHECK(a.counters().touchdowns == b.counters().touchdowns);
+    CHECK(b.frame().body_rpy_deg.z() == Approx(a.frame().body_rpy_deg.z() - 90).margin(1e-6));
+    // reset() goes back to the start, not to the origin.
+    b.reset();
+    CHECK(b.frame().body_pos.x() == Approx(5200).margin(1e-9));
+    CHECK(b.frame().body_pos.z() == Approx(-3100).margin(1e-9));
 }
 
 TEST_CASE(

@@ -117,6 +117,43 @@ TEST_CASE("a run's arguments are aquasim's options, the world's files absolute")
     CHECK(bundled->args.front() == "--duration");  // no files: aquasim's bundled world
 }
 
+TEST_CASE("a world's start is its runs' --start and part of their identity, only when given") {
+    const std::string text = spec_text(3, "\"wave\"", "");
+    std::string started = text;
+    started.insert(started.find("terrain = [", started.find("name = \"slope\"")),
+                   "start = [1200, -30.50, 90]\n");
+    auto plain = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("plain.toml", text)));
+    auto runs = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("started.toml", started)));
+    const auto* r = find(runs, "slope", "wave", "improved", "0.3");
+    const auto* before = find(plain, "slope", "wave", "improved", "0.3");
+    REQUIRE(r != nullptr);
+    REQUIRE(before != nullptr);
+    // The numbers' canonical texts, as one argument (a negative x is no option).
+    CHECK(std::count(r->args.begin(), r->args.end(), "--start=1200,-30.5,90") == 1);
+    CHECK(r->id != before->id);
+    CHECK(runs[0].id == plain[0].id);  // the bundled world, no start: its runs as before
+    CHECK(runs[0].args == plain[0].args);
+
+    for (const char* bad : {"start = [1200]", "start = [1, 2, 3, 4]", "start = [1, \"a\"]",
+                            "start = 5", "start = [nan, 0]"}) {
+        INFO(bad);
+        std::string path = write_spec("bad_start.toml",
+                                      "seed = 1\n[options]\nspeed = 0.5\n"
+                                      "[[worlds]]\nname = \"w\"\n" +
+                                          std::string(bad) + "\n");
+        try {
+            gdl::experiments::load_sweep_spec(path);
+            FAIL("no error");
+        } catch (const gdl::ParseError& e) {
+            CHECK(e.line() == 6);
+            CHECK(e.message().find("a world's 'start' is [x, z] or [x, z, heading]") !=
+                  std::string::npos);
+        }
+    }
+}
+
 TEST_CASE("a JSON spec gives the runs of the same TOML spec") {
     auto toml = gdl::experiments::expand_sweep(gdl::experiments::load_sweep_spec(
         write_spec("same.toml", spec_text(9, "\"tripod\", \"ripple\"", ""))));

@@ -280,7 +280,10 @@ osg::Vec3d SimScene::body_position() const {
 ViewPoint SimScene::follow_view() const {
     const osg::Vec3d body = body_position();
     const osg::Vec3d center = body - osg::Vec3d(0, 50, 0);
-    const double kDeg = osg::PI / 180, az = follow_.azimuth_deg * kDeg,
+    // The azimuth turns with the start's heading: a walk started facing
+    // elsewhere is seen as the default walk is.
+    const double kDeg = osg::PI / 180,
+                 az = (follow_.azimuth_deg + sim_->settings().start.heading_deg) * kDeg,
                  el = follow_.elevation_deg * kDeg;
     const osg::Vec3d toward_eye(std::cos(el) * std::cos(az), std::sin(el),
                                 std::cos(el) * std::sin(az));

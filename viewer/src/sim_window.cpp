@@ -25,7 +25,7 @@ const char* sim_window_keys() {
            "  Left / Right turn: +/- 10 degrees per second\n"
            "  g            next gait (tripod, wave, ripple)\n"
            "  m            next foot placement (1994, improved)\n"
-           "  r            reset: back to rest at the origin\n"
+           "  r            reset: back to rest at the start\n"
            "  q / a        camera boom: base joint +/- 10 degrees\n"
            "  w / s        camera boom: link 1 +/- 5 degrees\n"
            "  e / d        camera boom: link 2 +/- 5 degrees\n"

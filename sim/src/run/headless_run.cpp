@@ -64,6 +64,9 @@ std::string check_headless_settings(const HeadlessSettings& h) {
     if (!std::isfinite(s.heading_deg)) return "--heading must be a finite number of degrees";
     if (!std::isfinite(s.turn_deg_per_s))
         return "--turn must be a finite number of degrees per second";
+    if (!std::isfinite(s.start.x) || !std::isfinite(s.start.z) ||
+        !std::isfinite(s.start.heading_deg))
+        return "--start must be finite numbers: X,Z in cm and an optional heading in degrees";
     if (!known(gait_names(), s.gait))
         return "unknown gait '" + s.gait + "' (known: " + joined(gait_names()) + ")";
     if (!known(placement_names(), s.placement))

@@ -147,18 +147,20 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
                        {"z", round3(f.body_pos.z())},
                        {"yaw_deg", round3(f.body_rpy_deg.z())}};
     const SimSettings& s = sim.settings();
-    j["settings"] = {{"gait", s.gait},
-                     {"placement", s.placement},
-                     {"speed", s.speed},
-                     {"heading_deg", s.heading_deg},
-                     {"turn_deg_per_s", s.turn_deg_per_s},
-                     {"dt", s.dt},
-                     {"duration_s", h.duration_s},
-                     {"seed", s.seed},
-                     {"ground_truth", s.ground_truth},
-                     {"collisions", s.collisions},
-                     {"terrain", s.world.terrain},
-                     {"water", s.world.water}};
+    j["settings"] = {
+        {"gait", s.gait},
+        {"placement", s.placement},
+        {"speed", s.speed},
+        {"heading_deg", s.heading_deg},
+        {"turn_deg_per_s", s.turn_deg_per_s},
+        {"start", {{"x", s.start.x}, {"z", s.start.z}, {"heading_deg", s.start.heading_deg}}},
+        {"dt", s.dt},
+        {"duration_s", h.duration_s},
+        {"seed", s.seed},
+        {"ground_truth", s.ground_truth},
+        {"collisions", s.collisions},
+        {"terrain", s.world.terrain},
+        {"water", s.world.water}};
     return j.dump(2) + "\n";
 }
 

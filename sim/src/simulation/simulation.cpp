@@ -6,6 +6,7 @@
 #include "gdl/install_paths.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -24,6 +25,15 @@ void check_settings(const SimSettings& s) {
         throw Error("the heading must be a finite number of degrees");
     if (!std::isfinite(s.turn_deg_per_s))
         throw Error("the turn rate must be a finite number of degrees per second");
+    if (!std::isfinite(s.start.x) || !std::isfinite(s.start.z) ||
+        !std::isfinite(s.start.heading_deg))
+        throw Error("the start must be finite numbers: x and z in cm, a heading in degrees");
+}
+
+std::string number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
 }
 
 std::shared_ptr<const World> load_world(const SimSettings& s) {
@@ -70,7 +80,7 @@ void Simulation::reset() {
     s.stopped = false;
     s.stop_reason.clear();
     s.in_step = false;
-    s.body = PlanarPose{};
+    s.body = s.settings.start;
     s.body_speed = 0;
     if (s.next_gait) s.gait = std::move(s.next_gait);
     s.gait->reset();
@@ -84,20 +94,24 @@ void Simulation::reset() {
     s.leaving_ground = {};
     s.stood = {};
 
-    // The robot at rest on the ground beneath the origin: each pad placed
-    // on the terrain under its rest place, as the thesis dropped the robot
-    // onto its terrain at the start.
-    if (!s.world->ground_below(0, 0))
-        throw Error(
-            "no ground under the robot's start (x = 0, z = 0): the world must hold terrain there");
+    // The robot at rest on the ground beneath its start (the origin by
+    // default): each pad placed on the terrain under its rest place, as the
+    // thesis dropped the robot onto its terrain at the start.
+    const gdl::Box world = s.world->bounds();
+    const std::string extent = " (the world spans x " + number(world.min.x()) + ".." +
+                               number(world.max.x()) + ", z " + number(world.min.z()) + ".." +
+                               number(world.max.z()) + " cm)";
+    if (!s.world->ground_below(s.body.x, s.body.z))
+        throw Error("no ground under the robot's start (x = " + number(s.body.x) +
+                    ", z = " + number(s.body.z) + "): the world must hold terrain there" + extent);
     for (int leg = 0; leg < 6; ++leg) {
-        auto [x, z] = s.neutral[std::size_t(leg)];
+        auto [x, z] = to_world(s.body, s.neutral[std::size_t(leg)]);
         auto g = s.world->ground_below(x, z);
         if (!g)
             throw Error("no ground under leg " + std::to_string(leg + 1) + "'s rest place at (" +
-                        std::to_string(x) + ", " + std::to_string(z) +
-                        "): the world must hold terrain there");
-        FootProbe probe{g->point, 0, true, false};
+                        number(x) + ", " + number(z) + "): the world must hold terrain there" +
+                        extent);
+        FootProbe probe{g->point, -s.body.heading_deg, true, false};
         std::optional<PadContact> c = s.placement->place(s.world->query(), probe, nullptr);
         FootState& f = s.feet[std::size_t(leg)];
         f = FootState{};
@@ -107,7 +121,7 @@ void Simulation::reset() {
         f.ground_y = g->point.y();
         s.target_sole[std::size_t(leg)] = f.sole;
         s.target_normal[std::size_t(leg)] = f.normal;
-        s.foot_heading[std::size_t(leg)] = 0;
+        s.foot_heading[std::size_t(leg)] = s.body.heading_deg;
         s.angles[std::size_t(leg)] = s.kin->angles(s.posture, leg);
     }
     settle_body(s, s.settings.dt, true);

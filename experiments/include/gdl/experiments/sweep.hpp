@@ -30,6 +30,9 @@ struct SweepWorld {
     // part of each run's identity, so a world given other files under the
     // same name gets new runs, while moving spec and worlds together keeps them.
     std::string files_as_given;
+    // `start = [x, z]` or `[x, z, heading]`: each run's --start ("x,z[,h]",
+    // the numbers' canonical texts); empty: aquasim's default, the origin.
+    std::string start;
 };
 
 // One option of aquasim and the values the sweep takes it through, each in

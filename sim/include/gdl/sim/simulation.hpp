@@ -6,7 +6,8 @@
 // one class.
 //
 // Frames: the world's (GDL: X right, Y up, Z toward the viewer, cm). The
-// robot starts at rest on the ground beneath the origin, heading +X.
+// robot starts at rest on the ground beneath SimSettings::start (the origin,
+// heading +X, unless set).
 #pragma once
 
 #include "gdl/assembly.hpp"
@@ -34,6 +35,12 @@ struct SimSettings {
     double speed = 0.6;         // fraction of MAX_SPEED, 0..1
     double heading_deg = 0;     // direction of travel relative to the body (0 = +X at the start)
     double turn_deg_per_s = 0;  // heading rate, positive from +X toward +Z
+    // Where the robot starts at rest, and where reset() puts it back: the
+    // torso origin's ground position (world x, z cm) and the body's heading
+    // (degrees from +X toward +Z). The default, the origin heading +X, is the
+    // thesis' start; a world elsewhere (measured terrain in its own
+    // coordinates) needs its own.
+    PlanarPose start{};
     std::string gait = "tripod";
     std::string placement = "improved";
     std::uint64_t seed = 0;    // recorded; the simulation itself draws no random numbers
@@ -142,7 +149,7 @@ public:
     void set_placement(std::unique_ptr<FootPlacement> placement);
     const Gait& gait() const;
     const FootPlacement& placement() const;
-    void reset();  // back to rest at the origin, time 0, counters cleared
+    void reset();  // back to rest at the start, time 0, counters cleared
 
     // The segments the placement cast for `leg` (0..5) in the last frame.
     const std::vector<Segment>& cast_segments(int leg) const;

@@ -11,8 +11,8 @@
 namespace gdl::viewer {
 
 // Where the follow camera stands, around the point 50 cm below the robot's
-// body: degrees about the vertical from +X toward +Z, degrees above the
-// horizontal, and centimetres away.
+// body: degrees about the vertical from the start's heading (+X by
+// default) toward +Z, degrees above the horizontal, and centimetres away.
 struct FollowCamera {
     double azimuth_deg = 59.49, elevation_deg = 24.775, distance_cm = 715.9;
 };
