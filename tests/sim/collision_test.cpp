@@ -253,6 +253,45 @@ TEST_CASE(
     }
 }
 
+TEST_CASE("avoid keeps every touchdown as it was walked ahead: its time, its leg, its measure") {
+    // Flat ground: nothing to avoid, so avoid walks report's walk, and sets
+    // down and measures the same feet at the same times.
+    Simulation report(on("tests/sim/data/flat.gdl", "report")),
+        avoid(on("tests/sim/data/flat.gdl", "avoid"));
+    for (int i = 0; i < 600; ++i) {
+        report.step();
+        avoid.step();
+    }
+    const std::vector<Touchdown>&a = report.touchdowns(), &b = avoid.touchdowns();
+    REQUIRE(b.size() == std::size_t(avoid.counters().touchdowns));
+    REQUIRE(b.size() == a.size());
+    REQUIRE(b.size() >= 6 * 5);
+    for (std::size_t k = 0; k < b.size(); ++k) {
+        INFO("touchdown " << k);
+        CHECK(b[k].t == a[k].t);
+        CHECK(b[k].leg == a[k].leg);
+        CHECK(b[k].pad.sole_center == a[k].pad.sole_center);
+        CHECK(b[k].truth.valid);
+        CHECK(b[k].truth.penetration_cm == a[k].truth.penetration_cm);
+        CHECK(b[k].early_contact_cm == a[k].early_contact_cm);
+    }
+    CHECK(b.front().t > 0);
+    // And where avoid changes the walk (the bundled world's rocks), each of
+    // its touchdowns is still one the walk made, in order and measured.
+    SimSettings bundled;
+    bundled.collisions = "avoid";
+    bundled.heading_deg = 180;
+    Simulation rocks(bundled);
+    for (int i = 0; i < 900; ++i) rocks.step();
+    const std::vector<Touchdown>& r = rocks.touchdowns();
+    REQUIRE(r.size() == std::size_t(rocks.counters().touchdowns));
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        INFO("touchdown " << k);
+        CHECK(r[k].truth.valid);
+        CHECK(r[k].t > (k ? r[k - 1].t - 1e-9 : 0.0));
+    }
+}
+
 TEST_CASE("an unknown collision mode is an error naming the known ones") {
     CHECK_THROWS_WITH(Simulation(on("tests/sim/data/flat.gdl", "maybe")),
                       Catch::Contains("known: off, report, avoid"));

@@ -119,11 +119,14 @@ StepOutcome walk_step(Simulation::State& s, double margin,
             s.t += s.settings.dt;
             for (auto& c : s.cast) c.clear();
         }
+        const std::size_t set_down = s.touchdowns.size();
         move_robot(s);
         ++s.counters.frames;
         finish_frame(s);
         const std::vector<PartPair> onsets = check_collisions(s);
-        frames.push_back({snapshot(s), std::move(s.limits_seen)});
+        frames.push_back({snapshot(s),
+                          std::move(s.limits_seen),
+                          {s.touchdowns.begin() + std::ptrdiff_t(set_down), s.touchdowns.end()}});
         s.limits_seen.clear();
         if (!onsets.empty()) {
             o.onset = onsets.front();
@@ -211,6 +214,9 @@ std::optional<std::string> look_ahead(Simulation::State& s) {
 bool take_frame_ahead(Simulation::State& s) {
     if (s.ahead_next >= s.ahead.size()) return false;
     const Simulation::State::Ahead& a = s.ahead[s.ahead_next++];
+    // The frame's touchdowns as they were measured when it was walked
+    // (restore alone would only grow the list to their count).
+    s.touchdowns.insert(s.touchdowns.end(), a.touchdowns.begin(), a.touchdowns.end());
     restore(s, a.state);
     for (const auto& [leg, sole] : a.limits) s.gait->ball_joint_limited(leg, sole);
     if (s.ahead_next == s.ahead.size()) s.ahead.clear(), s.ahead_next = 0;

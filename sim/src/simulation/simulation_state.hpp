@@ -110,11 +110,13 @@ struct RobotSnapshot {
     std::array<LegAngles, 6> angles{};
     std::vector<Mat4d> world_tf;
 };
-// A frame look_ahead walked, and the ball-joint limits the gait is told of
-// when it is taken (leg, sole).
+// A frame look_ahead walked, the ball-joint limits the gait is told of
+// when it is taken (leg, sole), and the touchdowns it set down (measured as
+// it was walked: taking it appends them).
 struct Simulation::State::Ahead {
     RobotSnapshot state;
     std::vector<std::pair<int, Vec3d>> limits;
+    std::vector<Touchdown> touchdowns;
 };
 RobotSnapshot snapshot(const Simulation::State& s);
 void restore(Simulation::State& s, const RobotSnapshot& was);
