@@ -14,6 +14,7 @@
 
 #include "gdl/command_line.hpp"
 #include "gdl/huge_pages.hpp"
+#include "gdl/length_unit.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -32,9 +33,9 @@ int main(int argc, char** argv) {
     std::string robot, physics, medium = "water";
     CLI::App app{
         "aquasim: the Aquarobot, a six-legged underwater walker (Goetz 1994), walking over a\n"
-        "world of NPSGDL2 (or .glb/.gltf/.obj) terrain and water.\n\n"
+        "world of NPSGDL2 (or .glb/.gltf/.obj/.stl/.ply/.off) terrain and water.\n\n"
         "  aquasim --headless [--terrain FILE]... [--water FILE]... [--library FILE.gdl]...\n"
-        "          [--robot ROBOT.assembly]\n"
+        "          [--robot ROBOT.assembly] [--world-unit cm|m|mm|km|in|ft]\n"
         "          [--start X,Z[,HEADING]]\n"
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
@@ -56,6 +57,10 @@ int main(int argc, char** argv) {
     app.add_option("--water", water, "water file (every triangle water)")->allow_extra_args(false);
     app.add_option("--library", libraries, "NPSGDL2 definitions loaded before each .gdl world file")
         ->allow_extra_args(false);
+    std::string world_unit = "cm";
+    app.add_option("--world-unit", world_unit,
+                   "the length unit of world files whose format states none (NPSGDL2, OBJ, STL, "
+                   "PLY, OFF): cm (default), m, mm, km, in or ft; a glTF is in metres");
     app.add_option("--robot", robot,
                    "the robot: an .assembly (simulated and drawn), or in the window its "
                    "conversion by gdl2gltf (.glb/.gltf, drawn; the simulation runs --assembly)");
@@ -150,6 +155,10 @@ int main(int argc, char** argv) {
             s.world.water = water;
         }
         for (const auto& l : libraries) s.world.libraries.push_back(l);
+        if (!gdl::metres_per_unit(world_unit))
+            throw gdl::UsageError("--world-unit " + world_unit + ": expected a length unit (" +
+                                  gdl::known_length_units() + ")");
+        s.world.unit = world_unit;
         if (!start.empty()) s.start = {start[0], start[1], start.size() > 2 ? start[2] : 0.0};
         std::string robot_model;  // a conversion of the assembly, drawn in the window
         if (!robot.empty()) {

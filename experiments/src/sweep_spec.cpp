@@ -3,6 +3,7 @@
 #include "gdl/experiments/sweep.hpp"
 
 #include "gdl/diagnostics.hpp"
+#include "gdl/length_unit.hpp"
 #include "sweep_spec_tree.hpp"
 
 #include <algorithm>
@@ -168,7 +169,7 @@ public:
         std::vector<SweepWorld> out;
         for (const Node& w : m.value.items) {
             expect(w, Node::Kind::table, "each world");
-            check_keys(w, {"name", "terrain", "water", "library", "start"}, "world key");
+            check_keys(w, {"name", "terrain", "water", "library", "start", "unit"}, "world key");
             SweepWorld world;
             const Node* name = w.find("name");
             if (!name) fail(w, "a world needs a name");
@@ -193,6 +194,11 @@ public:
                 }
             }
             if (const Node* start = w.find("start")) world.start = start_value(*start);
+            if (const Node* unit = w.find("unit")) {
+                if (unit->kind != Node::Kind::string || !metres_per_unit(unit->text))
+                    fail(*unit, "a world's 'unit' is a length unit: " + known_length_units());
+                world.unit = unit->text;
+            }
             out.push_back(std::move(world));
         }
         return out;
@@ -310,6 +316,11 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
             for (const std::string& f : world.water) r.args.insert(r.args.end(), {"--water", f});
             for (const std::string& f : world.libraries)
                 r.args.insert(r.args.end(), {"--library", f});
+            if (!world.unit.empty()) {
+                // As the start: only a unit given is part of the key.
+                key += "unit=" + world.unit + "\n";
+                r.args.insert(r.args.end(), {"--world-unit", world.unit});
+            }
             if (!world.start.empty()) {
                 // Only a start given is part of the key: the worlds without
                 // one keep the runs (and seeds) they had before starts existed.

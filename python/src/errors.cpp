@@ -19,6 +19,9 @@ std::string without_final_newline(std::string s) {
 
 std::string as_keywords(std::string message) {
     for (std::size_t at; (at = message.find("--")) != std::string::npos;) message.erase(at, 2);
+    // The one option whose keyword is spelt otherwise.
+    for (std::size_t at; (at = message.find("world-unit")) != std::string::npos;)
+        message[at + 5] = '_';
     return message;
 }
 

@@ -46,14 +46,12 @@ void check_values(SimSettings s, bool gait_is_object) {
         throw py::value_error(as_keywords(problem));
 }
 
-std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle water,
-                                                  py::handle libraries, py::handle assembly,
-                                                  py::handle gait, const std::string& placement,
-                                                  double speed, double heading, double turn,
-                                                  const std::vector<double>& start, double dt,
-                                                  std::uint64_t seed, bool ground_truth,
-                                                  const std::string& collisions, bool record_frames,
-                                                  py::handle physics, const std::string& medium) {
+std::unique_ptr<PythonSimulation> make_simulation(
+    py::handle terrain, py::handle water, py::handle libraries, py::handle assembly,
+    const std::string& world_unit, py::handle gait, const std::string& placement, double speed,
+    double heading, double turn, const std::vector<double>& start, double dt, std::uint64_t seed,
+    bool ground_truth, const std::string& collisions, bool record_frames, py::handle physics,
+    const std::string& medium) {
     SimSettings s;
     // As aquasim's options: a terrain or water replaces the bundled world;
     // libraries add to whichever world it is.
@@ -64,6 +62,7 @@ std::unique_ptr<PythonSimulation> make_simulation(py::handle terrain, py::handle
         s.world.water = w;
     }
     for (auto& l : paths(libraries, "libraries")) s.world.libraries.push_back(l);
+    s.world.unit = world_unit;
     if (!assembly.is_none())
         s.assembly_path = py::str(py::module_::import("os").attr("fspath")(assembly));
     const bool gait_is_name = py::isinstance<py::str>(gait);
@@ -138,7 +137,9 @@ auto locked(Read read) {
 const char* kSimulationDoc =
     "The Aquarobot walking over a world, one fixed time step after another (the simulation "
     "of `aquasim --headless`). None for terrain, water, assembly: the bundled world and robot. "
-    "terrain/water/libraries: a path or a list of paths. gait: a name (gait_names()) or an "
+    "terrain/water/libraries: a path or a list of paths. world_unit: the length unit of world "
+    "files whose format states none (NPSGDL2, OBJ, STL, PLY, OFF): 'cm' (default), 'm', 'mm', "
+    "'km', 'in', 'ft'; a glTF is in metres. gait: a name (gait_names()) or an "
     "aquasim.Gait. speed: fraction of MAX_SPEED, 0..1; heading: degrees of travel relative to "
     "the body; turn: degrees per second; start: (x, z) cm or (x, z, heading) where the robot "
     "starts at rest and reset() puts it back (default the origin, heading +X); dt: seconds a "
@@ -158,10 +159,11 @@ void bind_simulation(py::module_& m) {
     py::class_<PythonSimulation>(m, "Simulation", kSimulationDoc)
         .def(py::init(&make_simulation), py::kw_only(), py::arg("terrain") = py::none(),
              py::arg("water") = py::none(), py::arg("libraries") = py::none(),
-             py::arg("assembly") = py::none(), py::arg("gait") = "tripod",
-             py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
-             py::arg("turn") = 0.0, py::arg("start") = std::vector<double>{0.0, 0.0, 0.0},
-             py::arg("dt") = 1.0 / 30, py::arg("seed") = 0, py::arg("ground_truth") = true,
+             py::arg("assembly") = py::none(), py::arg("world_unit") = "cm",
+             py::arg("gait") = "tripod", py::arg("placement") = "improved", py::arg("speed") = 0.6,
+             py::arg("heading") = 0.0, py::arg("turn") = 0.0,
+             py::arg("start") = std::vector<double>{0.0, 0.0, 0.0}, py::arg("dt") = 1.0 / 30,
+             py::arg("seed") = 0, py::arg("ground_truth") = true,
              py::arg("collisions") = SimSettings{}.collisions, py::arg("record_frames") = true,
              py::arg("physics") = py::none(), py::arg("medium") = "water")
         .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")

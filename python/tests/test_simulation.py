@@ -78,6 +78,20 @@ def test_start_puts_the_robot_where_the_world_is_and_reset_brings_it_back_there(
     assert aquasim.Simulation(terrain=far, start=(5500, -1500)).body[5] == pytest.approx(0)
 
 
+def test_world_unit_reads_measured_terrain_in_metres(tmp_path):
+    grid = tmp_path / "ground_m.ply"  # 10 m square, numbers in metres, no unit stated
+    grid.write_text("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 2\n"
+                    "property list uchar int vertex_indices\nend_header\n"
+                    "-5 0.2 -5\n-5 0.2 5\n5 0.2 5\n5 0.2 -5\n3 0 1 2\n3 0 2 3\n")
+    sim = aquasim.Simulation(terrain=grid, world_unit="m")
+    assert sim.body[1] == pytest.approx(20 + aquasim.ROBOT_HEIGHT, abs=10)
+    sim.run(5)
+    assert sim.summary()["settings"]["world_unit"] == "m" and not sim.stopped
+    with pytest.raises(aquasim.Error, match="another unit than cm"):
+        aquasim.Simulation(terrain=grid)  # 10 cm across: smaller than the robot
+
+
 def test_set_command_changes_the_walk_as_the_windows_keys_do():
     straight, turning = aquasim.Simulation(), aquasim.Simulation()
     straight.run(4), turning.run(4)

@@ -137,6 +137,13 @@ TEST_CASE("bad input: a clear error, the README's exit code, and nothing written
         {"--start 1200", 1, "--start"},
         {"--start 1,2,3,4", 1, "--start"},
         {"--start 1200,nan", 1, "--start must be finite numbers"},
+        {"--world-unit furlong", 1,
+         "--world-unit furlong: expected a length unit (m, cm, mm, km, in, ft)"},
+        {"--terrain tests/sim/data/offside.gdl --world-unit m", 2,
+         "(the world spans x 100000..140000, z -20000..20000 cm)"},
+        {"--terrain tests/sim/data/offside.gdl --world-unit mm", 2,
+         "(the world spans x 100..140, z -20..20 cm); a world smaller than the robot may be in "
+         "another unit than cm"},
     };
     for (const Case& c : cases) {
         INFO(c.args);

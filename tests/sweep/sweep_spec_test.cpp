@@ -136,6 +136,28 @@ TEST_CASE("a world's start is its runs' --start and part of their identity, only
     CHECK(runs[0].id == plain[0].id);  // the bundled world, no start: its runs as before
     CHECK(runs[0].args == plain[0].args);
 
+    std::string metres = text;
+    metres.insert(metres.find("terrain = [", metres.find("name = \"slope\"")), "unit = \"m\"\n");
+    auto in_m = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("metres.toml", metres)));
+    const auto* m = find(in_m, "slope", "wave", "improved", "0.3");
+    REQUIRE(m != nullptr);
+    const auto unit = std::find(m->args.begin(), m->args.end(), "--world-unit");
+    REQUIRE(unit != m->args.end());
+    REQUIRE(unit + 1 != m->args.end());
+    CHECK(*(unit + 1) == "m");
+    CHECK(m->id != before->id);
+    for (const char* bad : {"unit = \"furlong\"", "unit = 3"}) {
+        INFO(bad);
+        std::string path = write_spec("bad_unit.toml",
+                                      "seed = 1\n[options]\nspeed = 0.5\n"
+                                      "[[worlds]]\nname = \"w\"\n" +
+                                          std::string(bad) + "\n");
+        CHECK_THROWS_WITH(
+            gdl::experiments::load_sweep_spec(path),
+            Catch::Contains(":6:") && Catch::Contains("a world's 'unit' is a length unit: m, cm"));
+    }
+
     for (const char* bad : {"start = [1200]", "start = [1, 2, 3, 4]", "start = [1, \"a\"]",
                             "start = 5", "start = [nan, 0]"}) {
         INFO(bad);

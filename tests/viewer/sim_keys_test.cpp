@@ -10,11 +10,13 @@
 #include "gdl/viewer/render.hpp"
 
 #include <catch2/catch.hpp>
+#include <osg/ComputeBoundsVisitor>
 #include <osg/MatrixTransform>
 #include <osgUtil/SceneView>
 #include <osgViewer/Renderer>
 #include <osgViewer/Viewer>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -405,4 +407,40 @@ TEST_CASE(
     w.viewer().frame();
     CHECK(w.status_says("collisions 0"));
     CHECK_FALSE(w.scene().drawn_as_colliding("leg1.knee"));
+}
+
+TEST_CASE(
+    "a world in metres (--world-unit m) is drawn where it is simulated, and a --start's heading "
+    "turns the follow camera with it") {
+    ensure_display();
+    const std::string dir = scratch_dir("sim_world_unit");
+    const std::string ply = dir + "/ground_m.ply";  // 12 m square at y = 0.3 m, no unit stated
+    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 2\n"
+                          "property list uchar int vertex_indices\nend_header\n"
+                          "-2 0.3 -4\n-2 0.3 8\n10 0.3 8\n10 0.3 -4\n3 0 1 2\n3 0 2 3\n";
+    gv::SimWindowSettings settings;
+    settings.sim.world = gdl::sim::WorldFiles{{ply}, {}, {}, {}};
+    settings.sim.world.unit = "m";
+    settings.sim.start = {400, 200, 30};
+    settings.width = kWidth;
+    settings.height = kHeight;
+    gv::SimScene scene(settings);
+    // The simulation's world: 1200 cm square; the drawing's, the same.
+    osg::ComputeBoundsVisitor bounds;
+    scene.root()->accept(bounds);
+    const osg::BoundingBox& b = bounds.getBoundingBox();
+    CHECK(b.xMin() == Approx(-200).margin(0.01));
+    CHECK(b.xMax() == Approx(1000).margin(0.01));
+    CHECK(b.zMin() == Approx(-400).margin(0.01));
+    CHECK(b.zMax() == Approx(800).margin(0.01));
+    const osg::Vec3d body = scene.body_position();
+    CHECK(body.x() == Approx(400));
+    CHECK(body.z() == Approx(200));
+    CHECK(body.y() == Approx(30 + gdl::sim::kRobotHeight).margin(10));
+    // The camera stands where it stands for a start heading +X, turned by 30.
+    const gv::ViewPoint v = scene.follow_view();
+    const osg::Vec3d away = v.eye - v.center;
+    CHECK(std::atan2(away.z(), away.x()) * 180 / osg::PI ==
+          Approx(gv::FollowCamera{}.azimuth_deg + 30).margin(1e-9));
 }

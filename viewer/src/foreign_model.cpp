@@ -118,9 +118,11 @@ std::map<std::string, std::optional<GdlPhong>> gdl_materials(const std::string& 
 
 class Converter {
 public:
+    // `plain`: a format that holds no materials (STL, PLY, OFF), whose
+    // reader's stand-in (PLY's: white, ambient 1) would wash the model out.
     Converter(const aiScene& s, std::string dir,
-              std::map<std::string, std::optional<GdlPhong>> phong)
-        : s_(s), dir_(std::move(dir)), phong_(std::move(phong)) {}
+              std::map<std::string, std::optional<GdlPhong>> phong, bool plain)
+        : s_(s), dir_(std::move(dir)), phong_(std::move(phong)), plain_(plain) {}
 
     ForeignModel run() {
         out_.root = new osg::Group;
@@ -234,6 +236,12 @@ private:
                              {p.specular[0], p.specular[1], p.specular[2], diffuse.a()});
             mat->setShininess(osg::Material::FRONT_AND_BACK, std::clamp(p.shininess, 0.f, 128.f));
         }
+        if (plain_) {  // OBJ's default look: a mid grey, lit
+            mat->setDiffuse(osg::Material::FRONT_AND_BACK, {0.6f, 0.6f, 0.6f, 1.f});
+            mat->setAmbient(osg::Material::FRONT_AND_BACK, {0.2f, 0.2f, 0.2f, 1.f});
+            mat->setSpecular(osg::Material::FRONT_AND_BACK, {0, 0, 0, 1});
+            mat->setEmission(osg::Material::FRONT_AND_BACK, {0, 0, 0, 1});
+        }
         if (colors) mat->setColorMode(osg::Material::DIFFUSE);
         ss->setAttributeAndModes(mat.get(), osg::StateAttribute::ON);
         const bool unlit = lines_only || shading == aiShadingMode_NoShading;
@@ -285,6 +293,7 @@ private:
     const aiScene& s_;
     std::string dir_;
     std::map<std::string, std::optional<GdlPhong>> phong_;  // by material name
+    bool plain_ = false;
     ForeignModel out_;
     std::map<std::tuple<unsigned, bool, bool, bool>, osg::ref_ptr<osg::StateSet>> states_;
     std::map<std::string, osg::ref_ptr<osg::Texture2D>> textures_;
@@ -295,10 +304,16 @@ private:
 ForeignModel read_with_assimp(const std::string& path) {
     Assimp::Importer importer;
     // Flat normals where the file has none: glTF leaves them out of flat
-    // facets and tells readers to compute them (gdl2gltf does so).
-    const aiScene* s = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_GenNormals);
+    // facets and tells readers to compute them (gdl2gltf does so). An STL
+    // facet's normal is a hint many writers leave at 0 0 0: it is computed
+    // from the facet's winding, as STL readers do.
+    const std::string ext = osgDB::getLowerCaseFileExtension(path);
+    const unsigned flags = aiProcess_Triangulate | aiProcess_GenNormals |
+                           (ext == "stl" ? unsigned(aiProcess_ForceGenNormals) : 0u);
+    const aiScene* s = importer.ReadFile(path, flags);
     if (!s || !s->mRootNode) throw Error(path + ": " + importer.GetErrorString());
-    ForeignModel m = Converter(*s, osgDB::getFilePath(path), gdl_materials(path)).run();
+    const bool plain = ext == "stl" || ext == "ply" || ext == "off";
+    ForeignModel m = Converter(*s, osgDB::getFilePath(path), gdl_materials(path), plain).run();
     m.root->setName(path);
     m.scale = model_file_scale(path, 0.01);
     if (m.scale != 1) {  // a glTF in metres, drawn in the models' centimetres

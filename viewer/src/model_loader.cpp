@@ -15,7 +15,8 @@ ModelKind model_kind(const std::string& path) {
     if (ext == "gdl") return ModelKind::Gdl;
     if (is_assembly_path(path)) return ModelKind::Assembly;
     // OSG 3.6 has no glTF reader; assimp also takes what OSG does not know.
-    if (ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "3mf" || ext == "x3d")
+    if (ext == "glb" || ext == "gltf" || ext == "fbx" || ext == "3mf" || ext == "x3d" ||
+        ext == "off" || ext == "stl" || ext == "ply")
         return ModelKind::Assimp;
     return ModelKind::Osg;
 }

@@ -3,6 +3,7 @@
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
+#include <osg/MatrixTransform>
 #include <osg/BlendFunc>
 #include <osg/Material>
 #include <osg/Point>
@@ -61,7 +62,18 @@ SimScene::SimScene(const SimWindowSettings& settings)
         for (const std::string& f : *list) {
             LoadedModel m = load_model(f, sources);
             stats_ += m.stats;
-            world_->addChild(m.node.get());
+            // A file in another unit (--world-unit), drawn where it is
+            // simulated: in centimetres.
+            const double k = sim::world_file_scale(f, settings.sim.world.unit);
+            if (k == 1) {
+                world_->addChild(m.node.get());
+                continue;
+            }
+            osg::ref_ptr<osg::MatrixTransform> scaled =
+                new osg::MatrixTransform(osg::Matrixd::scale(k, k, k));
+            scaled->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);
+            scaled->addChild(m.node.get());
+            world_->addChild(scaled.get());
         }
     AssemblySceneOptions load;
     load.load.images = &osg_image_reader();

@@ -1,6 +1,8 @@
 // aquasim --headless: the run loop, its progress and its outputs.
 #include "gdl/sim/headless.hpp"
 
+#include "gdl/length_unit.hpp"
+
 #include "gdl/convert.hpp"  // OutputError
 #include "gdl/diagnostics.hpp"
 #include "gdl/exit_code.hpp"
@@ -71,6 +73,9 @@ std::string check_headless_settings(const HeadlessSettings& h) {
         return "unknown gait '" + s.gait + "' (known: " + joined(gait_names()) + ")";
     if (!known(placement_names(), s.placement))
         return "unknown placement '" + s.placement + "' (known: " + joined(placement_names()) + ")";
+    if (!metres_per_unit(s.world.unit))
+        return "--world-unit " + s.world.unit + ": expected a length unit (" +
+               known_length_units() + ")";
     if (!known({"off", "report", "avoid"}, s.collisions))
         return "unknown collision mode '" + s.collisions + "' (known: off, report, avoid)";
     if (h.duration_s / s.dt > 1e9) return "--duration / --dt makes more than a billion frames";

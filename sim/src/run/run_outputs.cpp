@@ -160,7 +160,8 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
         {"ground_truth", s.ground_truth},
         {"collisions", s.collisions},
         {"terrain", s.world.terrain},
-        {"water", s.world.water}};
+        {"water", s.world.water},
+        {"world_unit", s.world.unit}};
     return j.dump(2) + "\n";
 }
 

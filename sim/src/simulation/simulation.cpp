@@ -98,9 +98,14 @@ void Simulation::reset() {
     // default): each pad placed on the terrain under its rest place, as the
     // thesis dropped the robot onto its terrain at the start.
     const gdl::Box world = s.world->bounds();
-    const std::string extent = " (the world spans x " + number(world.min.x()) + ".." +
-                               number(world.max.x()) + ", z " + number(world.min.z()) + ".." +
-                               number(world.max.z()) + " cm)";
+    std::string extent = " (the world spans x " + number(world.min.x()) + ".." +
+                         number(world.max.x()) + ", z " + number(world.min.z()) + ".." +
+                         number(world.max.z()) + " cm)";
+    // Narrower than the robot stands: most likely numbers in another unit.
+    if (std::max(world.max.x() - world.min.x(), world.max.z() - world.min.z()) < 2 * kFootRadius)
+        extent +=
+            "; a world smaller than the robot may be in another unit than cm (aquasim "
+            "--world-unit, Python world_unit)";
     if (!s.world->ground_below(s.body.x, s.body.z))
         throw Error("no ground under the robot's start (x = " + number(s.body.x) +
                     ", z = " + number(s.body.z) + "): the world must hold terrain there" + extent);

@@ -115,11 +115,36 @@ bool is_water_material(const std::string& name) {
     return base == "water";
 }
 
-bool is_asset_path(const std::string& path) {
+namespace {
+
+std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".glb" || ext == ".gltf" || ext == ".obj";
+    return ext;
+}
+
+void scale_all(FileTriangles& t, double k) {
+    if (k == 1) return;  // centimetres: the numbers exactly as read
+    for (auto* list : {&t.terrain, &t.water})
+        for (Triangle& tri : *list)
+            for (Vec3d& v : tri) v *= k;
+}
+
+}  // namespace
+
+bool is_asset_path(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    return ext == ".glb" || ext == ".gltf" || ext == ".obj" || ext == ".stl" || ext == ".ply" ||
+           ext == ".off";
+}
+
+bool is_other_mesh_path(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext.empty() || ext == ".gdl" || is_asset_path(path)) return false;
+    // Extensions too general to say a file is not NPSGDL2 (".xml", ".raw").
+    if (ext == ".xml" || ext == ".raw" || ext == ".mesh" || ext == ".txt") return false;
+    return Assimp::Importer().IsExtensionSupported(ext);
 }
 
 FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files) {
@@ -130,10 +155,11 @@ FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files) {
     const std::uint32_t root = session.load(path);
     FileTriangles out;
     add_node_triangles(session.scene(), root, out);
+    scale_all(out, world_unit_cm(files.unit));
     return out;
 }
 
-FileTriangles read_asset_file(const std::string& path) {
+FileTriangles read_asset_file(const std::string& path, const std::string& world_unit) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw gdl::Error(path + ": error: cannot open the world file (no such file)");
@@ -157,7 +183,10 @@ FileTriangles read_asset_file(const std::string& path) {
             add_ai_node(*scene, *root.mChildren[c], to_world, out);
         return out;
     }
-    to_world.topLeftCorner<3, 3>() *= model_file_scale(path, 0.01);
+    // A glTF's metres, or the world unit for numbers that state none.
+    const double stated = model_file_scale(path, 0.01);
+    const double k = stated != 1 ? stated : world_unit_cm(world_unit);
+    if (k != 1) to_world.topLeftCorner<3, 3>() *= k;
     add_ai_node(*scene, root, to_world, out);
     return out;
 }
@@ -201,3 +230,21 @@ Surface make_surface(std::vector<Triangle> triangles, std::uint32_t mask, const 
 }
 
 }  // namespace gdl::sim::detail
+
+namespace gdl::sim {
+
+double world_unit_cm(const std::string& unit) {
+    if (unit == "cm") return 1.0;
+    const std::optional<double> m = metres_per_unit(unit);
+    if (!m)
+        throw gdl::Error("unknown length unit '" + unit + "' (known: " + known_length_units() +
+                         ")");
+    return *m / 0.01;
+}
+
+double world_file_scale(const std::string& path, const std::string& unit) {
+    const double stated = model_file_scale(path, 0.01);  // a glTF's metres, else 1
+    return stated != 1 ? 1.0 : world_unit_cm(unit);
+}
+
+}  // namespace gdl::sim

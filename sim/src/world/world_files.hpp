@@ -21,11 +21,16 @@ struct FileTriangles {
 // ("m3_water+water"), so the name is compared without those.
 bool is_water_material(const std::string& name);
 
-// NPSGDL2 through gdl::Session (the libraries first). Throws gdl::ParseError.
+// NPSGDL2 through gdl::Session (the libraries first), in files.unit.
+// Throws gdl::ParseError.
 FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files);
-// .glb, .gltf, .obj through assimp. Throws gdl::Error with the file's name.
-FileTriangles read_asset_file(const std::string& path);
+// .glb, .gltf, .obj, .stl, .ply, .off through assimp (a format without a
+// unit in `world_unit`). Throws gdl::Error with the file's name.
+FileTriangles read_asset_file(const std::string& path, const std::string& world_unit);
 bool is_asset_path(const std::string& path);
+// Another mesh format assimp reads (.dae, .fbx, .3ds, ...): not a world
+// file (its units are its reader's to convert, and untested here).
+bool is_other_mesh_path(const std::string& path);
 
 // One surface of `mask` from a triangle soup, in canonical form: vertices
 // sorted and shared, each triangle starting at its smallest vertex index

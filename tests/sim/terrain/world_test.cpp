@@ -5,7 +5,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 using namespace gdl::sim;
@@ -220,4 +222,111 @@ TEST_CASE(
     const gdl::Box a = source.bounds(), b = metres.bounds();
     CHECK(b.max.x() - b.min.x() == Approx(100 * (a.max.x() - a.min.x())));
     CHECK(b.max.y() - b.min.y() == Approx(100 * (a.max.y() - a.min.y())));
+}
+
+TEST_CASE(
+    "measured terrain in metres as OBJ, STL, PLY or OFF (WorldFiles::unit m) is the world of its "
+    "NPSGDL2 in centimetres",
+    "[sim][world][unit]") {
+    // One 12 x 9 grid of rolling ground, 30 cm cells, written in centimetres
+    // as NPSGDL2 and in metres as the four unit-less mesh formats.
+    const std::string dir = scratch_dir();
+    const int nx = 12, nz = 9;
+    std::vector<gdl::Vec3d> v;
+    for (int i = 0; i <= nx; ++i)
+        for (int k = 0; k <= nz; ++k)
+            v.emplace_back(-180 + 30 * i, 7 * std::sin(0.8 * i) + 5 * std::cos(1.1 * k),
+                           -135 + 30 * k);
+    std::vector<std::array<int, 3>> tris;
+    for (int i = 0; i < nx; ++i)
+        for (int k = 0; k < nz; ++k) {
+            const int a = i * (nz + 1) + k, b = a + 1, c = a + nz + 1, d = c + 1;
+            tris.push_back({a, b, d});
+            tris.push_back({a, d, c});
+        }
+    auto write = [&](const std::string& name, auto body) {
+        std::ofstream out(dir + "/" + name, std::ios::binary);
+        out.precision(17);
+        body(out);
+        return dir + "/" + name;
+    };
+    const std::string gdl = write("grid_cm.gdl", [&](std::ostream& o) {
+        for (const auto& t : tris) {
+            o << "polygon 3\n";
+            for (int c : t) o << ' ' << v[c].x() << ' ' << v[c].y() << ' ' << v[c].z() << '\n';
+        }
+    });
+    auto metres = [&](std::ostream& o, int c) {
+        o << v[c].x() / 100 << ' ' << v[c].y() / 100 << ' ' << v[c].z() / 100;
+    };
+    const std::vector<std::string> meshes = {
+        write("grid_m.obj",
+              [&](std::ostream& o) {
+                  for (std::size_t c = 0; c < v.size(); ++c)
+                      o << "v ", metres(o, int(c)), o << '\n';
+                  for (const auto& t : tris)
+                      o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+              }),
+        write("grid_m.stl",
+              [&](std::ostream& o) {
+                  o << "solid grid\n";  // facet normals left 0 0 0, as many writers do
+                  for (const auto& t : tris) {
+                      o << "facet normal 0 0 0\nouter loop\n";
+                      for (int c : t) o << "vertex ", metres(o, c), o << '\n';
+                      o << "endloop\nendfacet\n";
+                  }
+                  o << "endsolid grid\n";
+              }),
+        write("grid_m.ply",
+              [&](std::ostream& o) {
+                  o << "ply\nformat ascii 1.0\nelement vertex " << v.size()
+                    << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
+                    << tris.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+                  for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
+                  for (const auto& t : tris)
+                      o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+              }),
+        write("grid_m.off", [&](std::ostream& o) {
+            o << "OFF\n" << v.size() << ' ' << tris.size() << " 0\n";
+            for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
+            for (const auto& t : tris) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+        })};
+    const World source = World::load(terrain_file(gdl));
+    for (const std::string& mesh : meshes) {
+        INFO(mesh);
+        WorldFiles f = terrain_file(mesh);
+        f.unit = "m";
+        const World w = World::load(f);
+        REQUIRE(w.triangle_count() == source.triangle_count());
+        const gdl::Box a = source.bounds(), b = w.bounds();
+        CHECK((a.min - b.min).norm() < 1e-4);  // STL's floats: 1e-7 of a metre
+        CHECK((a.max - b.max).norm() < 1e-4);
+        for (double x = -170; x < 180; x += 23.7)
+            for (double z = -125; z < 135; z += 19.3) {
+                auto g0 = source.ground_below(x, z), g1 = w.ground_below(x, z);
+                REQUIRE(g0);
+                REQUIRE(g1);
+                CHECK(std::abs(g0->point.y() - g1->point.y()) < 1e-4);
+            }
+        // Read in the default unit the same numbers make a world a hundredth
+        // the size: the unit is the only difference.
+        const gdl::Box as_cm = World::load(terrain_file(mesh)).bounds();
+        CHECK(as_cm.max.x() - as_cm.min.x() == Approx((b.max.x() - b.min.x()) / 100));
+    }
+    CHECK(world_unit_cm("cm") == 1);
+    CHECK(world_unit_cm("m") == 100);
+    CHECK(world_unit_cm("in") == Approx(2.54));
+    CHECK(world_unit_cm("ft") == Approx(30.48));
+    WorldFiles bad = terrain_file(gdl);
+    bad.unit = "furlong";
+    CHECK_THROWS_WITH(World::load(bad),
+                      Catch::Contains("unknown length unit 'furlong' (known: m, cm, mm"));
+    // A mesh format whose units are its reader's is refused by name, not
+    // read as NPSGDL2 ("unknown command").
+    std::filesystem::copy_file(meshes[0], dir + "/grid_m.dae",
+                               std::filesystem::copy_options::overwrite_existing);
+    CHECK_THROWS_WITH(
+        World::load(terrain_file(dir + "/grid_m.dae")),
+        Catch::Contains("grid_m.dae: error: not a world file format: a world file "
+                        "is NPSGDL2 (.gdl), glTF (.glb, .gltf), OBJ, STL, PLY or OFF"));
 }

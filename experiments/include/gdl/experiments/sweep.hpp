@@ -33,6 +33,8 @@ struct SweepWorld {
     // `start = [x, z]` or `[x, z, heading]`: each run's --start ("x,z[,h]",
     // the numbers' canonical texts); empty: aquasim's default, the origin.
     std::string start;
+    // `unit = "m"`: each run's --world-unit; empty: aquasim's default, cm.
+    std::string unit;
 };
 
 // One option of aquasim and the values the sweep takes it through, each in

@@ -24,7 +24,20 @@ struct WorldFiles {
     std::vector<std::string> water;         // water mask, every triangle
     std::vector<std::string> libraries;     // .gdl definitions loaded before each .gdl world file
     std::vector<std::string> include_dirs;  // searched for loadunit and texture names
+    // The length unit of the files whose format states none (NPSGDL2, OBJ,
+    // STL, PLY, OFF): "cm" (the Aquarobot's, the default), "m", "mm", "km",
+    // "in" or "ft". A glTF is in metres whatever this says (its spec), but
+    // for gdl2gltf's conversions of a model whose unit was unknown.
+    std::string unit = "cm";
 };
+
+// Centimetres per `unit` (WorldFiles::unit): exactly 1 for "cm". Throws
+// gdl::Error naming the known units for any other name.
+double world_unit_cm(const std::string& unit);
+// The factor the world unit adds to world file `path`: world_unit_cm(unit)
+// for a file whose numbers state no unit, 1 for a glTF in metres, whose
+// own unit applies (a drawing of the file already in cm scales by this).
+double world_file_scale(const std::string& path, const std::string& unit);
 
 // One piece of the world with one mask: the triangles of one node (or mesh)
 // of one file.
@@ -38,9 +51,13 @@ struct Surface {
 
 class World {
 public:
-    // Throws gdl::ParseError (file:line:col) for a bad NPSGDL2 file, gdl::Error
-    // for an unreadable asset (assimp's message with the file name), a missing
-    // file, or a world with no triangles.
+    // World files by extension: .glb, .gltf, .obj, .stl, .ply, .off (any
+    // case) through assimp; another mesh format assimp knows (.dae, .fbx,
+    // ...) is an error saying which formats are read; anything else is
+    // NPSGDL2. Throws gdl::ParseError (file:line:col) for a bad NPSGDL2
+    // file, gdl::Error for an unreadable asset (assimp's message with the
+    // file name), a missing file, an unknown unit, or a world with no
+    // triangles.
     static World load(const WorldFiles& files);
     // The bundled test world: models/terrain/world.gdl (test_floor, pond and
     // pond_water) with models/aquarobot/materials.gdl and textures.gdl.
