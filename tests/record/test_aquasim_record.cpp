@@ -73,3 +73,35 @@ TEST_CASE("aquasim --record writes the walk it simulated, frame for frame",
     CHECK(body_error < 0.01);  // cm; the CSV prints a few decimals
     CHECK(knee_error < 0.01);  // degrees
 }
+
+TEST_CASE("a world in metres (--world-unit m) is recorded at its simulated size",
+          "[record][sim][validator]") {
+    const std::string dir = scratch_dir("aquasim-record-metres");
+    const std::string world = dir + "/ground_m.gdl", glb = dir + "/walk.glb";
+    // A 9 m square written in metres as NPSGDL2.
+    std::ofstream(world) << "polygon 4 normal 0 1 0\n -4 0.1 4\n 5 0.1 4\n 5 0.1 -5\n -4 0.1 -5\n";
+    const RunResult r =
+        run(quote(AQUASIM_EXE) + " --headless --duration 2 -q --terrain " + quote(world) +
+            " --world-unit m --record " + quote(glb) + " --record-world");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    for (const ValidatorReport& v : validate({glb})) {
+        INFO(v.messages);
+        CHECK(v.total() == 0);
+    }
+    const AnimatedGltf file(glb);
+    const int ground = file.node("ground_m terrain");
+    REQUIRE(ground >= 0);
+    const auto& j = file.file().json();
+    const auto& prim =
+        j["meshes"][j["nodes"][std::size_t(ground)]["mesh"].get<std::size_t>()]["primitives"][0];
+    const auto& pos = j["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
+    const Mat4d w = file.world(ground, 0);  // the recording's metres
+    const Vec3d lo = (w * Vec4d(pos["min"][0], pos["min"][1], pos["min"][2], 1)).head<3>(),
+                hi = (w * Vec4d(pos["max"][0], pos["max"][1], pos["max"][2], 1)).head<3>();
+    CHECK(lo.x() == Approx(-4).margin(1e-4));
+    CHECK(hi.x() == Approx(5).margin(1e-4));
+    CHECK(lo.z() == Approx(-5).margin(1e-4));
+    CHECK(hi.z() == Approx(4).margin(1e-4));
+    CHECK(lo.y() == Approx(0.1).margin(1e-4));
+}

@@ -38,8 +38,12 @@ RecordedWorldFiles::RecordedWorldFiles(const Simulation& sim) {
     gdl::LoadOptions load;
     load.include_dirs = files.include_dirs;
     // No image reader: the recording decodes the textures when it writes them.
+    // An NPSGDL2 world in another unit than cm is recorded as the
+    // simulation's own triangles (in cm, without its materials): its scene
+    // holds the file's numbers.
+    const bool as_written = world_unit_cm(files.unit) == 1;
     for (const std::string& f : files.terrain) {
-        if (is_gdl(f)) {
+        if (is_gdl(f) && as_written) {
             scenes_.push_back(
                 std::make_unique<gdl::Scene>(gdl::load_scene(f, files.libraries, load)));
             world_.scenes.push_back(scenes_.back().get());
