@@ -1,11 +1,10 @@
 // aquasim --headless: the run loop, its progress and its outputs.
 #include "gdl/sim/headless.hpp"
 
-#include "gdl/length_unit.hpp"
-
 #include "gdl/convert.hpp"  // OutputError
 #include "gdl/diagnostics.hpp"
 #include "gdl/exit_code.hpp"
+#include "gdl/length_unit.hpp"
 #include "gdl/output_file.hpp"
 #include "gdl/walk_recording.hpp"
 #include "run/recorded_world.hpp"
