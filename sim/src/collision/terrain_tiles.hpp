@@ -47,7 +47,7 @@ std::shared_ptr<Mesh> make_mesh(const std::vector<Vec3d>& vertices,
 
 class TerrainTiles {
 public:
-    static constexpr double kTile = 250.0;  // cm, a tile's side
+    static constexpr double kTile = 175.0;  // cm, a tile's side (sim/README.md: why)
 
     explicit TerrainTiles(const World& world);
 
