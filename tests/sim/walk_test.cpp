@@ -313,6 +313,39 @@ TEST_CASE(
     CHECK(p95(*improved, &PadTruth::gap_cm) <= std::max(p95(*old, &PadTruth::gap_cm), 0.02));
 }
 
+TEST_CASE(
+    "an improved landing rests on what rises between its samples: rolling ground and the bundled "
+    "world's rocks under 0.25 and 0.1 cm of penetration at p95") {
+    // Rolling ground of planar 25 cm cells (its creases fall between any
+    // pattern's samples), written out as the terrain a user would bring.
+    std::string gdl;
+    auto h = [](int i, int k) {
+        return 8 * std::sin(i * 0.7) + 6 * std::cos(k * 0.9) + 3 * std::sin((i + k) * 1.3);
+    };
+    char line[96];
+    for (int i = 0; i < 40; ++i)
+        for (int k = 0; k < 40; ++k) {
+            auto v = [&](int a, int b) {
+                std::snprintf(line, sizeof line, " %.4f %.4f %.4f\n", -500 + 25.0 * a, h(a, b),
+                              -500 + 25.0 * b);
+                return std::string(line);
+            };
+            gdl += "polygon 3\n" + v(i, k) + v(i, k + 1) + v(i + 1, k + 1);
+            gdl += "polygon 3\n" + v(i, k) + v(i + 1, k + 1) + v(i + 1, k);
+        }
+    const std::string dir = gdl::test::scratch_dir("sim/rolling");
+    gdl::test::write_file(dir + "/rolling.gdl", gdl);
+    Simulation rolling(on(dir + "/rolling.gdl"));
+    walk(rolling, 30);
+    // 0.45 cm when landings were fitted to the descent's 49 samples.
+    CHECK(p95(rolling, &PadTruth::penetration_cm) < 0.25);
+    SimSettings rocks;
+    rocks.heading_deg = 270;
+    Simulation south(rocks);
+    walk(south, 40);
+    CHECK(p95(south, &PadTruth::penetration_cm) < 0.1);  // 0.455 cm with the 49
+}
+
 namespace {
 // A tripod that keeps a note of what the simulation tells it.
 class ListeningTripod : public GroupGait {

@@ -25,12 +25,30 @@
 namespace gdl::sim::detail {
 namespace {
 
-// Rings of the pattern: radius as a fraction of the pad's, and samples on it
-// (49 in all; neighbours at most 6 cm apart, against the 1994 pattern's 20 cm
-// blind spots). Each ring is turned half a step against the one inside it.
-constexpr std::array<std::pair<double, int>, 4> kRings{
-    {{0.0, 1}, {1.0 / 3, 8}, {2.0 / 3, 16}, {1.0, 24}}};
-constexpr int kSamples = 1 + 8 + 16 + 24;
+// Rings of a pattern: radius as a fraction of the pad's, samples on it, and
+// the first one's angle (degrees from the heading).
+struct Ring {
+    double fraction;
+    int count;
+    double first_deg;
+};
+// A landing's: 133 samples, at most 6 cm apart and 3 cm on the outer
+// rings, against the 1994 pattern's 20 cm blind spots. Until 2026-12-21
+// every probe cast the coarse pattern below: on rolling ground the terrain
+// between its samples rose up to 0.47 cm into the pad, 0.20 cm now
+// (sim/README.md, "improved").
+constexpr std::array<Ring, 7> kDense{{{0.0, 1, 0.0},
+                                      {1.0 / 6, 4, 22.5},
+                                      {1.0 / 3, 16, 0.0},
+                                      {0.5, 12, 7.5},
+                                      {2.0 / 3, 32, 0.0},
+                                      {5.0 / 6, 20, 4.5},
+                                      {1.0, 48, 0.0}}};
+// A descent's early contact (FootProbe::contact_only): 49 samples, 6 cm
+// apart, each ring turned half a step against the one inside it.
+constexpr std::array<Ring, 4> kCoarse{
+    {{0.0, 1, 0.0}, {1.0 / 3, 8, 22.5}, {2.0 / 3, 16, 0.0}, {1.0, 24, 7.5}}};
+constexpr std::size_t kMaxSamples = 1 + 4 + 16 + 12 + 32 + 20 + 48;
 constexpr double kAbove = 30.0;  // segments start this far above the sole (a 45-degree slope's rim)
 constexpr double kLength = 60.0;     // and reach as far below it
 constexpr double kTouch = 1.0;       // the sole this close above the plane touches down
@@ -59,58 +77,61 @@ public:
                                     std::vector<Segment>* cast) const override {
         if (!probe.moving_down || probe.in_contact) return std::nullopt;
         const Vec3d& sole = probe.sole_center;
+        const Ring* rings = probe.contact_only ? kCoarse.data() : kDense.data();
+        const std::size_t ring_count = probe.contact_only ? kCoarse.size() : kDense.size();
 
-        std::array<Segment, kSamples> segs;
+        std::array<Segment, kMaxSamples> segs;
         std::size_t n = 0;
-        for (std::size_t ring = 0; ring < kRings.size(); ++ring) {
-            const auto [fraction, count] = kRings[ring];
-            const double offset = ring % 2 ? 180.0 / count : 0.0;
-            for (int k = 0; k < count; ++k) {
-                Vec3d from =
-                    sole + fraction * pad_.radius *
-                               pad_direction(probe.heading_deg, offset + 360.0 * k / count);
+        for (std::size_t r = 0; r < ring_count; ++r) {
+            const Ring& ring = rings[r];
+            for (int k = 0; k < ring.count; ++k) {
+                Vec3d from = sole + ring.fraction * pad_.radius *
+                                        pad_direction(probe.heading_deg,
+                                                      ring.first_deg + 360.0 * k / ring.count);
                 from.y() = sole.y() + kAbove;
                 segs[n++] = Segment{from, from - Vec3d(0, kLength, 0)};
             }
         }
-        std::array<SegmentHit, kSamples> hits;
-        terrain.intersect(segs.data(), segs.size(), kTerrainMask, hits.data());
-        if (cast) cast->insert(cast->end(), segs.begin(), segs.end());
+        std::array<SegmentHit, kMaxSamples> hits;
+        terrain.intersect(segs.data(), n, kTerrainMask, hits.data());
+        if (cast) cast->insert(cast->end(), segs.begin(), segs.begin() + std::ptrdiff_t(n));
 
-        std::array<Sample, kSamples> samples;
+        std::array<Sample, kMaxSamples> samples;
         bool any = false;
-        for (std::size_t i = 0; i < samples.size(); ++i) {
+        for (std::size_t i = 0; i < n; ++i) {
             samples[i] = {hits[i].hit ? hits[i].point : segs[i].to, hits[i].hit};
             any = any || hits[i].hit;
         }
         if (!any) return std::nullopt;
 
         // Three rim samples a third of the rim apart contain the centre.
-        const std::size_t rim = kSamples - 24;
-        std::array<std::size_t, 3> corner{rim, rim + 8, rim + 16};
-        const GroundPlane plane = support_plane(samples, corner, sole);
+        const std::size_t rim_count = std::size_t(rings[ring_count - 1].count);
+        const std::size_t rim = n - rim_count;
+        const std::array<std::size_t, 3> first{rim, rim + rim_count / 3, rim + 2 * rim_count / 3};
+        std::array<std::size_t, 3> corner = first;
+        const GroundPlane plane = support_plane(samples.data(), n, corner, sole);
 
         PadContact out;
         out.sole_center = Vec3d(sole.x(), plane.height_at(sole.x(), sole.z()), sole.z());
         out.normal = plane.normal;
         for (std::size_t c : corner) out.contact_points.push_back(samples[c].point);
-        out.corrected = corner != std::array<std::size_t, 3>{rim, rim + 8, rim + 16};
+        out.corrected = corner != first;
         out.contact = sole.y() <= out.sole_center.y() + kTouch;
         out.in_water = water_above(terrain, out.sole_center);
         return out;
     }
 
 private:
-    static GroundPlane support_plane(const std::array<Sample, kSamples>& s,
+    static GroundPlane support_plane(const Sample* s, std::size_t count,
                                      std::array<std::size_t, 3>& corner, const Vec3d& centre) {
         GroundPlane plane;
         for (int pivot = 0; pivot < kMaxPivots; ++pivot) {
             plane = plane_through(s[corner[0]].point, s[corner[1]].point, s[corner[2]].point);
             // Dantzig's rule (the largest penetration) enters; after many
             // pivots Bland's rule (the first one above) cannot cycle.
-            std::size_t enter = s.size();
+            std::size_t enter = count;
             double most = kTolerance;
-            for (std::size_t i = 0; i < s.size(); ++i) {
+            for (std::size_t i = 0; i < count; ++i) {
                 const double above =
                     s[i].point.y() - plane.height_at(s[i].point.x(), s[i].point.z());
                 if (above > most) {
@@ -119,7 +140,7 @@ private:
                     if (pivot > kMaxPivots / 2) break;
                 }
             }
-            if (enter == s.size()) break;
+            if (enter == count) break;
             const Vec3d& a = s[corner[0]].point;
             const Vec3d& b = s[corner[1]].point;
             const Vec3d& c = s[corner[2]].point;

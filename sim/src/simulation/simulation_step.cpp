@@ -557,7 +557,7 @@ void advance_swings(Simulation::State& s, double dt) {
             // The thesis' two flags: only a descending foot not in contact
             // casts. Its first contact is reported (the thesis set the foot
             // down there); the foot goes on along its swing.
-            FootProbe probe{p, -s.body.heading_deg, true, false};
+            FootProbe probe{p, -s.body.heading_deg, true, false, w.landing.has_value()};
             std::optional<PadContact> c =
                 s.placement->place(s.world->query(), probe, &s.cast[std::size_t(leg)]);
             if (c && c->contact) {

@@ -62,7 +62,7 @@ TEST_CASE("only a descending foot not yet in contact casts segments", "[sim][pla
         CHECK(cast.empty());
         p.moving_down = true;
         CHECK(placement->place(world.query(), p, &cast));
-        CHECK(cast.size() == (name == "1994" ? 30u : 49u));
+        CHECK(cast.size() == (name == "1994" ? 30u : 133u));
     }
 }
 

@@ -32,6 +32,9 @@ struct FootProbe {
     double heading_deg = 0;  // the pad's heading about +Y, 0 = +X (sectors are laid out in it)
     bool moving_down = false;
     bool in_contact = false;
+    // The caller reads only `contact` (a swing's early contact on its way
+    // down to a landing already found): a placement may sample coarser.
+    bool contact_only = false;
 };
 
 struct PadContact {
