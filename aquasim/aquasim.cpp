@@ -17,8 +17,10 @@
 #include "gdl/length_unit.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 
 int main(int argc, char** argv) {
     gdl::use_huge_pages(argv);
@@ -66,13 +68,12 @@ int main(int argc, char** argv) {
                    "conversion by gdl2gltf (.glb/.gltf, drawn; the simulation runs --assembly)");
     app.add_option("--assembly", s.assembly_path,
                    "the assembly simulated (default: the bundled Aquarobot)");
-    std::vector<double> start;
+    std::string start;
     app.add_option("--start", start,
                    "where the robot starts at rest (and r in the window puts it back): X,Z in cm, "
                    "the torso's ground position, and optionally its HEADING in degrees from +X "
                    "toward +Z (default 0,0,0)")
-        ->delimiter(',')
-        ->expected(2, 3);
+        ->type_name("X,Z[,HEADING]");
     app.add_option("--duration", h.duration_s, "simulated seconds (default 60)");
     app.add_option("--dt", s.dt, "fixed time step, s (default 1/30, the thesis' frame rate)");
     app.add_option("--speed", s.speed, "fraction of MAX_SPEED (33.33 cm/s), 0..1 (default 0.6)");
@@ -159,7 +160,20 @@ int main(int argc, char** argv) {
             throw gdl::UsageError("--world-unit " + world_unit + ": expected a length unit (" +
                                   gdl::known_length_units() + ")");
         s.world.unit = world_unit;
-        if (!start.empty()) s.start = {start[0], start[1], start.size() > 2 ? start[2] : 0.0};
+        if (!start.empty()) {
+            std::vector<double> v;
+            bool ok = start.back() != ',';
+            std::istringstream in(start);
+            for (std::string word; ok && std::getline(in, word, ',');) {
+                char* end = nullptr;
+                v.push_back(std::strtod(word.c_str(), &end));
+                ok = !word.empty() && *end == '\0';
+            }
+            if (!ok || (v.size() != 2 && v.size() != 3))
+                throw gdl::UsageError("--start wants X,Z or X,Z,HEADING (cm, cm, degrees), got '" +
+                                      start + "'");
+            s.start = {v[0], v[1], v.size() > 2 ? v[2] : 0.0};
+        }
         std::string robot_model;  // a conversion of the assembly, drawn in the window
         if (!robot.empty()) {
             if (robot.size() > 9 && robot.compare(robot.size() - 9, 9, ".assembly") == 0) {
