@@ -149,7 +149,8 @@ const char* kSimulationDoc =
     "the others, reported) or 'avoid' (each step walked ahead: no collision; a step that would "
     "collide is not taken). record_frames: keep every frame for frames(). physics: None or "
     "'mujoco' (the walk followed by MuJoCo 2.2.2, as "
-    "aquasim --physics; flat ground at y = 0 only), medium: 'water' or 'air'; the summary then "
+    "aquasim --physics, on the world's terrain: a height field, flat ground a plane), medium: "
+    "'water' or 'air'; the summary then "
     "has its 'physics' object and frames() its columns. Raises aquasim.Error "
     "for a bad world or assembly, ValueError for a bad number or name.";
 
