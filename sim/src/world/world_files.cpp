@@ -177,14 +177,14 @@ FileTriangles read_asset_file(const std::string& path, const std::string& world_
     const aiNode& root = *scene->mRootNode;
     const std::string unit = unit_of_unit_node(root.mName.C_Str());
     Mat4d to_world = Mat4d::Identity();
-    if (model_file_scale(path, 0.01) != 1 && !unit.empty()) {
+    const double stated = model_file_scale(path, 0.01);  // a glTF's metres, else 1
+    if (stated != 1 && !unit.empty()) {
         to_world.topLeftCorner<3, 3>() *= *metres_per_unit(unit) / 0.01;
         for (unsigned c = 0; c < root.mNumChildren; ++c)
             add_ai_node(*scene, *root.mChildren[c], to_world, out);
         return out;
     }
     // A glTF's metres, or the world unit for numbers that state none.
-    const double stated = model_file_scale(path, 0.01);
     const double k = stated != 1 ? stated : world_unit_cm(world_unit);
     if (k != 1) to_world.topLeftCorner<3, 3>() *= k;
     add_ai_node(*scene, root, to_world, out);
