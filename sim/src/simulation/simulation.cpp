@@ -30,10 +30,15 @@ void check_settings(const SimSettings& s) {
         throw Error("the start must be finite numbers: x and z in cm, a heading in degrees");
 }
 
+// Centimetres as a user types them back into --start: to the hundredth,
+// without trailing zeros or an exponent (5001000.37, 1509, -200).
 std::string number(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", v);
-    return text;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    std::string out = text;
+    out.erase(out.find_last_not_of('0') + 1);
+    if (out.back() == '.') out.pop_back();
+    return out == "-0" ? "0" : out;
 }
 
 std::shared_ptr<const World> load_world(const SimSettings& s) {
