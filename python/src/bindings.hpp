@@ -28,7 +28,7 @@ std::unique_ptr<gdl::sim::Gait> lend_gait(py::handle gait);
 
 // The command line's message for an option value made a Python one: the
 // options are named as Simulation's keywords ("--speed must ..." ->
-// "speed must ...").
+// "speed must ...", "--world-unit m" -> "world_unit m").
 std::string as_keywords(std::string message);
 
 }  // namespace aquasim

@@ -3,6 +3,8 @@
 
 #include "gdl/diagnostics.hpp"
 
+#include <cctype>
+
 namespace aquasim {
 namespace {
 
@@ -18,10 +20,15 @@ std::string without_final_newline(std::string s) {
 }  // namespace
 
 std::string as_keywords(std::string message) {
-    for (std::size_t at; (at = message.find("--")) != std::string::npos;) message.erase(at, 2);
-    // The one option whose keyword is spelt otherwise.
-    for (std::size_t at; (at = message.find("world-unit")) != std::string::npos;)
-        message[at + 5] = '_';
+    // "--world-unit" is the keyword world_unit: the dashes inside an option's
+    // name are underscores.
+    for (std::size_t at; (at = message.find("--")) != std::string::npos;) {
+        message.erase(at, 2);
+        for (; at < message.size() &&
+               (std::isalnum(static_cast<unsigned char>(message[at])) || message[at] == '-');
+             ++at)
+            if (message[at] == '-') message[at] = '_';
+    }
     return message;
 }
 
