@@ -3,9 +3,9 @@
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
-#include <osg/MatrixTransform>
 #include <osg/BlendFunc>
 #include <osg/Material>
+#include <osg/MatrixTransform>
 #include <osg/Point>
 #include <osgText/Text>
 

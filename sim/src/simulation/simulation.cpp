@@ -102,25 +102,29 @@ void Simulation::reset() {
     // The robot at rest on the ground beneath its start (the origin by
     // default): each pad placed on the terrain under its rest place, as the
     // thesis dropped the robot onto its terrain at the start.
-    const gdl::Box world = s.world->bounds();
-    std::string extent = " (the world spans x " + number(world.min.x()) + ".." +
-                         number(world.max.x()) + ", z " + number(world.min.z()) + ".." +
-                         number(world.max.z()) + " cm)";
-    // Narrower than the robot stands: most likely numbers in another unit.
-    if (std::max(world.max.x() - world.min.x(), world.max.z() - world.min.z()) < 2 * kFootRadius)
-        extent +=
-            "; a world smaller than the robot may be in another unit than cm (aquasim "
-            "--world-unit, Python world_unit)";
+    // Where the world is, for an error saying there is no ground here.
+    auto extent = [&] {
+        const gdl::Box world = s.world->bounds();
+        std::string e = " (the world spans x " + number(world.min.x()) + ".." +
+                        number(world.max.x()) + ", z " + number(world.min.z()) + ".." +
+                        number(world.max.z()) + " cm)";
+        // Narrower than the robot stands: most likely numbers in another unit.
+        if (std::max(world.max.x() - world.min.x(), world.max.z() - world.min.z()) <
+            2 * kFootRadius)
+            e += "; a world smaller than the robot may be in another unit than cm (aquasim "
+                 "--world-unit, Python world_unit)";
+        return e;
+    };
     if (!s.world->ground_below(s.body.x, s.body.z))
-        throw Error("no ground under the robot's start (x = " + number(s.body.x) +
-                    ", z = " + number(s.body.z) + "): the world must hold terrain there" + extent);
+        throw Error("no ground under the robot's start (x = " + number(s.body.x) + ", z = " +
+                    number(s.body.z) + "): the world must hold terrain there" + extent());
     for (int leg = 0; leg < 6; ++leg) {
         auto [x, z] = to_world(s.body, s.neutral[std::size_t(leg)]);
         auto g = s.world->ground_below(x, z);
         if (!g)
             throw Error("no ground under leg " + std::to_string(leg + 1) + "'s rest place at (" +
                         number(x) + ", " + number(z) + "): the world must hold terrain there" +
-                        extent);
+                        extent());
         FootProbe probe{g->point, -s.body.heading_deg, true, false};
         std::optional<PadContact> c = s.placement->place(s.world->query(), probe, nullptr);
         FootState& f = s.feet[std::size_t(leg)];
