@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
 
 using namespace gdl::sim;
 
@@ -212,6 +215,69 @@ TEST_CASE(
     b.reset();
     CHECK(b.frame().body_pos.x() == Approx(5200).margin(1e-9));
     CHECK(b.frame().body_pos.z() == Approx(-3100).margin(1e-9));
+}
+
+TEST_CASE(
+    "measured terrain in UTM coordinates, 500 km out, is walked as the same terrain at the "
+    "origin: the same contacts, steps and collisions") {
+    // One rolling 60 m square of 1 m cells, in metres as a GIS exports it:
+    // once at the origin, once at easting 512 km, northing 4,100 km. The
+    // vertices are whole metres there, which a float holds exactly, so the
+    // two worlds are the same triangles and only the simulation's own
+    // arithmetic is far from the origin.
+    const std::string dir = gdl::test::scratch_dir("sim/utm");
+    auto dem = [&](const std::string& name, double x0, double z0, double heading) {
+        std::string obj;
+        char line[96];
+        const int n = 60;
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i <= n; ++i) {
+                std::snprintf(line, sizeof line, "v %.3f %.3f %.3f\n", x0 + i,
+                              120 + 0.15 * std::sin(i * 0.3) * std::cos(j * 0.25), z0 + j);
+                obj += line;
+            }
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+                std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, c, b, b, c, d);
+                obj += line;
+            }
+        gdl::test::write_file(dir + "/" + name, obj);
+        SimSettings s = on(dir + "/" + name);
+        s.world.unit = "m";
+        s.start = {100 * x0 + 3000, 100 * z0 + 3000, heading};
+        return s;
+    };
+    const double east = 512000, north = 4100000;  // m
+    const std::pair<const char*, double> walks[] = {{"tripod", 0}, {"wave", 0}, {"ripple", 30}};
+    for (const auto& [gait, heading] : walks) {
+        INFO(gait << " heading " << heading);
+        SimSettings near = dem("near.obj", 0, 0, heading);
+        SimSettings far = dem("far.obj", east, north, heading);
+        near.gait = far.gait = gait;
+        Simulation a(near), b(far);
+        const gdl::Vec3d shift(100 * east, 0, 100 * north);
+        double worst = 0;
+        for (int i = 0; i < 600; ++i) {  // 20 s
+            a.step();
+            b.step();
+            worst = std::max(worst, (a.frame().body_pos + shift - b.frame().body_pos).norm());
+            for (std::size_t l = 0; l < 6; ++l) {
+                worst = std::max(worst,
+                                 (a.frame().feet[l].sole + shift - b.frame().feet[l].sole).norm());
+                CHECK(a.frame().feet[l].contact == b.frame().feet[l].contact);
+            }
+        }
+        CHECK(!b.stopped());
+        CHECK(worst < 1e-3);
+        CHECK(b.counters().steps == a.counters().steps);
+        CHECK(b.counters().touchdowns == a.counters().touchdowns);
+        CHECK(b.counters().early_contacts == a.counters().early_contacts);
+        CHECK(b.counters().terrain_collisions == a.counters().terrain_collisions);
+        CHECK(b.counters().self_collisions == 0);
+        CHECK(b.counters().min_stability_margin_cm ==
+              Approx(a.counters().min_stability_margin_cm).margin(1e-3));
+    }
 }
 
 TEST_CASE(

@@ -508,13 +508,17 @@ void advance_body(Simulation::State& s, double dt) {
     if (remaining > 0) s.path_done += s.body_speed * dt;
     // A step of a whole number of frames ends on its last one, not a
     // rounding error short of it (which would hold the feet a frame over
-    // their landing).
-    if (s.path_length - s.path_done <= 1e-9 * std::max(1.0, s.path_length))
+    // their landing). The path's length is a difference of world positions,
+    // so its rounding grows with their distance from the origin: 2e-8 cm
+    // for terrain in UTM coordinates, 500 km out.
+    const PlanarPose &a = s.step_start, &b = s.plan.body_goal;
+    const double far = std::abs(a.x) + std::abs(a.z) + std::abs(b.x) + std::abs(b.z);
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * far;
+    if (s.path_length - s.path_done <= std::max(1e-9 * std::max(1.0, s.path_length), rounding))
         s.path_done = std::max(s.path_done, s.path_length);
     if (s.plan.ends_at_rest) s.path_done = std::min(s.path_done, s.path_length);
     s.step_time += dt;
     double u = s.path_length > 1e-9 ? s.path_done / s.path_length : 1.0;
-    const PlanarPose &a = s.step_start, &b = s.plan.body_goal;
     s.body.x = a.x + (b.x - a.x) * u;
     s.body.z = a.z + (b.z - a.z) * u;
     s.body.heading_deg = a.heading_deg + (b.heading_deg - a.heading_deg) * u;
