@@ -8,7 +8,12 @@
 #include "gdl/viewer/render.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <osg/ComputeBoundsVisitor>
 #include <osg/Group>
+#include <osg/NodeVisitor>
+#include <osg/Geometry>
 
 namespace gv = gdl::viewer;
 using namespace gdl::viewer::test;
@@ -78,6 +83,64 @@ TEST_CASE("the robot on the textured world renders like its reference picture") 
     both->addChild(robot.node.get());
     const gdl::Image got = render(both.get());
     CHECK(differing_pixels(got, reference("world", got)) <= kAllowed);
+}
+
+TEST_CASE(
+    "an OBJ is drawn in its own axes: the world converted to OBJ by gdl2gltf renders like the "
+    "world, and a DEM's faces without normals are lit as they slope") {
+    ensure_display();
+    const std::string dir = scratch_dir("obj_world");
+    const std::string obj = dir + "/world.obj";
+    REQUIRE(run(quote(std::string(GDL_BINARY_DIR) + "/converters/gdl2gltf") +
+                " models/terrain/world.gdl --library models/aquarobot/materials.gdl --library "
+                "models/aquarobot/textures.gdl -q -o " +
+                quote(obj)) == 0);
+    // OSG's OBJ reader turns a file 90 degrees about X unless told not to:
+    // the floor stood up as a wall, and the robot on it was drawn in the air.
+    gv::LoadedModel source = gv::load_model("models/terrain/world.gdl", robot_libraries());
+    gv::LoadedModel converted = gv::load_model(obj, {});
+    osg::ComputeBoundsVisitor a, b;
+    source.node->accept(a);
+    converted.node->accept(b);
+    for (int k = 0; k < 3; ++k) {
+        CHECK(b.getBoundingBox()._min[k] == Approx(a.getBoundingBox()._min[k]).margin(0.01));
+        CHECK(b.getBoundingBox()._max[k] == Approx(a.getBoundingBox()._max[k]).margin(0.01));
+    }
+    const gdl::Image from_gdl = render(source.node.get()), from_obj = render(converted.node.get());
+    // 53 pixels of 172,800 differ, on the rocks: their MTL materials are
+    // not the NPSGDL2 ones (no separate ambient). Turned, the floor alone
+    // would differ over thousands.
+    INFO("pixels differing from the NPSGDL2 world's picture: " << differing_pixels(from_obj,
+                                                                                   from_gdl));
+    CHECK(differing_pixels(from_obj, from_gdl) <= 3 * kAllowed);
+
+    // A DEM as GIS tools write it: vertices and faces, no normals; here a
+    // ridge of two slopes. Each face is lit by its own normal, as NPSGDL2
+    // lights a polygon without normals (section 5) and as the STL path does;
+    // OSG's default would smooth the ridge's normals into the slopes.
+    const std::string dem = dir + "/ridge.obj";
+    std::ofstream(dem) << "v 0 0 0\nv 100 0 0\nv 100 50 -100\nv 0 50 -100\nv 0 0 -200\n"
+                          "v 100 0 -200\nf 1 2 3\nf 1 3 4\nf 4 3 6\nf 4 6 5\n";
+    gv::LoadedModel ridge = gv::load_model(dem, {});
+    struct Normals : osg::NodeVisitor {
+        std::size_t geometries = 0, normals = 0;
+        Normals() : osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+        void apply(osg::Geometry& g) override {
+            ++geometries;
+            const auto* n = dynamic_cast<const osg::Vec3Array*>(g.getNormalArray());
+            REQUIRE(n);
+            const double c = 2 / std::sqrt(5.0), s = 1 / std::sqrt(5.0);
+            for (const osg::Vec3& v : *n) {
+                ++normals;
+                INFO(v.x() << " " << v.y() << " " << v.z());
+                CHECK(v.y() == Approx(c).margin(1e-5));            // both slopes rise 1 in 2,
+                CHECK(std::abs(v.z()) == Approx(s).margin(1e-5));  // one toward +Z, one -Z
+            }
+        }
+    } visit;
+    ridge.node->accept(visit);
+    CHECK(visit.geometries == 1);
+    CHECK(visit.normals >= 4);
 }
 
 TEST_CASE("the robot converted to .glb by gdl2gltf renders like its reference picture") {

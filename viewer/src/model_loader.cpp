@@ -4,11 +4,19 @@
 #include "gdl/session.hpp"
 
 #include <osgDB/FileNameUtils>
+#include <osgDB/Options>
 #include <osgDB/ReadFile>
 
 #include <fstream>
 
 namespace gdl::viewer {
+namespace {
+
+bool ext_is(const std::string& path, const char* ext) {
+    return osgDB::getLowerCaseFileExtension(path) == ext;
+}
+
+}  // namespace
 
 ModelKind model_kind(const std::string& path) {
     const std::string ext = osgDB::getLowerCaseFileExtension(path);
@@ -59,7 +67,15 @@ LoadedModel load_model(const std::string& path, const ModelSources& sources,
     }
     case ModelKind::Osg: {
         if (!std::ifstream(path)) throw Error(path + ": cannot be opened");
-        out.node = osgDB::readRefNodeFile(path);
+        // OSG's OBJ reader turns a file 90 degrees about X by default (OBJ is
+        // Y-up, OSG's own convention Z-up): a terrain came out as a wall. An
+        // OBJ is drawn in its own axes, as gdl2gltf writes it and the
+        // simulation (through assimp) reads it. Faces without normals (a
+        // DEM's mesh) are lit by their own normal, as NPSGDL2 lights a
+        // polygon without normals, not smoothed across edges.
+        osg::ref_ptr<osgDB::Options> options =
+            ext_is(path, "obj") ? new osgDB::Options("noRotation generateFacetNormals") : nullptr;
+        out.node = osgDB::readRefNodeFile(path, options.get());
         if (!out.node) throw Error(path + ": no OpenSceneGraph reader could read it");
         break;
     }
