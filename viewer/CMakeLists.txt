@@ -16,6 +16,7 @@ add_library(gdl_viewer
   src/foreign_model.cpp
   src/model_loader.cpp
   src/render.cpp
+  src/local_origin.cpp
   src/drawn_frames.cpp
   src/overlays.cpp
   src/picking.cpp

@@ -219,7 +219,7 @@ TEST_CASE(
 
 TEST_CASE(
     "measured terrain in UTM coordinates, 500 km out, is walked as the same terrain at the "
-    "origin: the same contacts, steps and collisions") {
+    "origin, with the same contacts, steps and collisions") {
     // One rolling 60 m square of 1 m cells, in metres as a GIS exports it:
     // once at the origin, once at easting 512 km, northing 4,100 km. The
     // vertices are whole metres there, which a float holds exactly, so the
@@ -227,22 +227,7 @@ TEST_CASE(
     // arithmetic is far from the origin.
     const std::string dir = gdl::test::scratch_dir("sim/utm");
     auto dem = [&](const std::string& name, double x0, double z0, double heading) {
-        std::string obj;
-        char line[96];
-        const int n = 60;
-        for (int j = 0; j <= n; ++j)
-            for (int i = 0; i <= n; ++i) {
-                std::snprintf(line, sizeof line, "v %.3f %.3f %.3f\n", x0 + i,
-                              120 + 0.15 * std::sin(i * 0.3) * std::cos(j * 0.25), z0 + j);
-                obj += line;
-            }
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
-                std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, c, b, b, c, d);
-                obj += line;
-            }
-        gdl::test::write_file(dir + "/" + name, obj);
+        gdl::test::write_file(dir + "/" + name, gdl::test::dem_obj(x0, z0));
         SimSettings s = on(dir + "/" + name);
         s.world.unit = "m";
         s.start = {100 * x0 + 3000, 100 * z0 + 3000, heading};

@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,6 +32,24 @@ std::string scratch_dir(const std::string& name) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir.string();
+}
+
+std::string dem_obj(double x0, double z0, int n, double relief) {
+    std::string obj;
+    char line[96];
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            std::snprintf(line, sizeof line, "v %.3f %.3f %.3f\n", x0 + i,
+                          120 + relief * std::sin(i * 0.3) * std::cos(j * 0.25), z0 + j);
+            obj += line;
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+            std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", a, c, b, b, c, d);
+            obj += line;
+        }
+    return obj;
 }
 
 std::string read_file(const std::string& path) {

@@ -23,6 +23,12 @@ std::vector<std::string> listing(const std::string& dir);
 // The first line of `s`, without its newline.
 std::string first_line(const std::string& s);
 
+// A rolling square of terrain as GIS tools export a DEM: an OBJ in metres
+// of (n + 1)^2 vertices 1 m apart from (x0, z0), 120 m up with `relief`
+// metres of waves, two triangles a cell, no normals, no materials. Whole
+// metres far out are still exact as the floats the readers store.
+std::string dem_obj(double x0, double z0, int n = 60, double relief = 0.15);
+
 // `s` as one word for /bin/sh.
 std::string quote(const std::string& s);
 

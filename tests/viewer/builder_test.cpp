@@ -3,15 +3,19 @@
 #include "gdl/imageio.hpp"
 #include "gdl/session.hpp"
 #include "gdl/viewer/assembly_graph.hpp"
+#include "gdl/viewer/local_origin.hpp"
 #include "gdl/viewer/scene_graph.hpp"
 
 #include <catch2/catch.hpp>
 #include <osg/Geode>
 #include <osg/Geometry>
+#include <osg/MatrixTransform>
 #include <osg/PolygonOffset>
 #include <osg/TexEnv>
 #include <osg/TexGen>
 #include <osg/Texture2D>
+
+#include <utility>
 
 namespace gv = gdl::viewer;
 
@@ -179,4 +183,55 @@ TEST_CASE("each lod of the assembly is an osg::LOD with the file's ranges") {
     CHECK(torso.getMinRange(0) == 1.f);
     CHECK(torso.getMaxRange(0) == 100.f);
     CHECK(torso.getMaxRange(1) == 10000.f);
+}
+
+TEST_CASE(
+    "geometry far from the origin is moved to small numbers under a transform back, with the "
+    "same world positions and the same generated texture coordinates") {
+    // A quad 40 km out with object-linear texture generation, in a geode
+    // of its own, and one near the origin.
+    auto quad = [](float x0, float z0) {
+        osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+        osg::ref_ptr<osg::Vec3Array> v = new osg::Vec3Array;
+        for (auto [dx, dz] : {std::pair{0.f, 0.f}, {100.f, 0.f}, {100.f, 100.f}, {0.f, 100.f}})
+            v->push_back({x0 + dx, 5.f, z0 + dz});
+        g->setVertexArray(v.get());
+        g->addPrimitiveSet(new osg::DrawArrays(GL_QUADS, 0, 4));
+        osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+        geode->addDrawable(g.get());
+        return geode;
+    };
+    osg::ref_ptr<osg::Group> root = new osg::Group;
+    osg::ref_ptr<osg::Geode> far = quad(4000000.f, -4000000.f), near = quad(0, 0);
+    osg::ref_ptr<osg::TexGen> tg = new osg::TexGen;
+    tg->setMode(osg::TexGen::OBJECT_LINEAR);
+    tg->setPlane(osg::TexGen::S, osg::Plane(0.01, 0, 0, 0.5));
+    tg->setPlane(osg::TexGen::T, osg::Plane(0, 0.02, 0.01, 0));
+    far->getOrCreateStateSet()->setTextureAttributeAndModes(0, tg.get());
+    root->addChild(far.get());
+    root->addChild(near.get());
+    const osg::Vec3 corner =
+        (*static_cast<osg::Vec3Array*>(far->getDrawable(0)->asGeometry()->getVertexArray()))[2];
+    const double s = tg->getPlane(osg::TexGen::S).distance(corner),
+                 t = tg->getPlane(osg::TexGen::T).distance(corner);
+
+    CHECK(gv::recentre_far_geometry(*root, 10000) == 1);
+    // The near quad stays as it was; the far one hangs under a translation
+    // to its grid point, its vertices within a grid step of zero.
+    CHECK(root->getChild(1) == near.get());
+    auto* back = dynamic_cast<osg::MatrixTransform*>(root->getChild(0));
+    REQUIRE(back);
+    CHECK(back->getChild(0) == far.get());
+    CHECK(back->getMatrix().getTrans() == osg::Vec3d(4000000, 0, -4000000));
+    const osg::Vec3 local =
+        (*static_cast<osg::Vec3Array*>(far->getDrawable(0)->asGeometry()->getVertexArray()))[2];
+    CHECK(local == osg::Vec3(100, 5, 100));  // (4,000,100, 5, -3,999,900) from the grid point
+    const auto* moved = dynamic_cast<const osg::TexGen*>(
+        far->getStateSet()->getTextureAttribute(0, osg::StateAttribute::TEXGEN));
+    REQUIRE(moved);
+    CHECK(moved != tg.get());  // a copy: the original may be shared
+    CHECK(moved->getPlane(osg::TexGen::S).distance(local) == Approx(s));
+    CHECK(moved->getPlane(osg::TexGen::T).distance(local) == Approx(t));
+    // Done again, nothing more moves.
+    CHECK(gv::recentre_far_geometry(*root, 10000) == 0);
 }

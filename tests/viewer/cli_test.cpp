@@ -1,6 +1,7 @@
 // gdlview's command line, picking in a real view, and osgconv through the
 // osgdb_gdl plugin: what a user runs.
 #include "support.hpp"
+#include "test_support.hpp"
 
 #include "gdl/imageio.hpp"
 #include "gdl/viewer/model_loader.hpp"
@@ -122,6 +123,29 @@ TEST_CASE(
     CHECK_THAT(digit->description, Catch::Contains("decal set"));
     // Off the model: nothing.
     CHECK(!gv::pick(viewer, 5, 5));
+}
+
+TEST_CASE(
+    "gdlview --pick reaches a world seen whole from beyond the camera's far plane, and the same "
+    "world 50 km out") {
+    ensure_display();
+    const std::string dir = scratch_dir("pick_world");
+    // The world with its 48 m apron, seen whole from 118 m: beyond the 100 m
+    // far plane the camera is given (OSG draws with the planes it computes).
+    const std::string libs =
+        " --library models/aquarobot/materials.gdl --library models/aquarobot/textures.gdl";
+    const std::string far = dir + "/far_world.gdl";
+    std::ofstream(far) << "pushmatrix translate 5000000 0 -4000000\nloadunit \""
+                       << fs::absolute("models/terrain/world.gdl").string() << "\"\npopmatrix\n";
+    for (const std::string& world : {std::string("models/terrain/world.gdl"), far}) {
+        INFO(world);
+        const gdl::test::RunResult r =
+            gdl::test::run(gdlview() + libs + " " + quote(world) + " --screenshot " +
+                           quote(dir + "/w.png") + " --pick 640,360 -q");
+        CHECK(r.exit_code == 0);
+        CHECK_THAT(r.output, Catch::Contains("models/terrain/test_floor.gdl:13:1: polygon of 4 "
+                                             "vertices, 2 triangles, node test_floor"));
+    }
 }
 
 TEST_CASE("osgconv converts a .gdl and an .assembly through the osgdb_gdl plugin") {

@@ -86,8 +86,8 @@ TEST_CASE("the robot on the textured world renders like its reference picture") 
 }
 
 TEST_CASE(
-    "an OBJ is drawn in its own axes: the world converted to OBJ by gdl2gltf renders like the "
-    "world, and a DEM's faces without normals are lit as they slope") {
+    "an OBJ is drawn in its own axes (the world converted to OBJ by gdl2gltf renders like the "
+    "world), and a DEM's faces without normals are lit by their own normals") {
     ensure_display();
     const std::string dir = scratch_dir("obj_world");
     const std::string obj = dir + "/world.obj";

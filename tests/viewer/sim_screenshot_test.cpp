@@ -3,6 +3,7 @@
 // The walk drawn from gdl2gltf's conversions of the robot and the world
 // looks like the walk drawn from their sources.
 #include "support.hpp"
+#include "test_support.hpp"
 
 #include "gdl/imageio.hpp"
 
@@ -183,4 +184,30 @@ TEST_CASE(
     // Under Xvfb the renderer is llvmpipe, which reads the variable: the
     // two filters differ somewhere on the minified sand.
     CHECK(differing > 0);
+}
+
+TEST_CASE(
+    "measured terrain in UTM coordinates, 500 km out, is drawn as the same terrain at the "
+    "origin, the walk's picture the same") {
+    ensure_display();
+    // A float holds a UTM northing in centimetres only to 32 cm: drawn from
+    // its own numbers, the terrain tore through the robot standing on it.
+    const std::string dir = scratch_dir("sim_utm");
+    const double east = 512000, north = 4100000;  // m
+    std::ofstream(dir + "/near.obj") << gdl::test::dem_obj(0, 0, 60, 0.6);
+    std::ofstream(dir + "/far.obj") << gdl::test::dem_obj(east, north, 60, 0.6);
+    auto at = [](double x, double z) {
+        return " --world-unit m --show-feet --start " + std::to_string(x) + "," + std::to_string(z);
+    };
+    const gdl::Image near =
+        walk_picture(dir, "near", "--terrain " + quote(dir + "/near.obj") + at(3000, 3000));
+    const gdl::Image far = walk_picture(
+        dir, "far",
+        "--terrain " + quote(dir + "/far.obj") + at(100 * east + 3000, 100 * north + 3000));
+    // 78 pixels of 129,600 differ: red contact points, which the dense
+    // truth picks where hundreds of samples tie (sim/README.md, "The
+    // start"). Drawn from its own numbers, the far terrain differed over
+    // 13,182.
+    INFO("pixels differing: " << differing_pixels(near, far));
+    CHECK(differing_pixels(near, far) <= 200);
 }

@@ -1,6 +1,7 @@
 #include "gdl/viewer/gdlview.hpp"
 
 #include "gdlview_window.hpp"
+#include "gdl/viewer/local_origin.hpp"
 #include "gdl/viewer/overlays.hpp"
 #include "gdl/viewer/picking.hpp"
 #include "gdl/viewer/render.hpp"
@@ -76,6 +77,9 @@ int run_gdlview(const GdlviewSettings& settings) {
     for (const std::string& f : settings.files)
         models.push_back(load_model(f, settings.sources, &diagnostics));
     osg::ref_ptr<osg::Group> root = arrange(models, settings.side_by_side);
+    // A survey in its own coordinates, kilometres out, is drawn from small
+    // numbers (local_origin.hpp): a grid of 10,000 of the model's units.
+    recentre_far_geometry(*root, 10000);
     bool lights = false;
     for (const auto& m : models) lights |= m.has_lights;
     if (!settings.screenshot.empty()) {

@@ -5,6 +5,7 @@
 #include <osg/Geode>
 #include <osg/Geometry>
 #include <osg/KdTree>
+#include <osg/MatrixTransform>
 #include <osg/PolygonMode>
 #include <osg/PolygonOffset>
 #include <osgUtil/LineSegmentIntersector>
@@ -24,7 +25,7 @@ const char* texenv_name(TexEnvMode m) {
     return "?";
 }
 
-// The primitive's triangles, in world coordinates, as an unlit overlay drawn
+// The primitive's triangles, placed in the world, as an unlit overlay drawn
 // over the model (filled translucent and outlined).
 osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap& map, int primitive,
                                   const osg::Matrixd& world) {
@@ -41,7 +42,7 @@ osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap&
     const unsigned per = map.lines() ? 2 : 3;
     if (v && e)
         for (std::uint32_t k = first; k < last; ++k)
-            for (unsigned j = 0; j < per; ++j) points->push_back((*v)[(*e)[k * per + j]] * world);
+            for (unsigned j = 0; j < per; ++j) points->push_back((*v)[(*e)[k * per + j]]);
     osg::ref_ptr<osg::Geode> geode = new osg::Geode;
     for (int outline = 0; outline < 2; ++outline) {
         osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
@@ -64,8 +65,12 @@ osg::ref_ptr<osg::Node> highlight(const osg::Geometry& geom, const PrimitiveMap&
     ss->setTextureMode(0, GL_TEXTURE_2D, osg::StateAttribute::OFF | osg::StateAttribute::PROTECTED);
     ss->setAttributeAndModes(new osg::PolygonOffset(-2.f, -8.f), osg::StateAttribute::ON);
     ss->setRenderingHint(osg::StateSet::TRANSPARENT_BIN);
-    geode->setNodeMask(kOverlayMask);
-    return geode;
+    // The drawable's own vertices under its world matrix, composed in
+    // double: a model kilometres out is highlighted where it is drawn.
+    osg::ref_ptr<osg::MatrixTransform> placed = new osg::MatrixTransform(world);
+    placed->addChild(geode.get());
+    placed->setNodeMask(kOverlayMask);
+    return placed;
 }
 
 // osg::LOD chooses its child by getDistanceToViewPoint, which
@@ -123,7 +128,24 @@ std::optional<Pick> pick(osgViewer::View& view, float x, float y) {
     PickVisitor visit(ray.get());
     visit.setLODSelectionMode(osgUtil::IntersectionVisitor::USE_EYE_POINT_FOR_LOD_LEVEL_SELECTION);
     visit.setTraversalMask(~kOverlayMask);
-    view.getCamera()->accept(visit);
+    // The ray runs from the near plane to the far one. OSG draws with the
+    // near and far it computes from the scene, but the camera keeps the
+    // planes it was given: at 100 m, the bundled world's apron seen whole
+    // lies beyond it and nothing was picked. The far plane reaches past the
+    // scene while the ray is cast.
+    osg::Camera* cam = view.getCamera();
+    const osg::Matrixd projection = cam->getProjectionMatrix();
+    double fovy = 0, aspect = 0, near = 0, far = 0;
+    osg::Vec3d eye, centre, up;
+    cam->getViewMatrixAsLookAt(eye, centre, up);
+    const osg::BoundingSphere bound =
+        view.getSceneData() ? view.getSceneData()->getBound() : osg::BoundingSphere();
+    const double reach =
+        bound.valid() ? (eye - osg::Vec3d(bound.center())).length() + bound.radius() : 0;
+    if (cam->getProjectionMatrixAsPerspective(fovy, aspect, near, far) && reach * 1.01 > far)
+        cam->setProjectionMatrixAsPerspective(fovy, aspect, near, reach * 1.01);
+    cam->accept(visit);
+    cam->setProjectionMatrix(projection);
     for (const auto& hit : ray->getIntersections()) {
         const PrimitiveMap* map = primitive_map(hit.drawable.get());
         const osg::Geometry* geom = hit.drawable ? hit.drawable->asGeometry() : nullptr;

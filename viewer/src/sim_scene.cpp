@@ -1,6 +1,7 @@
 #include "sim_scene.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/viewer/local_origin.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
 #include <osg/BlendFunc>
@@ -43,7 +44,10 @@ void set_points(osg::Geometry& g, const std::vector<osg::Vec3>& points) {
     g.dirtyBound();
 }
 
-osg::Vec3 to_osg(const Vec3d& v) { return {float(v.x()), float(v.y()), float(v.z())}; }
+// The grid the drawing's local origins sit on (cm): 100 m. The bundled
+// world and every test world lie within 50 m of the origin, and are drawn
+// from their own numbers.
+constexpr double kLocalGrid = 10000.0;
 
 }  // namespace
 
@@ -67,14 +71,22 @@ SimScene::SimScene(const SimWindowSettings& settings)
             const double k = sim::world_file_scale(f, settings.sim.world.unit);
             if (k == 1) {
                 world_->addChild(m.node.get());
-                continue;
+            } else {
+                osg::ref_ptr<osg::MatrixTransform> scaled =
+                    new osg::MatrixTransform(osg::Matrixd::scale(k, k, k));
+                scaled->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);
+                scaled->addChild(m.node.get());
+                world_->addChild(scaled.get());
             }
-            osg::ref_ptr<osg::MatrixTransform> scaled =
-                new osg::MatrixTransform(osg::Matrixd::scale(k, k, k));
-            scaled->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);
-            scaled->addChild(m.node.get());
-            world_->addChild(scaled.get());
+            // Measured terrain in its own coordinates, kilometres out, is
+            // drawn from small numbers (local_origin.hpp).
+            recentre_far_geometry(*m.node, kLocalGrid / k);
         }
+    {
+        const gdl::Box b = sim_->world().bounds();
+        const Vec3d c = (b.min + b.max) / 2;
+        origin_ = grid_point(osg::Vec3d(c.x(), c.y(), c.z()), kLocalGrid);
+    }
     AssemblySceneOptions load;
     load.load.images = &osg_image_reader();
     load.load.include_dirs = settings.sim.world.include_dirs;
@@ -124,7 +136,12 @@ SimScene::SimScene(const SimWindowSettings& settings)
     ss->setAttributeAndModes(new osg::Point(6.f));
     ss->setRenderBinDetails(20, "RenderBin");
     feet_->setNodeMask(0);
-    lit->asGroup()->addChild(feet_.get());
+    // The feet's lines are the world's positions, drawn from the world's
+    // grid point (local_origin.hpp).
+    osg::ref_ptr<osg::MatrixTransform> at_origin =
+        new osg::MatrixTransform(osg::Matrixd::translate(origin_));
+    at_origin->addChild(feet_.get());
+    lit->asGroup()->addChild(at_origin.get());
     root_->addChild(lit.get());
     lit_ = lit;
     // The thesis' simulation culled back faces (pfCullFace(PFCF_BACK) in
@@ -261,12 +278,16 @@ void SimScene::update() {
         hud_.set_text(Hud::Block::TopLeft, statistics_text(frame_rate_.per_second(), stats_));
 }
 
+osg::Vec3 SimScene::local(const Vec3d& p) const {
+    return {float(p.x() - origin_.x()), float(p.y() - origin_.y()), float(p.z() - origin_.z())};
+}
+
 void SimScene::update_feet() {
     std::vector<osg::Vec3> lines, points;
     for (int leg = 0; leg < 6; ++leg)
         for (const sim::Segment& s : sim_->cast_segments(leg)) {
-            lines.push_back(to_osg(s.from));
-            lines.push_back(to_osg(s.to));
+            lines.push_back(local(s.from));
+            lines.push_back(local(s.to));
         }
     // The contact points of each leg's last touchdown.
     std::array<bool, 6> seen{};
@@ -274,7 +295,7 @@ void SimScene::update_feet() {
     for (auto it = downs.rbegin(); it != downs.rend(); ++it) {
         if (it->leg < 0 || it->leg > 5 || seen[std::size_t(it->leg)]) continue;
         seen[std::size_t(it->leg)] = true;
-        for (const Vec3d& c : it->pad.contact_points) points.push_back(to_osg(c));
+        for (const Vec3d& c : it->pad.contact_points) points.push_back(local(c));
     }
     set_points(*segments_, lines);
     set_points(*contacts_, points);

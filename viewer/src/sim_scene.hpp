@@ -66,6 +66,7 @@ public:
 private:
     void update();
     void update_feet();
+    osg::Vec3 local(const Vec3d& p) const;  // a world position, from origin_
     void apply_clear();
 
     std::unique_ptr<sim::Simulation> sim_;
@@ -81,6 +82,7 @@ private:
     osg::ref_ptr<osg::Fog> fog_;
     osg::ref_ptr<osg::Geometry> segments_, contacts_;
     osg::ref_ptr<osg::Geode> feet_;
+    osg::Vec3d origin_;  // the feet's lines are drawn from it: the world's grid point
     osg::Camera* camera_ = nullptr;
     std::array<double, 3> boom_{0, 0, 0};
     FrameRate frame_rate_;
