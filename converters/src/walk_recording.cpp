@@ -137,7 +137,33 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
         for (const TriangleSurface& s : options.world->surfaces)
             append_scene(scene, surface_scene(s));
     }
-    const ExportModel model = build_export_model(scene, export_options, diag);
+    ExportModel model = build_export_model(scene, export_options, diag);
+    // A frame that walks kilometres out (terrain in UTM coordinates) is
+    // keyed from its 100 m grid point, held by a node put above it: glTF
+    // keys are floats, exact there only to tens of centimetres, a node's
+    // translation is JSON's double.
+    const double grid = 100.0 / metres_per_unit(a.units).value_or(0.01);
+    auto key_origin = [&](std::uint32_t node, const Vec3d& first) {
+        const Vec3d c = (first / grid).array().round().matrix() * grid;
+        if (c.isZero(0) || !c.allFinite()) return Vec3d(Vec3d::Zero());
+        Node held;
+        held.name = model.nodes[node].name + ":origin";
+        held.file = scene.nodes[model.nodes[node].node].file;
+        scene.nodes.push_back(std::move(held));
+        ExportNode origin;
+        origin.node = std::uint32_t(scene.nodes.size() - 1);
+        origin.name = scene.nodes.back().name;
+        origin.transform.topRightCorner<3, 1>() = c * options.scale;
+        origin.parent = model.nodes[node].parent;
+        origin.children = {node};
+        const auto at = std::uint32_t(model.nodes.size());
+        std::vector<std::uint32_t>& siblings =
+            origin.parent >= 0 ? model.nodes[std::size_t(origin.parent)].children : model.roots;
+        std::replace(siblings.begin(), siblings.end(), node, at);
+        model.nodes[node].parent = int(at);
+        model.nodes.push_back(std::move(origin));
+        return c;
+    };
 
     std::vector<double> times;
     for (const PostureSample& s : samples) times.push_back(s.time - samples.front().time);
@@ -168,12 +194,14 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
     for (const auto& [frame, node] : frame_nodes(a, scene, assembly_file, model)) {
         const FrameKind kind = a.frames[std::size_t(frame)].kind;
         if (kind != FrameKind::Joint && kind != FrameKind::Free) continue;
-        const FrameTrack t = sample_frame(a, frame, samples);
+        FrameTrack t = sample_frame(a, frame, samples);
         const double scale = options.scale;
         GltfPose pose;
         const Eigen::Quaterniond& q0 = t.rotation.front();
         pose.rotation = {q0.x(), q0.y(), q0.z(), q0.w()};
         if (t.translates) {
+            const Vec3d held = key_origin(node, t.translation.front());
+            for (Vec3d& p : t.translation) p -= held;
             pose.translation = t.translation.front() * scale;
             const ReducedKeys keys =
                 reduce_translation_keys(times, t.translation, options.reduction.position_tolerance);

@@ -81,6 +81,7 @@ Scene surface_scene(const TriangleSurface& surface) {
     scene.states.push_back(s);
     Node n;
     n.name = surface.name;
+    n.transform.topRightCorner<3, 1>() = surface.origin;  // a glTF node's translation, in double
     n.positions = surface.vertices;
     n.indices = surface.indices;
     if (!n.indices.empty()) {

@@ -105,3 +105,47 @@ TEST_CASE("a world in metres (--world-unit m) is recorded at its simulated size"
     CHECK(hi.z() == Approx(4).margin(1e-4));
     CHECK(lo.y() == Approx(0.1).margin(1e-4));
 }
+
+TEST_CASE("a walk on terrain in UTM coordinates is recorded where it walked, to the millimetre",
+          "[record][sim][validator]") {
+    // glTF keys and vertices are floats, exact 4,100 km out only to tens of
+    // centimetres: the body and feet are keyed from a 100 m grid point held
+    // by a node above them, the terrain written from its own.
+    const std::string dir = scratch_dir("aquasim-record-utm");
+    const std::string dem = dir + "/dem.obj", glb = dir + "/walk.glb", csv = dir + "/walk.csv";
+    const double east = 512000, north = 4100000;  // m
+    write_file(dem, dem_obj(east, north));
+    const RunResult r = run(quote(AQUASIM_EXE) + " --headless --duration 4 -q --terrain " +
+                            quote(dem) + " --world-unit m --start 51203000,410003000 --csv " +
+                            quote(csv) + " --record " + quote(glb) + " --record-world");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    for (const ValidatorReport& v : validate({glb})) {
+        INFO(v.messages);
+        CHECK(v.total() == 0);
+    }
+    const auto log = read_csv(csv);
+    const AnimatedGltf file(glb);
+    const int body = file.node("body");
+    REQUIRE(body >= 0);
+    double body_error = 0;
+    for (std::size_t i = 0; i < log.at("t").size(); ++i) {
+        const Mat4d w = file.world(body, log.at("t")[i]);
+        const Vec3d want(log.at("body_x")[i], log.at("body_y")[i], log.at("body_z")[i]);
+        body_error = std::max(body_error, (100 * w.block<3, 1>(0, 3) - want).norm());
+    }
+    CHECK(body_error < 0.01);  // cm (keyed from the origin, 8 cm and more)
+    const int ground = file.node("dem terrain");
+    REQUIRE(ground >= 0);
+    const auto& j = file.file().json();
+    const auto& prim =
+        j["meshes"][j["nodes"][std::size_t(ground)]["mesh"].get<std::size_t>()]["primitives"][0];
+    const auto& pos = j["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
+    const Mat4d w = file.world(ground, 0);
+    const Vec3d lo = (w * Vec4d(pos["min"][0], pos["min"][1], pos["min"][2], 1)).head<3>(),
+                hi = (w * Vec4d(pos["max"][0], pos["max"][1], pos["max"][2], 1)).head<3>();
+    CHECK(lo.x() == Approx(east).margin(1e-4));
+    CHECK(hi.x() == Approx(east + 60).margin(1e-4));
+    CHECK(lo.z() == Approx(north).margin(1e-4));
+    CHECK(hi.z() == Approx(north + 60).margin(1e-4));
+}

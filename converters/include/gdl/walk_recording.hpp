@@ -32,7 +32,8 @@ struct PostureSample {
 enum class SurfaceKind { Terrain, Water };
 struct TriangleSurface {
     std::string name;                    // the node's name, e.g. the file it came from
-    std::vector<Vec3f> vertices;         // world coordinates, model units
+    Vec3d origin = Vec3d::Zero();        // world coordinates, model units: the node's translation
+    std::vector<Vec3f> vertices;         // from `origin` (small numbers for terrain far out)
     std::vector<std::uint32_t> indices;  // three per triangle
     SurfaceKind kind = SurfaceKind::Terrain;
 };

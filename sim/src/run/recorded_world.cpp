@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 
 namespace gdl::sim {
 namespace {
+
+constexpr double kRecordingGrid = 10000.0;  // cm
 
 bool is_gdl(const std::string& path) {
     std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
@@ -22,8 +25,15 @@ void add_surfaces(const World& world, const std::string& file, gdl::RecordedWorl
         gdl::TriangleSurface t;
         t.name = s.name.empty() ? file : s.name;
         t.kind = (s.mask & kWaterMask) ? gdl::SurfaceKind::Water : gdl::SurfaceKind::Terrain;
+        // Terrain kilometres out is written from its 100 m grid point, as
+        // the window draws it: a float holds a UTM northing in centimetres
+        // only to 32 cm (docs/recording.md).
+        Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (const Vec3d& v : s.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+        t.origin = ((lo + hi) / 2 / kRecordingGrid).array().round().matrix() * kRecordingGrid;
+        if (!t.origin.allFinite()) t.origin.setZero();
         t.vertices.reserve(s.vertices.size());
-        for (const Vec3d& v : s.vertices) t.vertices.push_back(v.cast<float>());
+        for (const Vec3d& v : s.vertices) t.vertices.push_back((v - t.origin).cast<float>());
         t.indices.reserve(3 * s.triangles.size());
         for (const auto& tri : s.triangles)
             t.indices.insert(t.indices.end(), tri.begin(), tri.end());
