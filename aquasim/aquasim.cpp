@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
         "aquasim: the Aquarobot, a six-legged underwater walker (Goetz 1994), walking over a\n"
         "world of NPSGDL2 (or .glb/.gltf/.obj/.stl/.ply/.off) terrain and water.\n\n"
         "  aquasim --headless [--terrain FILE]... [--water FILE]... [--library FILE.gdl]...\n"
-        "          [--robot ROBOT.assembly] [--world-unit cm|m|mm|km|in|ft]\n"
+        "          [--robot ROBOT.assembly] [--world-unit cm|m|mm|km|in|ft] [--world-up y|z]\n"
         "          [--start X,Z[,HEADING]]\n"
         "          [--duration S] [--dt S] [--speed FRACTION] [--heading DEG] [--turn DEG_PER_S]\n"
         "          [--gait tripod|wave|ripple] [--placement 1994|improved]\n"
@@ -63,6 +63,11 @@ int main(int argc, char** argv) {
     app.add_option("--world-unit", world_unit,
                    "the length unit of world files whose format states none (NPSGDL2, OBJ, STL, "
                    "PLY, OFF): cm (default), m, mm, km, in or ft; a glTF is in metres");
+    std::string world_up = "y";
+    app.add_option("--world-up", world_up,
+                   "the up axis of mesh files whose format states none (OBJ, STL, PLY, OFF): y "
+                   "(default) or z, as GIS, CAD and scanning tools often write them (x east, y "
+                   "north, z up); NPSGDL2 and glTF are Y-up");
     app.add_option("--robot", robot,
                    "the robot: an .assembly (simulated and drawn), or in the window its "
                    "conversion by gdl2gltf (.glb/.gltf, drawn; the simulation runs --assembly)");
@@ -160,6 +165,9 @@ int main(int argc, char** argv) {
             throw gdl::UsageError("--world-unit " + world_unit + ": expected a length unit (" +
                                   gdl::known_length_units() + ")");
         s.world.unit = world_unit;
+        if (world_up != "y" && world_up != "z")
+            throw gdl::UsageError("--world-up " + world_up + ": expected y or z");
+        s.world.up = world_up;
         if (!start.empty()) {
             std::vector<double> v;
             bool ok = start.back() != ',';

@@ -169,7 +169,8 @@ public:
         std::vector<SweepWorld> out;
         for (const Node& w : m.value.items) {
             expect(w, Node::Kind::table, "each world");
-            check_keys(w, {"name", "terrain", "water", "library", "start", "unit"}, "world key");
+            check_keys(w, {"name", "terrain", "water", "library", "start", "unit", "up"},
+                       "world key");
             SweepWorld world;
             const Node* name = w.find("name");
             if (!name) fail(w, "a world needs a name");
@@ -198,6 +199,11 @@ public:
                 if (unit->kind != Node::Kind::string || !metres_per_unit(unit->text))
                     fail(*unit, "a world's 'unit' is a length unit: " + known_length_units());
                 world.unit = unit->text;
+            }
+            if (const Node* up = w.find("up")) {
+                if (up->kind != Node::Kind::string || (up->text != "y" && up->text != "z"))
+                    fail(*up, "a world's 'up' is \"y\" or \"z\"");
+                world.up = up->text;
             }
             out.push_back(std::move(world));
         }
@@ -320,6 +326,10 @@ std::vector<SweepRun> expand_sweep(const SweepSpec& spec) {
                 // As the start: only a unit given is part of the key.
                 key += "unit=" + world.unit + "\n";
                 r.args.insert(r.args.end(), {"--world-unit", world.unit});
+            }
+            if (!world.up.empty()) {
+                key += "up=" + world.up + "\n";
+                r.args.insert(r.args.end(), {"--world-up", world.up});
             }
             if (!world.start.empty()) {
                 // Only a start given is part of the key: the worlds without

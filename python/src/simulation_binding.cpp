@@ -48,9 +48,10 @@ void check_values(SimSettings s, bool gait_is_object) {
 
 std::unique_ptr<PythonSimulation> make_simulation(
     py::handle terrain, py::handle water, py::handle libraries, py::handle assembly,
-    const std::string& world_unit, py::handle gait, const std::string& placement, double speed,
-    double heading, double turn, const std::vector<double>& start, double dt, std::uint64_t seed,
-    bool ground_truth, const std::string& collisions, bool record_frames, py::handle physics,
+    const std::string& world_unit, const std::string& world_up, py::handle gait,
+    const std::string& placement, double speed, double heading, double turn,
+    const std::vector<double>& start, double dt, std::uint64_t seed, bool ground_truth,
+    const std::string& collisions, bool record_frames, py::handle physics,
     const std::string& medium) {
     SimSettings s;
     // As aquasim's options: a terrain or water replaces the bundled world;
@@ -63,6 +64,7 @@ std::unique_ptr<PythonSimulation> make_simulation(
     }
     for (auto& l : paths(libraries, "libraries")) s.world.libraries.push_back(l);
     s.world.unit = world_unit;
+    s.world.up = world_up;
     if (!assembly.is_none())
         s.assembly_path = py::str(py::module_::import("os").attr("fspath")(assembly));
     const bool gait_is_name = py::isinstance<py::str>(gait);
@@ -139,7 +141,9 @@ const char* kSimulationDoc =
     "of `aquasim --headless`). None for terrain, water, assembly: the bundled world and robot. "
     "terrain/water/libraries: a path or a list of paths. world_unit: the length unit of world "
     "files whose format states none (NPSGDL2, OBJ, STL, PLY, OFF): 'cm' (default), 'm', 'mm', "
-    "'km', 'in', 'ft'; a glTF is in metres. gait: a name (gait_names()) or an "
+    "'km', 'in', 'ft'; a glTF is in metres. world_up: the up axis of mesh files whose format "
+    "states none (OBJ, STL, PLY, OFF): 'y' (default) or 'z' (x east, y north, z up, as GIS and "
+    "CAD tools write them); NPSGDL2 and glTF are Y-up. gait: a name (gait_names()) or an "
     "aquasim.Gait. speed: fraction of MAX_SPEED, 0..1; heading: degrees of travel relative to "
     "the body; turn: degrees per second; start: (x, z) cm or (x, z, heading) where the robot "
     "starts at rest and reset() puts it back (default the origin, heading +X); dt: seconds a "
@@ -161,10 +165,10 @@ void bind_simulation(py::module_& m) {
         .def(py::init(&make_simulation), py::kw_only(), py::arg("terrain") = py::none(),
              py::arg("water") = py::none(), py::arg("libraries") = py::none(),
              py::arg("assembly") = py::none(), py::arg("world_unit") = "cm",
-             py::arg("gait") = "tripod", py::arg("placement") = "improved", py::arg("speed") = 0.6,
-             py::arg("heading") = 0.0, py::arg("turn") = 0.0,
-             py::arg("start") = std::vector<double>{0.0, 0.0, 0.0}, py::arg("dt") = 1.0 / 30,
-             py::arg("seed") = 0, py::arg("ground_truth") = true,
+             py::arg("world_up") = "y", py::arg("gait") = "tripod",
+             py::arg("placement") = "improved", py::arg("speed") = 0.6, py::arg("heading") = 0.0,
+             py::arg("turn") = 0.0, py::arg("start") = std::vector<double>{0.0, 0.0, 0.0},
+             py::arg("dt") = 1.0 / 30, py::arg("seed") = 0, py::arg("ground_truth") = true,
              py::arg("collisions") = SimSettings{}.collisions, py::arg("record_frames") = true,
              py::arg("physics") = py::none(), py::arg("medium") = "water")
         .def("step", &PythonSimulation::step, "One frame (nothing once stopped).")

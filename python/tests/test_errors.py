@@ -66,6 +66,7 @@ def test_a_world_without_ground_under_the_start_raises_aquasim_error(tmp_path):
     (dict(turn=math.nan), "turn must be a finite number"),
     (dict(start=(0.0, math.inf)), "start must be finite numbers"),
     (dict(world_unit="furlong"), r"world_unit furlong: expected a length unit \(m, cm, mm"),
+    (dict(world_up="x"), "world_up x: expected y or z"),
     (dict(start=(1.0,)), r"start must be \(x, z\) or \(x, z, heading\)"),
     (dict(start=(1.0, 2.0, 3.0, 4.0)), r"start must be \(x, z\) or \(x, z, heading\)"),
     (dict(gait="gallop"), r"unknown gait 'gallop' \(known: tripod, wave, ripple\)"),

@@ -92,6 +92,27 @@ def test_world_unit_reads_measured_terrain_in_metres(tmp_path):
         aquasim.Simulation(terrain=grid)  # 10 cm across: smaller than the robot
 
 
+def test_world_up_z_reads_a_z_up_mesh_as_its_y_up_twin(tmp_path):
+    # The same 10 m square, 20 cm up, written Y-up and Z-up (x east, y north, z up).
+    header = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+              "property float y\nproperty float z\nelement face 2\n"
+              "property list uchar int vertex_indices\nend_header\n")
+    faces = "3 0 1 2\n3 0 2 3\n"
+    y_up, z_up = tmp_path / "y_up.ply", tmp_path / "z_up.ply"
+    y_up.write_text(header + "-5 0.2 -5\n-5 0.2 5\n5 0.2 5\n5 0.2 -5\n" + faces)
+    z_up.write_text(header + "-5 5 0.2\n-5 -5 0.2\n5 -5 0.2\n5 5 0.2\n" + faces)
+    a = aquasim.Simulation(terrain=y_up, world_unit="m")
+    b = aquasim.Simulation(terrain=z_up, world_unit="m", world_up="z")
+    a.run(5)
+    b.run(5)
+    fa, fb = a.frames(), b.frames()
+    assert fa.keys() == fb.keys()
+    assert all((fa[k] == fb[k]).all() for k in fa)  # the same walk, to the bit
+    assert b.summary()["settings"]["world_up"] == "z"
+    with pytest.raises(aquasim.Error, match="stands on its edge: a Z-up mesh"):
+        aquasim.Simulation(terrain=z_up, world_unit="m")
+
+
 def test_set_command_changes_the_walk_as_the_windows_keys_do():
     straight, turning = aquasim.Simulation(), aquasim.Simulation()
     straight.run(4), turning.run(4)

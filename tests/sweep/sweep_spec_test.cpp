@@ -147,6 +147,28 @@ TEST_CASE("a world's start is its runs' --start and part of their identity, only
     REQUIRE(unit + 1 != m->args.end());
     CHECK(*(unit + 1) == "m");
     CHECK(m->id != before->id);
+    std::string turned = text;
+    turned.insert(turned.find("terrain = [", turned.find("name = \"slope\"")), "up = \"z\"\n");
+    auto z_up = gdl::experiments::expand_sweep(
+        gdl::experiments::load_sweep_spec(write_spec("z_up.toml", turned)));
+    const auto* z = find(z_up, "slope", "wave", "improved", "0.3");
+    REQUIRE(z != nullptr);
+    const auto up = std::find(z->args.begin(), z->args.end(), "--world-up");
+    REQUIRE(up != z->args.end());
+    REQUIRE(up + 1 != z->args.end());
+    CHECK(*(up + 1) == "z");
+    CHECK(z->id != before->id);
+    CHECK(z_up[0].id == plain[0].id);  // a world without `up` keeps its runs
+    for (const char* bad : {"up = \"x\"", "up = 1"}) {
+        INFO(bad);
+        std::string path = write_spec("bad_up.toml",
+                                      "seed = 1\n[options]\nspeed = 0.5\n"
+                                      "[[worlds]]\nname = \"w\"\n" +
+                                          std::string(bad) + "\n");
+        CHECK_THROWS_WITH(
+            gdl::experiments::load_sweep_spec(path),
+            Catch::Contains(":6:") && Catch::Contains("a world's 'up' is \"y\" or \"z\""));
+    }
     for (const char* bad : {"unit = \"furlong\"", "unit = 3"}) {
         INFO(bad);
         std::string path = write_spec("bad_unit.toml",

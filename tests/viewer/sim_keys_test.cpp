@@ -438,6 +438,24 @@ TEST_CASE(
     CHECK(body.x() == Approx(400));
     CHECK(body.z() == Approx(200));
     CHECK(body.y() == Approx(30 + gdl::sim::kRobotHeight).margin(10));
+    // The same square written Z-up (x east, y north, z up) and read with
+    // --world-up z is drawn where the simulation turns it: the same box.
+    const std::string zup = dir + "/ground_m_zup.ply";
+    std::ofstream(zup) << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 2\n"
+                          "property list uchar int vertex_indices\nend_header\n"
+                          "-2 4 0.3\n-2 -8 0.3\n10 -8 0.3\n10 4 0.3\n3 0 1 2\n3 0 2 3\n";
+    gv::SimWindowSettings turned = settings;
+    turned.sim.world.terrain = {zup};
+    turned.sim.world.up = "z";
+    gv::SimScene z_scene(turned);
+    osg::ComputeBoundsVisitor z_bounds;
+    z_scene.root()->accept(z_bounds);
+    for (int k = 0; k < 3; ++k) {
+        CHECK(z_bounds.getBoundingBox()._min[k] == Approx(b._min[k]).margin(0.01));
+        CHECK(z_bounds.getBoundingBox()._max[k] == Approx(b._max[k]).margin(0.01));
+    }
+    CHECK(z_scene.body_position().y() == Approx(body.y()).margin(1e-9));
     // The camera stands where it stands for a start heading +X, turned by 30.
     const gv::ViewPoint v = scene.follow_view();
     const osg::Vec3d away = v.eye - v.center;

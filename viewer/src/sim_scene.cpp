@@ -68,12 +68,18 @@ SimScene::SimScene(const SimWindowSettings& settings)
             stats_ += m.stats;
             // A file in another unit (--world-unit), drawn where it is
             // simulated: in centimetres.
+            // A Z-up mesh (--world-up z) turned as the simulation turns it.
             const double k = sim::world_file_scale(f, settings.sim.world.unit);
-            if (k == 1) {
+            const bool z_up = sim::world_file_z_up(f, settings.sim.world.up);
+            if (k == 1 && !z_up) {
                 world_->addChild(m.node.get());
             } else {
+                // OSG's row vectors: scale, then (x, y, z) -> (x, z, -y).
+                const osg::Matrixd turn =
+                    z_up ? osg::Matrixd(1, 0, 0, 0, 0, 0, -1, 0, 0, 1, 0, 0, 0, 0, 0, 1)
+                         : osg::Matrixd();
                 osg::ref_ptr<osg::MatrixTransform> scaled =
-                    new osg::MatrixTransform(osg::Matrixd::scale(k, k, k));
+                    new osg::MatrixTransform(osg::Matrixd::scale(k, k, k) * turn);
                 scaled->getOrCreateStateSet()->setMode(GL_RESCALE_NORMAL, osg::StateAttribute::ON);
                 scaled->addChild(m.node.get());
                 world_->addChild(scaled.get());

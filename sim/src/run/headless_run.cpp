@@ -75,6 +75,7 @@ std::string check_headless_settings(const HeadlessSettings& h) {
     if (!metres_per_unit(s.world.unit))
         return "--world-unit " + s.world.unit + ": expected a length unit (" +
                known_length_units() + ")";
+    if (!known({"y", "z"}, s.world.up)) return "--world-up " + s.world.up + ": expected y or z";
     if (!known({"off", "report", "avoid"}, s.collisions))
         return "unknown collision mode '" + s.collisions + "' (known: off, report, avoid)";
     if (h.duration_s / s.dt > 1e9) return "--duration / --dt makes more than a billion frames";

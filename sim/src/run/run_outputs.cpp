@@ -161,7 +161,8 @@ std::string summary_json(const Simulation& sim, const HeadlessSettings& h, doubl
         {"collisions", s.collisions},
         {"terrain", s.world.terrain},
         {"water", s.world.water},
-        {"world_unit", s.world.unit}};
+        {"world_unit", s.world.unit},
+        {"world_up", s.world.up}};
     return j.dump(2) + "\n";
 }
 

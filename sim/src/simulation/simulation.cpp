@@ -113,6 +113,12 @@ void Simulation::reset() {
             2 * kFootRadius)
             e += "; a world smaller than the robot may be in another unit than cm (aquasim "
                  "--world-unit, Python world_unit)";
+        // Taller than it is wide or deep: a Z-up mesh read as Y-up stands on its edge.
+        const double tall = world.max.y() - world.min.y();
+        if (tall > 10 * std::min(world.max.x() - world.min.x(), world.max.z() - world.min.z()))
+            e += "; a world " + number(tall) +
+                 " cm tall stands on its edge: a Z-up mesh? (aquasim --world-up z, Python "
+                 "world_up)";
         return e;
     };
     if (!s.world->ground_below(s.body.x, s.body.z))

@@ -25,14 +25,15 @@ World::~World() = default;
 
 World World::load(const WorldFiles& files) {
     auto impl = std::make_unique<Impl>();
-    world_unit_cm(files.unit);  // an unknown unit is an error before any file is read
+    world_unit_cm(files.unit);  // an unknown unit or axis is an error before any file is read
+    world_file_z_up("", files.up);
     auto add = [&](const std::string& path, bool all_water) {
         if (detail::is_other_mesh_path(path))
             throw gdl::Error(path +
                              ": error: not a world file format: a world file is NPSGDL2 (.gdl), "
                              "glTF (.glb, .gltf), OBJ, STL, PLY or OFF");
         detail::FileTriangles t = detail::is_asset_path(path)
-                                      ? detail::read_asset_file(path, files.unit)
+                                      ? detail::read_asset_file(path, files.unit, files.up)
                                       : detail::read_gdl_file(path, files);
         if (all_water) {
             t.water.insert(t.water.end(), t.terrain.begin(), t.terrain.end());

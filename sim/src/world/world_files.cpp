@@ -159,7 +159,8 @@ FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files) {
     return out;
 }
 
-FileTriangles read_asset_file(const std::string& path, const std::string& world_unit) {
+FileTriangles read_asset_file(const std::string& path, const std::string& world_unit,
+                              const std::string& up) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
         throw gdl::Error(path + ": error: cannot open the world file (no such file)");
@@ -187,6 +188,11 @@ FileTriangles read_asset_file(const std::string& path, const std::string& world_
     // A glTF's metres, or the world unit for numbers that state none.
     const double k = stated != 1 ? stated : world_unit_cm(world_unit);
     if (k != 1) to_world.topLeftCorner<3, 3>() *= k;
+    if (stated == 1 && up == "z") {
+        Mat4d turn = Mat4d::Identity();  // (x, y, z) -> (x, z, -y)
+        turn.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+        to_world = turn * to_world;
+    }
     add_ai_node(*scene, root, to_world, out);
     return out;
 }
@@ -240,6 +246,13 @@ double world_unit_cm(const std::string& unit) {
         throw gdl::Error("unknown length unit '" + unit + "' (known: " + known_length_units() +
                          ")");
     return *m / 0.01;
+}
+
+bool world_file_z_up(const std::string& path, const std::string& up) {
+    if (up != "y" && up != "z") throw gdl::Error("unknown up axis '" + up + "' (known: y, z)");
+    if (up == "y" || !detail::is_asset_path(path)) return false;
+    const std::string ext = detail::lower_extension(path);
+    return ext != ".glb" && ext != ".gltf";  // glTF is Y-up by its spec
 }
 
 double world_file_scale(const std::string& path, const std::string& unit) {

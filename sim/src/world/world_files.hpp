@@ -25,8 +25,10 @@ bool is_water_material(const std::string& name);
 // Throws gdl::ParseError.
 FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files);
 // .glb, .gltf, .obj, .stl, .ply, .off through assimp (a format without a
-// unit in `world_unit`). Throws gdl::Error with the file's name.
-FileTriangles read_asset_file(const std::string& path, const std::string& world_unit);
+// unit in `world_unit`, without an up axis turned from Z-up when `up` is
+// "z"). Throws gdl::Error with the file's name.
+FileTriangles read_asset_file(const std::string& path, const std::string& world_unit,
+                              const std::string& up = "y");
 bool is_asset_path(const std::string& path);
 // Another mesh format assimp reads (.dae, .fbx, .3ds, ...): not a world
 // file (its units are its reader's to convert, and untested here).

@@ -256,41 +256,51 @@ TEST_CASE(
             for (int c : t) o << ' ' << v[c].x() << ' ' << v[c].y() << ' ' << v[c].z() << '\n';
         }
     });
+    bool z_up = false;  // written as GIS tools write: x east, y north, z up
     auto metres = [&](std::ostream& o, int c) {
-        o << v[c].x() / 100 << ' ' << v[c].y() / 100 << ' ' << v[c].z() / 100;
+        if (z_up)
+            o << v[c].x() / 100 << ' ' << -v[c].z() / 100 << ' ' << v[c].y() / 100;
+        else
+            o << v[c].x() / 100 << ' ' << v[c].y() / 100 << ' ' << v[c].z() / 100;
     };
-    const std::vector<std::string> meshes = {
-        write("grid_m.obj",
-              [&](std::ostream& o) {
-                  for (std::size_t c = 0; c < v.size(); ++c)
-                      o << "v ", metres(o, int(c)), o << '\n';
-                  for (const auto& t : tris)
-                      o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
-              }),
-        write("grid_m.stl",
-              [&](std::ostream& o) {
-                  o << "solid grid\n";  // facet normals left 0 0 0, as many writers do
-                  for (const auto& t : tris) {
-                      o << "facet normal 0 0 0\nouter loop\n";
-                      for (int c : t) o << "vertex ", metres(o, c), o << '\n';
-                      o << "endloop\nendfacet\n";
-                  }
-                  o << "endsolid grid\n";
-              }),
-        write("grid_m.ply",
-              [&](std::ostream& o) {
-                  o << "ply\nformat ascii 1.0\nelement vertex " << v.size()
-                    << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
-                    << tris.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
-                  for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
-                  for (const auto& t : tris)
-                      o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-              }),
-        write("grid_m.off", [&](std::ostream& o) {
-            o << "OFF\n" << v.size() << ' ' << tris.size() << " 0\n";
-            for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
-            for (const auto& t : tris) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
-        })};
+    auto write_meshes = [&](const std::string& tag) -> std::vector<std::string> {
+        return {
+            write("grid_m" + tag + ".obj",
+                  [&](std::ostream& o) {
+                      for (std::size_t c = 0; c < v.size(); ++c)
+                          o << "v ", metres(o, int(c)), o << '\n';
+                      for (const auto& t : tris)
+                          o << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+                  }),
+            write("grid_m" + tag + ".stl",
+                  [&](std::ostream& o) {
+                      o << "solid grid\n";  // facet normals left 0 0 0, as many writers do
+                      for (const auto& t : tris) {
+                          o << "facet normal 0 0 0\nouter loop\n";
+                          for (int c : t) o << "vertex ", metres(o, c), o << '\n';
+                          o << "endloop\nendfacet\n";
+                      }
+                      o << "endsolid grid\n";
+                  }),
+            write(
+                "grid_m" + tag + ".ply",
+                [&](std::ostream& o) {
+                    o << "ply\nformat ascii 1.0\nelement vertex " << v.size()
+                      << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
+                      << tris.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+                    for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
+                    for (const auto& t : tris)
+                        o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+                }),
+            write("grid_m" + tag + ".off", [&](std::ostream& o) {
+                o << "OFF\n" << v.size() << ' ' << tris.size() << " 0\n";
+                for (std::size_t c = 0; c < v.size(); ++c) metres(o, int(c)), o << '\n';
+                for (const auto& t : tris) o << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+            })};
+    };
+    const std::vector<std::string> meshes = write_meshes("");
+    z_up = true;
+    const std::vector<std::string> turned = write_meshes("_zup");
     const World source = World::load(terrain_file(gdl));
     for (const std::string& mesh : meshes) {
         INFO(mesh);
@@ -313,6 +323,29 @@ TEST_CASE(
         const gdl::Box as_cm = World::load(terrain_file(mesh)).bounds();
         CHECK(as_cm.max.x() - as_cm.min.x() == Approx((b.max.x() - b.min.x()) / 100));
     }
+    // Written Z-up and read with up = "z" (--world-up z): the Y-up file's
+    // triangles exactly, every face's winding kept.
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+        INFO(turned[i]);
+        WorldFiles y = terrain_file(meshes[i]), z = terrain_file(turned[i]);
+        y.unit = z.unit = "m";
+        z.up = "z";
+        const World a = World::load(y), b = World::load(z);
+        REQUIRE(b.surfaces().size() == a.surfaces().size());
+        for (std::size_t k = 0; k < a.surfaces().size(); ++k) {
+            CHECK(b.surfaces()[k].vertices == a.surfaces()[k].vertices);
+            CHECK(b.surfaces()[k].triangles == a.surfaces()[k].triangles);
+        }
+        CHECK(world_file_z_up(turned[i], "z"));
+    }
+    // NPSGDL2 and glTF are Y-up by their specs: up = "z" leaves them as they are.
+    WorldFiles gdl_z = terrain_file(gdl);
+    gdl_z.up = "z";
+    CHECK(World::load(gdl_z).surfaces()[0].vertices == source.surfaces()[0].vertices);
+    CHECK_FALSE(world_file_z_up(gdl, "z"));
+    CHECK_FALSE(world_file_z_up(dir + "/world.glb", "z"));
+    gdl_z.up = "x";
+    CHECK_THROWS_WITH(World::load(gdl_z), Catch::Contains("unknown up axis 'x' (known: y, z)"));
     CHECK(world_unit_cm("cm") == 1);
     CHECK(world_unit_cm("m") == 100);
     CHECK(world_unit_cm("in") == Approx(2.54));

@@ -35,6 +35,8 @@ struct SweepWorld {
     std::string start;
     // `unit = "m"`: each run's --world-unit; empty: aquasim's default, cm.
     std::string unit;
+    // `up = "z"`: each run's --world-up; empty: aquasim's default, y.
+    std::string up;
 };
 
 // One option of aquasim and the values the sweep takes it through, each in

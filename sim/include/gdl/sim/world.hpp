@@ -2,8 +2,8 @@
 // loaded once and immutable, with the segment queries over them.
 //
 // File kinds: NPSGDL2 (.gdl and anything not named below) through
-// gdl::Session, the libraries loaded first; .glb, .gltf and .obj through
-// assimp. In a terrain file, geometry whose material is named `water` is
+// gdl::Session, the libraries loaded first; .glb, .gltf, .obj, .stl, .ply
+// and .off through assimp. In a terrain file, geometry whose material is named `water` is
 // water (docs/models.md); every triangle of a --water file is water.
 #pragma once
 
@@ -29,6 +29,13 @@ struct WorldFiles {
     // "in" or "ft". A glTF is in metres whatever this says (its spec), but
     // for gdl2gltf's conversions of a model whose unit was unknown.
     std::string unit = "cm";
+    // The up axis of the mesh files whose format states none (OBJ, STL, PLY,
+    // OFF): "y" (the default: the world's, NPSGDL2's and glTF's) or "z", as
+    // GIS, CAD and scanning tools often write them (x east, y north, z up),
+    // turned onto the world's axes by -90 degrees about +X: (x, y, z) ->
+    // (x, z, -y), a rotation, so faces keep their winding. NPSGDL2 and glTF
+    // are Y-up by their specs whatever this says.
+    std::string up = "y";
 };
 
 // Centimetres per `unit` (WorldFiles::unit): exactly 1 for "cm". Throws
@@ -38,6 +45,10 @@ double world_unit_cm(const std::string& unit);
 // for a file whose numbers state no unit, 1 for a glTF in metres, whose
 // own unit applies (a drawing of the file already in cm scales by this).
 double world_file_scale(const std::string& path, const std::string& unit);
+// Whether world file `path` is turned from Z-up (WorldFiles::up "z" and a
+// mesh format that states no up axis). Throws gdl::Error for an `up` other
+// than "y" or "z".
+bool world_file_z_up(const std::string& path, const std::string& up);
 
 // One piece of the world with one mask: the triangles of one node (or mesh)
 // of one file.
