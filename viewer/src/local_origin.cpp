@@ -3,6 +3,7 @@
 #include <osg/Array>
 #include <osg/Geode>
 #include <osg/Geometry>
+#include <osg/KdTree>
 #include <osg/MatrixTransform>
 #include <osg/NodeVisitor>
 #include <osg/TexGen>
@@ -66,7 +67,7 @@ public:
         // a drawable hang from a group) the drawable alone.
         for (unsigned i = 0; i < d.getNumParents(); ++i)
             if (d.getParent(i)->asGeode()) return;
-        found.push_back({&d, depth_ > 0 || object_linear(d.getStateSet())});
+        found.push_back({&d, depth_ > 0});
     }
 
 private:
@@ -89,6 +90,9 @@ void move_vertices(osg::Geometry& g, const osg::Vec3d& offset) {
     v->dirty();
     g.dirtyBound();
     g.dirtyGLObjects();
+    // A KdTree built at load (OSG_BUILD_KDTREES) holds the old vertices:
+    // the picker builds a new one when it first needs it.
+    if (dynamic_cast<const osg::KdTree*>(g.getShape())) g.setShape(nullptr);
 }
 
 std::vector<osg::Geometry*> geometries_of(osg::Node& n) {
