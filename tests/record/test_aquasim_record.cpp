@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 using namespace gdl;
 using namespace gdl::test;
@@ -32,20 +33,39 @@ std::map<std::string, std::vector<double>> read_csv(const std::string& path) {
     return cols;
 }
 
-}  // namespace
-
-TEST_CASE("aquasim --record writes the walk it simulated, frame for frame",
-          "[record][sim][validator]") {
-    const std::string dir = scratch_dir("aquasim-record");
-    const std::string glb = dir + "/walk.glb", csv = dir + "/walk.csv";
-    const RunResult r = run(quote(AQUASIM_EXE) + " --headless --duration 4 -q --csv " + quote(csv) +
-                            " --record " + quote(glb) + " --record-world");
+// Runs aquasim --headless with `args`, which record to `glb`: it succeeds,
+// and the validator finds nothing in the file.
+void record(const std::string& args, const std::string& glb) {
+    const RunResult r = run(quote(AQUASIM_EXE) + " --headless -q " + args);
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     for (const ValidatorReport& v : validate({glb})) {
         INFO(v.messages);
         CHECK(v.total() == 0);
     }
+}
+
+// The box of a recorded surface's vertices where the file puts them (its
+// node's world matrix over the POSITION accessor's bounds): the recording's metres.
+std::pair<Vec3d, Vec3d> recorded_box(const AnimatedGltf& file, const std::string& name) {
+    const int node = file.node(name);
+    REQUIRE(node >= 0);
+    const auto& j = file.file().json();
+    const auto& prim =
+        j["meshes"][j["nodes"][std::size_t(node)]["mesh"].get<std::size_t>()]["primitives"][0];
+    const auto& pos = j["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
+    const Mat4d w = file.world(node, 0);
+    return {(w * Vec4d(pos["min"][0], pos["min"][1], pos["min"][2], 1)).head<3>(),
+            (w * Vec4d(pos["max"][0], pos["max"][1], pos["max"][2], 1)).head<3>()};
+}
+
+}  // namespace
+
+TEST_CASE("aquasim --record writes the walk it simulated, frame for frame",
+          "[record][sim][validator]") {
+    const std::string dir = scratch_dir("aquasim-record");
+    const std::string glb = dir + "/walk.glb", csv = dir + "/walk.csv";
+    record("--duration 4 --csv " + quote(csv) + " --record " + quote(glb) + " --record-world", glb);
     const auto log = read_csv(csv);
     const std::vector<double>& t = log.at("t");
     REQUIRE(t.size() == 120);  // 4 s at 30 frames a second
@@ -80,25 +100,10 @@ TEST_CASE("a world in metres (--world-unit m) is recorded at its simulated size"
     const std::string world = dir + "/ground_m.gdl", glb = dir + "/walk.glb";
     // A 9 m square written in metres as NPSGDL2.
     std::ofstream(world) << "polygon 4 normal 0 1 0\n -4 0.1 4\n 5 0.1 4\n 5 0.1 -5\n -4 0.1 -5\n";
-    const RunResult r =
-        run(quote(AQUASIM_EXE) + " --headless --duration 2 -q --terrain " + quote(world) +
-            " --world-unit m --record " + quote(glb) + " --record-world");
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
-    for (const ValidatorReport& v : validate({glb})) {
-        INFO(v.messages);
-        CHECK(v.total() == 0);
-    }
-    const AnimatedGltf file(glb);
-    const int ground = file.node("ground_m terrain");
-    REQUIRE(ground >= 0);
-    const auto& j = file.file().json();
-    const auto& prim =
-        j["meshes"][j["nodes"][std::size_t(ground)]["mesh"].get<std::size_t>()]["primitives"][0];
-    const auto& pos = j["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
-    const Mat4d w = file.world(ground, 0);  // the recording's metres
-    const Vec3d lo = (w * Vec4d(pos["min"][0], pos["min"][1], pos["min"][2], 1)).head<3>(),
-                hi = (w * Vec4d(pos["max"][0], pos["max"][1], pos["max"][2], 1)).head<3>();
+    record("--duration 2 --terrain " + quote(world) + " --world-unit m --record " + quote(glb) +
+               " --record-world",
+           glb);
+    const auto [lo, hi] = recorded_box(AnimatedGltf(glb), "ground_m terrain");
     CHECK(lo.x() == Approx(-4).margin(1e-4));
     CHECK(hi.x() == Approx(5).margin(1e-4));
     CHECK(lo.z() == Approx(-5).margin(1e-4));
@@ -115,15 +120,10 @@ TEST_CASE("a walk on terrain in UTM coordinates is recorded where it walked, to 
     const std::string dem = dir + "/dem.obj", glb = dir + "/walk.glb", csv = dir + "/walk.csv";
     const double east = 512000, north = 4100000;  // m
     write_file(dem, dem_obj(east, north));
-    const RunResult r = run(quote(AQUASIM_EXE) + " --headless --duration 4 -q --terrain " +
-                            quote(dem) + " --world-unit m --start 51203000,410003000 --csv " +
-                            quote(csv) + " --record " + quote(glb) + " --record-world");
-    INFO(r.output);
-    REQUIRE(r.exit_code == 0);
-    for (const ValidatorReport& v : validate({glb})) {
-        INFO(v.messages);
-        CHECK(v.total() == 0);
-    }
+    record("--duration 4 --terrain " + quote(dem) +
+               " --world-unit m --start 51203000,410003000 --csv " + quote(csv) + " --record " +
+               quote(glb) + " --record-world",
+           glb);
     const auto log = read_csv(csv);
     const AnimatedGltf file(glb);
     const int body = file.node("body");
@@ -135,15 +135,7 @@ TEST_CASE("a walk on terrain in UTM coordinates is recorded where it walked, to 
         body_error = std::max(body_error, (100 * w.block<3, 1>(0, 3) - want).norm());
     }
     CHECK(body_error < 0.01);  // cm (keyed from the origin, 8 cm and more)
-    const int ground = file.node("dem terrain");
-    REQUIRE(ground >= 0);
-    const auto& j = file.file().json();
-    const auto& prim =
-        j["meshes"][j["nodes"][std::size_t(ground)]["mesh"].get<std::size_t>()]["primitives"][0];
-    const auto& pos = j["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()];
-    const Mat4d w = file.world(ground, 0);
-    const Vec3d lo = (w * Vec4d(pos["min"][0], pos["min"][1], pos["min"][2], 1)).head<3>(),
-                hi = (w * Vec4d(pos["max"][0], pos["max"][1], pos["max"][2], 1)).head<3>();
+    const auto [lo, hi] = recorded_box(file, "dem terrain");
     CHECK(lo.x() == Approx(east).margin(1e-4));
     CHECK(hi.x() == Approx(east + 60).margin(1e-4));
     CHECK(lo.z() == Approx(north).margin(1e-4));
