@@ -188,7 +188,7 @@ FileTriangles read_asset_file(const std::string& path, const std::string& world_
     // A glTF's metres, or the world unit for numbers that state none.
     const double k = stated != 1 ? stated : world_unit_cm(world_unit);
     if (k != 1) to_world.topLeftCorner<3, 3>() *= k;
-    if (stated == 1 && up == "z") {
+    if (world_file_z_up(path, up)) {     // by extension: any glTF stays Y-up
         Mat4d turn = Mat4d::Identity();  // (x, y, z) -> (x, z, -y)
         turn.topLeftCorner<3, 3>() << 1, 0, 0, 0, 0, 1, 0, -1, 0;
         to_world = turn * to_world;
