@@ -6,6 +6,7 @@
 #include "gdl/convert.hpp"
 #include "gdl/imageio.hpp"
 #include "gdl/length_unit.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gltf_animation.hpp"
 #include "key_reduction.hpp"
 #include "world_scene.hpp"
@@ -142,10 +143,10 @@ RecordingReport write_walk_recording(const Assembly& a, const std::vector<Postur
     // keyed from its 100 m grid point, held by a node put above it: glTF
     // keys are floats, exact there only to tens of centimetres, a node's
     // translation is JSON's double.
-    const double grid = 100.0 / metres_per_unit(a.units).value_or(0.01);
+    const double grid = kLocalGridCm * 0.01 / metres_per_unit(a.units).value_or(0.01);
     auto key_origin = [&](std::uint32_t node, const Vec3d& first) {
-        const Vec3d c = (first / grid).array().round().matrix() * grid;
-        if (c.isZero(0) || !c.allFinite()) return Vec3d(Vec3d::Zero());
+        const Vec3d c = grid_point(first, grid);
+        if (c.isZero(0)) return c;
         Node held;
         held.name = model.nodes[node].name + ":origin";
         held.file = scene.nodes[model.nodes[node].node].file;

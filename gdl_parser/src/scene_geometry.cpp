@@ -4,6 +4,11 @@
 
 namespace gdl {
 
+Vec3d grid_point(const Vec3d& p, double grid) {
+    return p.unaryExpr(
+        [grid](double c) { return std::isfinite(c) ? std::round(c / grid) * grid : 0.0; });
+}
+
 Mat4d rotation(int axis, double degrees) {
     double r = std::fmod(degrees, 360.0);
     if (r < 0) r += 360.0;

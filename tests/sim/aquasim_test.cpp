@@ -139,6 +139,7 @@ TEST_CASE("bad input: a clear error, the README's exit code, and nothing written
         {"--start 1200,nan", 1, "--start must be finite numbers"},
         {"--world-unit furlong", 1,
          "--world-unit furlong: expected a length unit (m, cm, mm, km, in, ft)"},
+        {"--world-up x", 1, "--world-up x: expected y or z"},
         {"--terrain tests/sim/data/offside.gdl --world-unit m", 2,
          "(the world spans x 100000..140000, z -20000..20000 cm)"},
         {"--terrain tests/sim/data/offside.gdl --world-unit mm", 2,

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 namespace {
 
@@ -136,48 +137,37 @@ TEST_CASE("a world's start is its runs' --start and part of their identity, only
     CHECK(runs[0].id == plain[0].id);  // the bundled world, no start: its runs as before
     CHECK(runs[0].args == plain[0].args);
 
-    std::string metres = text;
-    metres.insert(metres.find("terrain = [", metres.find("name = \"slope\"")), "unit = \"m\"\n");
-    auto in_m = gdl::experiments::expand_sweep(
-        gdl::experiments::load_sweep_spec(write_spec("metres.toml", metres)));
-    const auto* m = find(in_m, "slope", "wave", "improved", "0.3");
-    REQUIRE(m != nullptr);
-    const auto unit = std::find(m->args.begin(), m->args.end(), "--world-unit");
-    REQUIRE(unit != m->args.end());
-    REQUIRE(unit + 1 != m->args.end());
-    CHECK(*(unit + 1) == "m");
-    CHECK(m->id != before->id);
-    std::string turned = text;
-    turned.insert(turned.find("terrain = [", turned.find("name = \"slope\"")), "up = \"z\"\n");
-    auto z_up = gdl::experiments::expand_sweep(
-        gdl::experiments::load_sweep_spec(write_spec("z_up.toml", turned)));
-    const auto* z = find(z_up, "slope", "wave", "improved", "0.3");
-    REQUIRE(z != nullptr);
-    const auto up = std::find(z->args.begin(), z->args.end(), "--world-up");
-    REQUIRE(up != z->args.end());
-    REQUIRE(up + 1 != z->args.end());
-    CHECK(*(up + 1) == "z");
-    CHECK(z->id != before->id);
-    CHECK(z_up[0].id == plain[0].id);  // a world without `up` keeps its runs
-    for (const char* bad : {"up = \"x\"", "up = 1"}) {
+    // A world key that becomes an option of each run of that world, and
+    // part of their identity only when given: the option's value.
+    auto option_of = [&](const std::string& key, const char* option) {
+        std::string keyed = text;
+        keyed.insert(keyed.find("terrain = [", keyed.find("name = \"slope\"")), key + "\n");
+        auto with = gdl::experiments::expand_sweep(
+            gdl::experiments::load_sweep_spec(write_spec("keyed.toml", keyed)));
+        const auto* k = find(with, "slope", "wave", "improved", "0.3");
+        REQUIRE(k != nullptr);
+        CHECK(k->id != before->id);
+        CHECK(with[0].id == plain[0].id);  // a world without the key keeps its runs
+        const auto at = std::find(k->args.begin(), k->args.end(), option);
+        REQUIRE(at != k->args.end());
+        REQUIRE(at + 1 != k->args.end());
+        return *(at + 1);
+    };
+    CHECK(option_of("unit = \"m\"", "--world-unit") == "m");
+    CHECK(option_of("up = \"z\"", "--world-up") == "z");
+    const std::pair<const char*, const char*> bad_keys[] = {
+        {"unit = \"furlong\"", "a world's 'unit' is a length unit: m, cm"},
+        {"unit = 3", "a world's 'unit' is a length unit: m, cm"},
+        {"up = \"x\"", "a world's 'up' is \"y\" or \"z\""},
+        {"up = 1", "a world's 'up' is \"y\" or \"z\""}};
+    for (const auto& [bad, message] : bad_keys) {
         INFO(bad);
-        std::string path = write_spec("bad_up.toml",
+        std::string path = write_spec("bad_key.toml",
                                       "seed = 1\n[options]\nspeed = 0.5\n"
                                       "[[worlds]]\nname = \"w\"\n" +
                                           std::string(bad) + "\n");
-        CHECK_THROWS_WITH(
-            gdl::experiments::load_sweep_spec(path),
-            Catch::Contains(":6:") && Catch::Contains("a world's 'up' is \"y\" or \"z\""));
-    }
-    for (const char* bad : {"unit = \"furlong\"", "unit = 3"}) {
-        INFO(bad);
-        std::string path = write_spec("bad_unit.toml",
-                                      "seed = 1\n[options]\nspeed = 0.5\n"
-                                      "[[worlds]]\nname = \"w\"\n" +
-                                          std::string(bad) + "\n");
-        CHECK_THROWS_WITH(
-            gdl::experiments::load_sweep_spec(path),
-            Catch::Contains(":6:") && Catch::Contains("a world's 'unit' is a length unit: m, cm"));
+        CHECK_THROWS_WITH(gdl::experiments::load_sweep_spec(path),
+                          Catch::Contains(":6:") && Catch::Contains(message));
     }
 
     for (const char* bad : {"start = [1200]", "start = [1, 2, 3, 4]", "start = [1, \"a\"]",

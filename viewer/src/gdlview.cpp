@@ -11,6 +11,7 @@
 #include <osgViewer/Viewer>
 
 #include "gdl/exit_code.hpp"
+#include "gdl/scene_geometry.hpp"
 
 #include <iostream>
 
@@ -78,8 +79,9 @@ int run_gdlview(const GdlviewSettings& settings) {
         models.push_back(load_model(f, settings.sources, &diagnostics));
     osg::ref_ptr<osg::Group> root = arrange(models, settings.side_by_side);
     // A survey in its own coordinates, kilometres out, is drawn from small
-    // numbers (local_origin.hpp): a grid of 10,000 of the model's units.
-    recentre_far_geometry(*root, 10000);
+    // numbers (local_origin.hpp): a grid of 10,000 of the model's units,
+    // 100 m for a model in centimetres.
+    recentre_far_geometry(*root, kLocalGridCm);
     bool lights = false;
     for (const auto& m : models) lights |= m.has_lights;
     if (!settings.screenshot.empty()) {

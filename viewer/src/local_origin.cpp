@@ -1,5 +1,7 @@
 #include "gdl/viewer/local_origin.hpp"
 
+#include "gdl/scene_geometry.hpp"
+
 #include <osg/Array>
 #include <osg/Geode>
 #include <osg/Geometry>
@@ -8,7 +10,6 @@
 #include <osg/NodeVisitor>
 #include <osg/TexGen>
 
-#include <cmath>
 #include <vector>
 
 namespace gdl::viewer {
@@ -108,11 +109,6 @@ std::vector<osg::Geometry*> geometries_of(osg::Node& n) {
 
 }  // namespace
 
-osg::Vec3d grid_point(const osg::Vec3d& p, double grid) {
-    auto r = [grid](double c) { return std::isfinite(c) ? std::round(c / grid) * grid : 0.0; };
-    return {r(p.x()), r(p.y()), r(p.z())};
-}
-
 std::size_t recentre_far_geometry(osg::Node& root, double grid) {
     Collect collect;
     root.accept(collect);
@@ -130,7 +126,9 @@ std::size_t recentre_far_geometry(osg::Node& root, double grid) {
                 shared || (g != &node && g->getNumParents() != 1) || (v && v->referenceCount() > 1);
         }
         if (!box.valid() || shared || f.inherits_object_linear) continue;
-        const osg::Vec3d offset = grid_point(osg::Vec3d(box.center()), grid);
+        const osg::Vec3 c = box.center();
+        const Vec3d at = grid_point(Vec3d(c.x(), c.y(), c.z()), grid);  // gdl/scene_geometry.hpp
+        const osg::Vec3d offset(at.x(), at.y(), at.z());
         if (offset == osg::Vec3d()) continue;
         for (osg::Geometry* g : geoms) {
             move_vertices(*g, offset);

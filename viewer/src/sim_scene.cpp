@@ -1,6 +1,7 @@
 #include "sim_scene.hpp"
 
 #include "gdl/imageio.hpp"
+#include "gdl/scene_geometry.hpp"
 #include "gdl/viewer/local_origin.hpp"
 #include "gdl/viewer/model_loader.hpp"
 
@@ -44,11 +45,6 @@ void set_points(osg::Geometry& g, const std::vector<osg::Vec3>& points) {
     g.dirtyBound();
 }
 
-// The grid the drawing's local origins sit on (cm): 100 m. The bundled
-// world and every test world lie within 50 m of the origin, and are drawn
-// from their own numbers.
-constexpr double kLocalGrid = 10000.0;
-
 }  // namespace
 
 SimScene::SimScene(const SimWindowSettings& settings)
@@ -86,12 +82,12 @@ SimScene::SimScene(const SimWindowSettings& settings)
             }
             // Measured terrain in its own coordinates, kilometres out, is
             // drawn from small numbers (local_origin.hpp).
-            recentre_far_geometry(*m.node, kLocalGrid / k);
+            recentre_far_geometry(*m.node, kLocalGridCm / k);
         }
     {
         const gdl::Box b = sim_->world().bounds();
-        const Vec3d c = (b.min + b.max) / 2;
-        origin_ = grid_point(osg::Vec3d(c.x(), c.y(), c.z()), kLocalGrid);
+        const Vec3d c = grid_point((b.min + b.max) / 2, kLocalGridCm);
+        origin_ = osg::Vec3d(c.x(), c.y(), c.z());
     }
     AssemblySceneOptions load;
     load.load.images = &osg_image_reader();

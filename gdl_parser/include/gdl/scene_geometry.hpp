@@ -22,6 +22,16 @@ namespace gdl {
 // come out free of 1e-17 noise.
 Mat4d rotation(int axis, double degrees);
 
+// Far from the origin a float holds centimetres coarsely (32 cm at a UTM
+// northing of 4,100 km): geometry and keys stored as floats are stored from
+// a local origin instead, the nearest point of a grid this fine (100 m).
+// The viewer's drawing and a recording's keys and surfaces use it; nothing
+// within 50 m of the origin moves.
+inline constexpr double kLocalGridCm = 10000.0;
+// The nearest point to `p` of a grid of side `grid`: each coordinate rounded
+// to a multiple of it, a coordinate that is not finite to 0.
+Vec3d grid_point(const Vec3d& p, double grid);
+
 // Calls f(a, b, c) with node vertex indices for every triangle of `p`, in
 // the winding GL draws it: a strip's odd triangles are swapped back. Lines
 // have none. Triangles with a repeated index (zero area) are included.

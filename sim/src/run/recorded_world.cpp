@@ -1,5 +1,6 @@
 #include "run/recorded_world.hpp"
 
+#include "gdl/scene_geometry.hpp"
 #include "gdl/session.hpp"
 
 #include <algorithm>
@@ -8,8 +9,6 @@
 
 namespace gdl::sim {
 namespace {
-
-constexpr double kRecordingGrid = 10000.0;  // cm
 
 bool is_gdl(const std::string& path) {
     std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
@@ -30,8 +29,7 @@ void add_surfaces(const World& world, const std::string& file, gdl::RecordedWorl
         // only to 32 cm (docs/recording.md).
         Vec3d lo = Vec3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
         for (const Vec3d& v : s.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-        t.origin = ((lo + hi) / 2 / kRecordingGrid).array().round().matrix() * kRecordingGrid;
-        if (!t.origin.allFinite()) t.origin.setZero();
+        t.origin = grid_point((lo + hi) / 2, kLocalGridCm);  // 0 for a surface without vertices
         t.vertices.reserve(s.vertices.size());
         for (const Vec3d& v : s.vertices) t.vertices.push_back((v - t.origin).cast<float>());
         t.indices.reserve(3 * s.triangles.size());

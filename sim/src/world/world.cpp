@@ -26,7 +26,7 @@ World::~World() = default;
 World World::load(const WorldFiles& files) {
     auto impl = std::make_unique<Impl>();
     world_unit_cm(files.unit);  // an unknown unit or axis is an error before any file is read
-    world_file_z_up("", files.up);
+    detail::check_up_axis(files.up);
     auto add = [&](const std::string& path, bool all_water) {
         if (detail::is_other_mesh_path(path))
             throw gdl::Error(path +

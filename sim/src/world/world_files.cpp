@@ -139,6 +139,10 @@ bool is_asset_path(const std::string& path) {
            ext == ".off";
 }
 
+void check_up_axis(const std::string& up) {
+    if (up != "y" && up != "z") throw gdl::Error("unknown up axis '" + up + "' (known: y, z)");
+}
+
 bool is_other_mesh_path(const std::string& path) {
     const std::string ext = lower_extension(path);
     if (ext.empty() || ext == ".gdl" || is_asset_path(path)) return false;
@@ -249,7 +253,7 @@ double world_unit_cm(const std::string& unit) {
 }
 
 bool world_file_z_up(const std::string& path, const std::string& up) {
-    if (up != "y" && up != "z") throw gdl::Error("unknown up axis '" + up + "' (known: y, z)");
+    detail::check_up_axis(up);
     if (up == "y" || !detail::is_asset_path(path)) return false;
     const std::string ext = detail::lower_extension(path);
     return ext != ".glb" && ext != ".gltf";  // glTF is Y-up by its spec

@@ -30,6 +30,9 @@ FileTriangles read_gdl_file(const std::string& path, const WorldFiles& files);
 FileTriangles read_asset_file(const std::string& path, const std::string& world_unit,
                               const std::string& up = "y");
 bool is_asset_path(const std::string& path);
+// Throws gdl::Error naming the known axes for an up axis (WorldFiles::up)
+// other than "y" or "z".
+void check_up_axis(const std::string& up);
 // Another mesh format assimp reads (.dae, .fbx, .3ds, ...): not a world
 // file (its units are its reader's to convert, and untested here).
 bool is_other_mesh_path(const std::string& path);

@@ -8,18 +8,14 @@
 #pragma once
 
 #include <osg/Node>
-#include <osg/Vec3d>
+
+#include <cstddef>
 
 namespace gdl::viewer {
 
-// The side of the grid local origins sit on, in a model's own units: the
-// nearest grid point to `p` (each coordinate rounded to a multiple of
-// `grid`; 0 within grid/2 of the origin).
-osg::Vec3d grid_point(const osg::Vec3d& p, double grid);
-
 // Moves the vertices of each Geode (and each drawable outside one) whose
-// bounding-box centre is off the grid point at the origin by that grid
-// point, and hangs it under a MatrixTransform translating it back: the same
+// bounding-box centre is off the grid point at the origin by its grid
+// point (gdl::grid_point, gdl/scene_geometry.hpp), and hangs it under a MatrixTransform translating it back: the same
 // picture, from small numbers. Object-linear texture generation in the
 // geode's own state is moved with it. A geode that shares a geometry with
 // another, or inherits object-linear generation from above, is left as it
